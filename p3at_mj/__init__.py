@@ -1,0 +1,23 @@
+"""p3at-mj: a MuJoCo benchmark for deep-RL path planning of a skid-steer Pioneer 3-AT."""
+
+from __future__ import annotations
+
+from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
+
+try:
+    __version__ = version("p3at-mj")
+except PackageNotFoundError:  # pragma: no cover - running from a source tree without install
+    __version__ = "0.0.0+unknown"
+
+ROOT_DIR = Path(__file__).resolve().parent.parent
+"""The source checkout (the package is installed in editable mode)."""
+
+ASSETS_DIR = ROOT_DIR / "assets"
+"""MJCF models and the shipped world suites."""
+
+ROBOT_XML = ASSETS_DIR / "p3at.xml"
+SCENE_XML = ASSETS_DIR / "scene.xml"
+WORLDS_DIR = ASSETS_DIR / "worlds"
+
+__all__ = ["ASSETS_DIR", "ROBOT_XML", "ROOT_DIR", "SCENE_XML", "WORLDS_DIR", "__version__"]

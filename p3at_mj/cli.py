@@ -1,0 +1,84 @@
+"""The one ``p3at`` command: ``worlds``, ``train``, ``eval``, ``bench`` and ``log``.
+
+Each subcommand lives in its own module, which exposes ``register(subparsers)``; the module is
+imported only when needed so that ``p3at --help`` stays fast and the library never imports torch
+unless a learning subcommand runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import logging
+import sys
+from collections.abc import Sequence
+
+from p3at_mj import __version__
+from p3at_mj.errors import P3atError
+
+log = logging.getLogger("p3at")
+
+#: Subcommand name -> (module providing ``register``, one-line help).
+SUBCOMMANDS: dict[str, tuple[str, str]] = {
+    # Each subcommand is added here by the module that implements it.
+}
+
+
+def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """Build the argument parser; only the subcommand named in ``argv`` is imported.
+
+    Args:
+        argv: The command line without the program name; used to pick which subcommand module
+            to import (all of them for ``--help``).
+
+    Returns:
+        The parser.
+    """
+    parser = argparse.ArgumentParser(
+        prog="p3at",
+        description="p3at-mj: deep-RL path planning for a Pioneer 3-AT in MuJoCo.",
+    )
+    parser.add_argument("--version", action="version", version=f"p3at-mj {__version__}")
+    parser.add_argument("-v", "--verbose", action="store_true", help="log debug messages")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    wanted = next((a for a in (argv or []) if not a.startswith("-")), None)
+    for name, (module_name, help_text) in SUBCOMMANDS.items():
+        if wanted in SUBCOMMANDS and name != wanted:
+            sub.add_parser(name, help=help_text)
+            continue
+        importlib.import_module(module_name).register(sub, name, help_text)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the ``p3at`` command.
+
+    Args:
+        argv: Arguments without the program name; ``sys.argv[1:]`` when omitted.
+
+    Returns:
+        The exit status: 0 on success, 2 on bad input, 1 when a check fails, 130 on Ctrl-C.
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser(argv)
+    args = parser.parse_args(argv)
+    logging.basicConfig(
+        level=logging.DEBUG if args.verbose else logging.INFO,
+        format="%(asctime)s %(levelname)s %(name)s: %(message)s",
+        datefmt="%H:%M:%S",
+    )
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 0 if args.command is None else 2
+    try:
+        return int(args.func(args) or 0)
+    except P3atError as exc:
+        print(f"p3at {args.command}: error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        print(f"p3at {args.command}: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

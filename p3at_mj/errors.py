@@ -34,7 +34,7 @@ class FileFormatError(P3atError, ValueError):
         super().__init__(f"{self.path}: field '{field}' = {shown}: {problem}")
 
 
-class CheckFailed(P3atError):
+class CheckFailedError(P3atError):
     """A validation command found a problem (``p3at worlds check`` exits 1 with this)."""
 
     exit_code = 1

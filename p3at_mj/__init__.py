@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import os
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
+
+# Headless rendering: MuJoCo picks its OpenGL backend when it is first imported.
+os.environ.setdefault("MUJOCO_GL", "egl")
 
 try:
     __version__ = version("p3at-mj")
@@ -21,3 +25,15 @@ SCENE_XML = ASSETS_DIR / "scene.xml"
 WORLDS_DIR = ASSETS_DIR / "worlds"
 
 __all__ = ["ASSETS_DIR", "ROBOT_XML", "ROOT_DIR", "SCENE_XML", "WORLDS_DIR", "__version__"]
+
+
+def _register() -> None:
+    import gymnasium
+
+    if "P3AT-Nav-v0" not in gymnasium.registry:
+        gymnasium.register(
+            id="P3AT-Nav-v0", entry_point="p3at_mj.env:NavEnv", max_episode_steps=500
+        )
+
+
+_register()

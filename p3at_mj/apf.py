@@ -1,0 +1,199 @@
+"""Artificial potential field (APF): a planner, a baseline policy, and the eq. 6 reward shaping.
+
+The planner works in the robot frame from what the robot senses: the goal's bearing and distance
+and the 9 lidar hits. The goal attracts with a unit force (Khatib 1986, "Real-time obstacle
+avoidance for manipulators and mobile robots", conic well); each lidar hit closer than the
+influence distance ``rho0`` repels with magnitude ``k_rep * (1/rho - 1/rho0) / rho**2``. The
+direction of the resultant force is where the APF would drive next.
+
+Eq. 6 of the paper mixes a term built on the APF's predicted next position ``P0`` and the actual
+next position ``P1`` into the eq. 5 reward with a weight ``r_ate`` that decays over training::
+
+    R' = r_ate * shaping(P0, P1) + (1 - r_ate) * R
+
+As printed, ``shaping = norm(P0 - P1)`` is a bonus for *leaving* the APF's way, the opposite of the
+text's intent ("guides the robot to the end faster"). :class:`ApfShaping` defaults to the reading
+that rewards following it, ``mode="follow"``: ``shaping = scale * (1 - |P0 - P1| / (v T))``, which
+is ``+scale`` on the APF's path and falls off linearly with the deviation (``v T`` is the distance
+driven in one control period). ``mode="literal"`` keeps the printed form, ``|P0 - P1|`` in metres.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import gymnasium as gym
+import numpy as np
+from numpy.typing import NDArray
+
+
+@dataclass(frozen=True)
+class ApfConfig:
+    """Gains of the potential field.
+
+    Attributes:
+        k_att: Weight of the (unit) attractive force towards the goal.
+        k_rep: Gain of the repulsive force of each lidar hit (N m^2 in field units).
+        rho0: Influence distance of obstacles (m); hits farther away do not repel.
+        lookahead: Time (s) over which the policy tries to reach the field's heading; a longer one
+            turns more gently.
+    """
+
+    k_att: float = 1.0
+    k_rep: float = 0.6
+    rho0: float = 2.0
+    lookahead: float = 0.3
+
+
+class ApfPlanner:
+    """The APF planner, usable as a baseline policy on :class:`p3at_mj.env.NavEnv`.
+
+    Args:
+        ray_angles: Angles of the lidar rays in the robot frame (rad, left positive).
+        config: Field gains.
+    """
+
+    def __init__(self, ray_angles: NDArray[np.float64], config: ApfConfig | None = None) -> None:
+        self.config = config or ApfConfig()
+        self.ray_angles = np.asarray(ray_angles, dtype=np.float64)
+        self._cos = np.cos(self.ray_angles)
+        self._sin = np.sin(self.ray_angles)
+
+    def force(self, ranges: NDArray[np.float64], beta: float) -> NDArray[np.float64]:
+        """The resultant field force in the robot frame.
+
+        Args:
+            ranges: Lidar ranges (m), one per ray.
+            beta: Bearing of the goal from the robot's heading (rad, left positive).
+
+        Returns:
+            ``(fx, fy)`` with x forward and y left.
+        """
+        c = self.config
+        fx = c.k_att * math.cos(beta)
+        fy = c.k_att * math.sin(beta)
+        rho = np.maximum(np.asarray(ranges, dtype=np.float64), 1e-3)
+        near = rho < c.rho0
+        if near.any():
+            mag = c.k_rep * (1.0 / rho[near] - 1.0 / c.rho0) / rho[near] ** 2
+            fx -= float(np.dot(mag, self._cos[near]))
+            fy -= float(np.dot(mag, self._sin[near]))
+        return np.array([fx, fy])
+
+    def heading(self, ranges: NDArray[np.float64], beta: float) -> float:
+        """Direction of the field force relative to the robot's heading (rad, left positive)."""
+        fx, fy = self.force(ranges, beta)
+        return math.atan2(fy, fx)
+
+    def predicted_step(
+        self, ranges: NDArray[np.float64], beta: float, step_length: float
+    ) -> NDArray[np.float64]:
+        """The next position P0 the APF would reach, in the robot frame (m)."""
+        h = self.heading(ranges, beta)
+        return np.array([step_length * math.cos(h), step_length * math.sin(h)])
+
+    def act(self, env: gym.Env) -> int:
+        """Pick the discrete action of a :class:`~p3at_mj.env.NavEnv` that best follows the field.
+
+        Args:
+            env: The env (or a wrapper of it) in its current state.
+
+        Returns:
+            The action index whose yaw rate, held for ``lookahead`` seconds, comes closest to the
+            field's heading.
+        """
+        nav = env.unwrapped
+        want = self.heading(nav.ranges, nav.goal_bearing)
+        turns = nav.action_yaw_rates * self.config.lookahead
+        return int(np.argmin(np.abs(turns - want)))
+
+
+def linear_decay(start: float, end: float, duration: int) -> Any:
+    """A schedule ``step -> value`` going linearly from ``start`` to ``end`` over ``duration``.
+
+    Args:
+        start: Value at step 0.
+        end: Value from step ``duration`` on.
+        duration: Length of the ramp in steps (0 gives ``end`` at once).
+
+    Returns:
+        The schedule, a callable of the step count.
+    """
+
+    def schedule(step: int) -> float:
+        if duration <= 0:
+            return end
+        frac = min(max(step / duration, 0.0), 1.0)
+        return start + frac * (end - start)
+
+    return schedule
+
+
+class ApfShaping(gym.Wrapper):
+    """Eq. 6: mix the APF-following term into the reward with a weight ``r_ate``.
+
+    Only the reward changes: observations, termination and the env's own ``reward_terms`` are
+    passed through; ``info["apf"]`` adds ``shaping``, ``r_ate``, ``deviation`` (|P0 - P1|, m) and the
+    unshaped ``env_reward``. The trainer sets ``r_ate`` (attribute) from its schedule.
+
+    Args:
+        env: A :class:`~p3at_mj.env.NavEnv` or a wrapper of it.
+        r_ate: Initial weight of the shaping term, in [0, 1].
+        mode: ``follow`` (reward following the APF, the default) or ``literal`` (eq. 6 as printed).
+        scale: Magnitude of the ``follow`` term (the eq. 5 step values are of order 1 to 2).
+        protect_terminal: Pay the collision and goal terms of eq. 5 in full, mixing only the
+            per-step terms (the default). As printed, eq. 6 scales them by ``1 - r_ate`` too, so
+            early in training, when ``r_ate`` is near 1, a collision costs almost nothing; ``False``
+            keeps that literal form.
+        config: Field gains of the planner that predicts ``P0``.
+    """
+
+    def __init__(
+        self,
+        env: gym.Env,
+        r_ate: float = 1.0,
+        mode: Literal["follow", "literal"] = "follow",
+        scale: float = 2.0,
+        protect_terminal: bool = True,
+        config: ApfConfig | None = None,
+    ) -> None:
+        super().__init__(env)
+        if mode not in ("follow", "literal"):
+            raise ValueError(f"ApfShaping mode must be 'follow' or 'literal', got {mode!r}")
+        if not 0.0 <= r_ate <= 1.0:
+            raise ValueError(f"ApfShaping r_ate must lie in [0, 1], got {r_ate}")
+        self.r_ate = float(r_ate)
+        self.mode = mode
+        self.scale = float(scale)
+        self.protect_terminal = protect_terminal
+        self.planner = ApfPlanner(env.unwrapped.ray_angles, config)
+
+    def step(self, action: Any) -> tuple[Any, float, bool, bool, dict[str, Any]]:
+        """Step the env and shape its reward by eq. 6."""
+        nav = self.env.unwrapped
+        step_length = nav.speed * nav.dt
+        p0_local = self.planner.predicted_step(nav.ranges, nav.goal_bearing, step_length)
+        x, y, yaw = nav.pose
+        c, s = math.cos(yaw), math.sin(yaw)
+        p0 = (x + c * p0_local[0] - s * p0_local[1], y + s * p0_local[0] + c * p0_local[1])
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        x1, y1, _ = nav.pose
+        deviation = math.hypot(x1 - p0[0], y1 - p0[1])
+        if self.mode == "follow":
+            shaping = self.scale * (1.0 - deviation / max(step_length, 1e-9))
+        else:
+            shaping = deviation
+        terms = info.get("reward_terms", {})
+        terminal = (
+            terms.get("collision", 0.0) + terms.get("goal", 0.0) if self.protect_terminal else 0.0
+        )
+        shaped = self.r_ate * shaping + (1.0 - self.r_ate) * (float(reward) - terminal) + terminal
+        info["apf"] = {
+            "shaping": shaping,
+            "r_ate": self.r_ate,
+            "deviation": deviation,
+            "env_reward": float(reward),
+        }
+        return obs, shaped, terminated, truncated, info

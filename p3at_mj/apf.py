@@ -135,8 +135,8 @@ class ApfShaping(gym.Wrapper):
     """Eq. 6: mix the APF-following term into the reward with a weight ``r_ate``.
 
     Only the reward changes: observations, termination and the env's own ``reward_terms`` are
-    passed through; ``info["apf"]`` adds ``shaping``, ``r_ate``, ``deviation`` (|P0 - P1|, m) and the
-    unshaped ``env_reward``. The trainer sets ``r_ate`` (attribute) from its schedule.
+    passed through; ``info["apf"]`` adds ``shaping``, ``r_ate``, ``deviation`` (|P0 - P1|, m) and
+    the unshaped ``env_reward``. The trainer sets ``r_ate`` (attribute) from its schedule.
 
     Args:
         env: A :class:`~p3at_mj.env.NavEnv` or a wrapper of it.

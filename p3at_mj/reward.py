@@ -17,9 +17,9 @@ closer, still, and otherwise "away". Readings where the paper is ambiguous, each
 * The duplicated ``d(t) < d_g`` row with +2 is the ``d_n`` case described in the text.
 * ``d(t) = d(t-1)`` never holds exactly in a continuous simulation; "still" means the goal distance
   changed by less than ``still_tolerance`` metres in one step.
-* Inside ``d_n`` the +2 is paid only while getting closer (``near_requires_progress=True``), otherwise
-  the robot could circle the goal collecting +2 forever, which is worth more than the +20 goal
-  for any discount above 0.9. ``near_requires_progress=False`` is the literal reading.
+* Inside ``d_n`` the +2 is paid only while getting closer (``near_requires_progress=True``),
+  otherwise the robot could circle the goal collecting +2 forever, which is worth more than the
+  +20 goal for any discount above 0.9. ``near_requires_progress=False`` is the literal reading.
 
 Every step exactly one term is non-zero and the reward is the sum of the terms.
 """

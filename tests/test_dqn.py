@@ -1,0 +1,154 @@
+"""Unit tests of train/dqn.py: network, numpy forward/backward, Adam, replay, n-step."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from train.dqn import DQN, NumpyAdam, NumpyPolicy, QNetwork, ReplayBuffer
+
+
+def _filled(agent: DQN, n: int = 300, seed: int = 0) -> None:
+    rng = np.random.default_rng(seed)
+    dim = agent.buffer.obs.shape[1]
+    for _ in range(n):
+        agent.buffer.add(
+            rng.standard_normal(dim, dtype=np.float32),
+            int(rng.integers(agent.n_actions)),
+            float(rng.standard_normal() * 3),
+            rng.standard_normal(dim, dtype=np.float32),
+            bool(rng.random() < 0.1),
+            False,
+        )
+
+
+@pytest.mark.parametrize("dueling", [False, True])
+def test_numpy_forward_matches_torch(dueling: bool) -> None:
+    net = QNetwork(7, 5, (13, 11), dueling=dueling)
+    obs = np.random.default_rng(1).standard_normal((9, 7), dtype=np.float32)
+    with torch.no_grad():
+        ref = net(torch.from_numpy(obs)).numpy()
+    np.testing.assert_allclose(NumpyPolicy(net).q_values(obs), ref, rtol=1e-5, atol=1e-6)
+    np.testing.assert_allclose(NumpyPolicy(net).q_values(obs[0]), ref[0], rtol=1e-5, atol=1e-6)
+
+
+def test_parameters_are_views_of_flat() -> None:
+    net = QNetwork(4, 3, (8,))
+    policy = NumpyPolicy(net)
+    with torch.no_grad():
+        net.head.bias.add_(1.0)
+    assert np.allclose(policy.layers[-1][1], net.head.bias.detach().numpy())
+    assert net.flat.numel() == sum(p.numel() for p in net.parameters())
+
+
+@pytest.mark.parametrize(
+    ("dueling", "double", "loss", "clip"),
+    [
+        (False, True, "huber", 10.0),
+        (True, False, "mse", 0.0),
+        (True, True, "huber", 0.5),
+        (False, False, "mse", 1.0),
+    ],
+)
+def test_numpy_update_matches_torch_autograd(
+    dueling: bool, double: bool, loss: str, clip: float
+) -> None:
+    kwargs = dict(
+        hidden=(16, 12),
+        dueling=dueling,
+        double_dqn=double,
+        loss=loss,
+        max_grad_norm=clip,
+        learning_rate=1e-2,
+        gamma=0.9,
+        batch_size=32,
+        buffer_size=500,
+        seed=3,
+    )
+    a = DQN(6, 5, backend="numpy", **kwargs)
+    b = DQN(6, 5, backend="torch", **kwargs)
+    _filled(a)
+    _filled(b)
+    np.testing.assert_array_equal(a.q.flat.numpy(), b.q.flat.numpy())
+    for i in range(20):
+        la, lb = a.update(), b.update()
+        assert la == pytest.approx(lb, rel=1e-4, abs=1e-6)
+        if i == 9:
+            a.sync_target()
+            b.sync_target()
+    np.testing.assert_allclose(a.q.flat.numpy(), b.q.flat.numpy(), rtol=1e-4, atol=1e-5)
+
+
+def test_numpy_adam_matches_torch() -> None:
+    rng = np.random.default_rng(0)
+    p = torch.nn.Parameter(torch.from_numpy(rng.standard_normal(50, dtype=np.float32)))
+    mine = p.detach().numpy().copy()
+    opt = torch.optim.Adam([p], lr=0.01)
+    adam = NumpyAdam(mine, 0.01)
+    for _ in range(30):
+        g = rng.standard_normal(50, dtype=np.float32)
+        p.grad = torch.from_numpy(g.copy())
+        opt.step()
+        adam.step(g)
+    np.testing.assert_allclose(mine, p.detach().numpy(), rtol=1e-5, atol=1e-6)
+
+
+def test_replay_ring_wraps() -> None:
+    buf = ReplayBuffer(4, 2, gamma=0.5)
+    for i in range(6):
+        o = np.full(2, i, dtype=np.float32)
+        buf.add(o, i % 3, float(i), o + 1, terminated=(i == 5), truncated=False)
+    assert len(buf) == 4 and buf.pos == 2
+    assert sorted(buf.rewards.tolist()) == [2.0, 3.0, 4.0, 5.0]
+    assert buf.discounts[buf.rewards.tolist().index(5.0)] == 0.0
+    assert buf.discounts[buf.rewards.tolist().index(4.0)] == 0.5
+
+
+def test_n_step_returns() -> None:
+    gamma = 0.5
+    buf = ReplayBuffer(10, 1, gamma=gamma, n_step=3)
+    obs = [np.array([float(i)], dtype=np.float32) for i in range(6)]
+    # Five steps with rewards 1..5, the episode terminates on the last one.
+    for t in range(5):
+        buf.add(obs[t], 0, float(t + 1), obs[t + 1], terminated=(t == 4), truncated=False)
+    assert len(buf) == 5
+    first = buf.rewards[0], buf.discounts[0], buf.next_obs[0, 0]
+    assert first == (pytest.approx(1 + 0.5 * 2 + 0.25 * 3), pytest.approx(gamma**3), 3.0)
+    # The last three flush at the terminal step with no bootstrap.
+    assert buf.rewards[2] == pytest.approx(3 + 0.5 * 4 + 0.25 * 5)
+    assert buf.discounts[2:5].tolist() == [0.0, 0.0, 0.0]
+    assert buf.rewards[4] == pytest.approx(5.0)
+
+
+def test_n_step_truncation_bootstraps() -> None:
+    buf = ReplayBuffer(10, 1, gamma=0.9, n_step=3)
+    o = np.zeros(1, dtype=np.float32)
+    buf.add(o, 0, 1.0, o, terminated=False, truncated=False)
+    buf.add(o, 0, 1.0, o, terminated=False, truncated=True)
+    assert buf.discounts[:2].tolist() == pytest.approx([0.9**2, 0.9])
+
+
+def test_state_dict_round_trip() -> None:
+    a = DQN(4, 3, hidden=(8,), buffer_size=50, batch_size=8, seed=5, n_step=2)
+    _filled(a, 80)
+    for _ in range(5):
+        a.update()
+    state = a.state_dict()
+    b = DQN(4, 3, hidden=(8,), buffer_size=50, batch_size=8, seed=99, n_step=2)
+    b.load_state_dict(state)
+    for _ in range(5):
+        assert a.update() == b.update()
+    np.testing.assert_array_equal(a.q.flat.numpy(), b.q.flat.numpy())
+    obs = np.ones(4, dtype=np.float32)
+    assert [a.act(obs, 0.5) for _ in range(20)] == [b.act(obs, 0.5) for _ in range(20)]
+
+
+def test_same_seed_same_init_and_global_rng_untouched() -> None:
+    torch.manual_seed(123)
+    before = torch.get_rng_state()
+    a, b = DQN(4, 3, seed=7), DQN(4, 3, seed=7)
+    assert torch.equal(before, torch.get_rng_state())
+    np.testing.assert_array_equal(a.q.flat.numpy(), b.q.flat.numpy())
+    np.testing.assert_array_equal(a.q.flat.numpy(), a.target.flat.numpy())
+    assert not np.array_equal(a.q.flat.numpy(), DQN(4, 3, seed=8).q.flat.numpy())

@@ -1,0 +1,365 @@
+"""Training configuration: one dataclass, the presets, and its command-line form.
+
+:class:`TrainConfig` holds every setting of a run. Each field carries a docstring (the string
+literal right under it); :func:`field_help` reads them with :mod:`ast` so that ``p3at train --help``
+shows the same text as the source.
+
+Classic and improved DQN differ only in configuration: the improved one turns on the APF reward
+shaping of eq. 6 (``apf_rate_start > 0``) with a decaying weight ``r_ate``. :func:`preset_diff`
+lists the fields in which two presets differ; the tests pin that list.
+
+Presets:
+
+* ``paper-classic``: Table 1 of the paper as printed, eq. 5 reward alone.
+* ``paper-improved``: the same plus APF shaping, ``r_ate`` starting at Table 1's beta = 0.3.
+* ``classic``: the best DQN settings found here (``docs/training.md``), eq. 5 reward alone.
+* ``improved``: ``classic`` plus APF shaping; the default preset.
+
+Table 1 readings (see ``docs/training.md``): "reward decline" 0.8 is the discount gamma;
+"network update frequency" 400 is the target-network copy period in environment steps;
+"number of samples in each layer" 15 is the hidden width (one hidden layer of 15 units would be
+too small to tell; we use two, matching the paper's "each layer"); beta = 0.3 is the initial APF
+weight ``r_ate`` of eq. 6 (the only weight the method needs that the table would otherwise leave
+out); epsilon goes from 0.1 to 0.0001.
+"""
+
+from __future__ import annotations
+
+import ast
+import dataclasses
+import functools
+import inspect
+import itertools
+import json
+import types
+import typing
+from dataclasses import dataclass
+from typing import Any
+
+from p3at_mj.errors import InputError
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Every setting of a training run; defaults are those of the ``improved`` preset."""
+
+    # --- run -------------------------------------------------------------------------------
+    total_steps: int = 400_000
+    """Environment steps to train for."""
+    seed: int = 0
+    """Seed of everything: network initialisation, exploration, replay sampling, worlds."""
+    torch_threads: int = 1
+    """Threads torch may use (one is fastest for these small networks, see docs/training.md)."""
+
+    # --- environment -----------------------------------------------------------------------
+    world: str | None = None
+    """Training world or suite directory; empty for a fresh random world every episode."""
+    difficulty: str = "medium"
+    """Difficulty of the random training worlds (easy, medium, hard)."""
+    control_period: float = 0.1
+    """Seconds between two decisions of the agent."""
+    speed: float = 0.8
+    """Forward speed of the robot (m/s); the paper's 0.8."""
+    max_episode_steps: int = 400
+    """Decisions after which an episode is cut off (truncated, not terminated)."""
+    goal_distance_obs: bool = True
+    """Append the normalised goal distance to the observation (without it the agent orbits)."""
+    reward_scale: float = 0.1
+    """Factor applied to every reward before it is stored (eq. 5 spans -100..20)."""
+
+    # --- APF shaping (eq. 6) ---------------------------------------------------------------
+    apf_rate_start: float = 0.3
+    """Initial APF weight r_ate of eq. 6; 0 turns shaping off (classic DQN)."""
+    apf_rate_end: float = 0.0
+    """Final APF weight r_ate."""
+    apf_decay_fraction: float = 0.3
+    """Fraction of total_steps over which r_ate decays linearly from start to end."""
+    apf_mode: str = "follow"
+    """Eq. 6 shaping term: follow (reward staying on the APF's way) or literal (|P0 - P1|)."""
+
+    # --- DQN -------------------------------------------------------------------------------
+    learning_rate: float = 3e-4
+    """Adam learning rate."""
+    gamma: float = 0.95
+    """Discount factor (Table 1's "reward decline")."""
+    buffer_size: int = 100_000
+    """Capacity of the replay buffer (transitions)."""
+    batch_size: int = 64
+    """Transitions per gradient step."""
+    hidden: tuple[int, ...] = (64, 64)
+    """Widths of the hidden layers of the Q-network, comma separated."""
+    learning_starts: int = 2_000
+    """Steps of uniform random actions before learning starts."""
+    train_frequency: int = 1
+    """Environment steps per gradient step."""
+    target_update_every: int = 2_000
+    """Environment steps between copies of the online network into the target network."""
+    epsilon_start: float = 1.0
+    """Exploration rate at the start of training."""
+    epsilon_end: float = 0.05
+    """Exploration rate after the decay."""
+    exploration_fraction: float = 0.2
+    """Fraction of total_steps over which epsilon decays linearly."""
+    double_dqn: bool = True
+    """Double DQN target: the online network picks the next action, the target one values it."""
+    dueling: bool = False
+    """Dueling head: separate state value and action advantage streams."""
+    n_step: int = 1
+    """Steps of the n-step return."""
+    loss: str = "huber"
+    """TD loss: huber (smooth L1) or mse (the paper's squared error)."""
+    max_grad_norm: float = 10.0
+    """Gradient norm clip; 0 for none."""
+
+    # --- validation, checkpoints, logs -------------------------------------------------------
+    val_every: int = 20_000
+    """Environment steps between greedy validations (0 for none)."""
+    val_worlds: int = 20
+    """Number of fixed validation worlds."""
+    val_seed: int = 500_000
+    """Seed of the first validation world (test suites use seeds >= 1_000_000)."""
+    checkpoint_every: int = 50_000
+    """Environment steps between checkpoints (written at the next episode end)."""
+    record_every: int = 0
+    """Record every Nth training episode in full in the MCAP log (0: scalars only)."""
+
+    def __post_init__(self) -> None:
+        checks: list[tuple[bool, str]] = [
+            (self.total_steps >= 0, "total_steps must be >= 0"),
+            (self.torch_threads >= 1, "torch_threads must be >= 1"),
+            (self.control_period > 0, "control_period must be > 0"),
+            (self.speed > 0, "speed must be > 0"),
+            (self.max_episode_steps >= 1, "max_episode_steps must be >= 1"),
+            (self.reward_scale > 0, "reward_scale must be > 0"),
+            (0.0 <= self.apf_rate_start <= 1.0, "apf_rate_start must lie in [0, 1]"),
+            (0.0 <= self.apf_rate_end <= 1.0, "apf_rate_end must lie in [0, 1]"),
+            (0.0 <= self.apf_decay_fraction <= 1.0, "apf_decay_fraction must lie in [0, 1]"),
+            (self.apf_mode in ("follow", "literal"), "apf_mode must be follow or literal"),
+            (self.learning_rate > 0, "learning_rate must be > 0"),
+            (0.0 <= self.gamma <= 1.0, "gamma must lie in [0, 1]"),
+            (self.buffer_size >= 1, "buffer_size must be >= 1"),
+            (self.batch_size >= 1, "batch_size must be >= 1"),
+            (len(self.hidden) >= 1 and min(self.hidden) >= 1, "hidden needs widths >= 1"),
+            (self.learning_starts >= 0, "learning_starts must be >= 0"),
+            (self.train_frequency >= 1, "train_frequency must be >= 1"),
+            (self.target_update_every >= 1, "target_update_every must be >= 1"),
+            (0.0 <= self.epsilon_end <= 1.0, "epsilon_end must lie in [0, 1]"),
+            (0.0 <= self.epsilon_start <= 1.0, "epsilon_start must lie in [0, 1]"),
+            (0.0 <= self.exploration_fraction <= 1.0, "exploration_fraction must lie in [0, 1]"),
+            (self.n_step >= 1, "n_step must be >= 1"),
+            (self.loss in ("huber", "mse"), "loss must be huber or mse"),
+            (self.max_grad_norm >= 0, "max_grad_norm must be >= 0"),
+            (self.val_every >= 0, "val_every must be >= 0"),
+            (self.val_worlds >= 0, "val_worlds must be >= 0"),
+            (0 <= self.val_seed < 1_000_000, "val_seed must lie in [0, 1000000)"),
+            (self.checkpoint_every >= 0, "checkpoint_every must be >= 0"),
+            (self.record_every >= 0, "record_every must be >= 0"),
+            (self.difficulty in ("easy", "medium", "hard"), "difficulty must be easy|medium|hard"),
+        ]
+        for ok, message in checks:
+            if not ok:
+                raise InputError(f"bad training configuration: {message}")
+        if self.val_worlds and self.val_seed + self.val_worlds > 1_000_000:
+            raise InputError("bad training configuration: validation seeds reach 1000000")
+
+    @property
+    def apf_shaping(self) -> bool:
+        """Whether the APF reward shaping of eq. 6 is on (the improved DQN)."""
+        return self.apf_rate_start > 0.0
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON-ready form (tuples become lists)."""
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> TrainConfig:
+        """Rebuild a configuration from :meth:`to_dict`; unknown keys are an error.
+
+        Args:
+            data: Field name -> value.
+
+        Returns:
+            The configuration.
+
+        Raises:
+            InputError: On an unknown field or a bad value.
+        """
+        names = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(data) - names)
+        if unknown:
+            raise InputError(f"unknown training configuration field(s): {', '.join(unknown)}")
+        values = dict(data)
+        if "hidden" in values:
+            values["hidden"] = tuple(int(w) for w in values["hidden"])
+        return cls(**values)
+
+    def replace(self, **changes: Any) -> TrainConfig:
+        """A copy with some fields changed (validated again)."""
+        return dataclasses.replace(self, **changes)
+
+
+_CLASSIC_BEST: dict[str, Any] = {"apf_rate_start": 0.0, "apf_rate_end": 0.0}
+
+_PAPER_TABLE1: dict[str, Any] = {
+    "learning_rate": 0.005,
+    "gamma": 0.8,
+    "target_update_every": 400,
+    "buffer_size": 10_000,
+    "batch_size": 16,
+    "hidden": (15, 15),
+    "epsilon_start": 0.1,
+    "epsilon_end": 0.0001,
+    # Not in Table 1: the plain DQN of Mnih et al. with the paper's squared-error loss, one update
+    # per step, no gradient clipping, eq. 5 rewards unscaled.
+    "double_dqn": False,
+    "dueling": False,
+    "n_step": 1,
+    "loss": "mse",
+    "max_grad_norm": 0.0,
+    "train_frequency": 1,
+    "learning_starts": 1_000,
+    "exploration_fraction": 0.5,
+    "reward_scale": 1.0,
+}
+
+PRESETS: dict[str, TrainConfig] = {
+    "paper-classic": TrainConfig(**_PAPER_TABLE1, apf_rate_start=0.0),
+    "paper-improved": TrainConfig(**_PAPER_TABLE1, apf_rate_start=0.3),
+    "classic": TrainConfig(**_CLASSIC_BEST),
+    "improved": TrainConfig(),
+}
+"""Preset name -> configuration."""
+
+DEFAULT_PRESET = "improved"
+"""The preset ``p3at train`` uses when none is given."""
+
+SHAPING_FIELDS: frozenset[str] = frozenset(
+    {"apf_rate_start", "apf_rate_end", "apf_decay_fraction", "apf_mode"}
+)
+"""The fields in which a classic preset may differ from its improved counterpart."""
+
+
+def get_preset(name: str) -> TrainConfig:
+    """The configuration of a preset.
+
+    Args:
+        name: A key of :data:`PRESETS`.
+
+    Returns:
+        The preset.
+
+    Raises:
+        InputError: For an unknown name.
+    """
+    try:
+        return PRESETS[name]
+    except KeyError:
+        raise InputError(f"unknown preset {name!r}; choose one of: {', '.join(PRESETS)}") from None
+
+
+def preset_diff(a: TrainConfig, b: TrainConfig) -> dict[str, tuple[Any, Any]]:
+    """The fields in which two configurations differ.
+
+    Args:
+        a: First configuration.
+        b: Second configuration.
+
+    Returns:
+        Field name -> (value in ``a``, value in ``b``) for every differing field.
+    """
+    return {
+        f.name: (getattr(a, f.name), getattr(b, f.name))
+        for f in dataclasses.fields(TrainConfig)
+        if getattr(a, f.name) != getattr(b, f.name)
+    }
+
+
+@functools.cache
+def field_help() -> dict[str, str]:
+    """Field name -> its docstring, read from the source of :class:`TrainConfig`."""
+    tree = ast.parse(inspect.getsource(TrainConfig))
+    body = tree.body[0].body  # type: ignore[attr-defined]
+    docs: dict[str, str] = {}
+    for node, nxt in itertools.pairwise(body):
+        if (
+            isinstance(node, ast.AnnAssign)
+            and isinstance(node.target, ast.Name)
+            and isinstance(nxt, ast.Expr)
+            and isinstance(nxt.value, ast.Constant)
+            and isinstance(nxt.value.value, str)
+        ):
+            docs[node.target.id] = " ".join(nxt.value.value.split())
+    return docs
+
+
+def _base_type(annotation: Any) -> tuple[type, bool]:
+    """The scalar type behind a field annotation and whether ``None`` is allowed."""
+    hint = annotation
+    optional = False
+    origin = typing.get_origin(hint)
+    if origin in (typing.Union, types.UnionType):
+        args = [a for a in typing.get_args(hint) if a is not type(None)]
+        optional = len(args) < len(typing.get_args(hint))
+        hint = args[0]
+        origin = typing.get_origin(hint)
+    if origin is tuple:
+        return tuple, optional
+    return hint, optional
+
+
+def parse_value(name: str, text: str) -> Any:
+    """Parse the command-line text of a field into its typed value.
+
+    Args:
+        name: The field name.
+        text: The text given on the command line.
+
+    Returns:
+        The value.
+
+    Raises:
+        InputError: When the text does not parse.
+    """
+    hints = typing.get_type_hints(TrainConfig)
+    kind, optional = _base_type(hints[name])
+    try:
+        if optional and text.strip().lower() in ("", "none"):
+            return None
+        if kind is tuple:
+            return tuple(int(part) for part in text.split(",") if part.strip())
+        if kind is bool:
+            lowered = text.strip().lower()
+            if lowered in ("1", "true", "yes", "on"):
+                return True
+            if lowered in ("0", "false", "no", "off"):
+                return False
+            raise ValueError(text)
+        if kind is int:
+            return int(float(text)) if "e" in text.lower() else int(text)
+        return kind(text)
+    except ValueError:
+        raise InputError(f"--{name.replace('_', '-')}: cannot read {text!r}") from None
+
+
+def field_names() -> list[str]:
+    """The names of every :class:`TrainConfig` field, in declaration order."""
+    return [f.name for f in dataclasses.fields(TrainConfig)]
+
+
+def config_json(config: TrainConfig) -> str:
+    """The configuration as indented JSON (for logs and ``summary.json``)."""
+    return json.dumps(config.to_dict(), indent=2, sort_keys=True)
+
+
+__all__ = [
+    "DEFAULT_PRESET",
+    "PRESETS",
+    "SHAPING_FIELDS",
+    "TrainConfig",
+    "config_json",
+    "field_help",
+    "field_names",
+    "get_preset",
+    "parse_value",
+    "preset_diff",
+]

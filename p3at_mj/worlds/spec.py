@@ -79,7 +79,8 @@ class Obstacle:
 class WorldConfig:
     """Parameters of the world generator.
 
-    The presets for each difficulty come from :meth:`for_difficulty`; every field can be overridden.
+    The presets for each difficulty come from :func:`p3at_mj.worlds.generate.config_for`; every
+    field can be overridden.
 
     Attributes:
         difficulty: ``easy``, ``medium`` or ``hard``.
@@ -95,8 +96,14 @@ class WorldConfig:
         clearance: Minimum distance from the start and goal to any obstacle (m); at least the
             collision distance d_o plus the robot's half-width.
         grid_resolution: Cell size of the occupancy grid used for A* (m).
-        robot_radius: Inflation radius for the solvability check (m): the robot's half-width plus
-            a safety margin.
+        robot_radius: Inflation radius for the solvability check (m): the robot's half-width
+            (0.2485 m for the 0.508 x 0.497 m Pioneer 3-AT) plus a safety margin.
+        polygon_sides: Range ``(min, max)`` of vertices of a polygonal obstacle.
+        concave_fraction: Probability that a polygonal obstacle is concave.
+        line_offset: Largest distance (m) from the straight start-goal line at which line clutter
+            is placed.
+        corridor_length: Range ``(min, max)`` of the length of one wall piece (m).
+        wall_thickness: Thickness of corridor walls and of the arena walls (m).
     """
 
     difficulty: Difficulty = "medium"
@@ -112,6 +119,11 @@ class WorldConfig:
     clearance: float = 0.8
     grid_resolution: float = 0.1
     robot_radius: float = 0.35
+    polygon_sides: tuple[int, int] = (5, 9)
+    concave_fraction: float = 0.5
+    line_offset: float = 1.5
+    corridor_length: tuple[float, float] = (2.0, 6.0)
+    wall_thickness: float = 0.15
 
 
 @dataclass

@@ -1,0 +1,444 @@
+"""The world generator: a pure function of a :class:`WorldConfig` and a numpy ``Generator``.
+
+A world is drawn in this order: start and goal (at a distance within the configured range, both
+clear of the arena walls), corridor structures (a barrier across the start-goal line with one door,
+or a pair of parallel walls), then clutter obstacles (boxes, cylinders, convex and concave polygonal
+prisms), a configured fraction of them near the straight start-goal line. Every piece keeps a gap
+of at least ``corridor_width`` to every other piece and to the arena walls, or touches them: so
+there is no passage narrower than ``corridor_width``. The world is then rasterised and inflated by
+``robot_radius``; A* must find a path from start to goal, otherwise the whole world is redrawn from
+the same random stream. The reference path and the difficulty metrics are stored in the world.
+
+All numbers written to a world are rounded (positions to 0.1 mm) so that ``world.json`` is short
+and a saved world loads back to identical bytes.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import logging
+import math
+from typing import Any
+
+import numpy as np
+import shapely
+
+from p3at_mj.errors import InputError
+from p3at_mj.worlds.geometry import is_convex, shapely_footprint
+from p3at_mj.worlds.grid import occupancy, reference_path
+from p3at_mj.worlds.metrics import compute_metrics
+from p3at_mj.worlds.spec import DIFFICULTIES, Obstacle, World, WorldConfig
+
+log = logging.getLogger(__name__)
+
+MAX_ATTEMPTS = 200
+"""Worlds drawn (and rejected as unsolvable) before :func:`generate_world` gives up."""
+
+PLACEMENT_TRIES = 40
+"""Positions tried for one obstacle before it is skipped."""
+
+DIGITS = 4
+"""Decimal places kept for positions and sizes (0.1 mm)."""
+
+PRESETS: dict[str, dict[str, Any]] = {
+    "easy": dict(
+        difficulty="easy",
+        arena_size=(16.0, 16.0),
+        obstacle_count=(6, 10),
+        obstacle_radius=(0.25, 0.8),
+        line_clutter=0.2,
+        corridor_count=(0, 0),
+        corridor_width=1.6,
+        min_start_goal=4.0,
+        max_start_goal=9.0,
+    ),
+    "medium": dict(
+        difficulty="medium",
+        arena_size=(20.0, 20.0),
+        obstacle_count=(15, 25),
+        obstacle_radius=(0.25, 1.0),
+        line_clutter=0.3,
+        corridor_count=(0, 2),
+        corridor_width=1.2,
+        min_start_goal=6.0,
+        max_start_goal=16.0,
+    ),
+    "hard": dict(
+        difficulty="hard",
+        arena_size=(20.0, 20.0),
+        obstacle_count=(28, 38),
+        obstacle_radius=(0.3, 1.2),
+        line_clutter=0.5,
+        corridor_count=(2, 4),
+        corridor_width=1.0,
+        min_start_goal=8.0,
+        max_start_goal=18.0,
+    ),
+}
+"""Overrides of :class:`WorldConfig` defaults per difficulty (see ``docs/worlds.md``)."""
+
+
+def config_for(difficulty: str, **overrides: Any) -> WorldConfig:
+    """The generator configuration of a difficulty preset.
+
+    Args:
+        difficulty: ``easy``, ``medium`` or ``hard``.
+        **overrides: Fields of :class:`WorldConfig` to change.
+
+    Returns:
+        The configuration.
+
+    Raises:
+        InputError: Unknown difficulty or field, or an inconsistent value.
+    """
+    if difficulty not in PRESETS:
+        raise InputError(f"unknown difficulty {difficulty!r}; expected one of {DIFFICULTIES}")
+    names = {f.name for f in dataclasses.fields(WorldConfig)}
+    unknown = sorted(set(overrides) - names)
+    if unknown:
+        raise InputError(f"unknown WorldConfig field {unknown[0]!r}")
+    config = WorldConfig(**{**PRESETS[difficulty], **overrides})
+    check_config(config)
+    return config
+
+
+def check_config(config: WorldConfig) -> None:
+    """Reject configurations the generator cannot honour.
+
+    Raises:
+        InputError: Naming the field and its value.
+    """
+
+    def bad(name: str, problem: str) -> InputError:
+        return InputError(f"WorldConfig.{name} = {getattr(config, name)!r}: {problem}")
+
+    for name in ("obstacle_count", "obstacle_radius", "corridor_count", "polygon_sides"):
+        lo, hi = getattr(config, name)
+        if lo < 0 or hi < lo:
+            raise bad(name, "expected 0 <= min <= max")
+    if config.polygon_sides[0] < 3:
+        raise bad("polygon_sides", "a polygon needs at least 3 sides")
+    if config.obstacle_radius[0] <= 0.05:
+        raise bad("obstacle_radius", "obstacles must be larger than 0.05 m")
+    if min(config.arena_size) <= 2 * config.clearance:
+        raise bad("arena_size", "too small for the start and goal clearance")
+    if config.corridor_width < 2 * config.robot_radius:
+        raise bad("corridor_width", "narrower than the inflated robot (2 * robot_radius)")
+    if config.clearance < config.robot_radius:
+        raise bad("clearance", "smaller than robot_radius: the start would be blocked")
+    if not 0 < config.min_start_goal <= config.max_start_goal:
+        raise bad("min_start_goal", "expected 0 < min_start_goal <= max_start_goal")
+    if config.min_start_goal > math.hypot(*config.arena_size) - 2 * config.clearance:
+        raise bad("min_start_goal", "longer than the arena allows")
+    if not 0 < config.grid_resolution <= 0.5:
+        raise bad("grid_resolution", "expected 0 < resolution <= 0.5 m")
+    for name in ("line_clutter", "concave_fraction"):
+        if not 0 <= getattr(config, name) <= 1:
+            raise bad(name, "expected a probability in [0, 1]")
+    if config.wall_thickness <= 0 or config.obstacle_height <= 0:
+        raise bad("wall_thickness", "wall thickness and obstacle height must be positive")
+
+
+def generate(difficulty: str, seed: int, world_id: str | None = None, **overrides: Any) -> World:
+    """Generate the world of a difficulty preset and a seed.
+
+    Args:
+        difficulty: ``easy``, ``medium`` or ``hard``.
+        seed: The seed (non-negative); the same seed and configuration give the same world.
+        world_id: The world's id; ``<difficulty>-<seed>`` when None.
+        **overrides: Fields of :class:`WorldConfig` to change.
+
+    Returns:
+        The world.
+    """
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
+        raise InputError(f"seed = {seed!r}: expected a non-negative integer")
+    config = config_for(difficulty, **overrides)
+    wid = world_id if world_id is not None else f"{difficulty}-{int(seed)}"
+    return generate_world(config, np.random.default_rng(int(seed)), wid, int(seed))
+
+
+def generate_world(
+    config: WorldConfig, rng: np.random.Generator, world_id: str, seed: int
+) -> World:
+    """Draw a solvable world.
+
+    Args:
+        config: The generator configuration.
+        rng: The random stream; worlds rejected as unsolvable consume it, so the result depends
+            only on the stream's state at the call.
+        world_id: The world's id.
+        seed: The seed recorded in the world (the one ``rng`` was made from).
+
+    Returns:
+        A world with its reference path and metrics.
+
+    Raises:
+        InputError: The configuration is invalid, or no solvable world was drawn in
+            :data:`MAX_ATTEMPTS` tries.
+    """
+    check_config(config)
+    for attempt in range(MAX_ATTEMPTS):
+        world = _draw(config, rng, world_id, seed)
+        if world is None:
+            continue
+        grid = occupancy(world)
+        found = reference_path(world, grid)
+        if found is None:
+            log.debug("world %s attempt %d has no path; redrawing", world_id, attempt)
+            continue
+        path, _ = found
+        path = [(_r(x), _r(y)) for x, y in path]
+        world.reference_path = path
+        world.reference_length = _r(_length(path))
+        world.metrics = {k: _r(v) for k, v in compute_metrics(world).items()}
+        return world
+    raise InputError(
+        f"no solvable world for seed {seed} after {MAX_ATTEMPTS} attempts; "
+        "lower the obstacle count or widen the arena"
+    )
+
+
+def _r(value: float) -> float:
+    out = round(float(value), DIGITS)
+    return 0.0 if out == 0 else out
+
+
+def _length(path: list[tuple[float, float]]) -> float:
+    return sum(math.dist(a, b) for a, b in itertools.pairwise(path))
+
+
+class _Placer:
+    """Accepts pieces that keep the gap rules against everything placed so far."""
+
+    def __init__(self, config: WorldConfig, arena: tuple[float, float, float, float]) -> None:
+        self.config = config
+        self.arena = arena
+        self.arena_box = shapely.box(*arena)
+        self.shapes: list[shapely.Geometry] = []
+        self.points: list[shapely.Point] = []
+
+    def protect(self, x: float, y: float) -> None:
+        self.points.append(shapely.Point(x, y))
+
+    def fits(self, pieces: list[Obstacle], may_touch_arena: bool = False) -> bool:
+        cfg = self.config
+        gap = cfg.corridor_width
+        xmin, ymin, xmax, ymax = self.arena
+        shapes = [shapely_footprint(p) for p in pieces]
+        for shape in shapes:
+            bx0, by0, bx1, by1 = shape.bounds
+            if bx0 < xmin - 1e-9 or by0 < ymin - 1e-9 or bx1 > xmax + 1e-9 or by1 > ymax + 1e-9:
+                return False
+            for edge in (bx0 - xmin, by0 - ymin, xmax - bx1, ymax - by1):
+                if edge < gap and not (may_touch_arena and edge <= 4e-3):
+                    return False
+            if self.points and float(shapely.distance(shape, self.points).min()) < cfg.clearance:
+                return False
+            if self.shapes:
+                d = shapely.distance(shape, self.shapes)
+                if np.any((d > 1e-9) & (d < gap)):
+                    return False
+        self.shapes.extend(shapes)
+        return True
+
+
+def _draw(config: WorldConfig, rng: np.random.Generator, world_id: str, seed: int) -> World | None:
+    w, h = config.arena_size
+    arena = (_r(-w / 2), _r(-h / 2), _r(w / 2), _r(h / 2))
+    start_goal = _draw_start_goal(config, rng, arena)
+    if start_goal is None:
+        return None
+    sx, sy, gx, gy = start_goal
+    placer = _Placer(config, arena)
+    placer.protect(sx, sy)
+    placer.protect(gx, gy)
+    obstacles: list[Obstacle] = []
+    lo, hi = config.corridor_count
+    for _ in range(int(rng.integers(lo, hi + 1))):
+        for _ in range(PLACEMENT_TRIES):
+            if rng.random() < 0.5:
+                pieces, touch = _barrier(config, rng, arena, (sx, sy), (gx, gy)), True
+            else:
+                pieces, touch = _corridor(config, rng, arena, (sx, sy), (gx, gy)), False
+            if pieces and placer.fits(pieces, may_touch_arena=touch):
+                obstacles.extend(pieces)
+                break
+    lo, hi = config.obstacle_count
+    u = np.array([gx - sx, gy - sy])
+    u /= np.linalg.norm(u)
+    normal = np.array([-u[1], u[0]])
+    for _ in range(int(rng.integers(lo, hi + 1))):
+        for _ in range(PLACEMENT_TRIES):
+            if rng.random() < config.line_clutter:
+                t = rng.uniform(0.15, 0.85)
+                off = rng.uniform(-config.line_offset, config.line_offset)
+                x = sx + t * (gx - sx) + off * normal[0]
+                y = sy + t * (gy - sy) + off * normal[1]
+            else:
+                x = rng.uniform(arena[0], arena[2])
+                y = rng.uniform(arena[1], arena[3])
+            obstacle = _draw_obstacle(config, rng, x, y)
+            if placer.fits([obstacle]):
+                obstacles.append(obstacle)
+                break
+    yaw = math.atan2(gy - sy, gx - sx) + rng.uniform(-math.pi / 2, math.pi / 2)
+    yaw = math.atan2(math.sin(yaw), math.cos(yaw))
+    return World(
+        id=world_id,
+        seed=seed,
+        config=config,
+        arena=arena,
+        obstacles=obstacles,
+        start=(sx, sy, _r(yaw)),
+        goal=(gx, gy),
+    )
+
+
+def _draw_start_goal(
+    config: WorldConfig, rng: np.random.Generator, arena: tuple[float, float, float, float]
+) -> tuple[float, float, float, float] | None:
+    m = config.clearance
+    x0, y0, x1, y1 = arena[0] + m, arena[1] + m, arena[2] - m, arena[3] - m
+    for _ in range(200):
+        sx, sy = rng.uniform(x0, x1), rng.uniform(y0, y1)
+        d = rng.uniform(config.min_start_goal, config.max_start_goal)
+        a = rng.uniform(-math.pi, math.pi)
+        gx, gy = sx + d * math.cos(a), sy + d * math.sin(a)
+        if x0 <= gx <= x1 and y0 <= gy <= y1:
+            return _r(sx), _r(sy), _r(gx), _r(gy)
+    return None
+
+
+def _draw_obstacle(config: WorldConfig, rng: np.random.Generator, x: float, y: float) -> Obstacle:
+    kind = ("box", "cylinder", "polygon")[int(rng.integers(3))]
+    r = rng.uniform(*config.obstacle_radius)
+    yaw = rng.uniform(-math.pi, math.pi)
+    common = dict(x=_r(x), y=_r(y), height=config.obstacle_height)
+    if kind == "box":
+        aspect = rng.uniform(0.3, 1.0)
+        hx = r / math.sqrt(1 + aspect * aspect)
+        hy = max(0.05, aspect * hx)
+        return Obstacle(kind="box", yaw=_r(yaw), size=(_r(hx), _r(hy)), **common)
+    if kind == "cylinder":
+        return Obstacle(kind="cylinder", yaw=0.0, size=(_r(r * rng.uniform(0.6, 1.0)),), **common)
+    lo, hi = config.polygon_sides
+    n = int(rng.integers(lo, hi + 1))
+    concave = n >= 4 and rng.random() < config.concave_fraction
+    return Obstacle(kind="polygon", yaw=_r(yaw), vertices=_polygon(rng, n, r, concave), **common)
+
+
+def _polygon(
+    rng: np.random.Generator, n: int, r: float, concave: bool
+) -> tuple[tuple[float, float], ...]:
+    """A star-shaped polygon around the origin: on a circle when convex, dented when concave."""
+    while True:
+        spacing = 2 * math.pi / n
+        angles = np.arange(n) * spacing + rng.uniform(-0.3, 0.3, n) * spacing
+        if concave:
+            radii = r * rng.uniform(0.55, 1.0, n)
+            dents = rng.choice(n, size=max(1, n // 3), replace=False)
+            radii[dents] = r * rng.uniform(0.25, 0.45, len(dents))
+        else:
+            radii = np.full(n, r)
+        verts = tuple(
+            (_r(rad * math.cos(a)), _r(rad * math.sin(a)))
+            for rad, a in zip(radii, angles, strict=True)
+        )
+        poly = shapely.Polygon(verts)
+        if not poly.is_valid or poly.area < 0.05 * r * r:
+            continue
+        if is_convex(verts) != concave:
+            return verts
+
+
+def _wall(cx: float, cy: float, yaw: float, length: float, thickness: float, height: float):
+    return Obstacle(
+        kind="box",
+        x=_r(cx),
+        y=_r(cy),
+        yaw=_r(math.atan2(math.sin(yaw), math.cos(yaw))),
+        height=height,
+        size=(_r(length / 2), _r(thickness / 2)),
+        role="wall",
+    )
+
+
+def _exit(
+    p: np.ndarray, d: np.ndarray, arena: tuple[float, float, float, float]
+) -> tuple[float, float]:
+    """Where a ray from inside the arena leaves it.
+
+    Returns:
+        The distance from ``p`` along unit ``d`` to the boundary, and the tangent of the angle
+        between ``d`` and the normal of the side it meets.
+    """
+    best, slope = math.inf, 0.0
+    for axis, (lo, hi) in enumerate(((arena[0], arena[2]), (arena[1], arena[3]))):
+        if abs(d[axis]) < 1e-12:
+            continue
+        t = ((hi if d[axis] > 0 else lo) - p[axis]) / d[axis]
+        if t < best:
+            best, slope = t, abs(d[1 - axis]) / abs(d[axis])
+    return best, slope
+
+
+def _barrier(
+    config: WorldConfig,
+    rng: np.random.Generator,
+    arena: tuple[float, float, float, float],
+    start: tuple[float, float],
+    goal: tuple[float, float],
+) -> list[Obstacle]:
+    """A wall across the start-goal line with one door; ends near the arena reach its walls."""
+    s, g = np.asarray(start), np.asarray(goal)
+    u = (g - s) / np.linalg.norm(g - s)
+    angle = math.atan2(u[1], u[0]) + math.pi / 2 + rng.uniform(-0.5, 0.5)
+    nrm = np.array([math.cos(angle), math.sin(angle)])
+    door = s + rng.uniform(0.3, 0.7) * (g - s) + nrm * rng.uniform(-2.0, 2.0)
+    if not (arena[0] < door[0] < arena[2] and arena[1] < door[1] < arena[3]):
+        return []
+    width = config.corridor_width * rng.uniform(1.0, 1.5)
+    th = config.wall_thickness
+    pieces = []
+    for sign in (1.0, -1.0):
+        d = sign * nrm
+        reach, slope = _exit(door, d, arena)
+        inner = width / 2
+        length = rng.uniform(*config.corridor_length)
+        # the wall's side corners must stay inside the arena: shorten by the corner overhang
+        overhang = 0.5 * th * slope
+        if inner + length > reach - overhang - config.corridor_width:
+            length = reach - overhang - inner - 2e-3
+        if length < 0.3:
+            continue
+        mid = door + d * (inner + length / 2)
+        pieces.append(_wall(mid[0], mid[1], angle, length, th, config.obstacle_height))
+    return pieces
+
+
+def _corridor(
+    config: WorldConfig,
+    rng: np.random.Generator,
+    arena: tuple[float, float, float, float],
+    start: tuple[float, float],
+    goal: tuple[float, float],
+) -> list[Obstacle]:
+    """Two parallel walls with a passage between them, along or across the start-goal line."""
+    s, g = np.asarray(start), np.asarray(goal)
+    if rng.random() < 0.6:
+        centre = s + rng.uniform(0.3, 0.7) * (g - s)
+        angle = math.atan2(g[1] - s[1], g[0] - s[0]) + rng.uniform(-0.4, 0.4)
+    else:
+        centre = np.array([rng.uniform(arena[0], arena[2]), rng.uniform(arena[1], arena[3])])
+        angle = rng.uniform(-math.pi, math.pi)
+    length = rng.uniform(*config.corridor_length)
+    width = config.corridor_width * rng.uniform(1.0, 1.4)
+    th = config.wall_thickness
+    nrm = np.array([-math.sin(angle), math.cos(angle)])
+    off = width / 2 + th / 2
+    return [
+        _wall(*(centre + sign * off * nrm), angle, length, th, config.obstacle_height)
+        for sign in (1.0, -1.0)
+    ]

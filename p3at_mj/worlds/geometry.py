@@ -1,0 +1,154 @@
+"""Planar geometry of obstacles: footprints, convexity, convex decomposition and prism meshes.
+
+MuJoCo collides a mesh as its convex hull, so a concave footprint is split into convex pieces
+(:func:`convex_pieces`): the footprint is triangulated with earcut, then neighbouring triangles are
+merged greedily while the union stays convex (Hertel-Mehlhorn). Each piece becomes one prism mesh
+whose convex hull is the piece itself, so collisions and ray casts (MuJoCo intersects rays with
+the mesh's faces) both see the true shape.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import mapbox_earcut
+import numpy as np
+import shapely
+from numpy.typing import NDArray
+
+from p3at_mj.worlds.spec import Obstacle
+
+CYLINDER_SEGMENTS = 48
+"""Vertices used to approximate a cylinder's outline in planar geometry (not in MuJoCo)."""
+
+
+def cross2(o: Sequence[float], a: Sequence[float], b: Sequence[float]) -> float:
+    """The z component of ``(a - o) x (b - o)``."""
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def signed_area(poly: Sequence[Sequence[float]]) -> float:
+    """Signed area of a polygon, positive when counter-clockwise."""
+    total = 0.0
+    n = len(poly)
+    for i in range(n):
+        x0, y0 = poly[i]
+        x1, y1 = poly[(i + 1) % n]
+        total += x0 * y1 - x1 * y0
+    return 0.5 * total
+
+
+def is_convex(poly: Sequence[Sequence[float]], eps: float = 1e-9) -> bool:
+    """Whether a counter-clockwise polygon is convex (no reflex vertex)."""
+    n = len(poly)
+    return all(cross2(poly[i - 1], poly[i], poly[(i + 1) % n]) >= -eps for i in range(n))
+
+
+def convex_pieces(poly: Sequence[Sequence[float]]) -> list[list[tuple[float, float]]]:
+    """Split a simple counter-clockwise polygon into convex counter-clockwise pieces.
+
+    Args:
+        poly: The polygon's vertices.
+
+    Returns:
+        The pieces (the polygon itself when it is convex); their union is the polygon.
+    """
+    pts = [(float(x), float(y)) for x, y in poly]
+    if is_convex(pts):
+        return [pts]
+    flat = np.asarray(pts, dtype=np.float64)
+    tri = mapbox_earcut.triangulate_float64(flat, np.array([len(pts)], dtype=np.uint32))
+    pieces: list[list[int]] = []
+    for k in range(0, len(tri), 3):
+        a, b, c = (int(v) for v in tri[k : k + 3])
+        if cross2(pts[a], pts[b], pts[c]) < 0:
+            a, b = b, a
+        pieces.append([a, b, c])
+    merged = True
+    while merged:
+        merged = False
+        for i in range(len(pieces)):
+            for j in range(i + 1, len(pieces)):
+                union = _merge(pieces[i], pieces[j])
+                if union is not None and is_convex([pts[v] for v in union]):
+                    pieces[i] = union
+                    del pieces[j]
+                    merged = True
+                    break
+            if merged:
+                break
+    return [[pts[v] for v in piece] for piece in pieces]
+
+
+def _merge(p: list[int], q: list[int]) -> list[int] | None:
+    """Union of two CCW index polygons sharing exactly one edge, or None."""
+    n, m = len(p), len(q)
+    for i in range(n):
+        a, b = p[i], p[(i + 1) % n]
+        for j in range(m):
+            if q[j] == b and q[(j + 1) % m] == a:
+                # walk p from b around to a, then q from a (exclusive) around to b (exclusive)
+                out = [p[(i + 1 + k) % n] for k in range(n)]
+                out += [q[(j + 2 + k) % m] for k in range(m - 2)]
+                return out
+    return None
+
+
+def local_outline(
+    obstacle: Obstacle, segments: int = CYLINDER_SEGMENTS
+) -> list[tuple[float, float]]:
+    """The obstacle's outline in its own frame, counter-clockwise."""
+    if obstacle.kind == "box":
+        hx, hy = obstacle.size
+        return [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+    if obstacle.kind == "cylinder":
+        (r,) = obstacle.size
+        return [
+            (r * math.cos(2 * math.pi * i / segments), r * math.sin(2 * math.pi * i / segments))
+            for i in range(segments)
+        ]
+    return [(float(x), float(y)) for x, y in obstacle.vertices]
+
+
+def world_outline(obstacle: Obstacle, segments: int = CYLINDER_SEGMENTS) -> NDArray[np.float64]:
+    """The obstacle's outline in the world frame as an ``(N, 2)`` array, counter-clockwise."""
+    local = np.asarray(local_outline(obstacle, segments), dtype=np.float64)
+    c, s = math.cos(obstacle.yaw), math.sin(obstacle.yaw)
+    rot = np.array([[c, -s], [s, c]])
+    return local @ rot.T + np.array([obstacle.x, obstacle.y])
+
+
+def shapely_footprint(obstacle: Obstacle) -> shapely.Polygon:
+    """The obstacle's footprint as a shapely polygon (cylinders exact as a buffered point)."""
+    if obstacle.kind == "cylinder":
+        return shapely.Point(obstacle.x, obstacle.y).buffer(obstacle.size[0], quad_segs=16)
+    return shapely.Polygon(world_outline(obstacle))
+
+
+def prism(
+    poly: Sequence[Sequence[float]], height: float
+) -> tuple[NDArray[np.float64], NDArray[np.int32]]:
+    """A closed prism over a convex counter-clockwise polygon, from z = 0 to z = height.
+
+    Args:
+        poly: The convex footprint.
+        height: The prism's height (m).
+
+    Returns:
+        ``(vertices (2n, 3), faces (4n - 4, 3))`` with outward (counter-clockwise) faces.
+    """
+    n = len(poly)
+    xy = np.asarray(poly, dtype=np.float64)
+    verts = np.concatenate(
+        [np.column_stack([xy, np.zeros(n)]), np.column_stack([xy, np.full(n, height)])]
+    )
+    faces: list[tuple[int, int, int]] = []
+    for k in range(1, n - 1):
+        faces.append((0, k + 1, k))  # bottom, facing down
+        faces.append((n, n + k, n + k + 1))  # top, facing up
+    for i in range(n):
+        j = (i + 1) % n
+        faces.append((i, j, n + j))
+        faces.append((i, n + j, n + i))
+    return verts, np.asarray(faces, dtype=np.int32)

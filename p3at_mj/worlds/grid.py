@@ -1,0 +1,292 @@
+"""Occupancy grid, inflation by the robot's footprint, 8-connected A* and line-of-sight smoothing.
+
+The grid covers the arena with square cells of ``config.grid_resolution``; a cell is blocked when
+its centre lies inside an obstacle or closer than the inflation radius to one (or to the arena
+walls). Inflation is computed exactly from the obstacle outlines, not by dilating pixels, so the
+grid is conservative only by the sampling of cell centres.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from p3at_mj.worlds.geometry import world_outline
+from p3at_mj.worlds.spec import Obstacle, World
+
+SQRT2 = math.sqrt(2.0)
+
+
+@dataclass(frozen=True)
+class Grid:
+    """A boolean occupancy grid over the arena.
+
+    Attributes:
+        blocked: ``(ny, nx)`` array, True where the (inflated) robot centre may not be.
+        xmin: x of the grid's left edge (m).
+        ymin: y of the grid's bottom edge (m).
+        resolution: Cell size (m).
+    """
+
+    blocked: NDArray[np.bool_]
+    xmin: float
+    ymin: float
+    resolution: float
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """``(ny, nx)``."""
+        return self.blocked.shape  # type: ignore[return-value]
+
+    def cell(self, x: float, y: float) -> tuple[int, int]:
+        """The ``(row, col)`` of the cell that contains a point, clipped to the grid."""
+        ny, nx = self.shape
+        col = min(max(int((x - self.xmin) / self.resolution), 0), nx - 1)
+        row = min(max(int((y - self.ymin) / self.resolution), 0), ny - 1)
+        return row, col
+
+    def centre(self, row: int, col: int) -> tuple[float, float]:
+        """The world position of a cell's centre."""
+        return (
+            self.xmin + (col + 0.5) * self.resolution,
+            self.ymin + (row + 0.5) * self.resolution,
+        )
+
+    def is_blocked(self, x: float, y: float) -> bool:
+        """Whether the cell containing a point is blocked."""
+        return bool(self.blocked[self.cell(x, y)])
+
+    def line_of_sight(self, a: ArrayLike, b: ArrayLike) -> bool:
+        """Whether the straight segment from ``a`` to ``b`` crosses only free cells."""
+        pa = np.asarray(a, dtype=np.float64)
+        pb = np.asarray(b, dtype=np.float64)
+        n = max(2, math.ceil(float(np.hypot(*(pb - pa))) / (0.25 * self.resolution)) + 1)
+        t = np.linspace(0.0, 1.0, n)[:, None]
+        pts = pa + t * (pb - pa)
+        ny, nx = self.shape
+        cols = np.clip(((pts[:, 0] - self.xmin) / self.resolution).astype(np.int64), 0, nx - 1)
+        rows = np.clip(((pts[:, 1] - self.ymin) / self.resolution).astype(np.int64), 0, ny - 1)
+        return not bool(self.blocked[rows, cols].any())
+
+
+def _segment_distance(pts: NDArray[np.float64], poly: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Distance from each point ``(P, 2)`` to the closed polyline ``poly`` ``(E, 2)``."""
+    a = poly
+    b = np.roll(poly, -1, axis=0)
+    ab = b - a  # (E, 2)
+    ap = pts[:, None, :] - a[None, :, :]  # (P, E, 2)
+    denom = np.maximum((ab * ab).sum(axis=1), 1e-18)
+    t = np.clip((ap * ab[None]).sum(axis=2) / denom[None], 0.0, 1.0)
+    d = ap - t[..., None] * ab[None]
+    return np.sqrt((d * d).sum(axis=2)).min(axis=1)
+
+
+def _inside(pts: NDArray[np.float64], poly: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """Even-odd point-in-polygon test for ``(P, 2)`` points."""
+    x, y = pts[:, 0:1], pts[:, 1:2]
+    x0, y0 = poly[None, :, 0], poly[None, :, 1]
+    x1, y1 = np.roll(poly[:, 0], -1)[None], np.roll(poly[:, 1], -1)[None]
+    crosses = (y0 > y) != (y1 > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xint = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
+    return (crosses & (x < xint)).sum(axis=1) % 2 == 1
+
+
+def occupancy(world: World, inflate: float | None = None, resolution: float | None = None) -> Grid:
+    """Rasterise a world's obstacles and walls, inflated by a radius.
+
+    Args:
+        world: The world.
+        inflate: Inflation radius (m); ``world.config.robot_radius`` when None, 0 for the bare
+            obstacles.
+        resolution: Cell size (m); ``world.config.grid_resolution`` when None.
+
+    Returns:
+        The grid; cells whose centre is within ``inflate`` of an obstacle or an arena wall, or
+        inside an obstacle, are blocked.
+    """
+    r = world.config.robot_radius if inflate is None else float(inflate)
+    res = world.config.grid_resolution if resolution is None else float(resolution)
+    xmin, ymin, xmax, ymax = world.arena
+    nx = max(1, math.ceil((xmax - xmin) / res - 1e-9))
+    ny = max(1, math.ceil((ymax - ymin) / res - 1e-9))
+    xs = xmin + (np.arange(nx) + 0.5) * res
+    ys = ymin + (np.arange(ny) + 0.5) * res
+    blocked = np.zeros((ny, nx), dtype=bool)
+    blocked |= ((xs - xmin) < r)[None, :] | ((xmax - xs) < r)[None, :]
+    blocked |= ((ys - ymin) < r)[:, None] | ((ymax - ys) < r)[:, None]
+    for obstacle in world.obstacles:
+        _stamp(blocked, obstacle, xs, ys, r, res, xmin, ymin)
+    return Grid(blocked=blocked, xmin=xmin, ymin=ymin, resolution=res)
+
+
+def _stamp(
+    blocked: NDArray[np.bool_],
+    obstacle: Obstacle,
+    xs: NDArray[np.float64],
+    ys: NDArray[np.float64],
+    r: float,
+    res: float,
+    xmin: float,
+    ymin: float,
+) -> None:
+    ny, nx = blocked.shape
+    if obstacle.kind == "cylinder":
+        reach = obstacle.size[0] + r
+        lo = np.array([obstacle.x - reach, obstacle.y - reach])
+        hi = np.array([obstacle.x + reach, obstacle.y + reach])
+        poly = None
+    else:
+        poly = world_outline(obstacle)
+        lo = poly.min(axis=0) - r
+        hi = poly.max(axis=0) + r
+    c0 = max(0, math.floor((lo[0] - xmin) / res))
+    c1 = min(nx, math.ceil((hi[0] - xmin) / res) + 1)
+    r0 = max(0, math.floor((lo[1] - ymin) / res))
+    r1 = min(ny, math.ceil((hi[1] - ymin) / res) + 1)
+    if c0 >= c1 or r0 >= r1:
+        return
+    gx, gy = np.meshgrid(xs[c0:c1], ys[r0:r1])
+    if poly is None:
+        hit = np.hypot(gx - obstacle.x, gy - obstacle.y) < obstacle.size[0] + r
+    else:
+        pts = np.column_stack([gx.ravel(), gy.ravel()])
+        inside = _inside(pts, poly)
+        if r > 0:
+            inside |= _segment_distance(pts, poly) < r
+        hit = inside.reshape(gx.shape)
+    blocked[r0:r1, c0:c1] |= hit
+
+
+def astar(
+    grid: Grid, start: tuple[int, int], goal: tuple[int, int]
+) -> list[tuple[int, int]] | None:
+    """8-connected A* with the octile heuristic; diagonal moves may not cut blocked corners.
+
+    Args:
+        grid: The (inflated) occupancy grid.
+        start: Start cell ``(row, col)``.
+        goal: Goal cell ``(row, col)``.
+
+    Returns:
+        The cells from start to goal inclusive, or None when the goal is unreachable.
+    """
+    ny, nx = grid.shape
+    if grid.blocked[start] or grid.blocked[goal]:
+        return None
+    w = nx + 2
+    free = np.zeros((ny + 2, nx + 2), dtype=bool)
+    free[1:-1, 1:-1] = ~grid.blocked
+    freel = free.ravel().tolist()
+    s = (start[0] + 1) * w + start[1] + 1
+    g = (goal[0] + 1) * w + goal[1] + 1
+    gr, gc = divmod(g, w)
+    straight = (1, -1, w, -w)
+    diagonal = ((w + 1, 1, w), (w - 1, -1, w), (-w + 1, 1, -w), (-w - 1, -1, -w))
+    cost = {s: 0.0}
+    parent = {s: -1}
+    closed = set()
+    heap = [(0.0, 0.0, s)]
+    while heap:
+        _, _neg_g, u = heapq.heappop(heap)
+        if u in closed:
+            continue
+        if u == g:
+            break
+        closed.add(u)
+        gu = cost[u]
+        for step in straight:
+            v = u + step
+            if freel[v] and v not in closed:
+                nv = gu + 1.0
+                if nv < cost.get(v, math.inf):
+                    cost[v] = nv
+                    parent[v] = u
+                    vr, vc = divmod(v, w)
+                    dr, dc = abs(vr - gr), abs(vc - gc)
+                    h = (dr + dc) + (SQRT2 - 2.0) * min(dr, dc)
+                    heapq.heappush(heap, (nv + h, -nv, v))
+        for step, a, b in diagonal:
+            v = u + step
+            if freel[v] and freel[u + a] and freel[u + b] and v not in closed:
+                nv = gu + SQRT2
+                if nv < cost.get(v, math.inf):
+                    cost[v] = nv
+                    parent[v] = u
+                    vr, vc = divmod(v, w)
+                    dr, dc = abs(vr - gr), abs(vc - gc)
+                    h = (dr + dc) + (SQRT2 - 2.0) * min(dr, dc)
+                    heapq.heappush(heap, (nv + h, -nv, v))
+    if g not in parent:
+        return None
+    cells: list[tuple[int, int]] = []
+    u = g
+    while u != -1:
+        r, c = divmod(u, w)
+        cells.append((r - 1, c - 1))
+        u = parent[u]
+    cells.reverse()
+    return cells
+
+
+def shortcut(grid: Grid, points: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """Remove waypoints that are not needed for line of sight (greedy string pulling).
+
+    Args:
+        grid: The inflated grid the path must stay free on.
+        points: The path, start first.
+
+    Returns:
+        A sub-sequence of ``points`` with the same endpoints whose segments are all collision-free
+        on ``grid``.
+    """
+    if len(points) <= 2:
+        return list(points)
+    out = [points[0]]
+    i = 0
+    n = len(points)
+    while i < n - 1:
+        j = i + 1
+        while j + 1 < n and grid.line_of_sight(points[i], points[j + 1]):
+            j += 1
+        out.append(points[j])
+        i = j
+    return out
+
+
+def reference_path(
+    world: World, grid: Grid | None = None
+) -> tuple[list[tuple[float, float]], float] | None:
+    """The reference path from start to goal: A* on the inflated grid, then shortcut twice.
+
+    Args:
+        world: The world.
+        grid: Its inflated grid (computed when None).
+
+    Returns:
+        ``(path, length)`` with ``path[0]`` the start and ``path[-1]`` the goal, or None when the
+        goal cannot be reached.
+    """
+    grid = occupancy(world) if grid is None else grid
+    sx, sy = world.start[0], world.start[1]
+    gx, gy = world.goal
+    cells = astar(grid, grid.cell(sx, sy), grid.cell(gx, gy))
+    if cells is None:
+        return None
+    points = [grid.centre(r, c) for r, c in cells]
+    points[0] = (sx, sy)
+    points[-1] = (gx, gy)
+    path = shortcut(grid, shortcut(grid, points))
+    return path, polyline_length(path)
+
+
+def polyline_length(path: ArrayLike) -> float:
+    """Length of a polyline (m)."""
+    xy = np.asarray(path, dtype=np.float64)
+    if len(xy) < 2:
+        return 0.0
+    return float(np.hypot(*np.diff(xy, axis=0).T).sum())

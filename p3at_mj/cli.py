@@ -21,6 +21,7 @@ log = logging.getLogger("p3at")
 #: Subcommand name -> (module providing ``register``, one-line help).
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     # Each subcommand is added here by the module that implements it.
+    "worlds": ("p3at_mj.worlds.cli", "generate, show and check obstacle worlds"),
 }
 
 

@@ -1,0 +1,465 @@
+"""The navigation env: a Pioneer 3-AT drives to a goal through an obstacle world.
+
+Registered as ``P3AT-Nav-v0``; see :class:`NavEnv` for its spaces, rewards and arguments.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import OrderedDict, deque
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+from gymnasium import spaces
+from numpy.typing import NDArray
+
+from p3at_mj import WORLDS_DIR
+from p3at_mj.errors import InputError
+from p3at_mj.reward import RewardConfig, reward_terms
+from p3at_mj.robot import (
+    DifferentialDrive,
+    RobotIds,
+    RobotSpec,
+    refresh_rays,
+    set_ray_period,
+    steering_to_omega,
+)
+from p3at_mj.scene import CHASE_CAMERA, TOPDOWN_CAMERA, build_model
+from p3at_mj.worlds import World, config_for, generate_world, load_suite, load_world
+
+PAPER_STEERING_DEG: tuple[float, ...] = (0.0, 30.0, -30.0, 45.0, -45.0)
+"""The paper's eq. 4 steering angles in action-index order (degrees, left positive)."""
+
+TRAINING_SEED_LIMIT = 1_000_000
+"""Procedural worlds draw seeds below this; the shipped test suites use seeds from it up."""
+
+PAPER_SPEED = 0.8
+"""Forward speed of the paper (m/s)."""
+
+P3AT_TOP_SPEED = 0.7
+"""Top speed of the real P3-AT (m/s), the cap of ``real_limits=True``."""
+
+P3AT_TOP_YAW_RATE_DEG = 140.0
+"""Top yaw rate of the real P3-AT (deg/s), the cap of ``real_limits=True``."""
+
+
+class NavEnv(gym.Env):
+    """Point-to-goal navigation of a skid-steer Pioneer 3-AT among static obstacles.
+
+    ## Description
+    The robot starts at a world's start pose and must reach its goal without touching an
+    obstacle, driving at a constant forward speed and choosing one of five steering angles every
+    control period, as in the paper "Path Planning Method of Mobile Robot Using Improved Deep
+    Reinforcement Learning" (sections 3.2 to 3.5). The steering angle ``delta`` becomes a yaw
+    rate by the paper's eq. 2, ``omega = v tan(delta) / d`` with ``d`` the wheelbase, and a
+    skid-steer differential controller turns ``(v, omega)`` into the four wheel speeds,
+    compensating the wheels' lateral slip (the effective track-width factor chi) and scaling both
+    sides down at the wheel speed limit. Worlds are fixed, drawn from a suite, or generated anew
+    from the reset seed.
+
+    ## Action Space
+    ``Discrete(5)``: the steering angle, index -> degrees (left positive): 0 -> 0, 1 -> +30,
+    2 -> -30, 3 -> +45, 4 -> -45 (``steering_deg`` changes the set). The forward speed is
+    ``speed``.
+
+    ## Observation Space
+    ``Box(float32)``, dimensionless, in this order:
+
+    * 0-8: lidar ranges at -90, -67.5, ..., +90 deg (right to left) divided by 10 m (eq. 3),
+      in [0, 1]; a ray that hits nothing within 10 m reads 1.
+    * 9: beta, the bearing of the goal from the heading, divided by pi (left positive), in
+      (-1, 1].
+    * 10: the goal distance divided by ``distance_scale`` and clipped to [0, 1]
+      (``observe_distance``, on by default).
+    * next 5: the previous action, one-hot (``observe_previous_action``, off by default).
+
+    ## Rewards
+    Eq. 5 of the paper as named terms (:mod:`p3at_mj.reward`), exactly one non-zero per step,
+    ``reward == sum(info["reward_terms"].values())``: ``collision`` -100, ``goal`` +20 within
+    ``d_g``, ``near`` +2 within ``d_n`` while getting closer, ``closer`` +1, ``still`` -1 when the
+    goal distance changes by less than ``still_tolerance``, ``away`` -2 otherwise. The APF
+    shaping of eq. 6 is a wrapper, :class:`p3at_mj.apf.ApfShaping`.
+
+    ## Starting State
+    The robot stands at the world's start pose ``(x, y, yaw)`` at rest. With procedural worlds
+    (``world=None``), every reset draws a new world from ``self.np_random``, so ``reset(seed=s)``
+    gives the same world and the same trajectory for the same actions.
+
+    ## Episode End
+    Terminated when the robot touches an obstacle (a contact of any robot geom with an obstacle
+    or wall) or a lidar ray reads less than ``d_o`` (``info["collision"]``), or when the goal
+    distance drops below ``d_g`` (``info["is_success"]``). Truncated after ``max_episode_steps``
+    steps by Gymnasium's ``TimeLimit`` (500 for ``P3AT-Nav-v0``, 50 s at the default control
+    period).
+
+    ## Arguments
+    ``gymnasium.make("P3AT-Nav-v0", **kwargs)`` takes every argument of ``__init__``:
+
+    * ``world`` (None): None for procedural worlds, a World, a list of Worlds, a path to a world
+      or a suite folder, or a shipped suite name (``test-medium``, ``paper``).
+    * ``difficulty`` ("medium") and ``world_overrides`` (None, WorldConfig fields): the
+      generator of procedural worlds.
+    * ``suite_order`` ("cycle"): ``cycle`` through a suite in order or ``sample`` one per reset.
+    * ``control_period`` (0.1 s): the paper's T, rounded to whole physics steps (``dt``).
+    * ``speed`` (0.8 m/s): forward speed; the real P3-AT tops out at 0.7 m/s.
+    * ``real_limits`` (False): cap the drive at the real robot's 0.7 m/s and 140 deg/s.
+    * ``steering_deg`` ((0, 30, -30, 45, -45)): steering angle of each action (deg).
+    * ``reward`` (RewardConfig()): eq. 5 thresholds (d_o 0.35 m, d_g 0.5 m, d_n 1.5 m) and values.
+    * ``observe_distance`` (True), ``distance_scale`` (10 m), ``observe_previous_action``
+      (False): the optional observation entries.
+    * ``range_noise`` (0 m, Gaussian standard deviation), ``range_dropout`` (0, probability a ray
+      reads no hit), ``latency_steps`` (0 control periods): robustness knobs, seeded.
+    * ``render_mode`` (None or ``rgb_array``), ``render_camera`` (``topdown`` or ``chase``),
+      ``render_size`` ((480, 480) pixels): offscreen rendering through ``mujoco.Renderer``
+      (EGL, no display).
+
+    ## Version History
+    * v0: first release (eq. 5 reward, eq. 2 steering, chi-compensated skid-steer drive).
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}  # noqa: RUF012
+
+    def __init__(
+        self,
+        world: World | Sequence[World] | str | Path | None = None,
+        difficulty: str = "medium",
+        world_overrides: dict[str, Any] | None = None,
+        suite_order: str = "cycle",
+        control_period: float = 0.1,
+        speed: float = PAPER_SPEED,
+        real_limits: bool = False,
+        steering_deg: Sequence[float] = PAPER_STEERING_DEG,
+        reward: RewardConfig | None = None,
+        observe_distance: bool = True,
+        distance_scale: float = 10.0,
+        observe_previous_action: bool = False,
+        range_noise: float = 0.0,
+        range_dropout: float = 0.0,
+        latency_steps: int = 0,
+        render_mode: str | None = None,
+        render_camera: str = TOPDOWN_CAMERA,
+        render_size: tuple[int, int] = (480, 480),
+    ) -> None:
+        if suite_order not in ("cycle", "sample"):
+            raise InputError(f"suite_order must be 'cycle' or 'sample', got {suite_order!r}")
+        if control_period <= 0:
+            raise InputError(f"control_period must be positive, got {control_period}")
+        if speed <= 0:
+            raise InputError(f"speed must be positive, got {speed}")
+        if not 0.0 <= range_dropout < 1.0 or range_noise < 0 or latency_steps < 0:
+            raise InputError(
+                "range_noise and latency_steps must be >= 0 and range_dropout in [0, 1); got "
+                f"{range_noise}, {latency_steps}, {range_dropout}"
+            )
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise InputError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
+        if render_camera not in (TOPDOWN_CAMERA, CHASE_CAMERA):
+            raise InputError(f"render_camera must be 'topdown' or 'chase', got {render_camera!r}")
+        self.worlds = _resolve_worlds(world)
+        self.world_config = config_for(difficulty, **(world_overrides or {}))
+        self.suite_order = suite_order
+        self.speed = float(speed)
+        self.real_limits = real_limits
+        self.steering = np.radians(np.asarray(steering_deg, dtype=np.float64))
+        self.reward_config = reward or RewardConfig()
+        self.observe_distance = observe_distance
+        self.distance_scale = float(distance_scale)
+        self.observe_previous_action = observe_previous_action
+        self.range_noise = float(range_noise)
+        self.range_dropout = float(range_dropout)
+        self.latency_steps = int(latency_steps)
+        self.render_mode = render_mode
+        self.render_camera = render_camera
+        self.render_size = render_size
+        self._requested_period = float(control_period)
+
+        self._models: OrderedDict[str, mujoco.MjModel] = OrderedDict()
+        self._suite_index = 0
+        self._renderer: mujoco.Renderer | None = None
+        self.world: World = self.worlds[0] if self.worlds else self._draw_world(0)
+        self._load(self.world)
+        n_actions = len(self.steering)
+        self.action_space = spaces.Discrete(n_actions)
+        size = 10 + int(observe_distance) + (n_actions if observe_previous_action else 0)
+        low = np.zeros(size, dtype=np.float32)
+        low[9] = -1.0
+        self.observation_space = spaces.Box(low, np.ones(size, dtype=np.float32), dtype=np.float32)
+
+    # ------------------------------------------------------------------ model
+    def _draw_world(self, seed: int) -> World:
+        rng = np.random.default_rng(seed)
+        return generate_world(
+            self.world_config, rng, f"{self.world_config.difficulty}-{seed}", seed
+        )
+
+    def _load(self, world: World) -> None:
+        """Compile (or fetch from the cache) the model of ``world`` and bind ids."""
+        model = self._models.get(world.id) if self.worlds else None
+        if model is None:
+            model = build_model(world)
+            if self.worlds:
+                self._models[world.id] = model
+                while len(self._models) > 64:
+                    self._models.popitem(last=False)
+        self.world = world
+        self.model = model
+        self.data = mujoco.MjData(model)
+        self.robot = RobotSpec.from_model(model)
+        self.ids = RobotIds.from_model(model)
+        self.drive = DifferentialDrive(
+            self.robot,
+            max_speed=P3AT_TOP_SPEED if self.real_limits else None,
+            max_yaw_rate=math.radians(P3AT_TOP_YAW_RATE_DEG) if self.real_limits else None,
+        )
+        self.n_substeps = max(1, round(self._requested_period / model.opt.timestep))
+        self.dt = self.n_substeps * model.opt.timestep
+        set_ray_period(model, self.dt)
+        self.ray_angles = np.asarray(self.robot.ray_angles)
+        self.max_range = self.robot.ray_range
+        self._range_adr = np.asarray(self.ids.ray_adr)
+        self._qadr = self.ids.root_qpos
+        robot_geoms = _subtree_geoms(model, self.ids.base_body)
+        obstacle = np.ones(model.ngeom, dtype=bool)
+        obstacle[robot_geoms] = False
+        obstacle[model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE] = False
+        self._obstacle_geom = obstacle
+        omegas = [steering_to_omega(self.speed, d, self.robot.wheelbase) for d in self.steering]
+        self._ctrl = np.array([self.drive.wheel_speeds(self.speed, w) for w in omegas])
+        self.action_yaw_rates = np.array([self.drive.twist(c)[1] for c in self._ctrl])
+        self._goal = np.asarray(world.goal, dtype=np.float64)
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+
+    # ------------------------------------------------------------------ state
+    @property
+    def pose(self) -> tuple[float, float, float]:
+        """The robot's planar pose ``(x, y, yaw)`` (m, m, rad)."""
+        q = self.data.qpos
+        a = self._qadr
+        w, z = q[a + 3], q[a + 6]
+        x_, y_ = q[a + 4], q[a + 5]
+        yaw = math.atan2(2.0 * (w * z + x_ * y_), 1.0 - 2.0 * (y_ * y_ + z * z))
+        return float(q[a]), float(q[a + 1]), yaw
+
+    @property
+    def goal_distance(self) -> float:
+        """Distance from the robot to the goal (m)."""
+        q = self.data.qpos
+        return math.hypot(self._goal[0] - q[self._qadr], self._goal[1] - q[self._qadr + 1])
+
+    @property
+    def goal_bearing(self) -> float:
+        """Bearing beta of the goal from the robot's heading, in (-pi, pi] (rad, left positive)."""
+        x, y, yaw = self.pose
+        beta = math.atan2(self._goal[1] - y, self._goal[0] - x) - yaw
+        beta = (beta + math.pi) % (2 * math.pi) - math.pi
+        return math.pi if beta == -math.pi else beta
+
+    @property
+    def path(self) -> NDArray[np.float64]:
+        """Positions ``(N, 2)`` the robot has driven through this episode, one per step."""
+        return np.asarray(self._path, dtype=np.float64)
+
+    def _read_ranges(self) -> NDArray[np.float64]:
+        r = self.data.sensordata[self._range_adr].astype(np.float64)
+        r[r < 0] = self.max_range  # rangefinders read -1 when nothing is within the cutoff
+        return np.minimum(r, self.max_range)
+
+    def _touching(self) -> bool:
+        ncon = self.data.ncon
+        if ncon == 0:
+            return False
+        g = self.data.contact.geom[:ncon]
+        return bool(self._obstacle_geom[g].any())
+
+    def _observe(self) -> NDArray[np.float32]:
+        ranges = self.ranges
+        if self.range_noise > 0 or self.range_dropout > 0:
+            ranges = ranges.copy()
+            if self.range_noise > 0:
+                ranges += self.np_random.normal(0.0, self.range_noise, ranges.shape)
+            if self.range_dropout > 0:
+                ranges[self.np_random.random(ranges.shape) < self.range_dropout] = self.max_range
+            ranges = np.clip(ranges, 0.0, self.max_range)
+        parts = [ranges / self.max_range, [self.goal_bearing / math.pi]]
+        if self.observe_distance:
+            parts.append([min(self.goal_distance / self.distance_scale, 1.0)])
+        if self.observe_previous_action:
+            onehot = np.zeros(self.action_space.n)
+            if self._prev_action >= 0:
+                onehot[self._prev_action] = 1.0
+            parts.append(onehot)
+        obs = np.concatenate(parts).astype(np.float32)
+        if self.latency_steps:
+            self._obs_queue.append(obs)
+            return self._obs_queue[0]
+        return obs
+
+    # ------------------------------------------------------------------ API
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[NDArray[np.float32], dict[str, Any]]:
+        """Start an episode.
+
+        Args:
+            seed: Seeds ``self.np_random``; the world (when procedural), noise and trajectory all
+                follow from it.
+            options: ``{"world": World}`` drives one episode on the given world.
+
+        Returns:
+            The first observation and an info dict with ``world_id``.
+        """
+        super().reset(seed=seed)
+        if options and "world" in options:
+            world = options["world"]
+        elif not self.worlds:
+            world = self._draw_world(int(self.np_random.integers(TRAINING_SEED_LIMIT)))
+        elif self.suite_order == "sample":
+            world = self.worlds[int(self.np_random.integers(len(self.worlds)))]
+        else:
+            world = self.worlds[self._suite_index % len(self.worlds)]
+            self._suite_index += 1
+        if world is not self.world or not self.worlds:
+            self._load(world)
+        mujoco.mj_resetDataKeyframe(self.model, self.data, self.ids.home_key)
+        refresh_rays(self.model, self.data, self.ids)
+        self.ranges = self._read_ranges()
+        self._prev_action = -1
+        self._distance = self.goal_distance
+        self._path = [tuple(self.data.qpos[self._qadr : self._qadr + 2])]
+        self.path_length = 0.0
+        self.steps = 0
+        if self.latency_steps:
+            self._obs_queue = deque(maxlen=self.latency_steps + 1)
+            first = self._observe()
+            for _ in range(self.latency_steps):
+                self._obs_queue.append(first)
+            obs = self._obs_queue[0]
+        else:
+            obs = self._observe()
+        return obs, {"world_id": self.world.id, "distance": self._distance}
+
+    def step(
+        self, action: int | np.integer
+    ) -> tuple[NDArray[np.float32], float, bool, bool, dict[str, Any]]:
+        """Drive one control period with the steering of ``action``.
+
+        Args:
+            action: Index into the steering angles.
+
+        Returns:
+            ``(obs, reward, terminated, truncated, info)``; ``info`` has ``reward_terms``,
+            ``is_success``, ``collision``, ``distance``, ``world_id`` and ``path_length``.
+        """
+        a = int(action)
+        if not 0 <= a < len(self._ctrl):
+            raise InputError(f"action must be in 0..{len(self._ctrl) - 1}, got {action!r}")
+        self.data.ctrl[:] = self._ctrl[a]
+        mujoco.mj_step(self.model, self.data, nstep=self.n_substeps)
+        self.ranges = self._read_ranges()
+        q = self.data.qpos
+        xy = (float(q[self._qadr]), float(q[self._qadr + 1]))
+        px, py = self._path[-1]
+        self.path_length += math.hypot(xy[0] - px, xy[1] - py)
+        self._path.append(xy)
+        self.steps += 1
+        distance = self.goal_distance
+        collided = self._touching() or bool(self.ranges.min() < self.reward_config.d_o)
+        terms = reward_terms(self.reward_config, collided, distance, self._distance)
+        self._distance = distance
+        self._prev_action = a
+        success = terms["goal"] != 0.0
+        reward = sum(terms.values())
+        info = {
+            "reward_terms": terms,
+            "is_success": success,
+            "collision": collided,
+            "distance": distance,
+            "world_id": self.world.id,
+            "path_length": self.path_length,
+        }
+        return self._observe(), reward, collided or success, False, info
+
+    def render(self) -> NDArray[np.uint8] | None:
+        """Render the current state as an RGB array (``render_mode="rgb_array"``)."""
+        if self.render_mode != "rgb_array":
+            return None
+        if self._renderer is None:
+            h, w = self.render_size
+            self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, w)
+            self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, h)
+            self._renderer = mujoco.Renderer(self.model, height=h, width=w)
+        self._renderer.update_scene(self.data, camera=self.render_camera)
+        return self._renderer.render()
+
+    def close(self) -> None:
+        """Release the renderer."""
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+
+
+def _subtree_geoms(model: mujoco.MjModel, root_body: int) -> list[int]:
+    bodies = {root_body}
+    for b in range(model.nbody):
+        parent = int(model.body_parentid[b])
+        if b != parent and parent in bodies:
+            bodies.add(b)
+    return [g for g in range(model.ngeom) if int(model.geom_bodyid[g]) in bodies]
+
+
+def _resolve_worlds(world: World | Sequence[World] | str | Path | None) -> list[World]:
+    """Turn the ``world`` argument into a list of worlds (empty: procedural)."""
+    if world is None:
+        return []
+    if isinstance(world, World):
+        return [world]
+    if isinstance(world, str | Path):
+        path = Path(world)
+        if not path.exists() and (WORLDS_DIR / str(world)).exists():
+            path = WORLDS_DIR / str(world)
+        if not path.exists():
+            shipped = sorted(p.name for p in WORLDS_DIR.iterdir() if p.is_dir())
+            raise InputError(
+                f"world {str(world)!r} is neither a path nor a shipped suite ({', '.join(shipped)})"
+            )
+        if path.is_dir() and (path / "suite.json").exists():
+            return list(load_suite(path))
+        return [load_world(path)]
+    worlds = list(world)
+    if not worlds or not all(isinstance(w, World) for w in worlds):
+        raise InputError("world must be a World, a non-empty list of Worlds, a path or a suite")
+    return worlds
+
+
+def make_vector_env(
+    num_envs: int, vectorization_mode: str = "async", **kwargs: Any
+) -> gym.vector.VectorEnv:
+    """Several ``P3AT-Nav-v0`` envs stepping together, one process each with ``async``.
+
+    Episodes restart in the same step they end (``AutoresetMode.SAME_STEP``): the observation
+    returned is the new episode's first, and the last one of the old episode is in
+    ``info["final_obs"]``, which is what off-policy learners store.
+
+    Args:
+        num_envs: Number of envs.
+        vectorization_mode: ``async`` (subprocesses, uses every core) or ``sync``.
+        **kwargs: Arguments of :class:`NavEnv` (and ``max_episode_steps``).
+
+    Returns:
+        The vector env.
+    """
+    if num_envs < 1:
+        raise InputError(f"num_envs must be at least 1, got {num_envs}")
+    return gym.make_vec(
+        "P3AT-Nav-v0",
+        num_envs=num_envs,
+        vectorization_mode=vectorization_mode,
+        vector_kwargs={"autoreset_mode": gym.vector.AutoresetMode.SAME_STEP},
+        **kwargs,
+    )

@@ -1,0 +1,229 @@
+import math
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import p3at_mj  # noqa: F401  (registers P3AT-Nav-v0)
+from p3at_mj.apf import ApfPlanner, ApfShaping
+from p3at_mj.env import PAPER_STEERING_DEG, NavEnv
+from p3at_mj.errors import InputError
+from p3at_mj.reward import TERM_NAMES
+from p3at_mj.worlds import World, WorldConfig
+from p3at_mj.worlds.spec import Obstacle
+
+
+def open_world(goal=(6.0, 0.0), obstacles=(), start=(0.0, 0.0, 0.0)) -> World:
+    return World(
+        id="open",
+        seed=0,
+        config=WorldConfig(difficulty="easy"),
+        arena=(-5.0, -5.0, 10.0, 5.0),
+        obstacles=list(obstacles),
+        start=start,
+        goal=goal,
+    )
+
+
+@pytest.fixture(scope="module")
+def env():
+    e = NavEnv()
+    yield e
+    e.close()
+
+
+def test_check_env_passes():
+    e = gym.make("P3AT-Nav-v0").unwrapped
+    check_env(e, skip_render_check=True)
+
+
+def test_spaces_and_observation_layout(env):
+    obs, info = env.reset(seed=3)
+    assert env.action_space.n == 5
+    assert obs.shape == (11,) and obs.dtype == np.float32
+    assert env.observation_space.contains(obs)
+    assert np.allclose(np.degrees(env.steering), PAPER_STEERING_DEG)
+    assert obs[9] == pytest.approx(env.goal_bearing / math.pi, abs=1e-6)
+    assert "world_id" in info
+
+
+def test_reset_is_deterministic_per_seed():
+    a, b = NavEnv(), NavEnv()
+    actions = np.random.default_rng(0).integers(0, 5, 60)
+
+    def run(e):
+        obs, _ = e.reset(seed=11)
+        out = [obs]
+        for act in actions:
+            obs, r, term, trunc, _ = e.step(act)
+            out.append(np.append(obs, r))
+            if term:
+                break
+        return e.world.id, np.concatenate(out)
+
+    wa, ta = run(a)
+    wb, tb = run(b)
+    assert wa == wb
+    assert np.array_equal(ta, tb)
+    _, tc = run(a)
+    assert np.array_equal(ta, tc)
+    a.reset(seed=12)
+    assert a.world.id != wa
+
+
+def test_reward_is_sum_of_terms_and_obs_valid(env):
+    env.reset(seed=5)
+    rng = np.random.default_rng(1)
+    for _ in range(300):
+        obs, r, term, trunc, info = env.step(int(rng.integers(5)))
+        assert set(info["reward_terms"]) == set(TERM_NAMES)
+        assert r == pytest.approx(sum(info["reward_terms"].values()))
+        assert np.all(np.isfinite(obs)) and env.observation_space.contains(obs)
+        if term:
+            env.reset()
+
+
+def test_straight_drive_to_goal_ends_with_success():
+    e = NavEnv(world=open_world(goal=(4.0, 0.0)))
+    e.reset(seed=0)
+    for _ in range(200):
+        _, r, term, _, info = e.step(0)
+        if term:
+            break
+    assert info["is_success"] and not info["collision"]
+    assert info["reward_terms"]["goal"] == 20
+    assert 3.3 < e.path_length < 4.0
+    # it drove at about 0.8 m/s
+    assert e.path_length / (e.steps * e.dt) == pytest.approx(0.8, rel=0.08)
+
+
+def test_driving_into_a_wall_is_a_collision():
+    wall = Obstacle(kind="box", x=3.0, y=0.0, yaw=0.0, height=0.6, size=(0.2, 2.0), role="wall")
+    e = NavEnv(world=open_world(goal=(8.0, 0.0), obstacles=[wall]))
+    e.reset(seed=0)
+    for _ in range(100):
+        _, r, term, _, info = e.step(0)
+        if term:
+            break
+    assert info["collision"] and not info["is_success"]
+    assert r == -100
+    x, _, _ = e.pose
+    assert x < 3.0 - 0.2  # stopped in front of the wall
+
+
+def test_left_actions_turn_left(env):
+    env.reset(seed=2)
+    _, _, yaw0 = env.pose
+    for _ in range(3):
+        env.step(3)  # +45 degrees
+    _, _, yaw1 = env.pose
+    assert (yaw1 - yaw0 + math.pi) % (2 * math.pi) - math.pi > 0.3
+
+
+def test_timelimit_truncates():
+    e = gym.make("P3AT-Nav-v0", world=open_world(goal=(9.0, 4.0)), max_episode_steps=5)
+    e.reset(seed=0)
+    trunc = False
+    for _ in range(5):
+        _, _, term, trunc, _ = e.step(1)
+    assert trunc and not term
+
+
+def test_bad_arguments_raise_clear_errors():
+    with pytest.raises(InputError, match="suite_order"):
+        NavEnv(suite_order="random")
+    with pytest.raises(InputError, match="neither a path nor a shipped suite"):
+        NavEnv(world="no-such-suite")
+    e = NavEnv(world=open_world())
+    e.reset(seed=0)
+    with pytest.raises(InputError, match="action"):
+        e.step(7)
+
+
+def test_observation_options():
+    e = NavEnv(observe_distance=False, observe_previous_action=True)
+    obs, _ = e.reset(seed=0)
+    assert obs.shape == (15,)
+    assert np.all(obs[10:] == 0)
+    obs, *_ = e.step(2)
+    assert obs[10 + 2] == 1 and obs[10:].sum() == 1
+
+
+def test_noise_and_latency_options_are_seeded():
+    kwargs = dict(range_noise=0.05, range_dropout=0.1, latency_steps=2)
+    a, b = NavEnv(**kwargs), NavEnv(**kwargs)
+    oa, _ = a.reset(seed=4)
+    ob, _ = b.reset(seed=4)
+    assert np.array_equal(oa, ob)
+    for _ in range(3):
+        oa = a.step(0)[0]
+        ob = b.step(0)[0]
+    assert np.array_equal(oa, ob)
+
+
+def test_apf_shaping_changes_only_the_reward():
+    plain = NavEnv(world=open_world())
+    shaped = ApfShaping(NavEnv(world=open_world()), r_ate=0.5)
+    o1, _ = plain.reset(seed=0)
+    o2, _ = shaped.reset(seed=0)
+    for a in [0, 1, 3, 2, 0, 4]:
+        o1, r1, t1, _, i1 = plain.step(a)
+        o2, r2, t2, _, i2 = shaped.step(a)
+        assert np.array_equal(o1, o2) and t1 == t2
+        assert i2["apf"]["env_reward"] == r1
+        assert r2 == pytest.approx(0.5 * i2["apf"]["shaping"] + 0.5 * r1)
+    assert i1["reward_terms"] == i2["reward_terms"]
+
+
+def test_apf_follow_term_peaks_when_following_the_field():
+    shaped = ApfShaping(NavEnv(world=open_world(goal=(8.0, 0.0))), r_ate=1.0)
+    shaped.reset(seed=0)
+    _, r_follow, *_ = shaped.step(0)  # the field points straight at the goal
+    shaped.reset(seed=0)
+    _, r_turn, *_ = shaped.step(4)
+    assert r_follow > r_turn
+    literal = ApfShaping(NavEnv(world=open_world(goal=(8.0, 0.0))), r_ate=1.0, mode="literal")
+    literal.reset(seed=0)
+    _, l_follow, *_ = literal.step(0)
+    literal.reset(seed=0)
+    _, l_turn, *_ = literal.step(4)
+    assert l_turn > l_follow  # as printed, eq. 6 rewards leaving the APF's way
+
+
+def test_apf_planner_avoids_an_obstacle_and_reaches_the_goal():
+    block = Obstacle(kind="cylinder", x=3.0, y=0.1, yaw=0.0, height=0.6, size=(0.5,))
+    e = NavEnv(world=open_world(goal=(7.0, 0.0), obstacles=[block]))
+    planner = ApfPlanner(e.ray_angles)
+    e.reset(seed=0)
+    for _ in range(300):
+        _, _, term, _, info = e.step(planner.act(e))
+        if term:
+            break
+    assert info["is_success"]
+
+
+def test_rgb_render_topdown_and_chase():
+    for cam in ("topdown", "chase"):
+        e = NavEnv(
+            world=open_world(), render_mode="rgb_array", render_camera=cam, render_size=(64, 80)
+        )
+        e.reset(seed=0)
+        frame = e.render()
+        assert frame.shape == (64, 80, 3) and frame.dtype == np.uint8
+        assert frame.std() > 1.0  # not a blank image
+        e.close()
+
+
+def test_vector_env_steps_and_resets():
+    from p3at_mj.env import make_vector_env
+
+    venv = make_vector_env(2, vectorization_mode="sync")
+    obs, _ = venv.reset(seed=0)
+    assert obs.shape == (2, 11)
+    for _ in range(50):
+        obs, r, term, trunc, info = venv.step(np.array([0, 1]))
+        assert obs.shape == (2, 11) and r.shape == (2,)
+        if (term | trunc).any():
+            assert "final_obs" in info
+    venv.close()

@@ -22,6 +22,7 @@ log = logging.getLogger("p3at")
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     # Each subcommand is added here by the module that implements it.
     "worlds": ("p3at_mj.worlds.cli", "generate, show and check obstacle worlds"),
+    "log": ("p3at_mj.log_cli", "summarise MCAP logs"),
 }
 
 

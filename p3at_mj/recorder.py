@@ -1276,7 +1276,8 @@ def read_summary(path: str | Path, *, allow_truncated: bool = False) -> LogSumma
                 elif isinstance(record, Footer):
                     complete = True
         except InvalidMagic as exc:
-            raise FileFormatError(p, "magic", str(exc)[-40:], "not an MCAP file") from exc
+            stream.seek(0)
+            raise FileFormatError(p, "magic", stream.read(8), "not an MCAP file") from exc
         except Exception as exc:  # any decoding failure of the third-party format
             problem = f"{type(exc).__name__}: {exc}".strip(": ")
             if not header or not allow_truncated:

@@ -1,0 +1,177 @@
+"""``p3at log``: summarise MCAP logs written by :class:`p3at_mj.recorder.Recorder`.
+
+``p3at log info FILE...`` prints each file's channels (schema, encoding, message count), time span,
+metadata, attachments and episode outcomes; ``p3at log episodes FILE...`` prints one row per
+episode (world, steps, outcome, reward, path length, turning points) from the ``/episode`` end
+lines, recomputed from ``/tf`` for an episode without one. Give the parts of a rotated recording
+in order to list them together.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from collections import Counter
+from collections.abc import Sequence
+from dataclasses import asdict
+from pathlib import Path
+
+from p3at_mj.recorder import EpisodeSummary, LogSummary, read_summary
+
+
+def register(subparsers: argparse._SubParsersAction, name: str, help_text: str) -> None:
+    """Add the ``log`` subcommand and its actions to the ``p3at`` parser.
+
+    Args:
+        subparsers: The ``p3at`` subparsers.
+        name: The subcommand name (``log``).
+        help_text: One-line help.
+    """
+    parser = subparsers.add_parser(name, help=help_text, description=__doc__.split("\n\n")[0])
+    actions = parser.add_subparsers(dest="log_action", metavar="ACTION", required=True)
+    for action, text, func in (
+        ("info", "channels, counts, time span and episodes of each file", _info),
+        ("episodes", "one row per episode: world, steps, outcome, reward, path", _episodes),
+    ):
+        sub = actions.add_parser(action, help=text, description=text)
+        sub.add_argument("files", nargs="+", type=Path, metavar="FILE", help="MCAP log(s)")
+        sub.add_argument(
+            "--partial",
+            action="store_true",
+            help="read what is there in a file that was not closed (a killed writer)",
+        )
+        sub.add_argument("--json", action="store_true", help="print JSON instead of a table")
+        sub.set_defaults(func=func)
+
+
+def _table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:
+    widths = [
+        max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(header)
+    ]
+    right = [all(_numeric(r[i]) for r in rows) and bool(rows) for i in range(len(header))]
+
+    def fmt(cells: Sequence[str]) -> str:
+        parts = [
+            c.rjust(w) if r else c.ljust(w) for c, w, r in zip(cells, widths, right, strict=True)
+        ]
+        return "  ".join(parts).rstrip()
+
+    return [fmt(header), fmt(["-" * w for w in widths]), *(fmt(r) for r in rows)]
+
+
+def _numeric(text: str) -> bool:
+    if text == "-":
+        return True
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _num(value: float | int | None, spec: str) -> str:
+    return "-" if value is None else format(value, spec)
+
+
+def _size(n: int) -> str:
+    for unit in ("B", "KiB", "MiB", "GiB"):
+        if n < 1024 or unit == "GiB":
+            return f"{n:.0f} {unit}" if unit == "B" else f"{n:.1f} {unit}"
+        n /= 1024  # type: ignore[assignment]
+    return f"{n} B"  # pragma: no cover
+
+
+def _outcomes(episodes: Sequence[EpisodeSummary]) -> str:
+    counts = Counter(e.outcome for e in episodes)
+    return ", ".join(f"{k} {v}" for k, v in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))
+
+
+def _read_all(args: argparse.Namespace) -> list[LogSummary]:
+    return [read_summary(f, allow_truncated=args.partial) for f in args.files]
+
+
+def info_lines(summary: LogSummary) -> list[str]:
+    """The ``p3at log info`` text of one file.
+
+    Args:
+        summary: What :func:`~p3at_mj.recorder.read_summary` found.
+
+    Returns:
+        The lines to print.
+    """
+    s = summary
+    start, end = s.start_ns * 1e-9, s.end_ns * 1e-9
+    state = "complete" if s.complete else f"NOT closed, read up to: {s.error}"
+    lines = [
+        f"file:        {s.path} ({_size(s.size_bytes)}, {state})",
+        f"time:        {start:.3f} s .. {end:.3f} s ({end - start:.3f} s of sim time"
+        + ("" if s.time_ordered else ", log time DECREASES somewhere")
+        + ")",
+        f"messages:    {s.message_count}",
+        "",
+    ]
+    rows = [[c.topic, c.schema, c.encoding, str(c.count)] for c in s.channels]
+    lines += _table(["channel", "schema", "encoding", "messages"], rows)
+    lines.append("")
+    for name, data in s.metadata.items():
+        keys = ", ".join(sorted(data))
+        lines.append(f"metadata:    {name}: {keys if len(keys) <= 70 else keys[:67] + '...'}")
+    if s.attachments:
+        lines.append(f"attachments: {', '.join(s.attachments)}")
+    detail = f" ({_outcomes(s.episodes)})" if s.episodes else ""
+    lines.append(f"episodes:    {len(s.episodes)}{detail}")
+    return lines
+
+
+def episode_rows(episodes: Sequence[EpisodeSummary]) -> list[list[str]]:
+    """Table rows of ``p3at log episodes``."""
+    return [
+        [
+            str(e.episode),
+            e.world,
+            str(e.steps),
+            e.outcome,
+            _num(e.reward, ".3f"),
+            _num(e.path_length, ".3f"),
+            _num(e.turning_points, "d"),
+            f"{e.start_s:.1f}",
+        ]
+        for e in episodes
+    ]
+
+
+EPISODE_HEADER = ("episode", "world", "steps", "outcome", "reward", "path_m", "turns", "t0_s")
+
+
+def _info(args: argparse.Namespace) -> int:
+    summaries = _read_all(args)
+    if args.json:
+        print(json.dumps([asdict(s) for s in summaries], default=str, indent=1))
+        return 0
+    for i, s in enumerate(summaries):
+        if i:
+            print()
+        print("\n".join(info_lines(s)))
+    return 0
+
+
+def _episodes(args: argparse.Namespace) -> int:
+    summaries = _read_all(args)
+    episodes = _merge([e for s in summaries for e in s.episodes])
+    if args.json:
+        print(json.dumps([asdict(e) for e in episodes], indent=1))
+        return 0
+    print("\n".join(_table(EPISODE_HEADER, episode_rows(episodes))))
+    return 0
+
+
+def _merge(episodes: Sequence[EpisodeSummary]) -> list[EpisodeSummary]:
+    """Drop the ``incomplete`` part of an episode that a later file (rotation) completes."""
+    done = {
+        (e.episode, e.world, round(e.start_s, 6)) for e in episodes if e.outcome != "incomplete"
+    }
+    return [
+        e
+        for e in episodes
+        if e.outcome != "incomplete" or (e.episode, e.world, round(e.start_s, 6)) not in done
+    ]

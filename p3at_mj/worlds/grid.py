@@ -277,7 +277,8 @@ def reference_path(
     cells = astar(grid, grid.cell(sx, sy), grid.cell(gx, gy))
     if cells is None:
         return None
-    points = [grid.centre(r, c) for r, c in cells]
+    # rounded as they are stored, so the stored path is exactly the one checked for sight
+    points = [(round(x, 4), round(y, 4)) for x, y in (grid.centre(r, c) for r, c in cells)]
     points[0] = (sx, sy)
     points[-1] = (gx, gy)
     path = shortcut(grid, shortcut(grid, points))

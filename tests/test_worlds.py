@@ -1,0 +1,308 @@
+"""World generator, grid/A*, io and metrics."""
+
+from __future__ import annotations
+
+import dataclasses
+import importlib
+import itertools
+import json
+import math
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from p3at_mj.errors import FileFormatError, InputError
+from p3at_mj.worlds import (
+    DIFFICULTIES,
+    Obstacle,
+    World,
+    check_training_seed,
+    config_for,
+    generate,
+    load_suite,
+    load_world,
+    occupancy,
+    reference_path,
+    save_suite,
+    save_world,
+    training_seed,
+    world_json,
+)
+from p3at_mj.worlds.geometry import convex_pieces, is_convex, shapely_footprint, signed_area
+from p3at_mj.worlds.grid import astar, polyline_length
+from p3at_mj.worlds.metrics import METRIC_NAMES, ray_lengths, segments
+
+SETTINGS = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+
+@pytest.mark.parametrize("difficulty", DIFFICULTIES)
+def test_same_seed_same_bytes(difficulty: str) -> None:
+    a = world_json(generate(difficulty, 123))
+    b = world_json(generate(difficulty, 123))
+    assert a == b
+    assert a != world_json(generate(difficulty, 124))
+
+
+def _check_world(world: World) -> None:
+    cfg = world.config
+    arena = shapely.box(*world.arena).buffer(1e-6)
+    start = shapely.Point(world.start[:2])
+    goal = shapely.Point(world.goal)
+    assert math.dist(world.start[:2], world.goal) >= cfg.min_start_goal - 1e-6
+    for obstacle in world.obstacles:
+        shape = shapely_footprint(obstacle)
+        assert shape.is_valid
+        assert arena.contains(shape), obstacle
+        assert shape.distance(start) >= cfg.clearance - 1e-6
+        assert shape.distance(goal) >= cfg.clearance - 1e-6
+    # clearance covers the collision distance d_o = 0.3 m plus the robot's half-width
+    assert cfg.clearance >= 0.3 + 0.2485
+    # narrow passages: pieces either touch or leave at least corridor_width
+    shapes = [shapely_footprint(o) for o in world.obstacles]
+    for i in range(len(shapes)):
+        d = shapely.distance(shapes[i], shapes[i + 1 :])
+        assert not np.any((d > 1e-6) & (d < cfg.corridor_width - 1e-3))
+    # the stored path joins start and goal, avoids the inflated obstacles and has its length
+    grid = occupancy(world)
+    path = world.reference_path
+    assert path[0] == pytest.approx(world.start[:2], abs=1e-3)
+    assert path[-1] == pytest.approx(world.goal, abs=1e-3)
+    for a, b in itertools.pairwise(path):
+        assert grid.line_of_sight(a, b)
+    assert polyline_length(path) == pytest.approx(world.reference_length, abs=1e-3)
+    assert world.reference_length >= math.dist(world.start[:2], world.goal) - 1e-4
+    assert set(world.metrics) == set(METRIC_NAMES)
+    assert all(math.isfinite(v) for v in world.metrics.values())
+
+
+@SETTINGS
+@given(seed=st.integers(0, 999_999), difficulty=st.sampled_from(DIFFICULTIES))
+def test_generated_worlds_are_valid(seed: int, difficulty: str) -> None:
+    _check_world(generate(difficulty, seed))
+
+
+def test_hard_worlds_are_far_apart_and_have_corridors() -> None:
+    worlds = [generate("hard", s) for s in range(6)]
+    for w in worlds:
+        assert math.dist(w.start[:2], w.goal) >= 8.0
+        assert w.config.corridor_width >= 0.497 + 0.3
+    assert any(o.role == "wall" for w in worlds for o in w.obstacles)
+
+
+def test_every_shape_kind_appears_across_a_suite() -> None:
+    kinds = set()
+    concave = convex = 0
+    for seed in range(5):
+        for o in generate("medium", seed).obstacles:
+            kinds.add(o.kind)
+            if o.kind == "polygon" and o.role == "obstacle":
+                if is_convex(o.vertices):
+                    convex += 1
+                else:
+                    concave += 1
+    assert kinds == {"box", "cylinder", "polygon"}
+    assert concave > 0 and convex > 0
+
+
+def test_medium_defaults() -> None:
+    cfg = config_for("medium")
+    assert cfg.arena_size == (20.0, 20.0)
+    assert cfg.obstacle_count == (15, 25)
+    counts = [sum(o.role == "obstacle" for o in generate("medium", s).obstacles) for s in range(5)]
+    assert all(12 <= c <= 25 for c in counts)
+    assert sum(counts) / len(counts) >= 15
+
+
+def test_difficulty_orders_density() -> None:
+    density = {
+        d: np.mean([generate(d, s).metrics["obstacle_density"] for s in range(4)])
+        for d in DIFFICULTIES
+    }
+    assert density["easy"] < density["medium"] < density["hard"]
+
+
+def test_config_errors() -> None:
+    with pytest.raises(InputError, match="difficulty"):
+        config_for("extreme")
+    with pytest.raises(InputError, match="no_such_field"):
+        config_for("easy", no_such_field=1)
+    with pytest.raises(InputError, match="corridor_width"):
+        config_for("easy", corridor_width=0.3)
+    with pytest.raises(InputError, match="seed"):
+        generate("easy", -1)
+
+
+def test_unsolvable_worlds_are_redrawn(monkeypatch) -> None:
+    gen = importlib.import_module("p3at_mj.worlds.generate")
+
+    real = gen.reference_path
+    calls = {"n": 0}
+
+    def fail_twice(world, grid=None):
+        calls["n"] += 1
+        return None if calls["n"] <= 2 else real(world, grid)
+
+    monkeypatch.setattr(gen, "reference_path", fail_twice)
+    redrawn = generate("medium", 9)
+    assert calls["n"] == 3
+    _check_world(redrawn)
+    monkeypatch.setattr(gen, "reference_path", real)
+    assert world_json(redrawn) != world_json(generate("medium", 9))
+    monkeypatch.setattr(gen, "reference_path", lambda world, grid=None: None)
+    monkeypatch.setattr(gen, "MAX_ATTEMPTS", 3)
+    with pytest.raises(InputError, match="no solvable world"):
+        generate("easy", 1)
+
+
+def _blocked_world() -> World:
+    """A wall from side to side between start and goal: no path."""
+    base = generate("easy", 3)
+    wall = Obstacle(kind="box", x=0.0, y=0.0, yaw=0.0, height=0.6, size=(8.0, 0.1), role="wall")
+    return dataclasses.replace(
+        base, obstacles=[wall], start=(0.0, -5.0, 0.0), goal=(0.0, 5.0), reference_path=[]
+    )
+
+
+def test_astar_finds_no_path_through_a_wall() -> None:
+    world = _blocked_world()
+    assert reference_path(world) is None
+    door = dataclasses.replace(
+        world,
+        obstacles=[
+            Obstacle(kind="box", x=-4.5, y=0.0, yaw=0.0, height=0.6, size=(3.5, 0.1)),
+            Obstacle(kind="box", x=4.5, y=0.0, yaw=0.0, height=0.6, size=(3.5, 0.1)),
+        ],
+    )
+    found = reference_path(door)
+    assert found is not None
+    path, length = found
+    # through the 2 m door at x in [-1, 1]: straight, so the shortcut gives ~10 m
+    assert length == pytest.approx(10.0, abs=0.05)
+
+
+def test_reference_path_approximates_the_shortest_path() -> None:
+    """Around one cylinder the true shortest path hugs the inflated circle."""
+    base = generate("easy", 3)
+    r, inflate = 1.0, base.config.robot_radius
+    world = dataclasses.replace(
+        base,
+        obstacles=[Obstacle(kind="cylinder", x=0.0, y=0.0, yaw=0.0, height=0.6, size=(r,))],
+        start=(-5.0, 0.0, 0.0),
+        goal=(5.0, 0.0),
+    )
+    found = reference_path(world)
+    assert found is not None
+    big = r + inflate
+    tangent = math.sqrt(5.0**2 - big**2)
+    exact = 2 * tangent + big * (math.pi - 2 * math.acos(big / 5.0))
+    assert exact <= found[1] + 0.02
+    assert found[1] <= exact * 1.03
+
+
+def test_astar_on_small_grid() -> None:
+    world = generate("easy", 0)
+    grid = occupancy(world, inflate=0.0)
+    cells = astar(grid, grid.cell(*world.start[:2]), grid.cell(*world.goal))
+    assert cells is not None
+    for (r0, c0), (r1, c1) in itertools.pairwise(cells):
+        assert max(abs(r1 - r0), abs(c1 - c0)) == 1
+        assert not grid.blocked[r1, c1]
+
+
+def test_round_trip(tmp_path) -> None:
+    world = generate("hard", 7)
+    save_world(world, tmp_path / "w", xml=False, preview=False)
+    loaded = load_world(tmp_path / "w")
+    assert loaded == world
+    assert world_json(loaded) == (tmp_path / "w" / "world.json").read_text()
+
+
+def test_suite_round_trip(tmp_path) -> None:
+    worlds = [generate("easy", s, world_id=f"e{s}") for s in range(3)]
+    save_suite("tiny", worlds, tmp_path / "tiny", xml=False, preview=False)
+    assert load_suite(tmp_path / "tiny") == worlds
+    index = json.loads((tmp_path / "tiny" / "suite.json").read_text())
+    assert [e["seed"] for e in index["worlds"]] == [0, 1, 2]
+    assert set(index["worlds"][0]["metrics"]) == set(METRIC_NAMES)
+
+
+def _saved(tmp_path):
+    world = generate("easy", 2)
+    save_world(world, tmp_path, xml=False, preview=False)
+    return tmp_path / "world.json"
+
+
+def test_truncated_file_names_file_and_line(tmp_path) -> None:
+    path = _saved(tmp_path)
+    text = path.read_text()
+    path.write_text(text[: len(text) // 2])
+    with pytest.raises(FileFormatError) as info:
+        load_world(path)
+    message = str(info.value)
+    assert str(path) in message and "line" in message and "truncated" in message
+
+
+@pytest.mark.parametrize(
+    ("mutate", "field"),
+    [
+        (lambda d: d["obstacles"][0].update(kind="star"), "obstacles[0].kind"),
+        (lambda d: d["obstacles"][0].update(size=[-1.0, 0.2]), "obstacles[0].size"),
+        (lambda d: d.update(start=[1.0, 2.0]), "start"),
+        (lambda d: d.update(goal=[100.0, 0.0]), "goal"),
+        (lambda d: d["config"].pop("robot_radius"), "config.robot_radius"),
+        (lambda d: d.update(version=99), "version"),
+        (lambda d: d["config"].update(difficulty="insane"), "config.difficulty"),
+    ],
+)
+def test_bad_field_names_file_and_field(tmp_path, mutate, field) -> None:
+    path = _saved(tmp_path)
+    data = json.loads(path.read_text())
+    mutate(data)
+    path.write_text(json.dumps(data))
+    with pytest.raises(FileFormatError) as info:
+        load_world(path)
+    assert info.value.field == field
+    assert str(path) in str(info.value)
+
+
+def test_missing_file(tmp_path) -> None:
+    with pytest.raises(FileFormatError, match="no such file"):
+        load_world(tmp_path)
+
+
+def test_convex_pieces_cover_the_polygon() -> None:
+    rng = np.random.default_rng(0)
+    _polygon = importlib.import_module("p3at_mj.worlds.generate")._polygon
+
+    for _ in range(30):
+        poly = _polygon(rng, int(rng.integers(5, 10)), 1.0, concave=True)
+        pieces = convex_pieces(poly)
+        assert len(pieces) >= 2
+        assert all(is_convex(p) and signed_area(p) > 0 for p in pieces)
+        union = shapely.union_all([shapely.Polygon(p) for p in pieces])
+        assert union.symmetric_difference(shapely.Polygon(poly)).area < 1e-9
+        assert sum(shapely.Polygon(p).area for p in pieces) == pytest.approx(
+            shapely.Polygon(poly).area
+        )
+
+
+def test_metric_rays_are_exact() -> None:
+    world = dataclasses.replace(
+        generate("easy", 3),
+        obstacles=[Obstacle(kind="box", x=3.0, y=0.0, yaw=0.0, height=0.6, size=(1.0, 1.0))],
+    )
+    d = ray_lengths(np.array([[0.0, 0.0]]), np.array([0.0, math.pi]), segments(world))
+    assert d[0, 0] == pytest.approx(2.0)
+    assert d[0, 1] == pytest.approx(-world.arena[0])
+
+
+def test_training_seeds_are_disjoint_from_test_seeds() -> None:
+    assert training_seed(0) == 0
+    assert training_seed(999_999) == 999_999
+    assert training_seed(1_000_000) == 0
+    assert check_training_seed(5) == 5
+    with pytest.raises(InputError, match="training"):
+        check_training_seed(1_000_000)

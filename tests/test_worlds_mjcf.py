@@ -1,0 +1,148 @@
+"""The MJCF of a world: compiles, is fast, and matches the World's shapes for rays and contacts."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+
+import mujoco
+import numpy as np
+import pytest
+
+from p3at_mj.worlds import OBSTACLE_GROUP, Obstacle, generate, obstacle_index, world_spec
+from p3at_mj.worlds.metrics import ray_lengths, segments
+from p3at_mj.worlds.mjcf import write_world_xml
+
+RAY_Z = 0.3
+
+
+def _model(world):
+    model = world_spec(world).compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    return model, data
+
+
+def _mj_ray(model, data, x, y, angle):
+    geomid = np.array([-1], dtype=np.int32)
+    d = mujoco.mj_ray(
+        model,
+        data,
+        np.array([x, y, RAY_Z]),
+        np.array([math.cos(angle), math.sin(angle), 0.0]),
+        None,
+        1,
+        -1,
+        geomid,
+    )
+    return d, int(geomid[0])
+
+
+@pytest.mark.parametrize(("difficulty", "seed"), [("easy", 4), ("medium", 8), ("hard", 15)])
+def test_rays_match_the_world(difficulty: str, seed: int) -> None:
+    world = generate(difficulty, seed)
+    model, data = _model(world)
+    segs = segments(world)
+    # outer faces of the arena walls are the arena bounds
+    origins = np.asarray(world.reference_path)
+    origins = origins[np.linspace(0, len(origins) - 1, 6).astype(int)]
+    angles = np.linspace(0, 2 * math.pi, 90, endpoint=False)
+    expected = ray_lengths(origins, angles, segs)
+    got = np.array([[_mj_ray(model, data, x, y, a)[0] for a in angles] for x, y in origins])
+    assert np.all(got > 0)
+    err = np.abs(got - expected)
+    # cylinders are 48-gons in the exact reference: allow mm-level error and rare grazing rays
+    assert np.mean(err < 0.01) > 0.98, np.sort(err.ravel())[-10:]
+    assert np.median(err) < 1e-3
+
+
+def _u_shape() -> Obstacle:
+    verts = (
+        (-1.0, -1.0),
+        (1.0, -1.0),
+        (1.0, 1.0),
+        (0.5, 1.0),
+        (0.5, -0.5),
+        (-0.5, -0.5),
+        (-0.5, 1.0),
+        (-1.0, 1.0),
+    )
+    return Obstacle(kind="polygon", x=2.0, y=1.0, yaw=0.3, height=0.6, vertices=verts)
+
+
+def test_concave_obstacle_is_exact_for_rays_and_contacts() -> None:
+    base = generate("easy", 3)
+    world = dataclasses.replace(base, obstacles=[_u_shape()])
+    spec = world_spec(world)
+    # a small ball resting in the notch of the U (inside the convex hull, outside the shape)
+    c, s = math.cos(0.3), math.sin(0.3)
+    bx, by = 2.0 + c * 0.0 - s * 0.3, 1.0 + s * 0.0 + c * 0.3
+    ball = spec.worldbody.add_body(name="ball", pos=[bx, by, 0.15])
+    ball.add_freejoint()
+    ball.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.15, 0, 0], mass=0.5)
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    for _ in range(300):
+        mujoco.mj_step(model, data)
+    moved = math.dist(data.qpos[:2], (bx, by))
+    assert moved < 0.02, f"ball pushed {moved:.3f} m: collision uses a convex hull"
+    assert len([g for g in range(model.ngeom) if obstacle_index(model.geom(g).name) == 0]) >= 2
+    # a ray from the notch's mouth along the notch axis hits its bottom, not the hull
+    mujoco.mj_forward(model, data)
+    ox, oy = 2.0 - s * 1.5, 1.0 + c * 1.5  # 0.5 m outside the open end
+    body = model.body("ball").id
+    geomid = np.array([-1], dtype=np.int32)
+    d = mujoco.mj_ray(
+        model,
+        data,
+        np.array([ox, oy, RAY_Z]),
+        np.array([math.cos(0.3 - math.pi / 2), math.sin(0.3 - math.pi / 2), 0.0]),
+        None,
+        1,
+        body,
+        geomid,
+    )
+    assert d == pytest.approx(2.0, abs=1e-6)  # mouth (y=1.5) to notch bottom (y=-0.5)
+
+
+def test_names_groups_and_static() -> None:
+    world = generate("hard", 5)
+    model, _ = _model(world)
+    assert model.geom("floor").type == mujoco.mjtGeom.mjGEOM_PLANE
+    seen = set()
+    for g in range(model.ngeom):
+        geom = model.geom(g)
+        if geom.name == "floor":
+            continue
+        assert geom.group == OBSTACLE_GROUP
+        assert geom.bodyid == 0
+        idx = obstacle_index(geom.name)
+        if idx is None:
+            assert geom.name.startswith("arena_wall_")
+        else:
+            seen.add(idx)
+    assert seen == set(range(len(world.obstacles)))
+    assert model.njnt == 0
+
+
+def test_build_is_fast() -> None:
+    world = generate("hard", 2)
+    world_spec(world).compile()
+    t0 = time.perf_counter()
+    n = 10
+    for _ in range(n):
+        world_spec(world).compile()
+    per = (time.perf_counter() - t0) / n
+    assert per < 0.05, f"{per * 1e3:.1f} ms per model"
+
+
+def test_world_xml_compiles_on_its_own(tmp_path) -> None:
+    world = generate("medium", 3)
+    path = write_world_xml(world, tmp_path)
+    model = mujoco.MjModel.from_xml_path(str(path))
+    ref = world_spec(world).compile()
+    assert model.ngeom == ref.ngeom
+    np.testing.assert_allclose(model.geom_pos, ref.geom_pos, atol=1e-5)
+    np.testing.assert_allclose(model.geom_size, ref.geom_size, atol=1e-5)
+    assert any(tmp_path.joinpath("meshes").glob("*.stl"))

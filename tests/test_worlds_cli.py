@@ -1,0 +1,61 @@
+"""``p3at worlds generate | show | check`` and their exit codes."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from p3at_mj.cli import main
+from p3at_mj.worlds import load_suite
+
+
+@pytest.fixture(scope="module")
+def suite(tmp_path_factory):
+    out = tmp_path_factory.mktemp("worlds")
+    args = ["worlds", "generate", "--suite", "s", "--count", "2", "--seed", "40"]
+    assert main([*args, "--difficulty", "medium", "--out", str(out), "--no-preview"]) == 0
+    return out / "s"
+
+
+def test_generate_writes_the_suite(suite) -> None:
+    index = json.loads((suite / "suite.json").read_text())
+    assert [e["seed"] for e in index["worlds"]] == [40, 41]
+    for entry in index["worlds"]:
+        folder = suite / entry["id"]
+        assert (folder / "world.json").is_file() and (folder / "world.xml").is_file()
+    assert [w.seed for w in load_suite(suite)] == [40, 41]
+
+
+def test_show_prints_metrics_and_draws_previews(suite, capsys) -> None:
+    assert main(["worlds", "show", str(suite), "--sort", "tortuosity"]) == 0
+    out = capsys.readouterr().out
+    assert "tortu" in out and "medium-0000040" in out
+    assert all((suite / d / "preview.png").is_file() for d in ("medium-0000040", "medium-0000041"))
+
+
+def test_check_passes_then_fails_on_broken_worlds(suite, tmp_path, capsys) -> None:
+    import shutil
+
+    assert main(["worlds", "check", str(suite)]) == 0
+    broken = tmp_path / "b"
+    shutil.copytree(suite, broken)
+    world_json = broken / "medium-0000041" / "world.json"
+    data = json.loads(world_json.read_text())
+    # move an obstacle onto the goal
+    data["obstacles"][0].update(x=data["goal"][0], y=data["goal"][1])
+    world_json.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    assert main(["worlds", "check", str(broken)]) == 1
+    assert "medium-0000041" in capsys.readouterr().err
+    world_json.write_text(world_json.read_text()[:100])
+    assert main(["worlds", "check", str(broken / "medium-0000041")]) == 1
+    err = capsys.readouterr().err
+    assert "world.json" in err and "line" in err
+
+
+def test_bad_arguments_exit_2(tmp_path) -> None:
+    base = ["worlds", "generate", "--suite", "x", "--out", str(tmp_path)]
+    assert main([*base, "--difficulty", "extreme"]) == 2
+    assert main([*base, "--count", "0"]) == 2
+    assert main(["worlds", "check", str(tmp_path / "nothing")]) == 2
+    assert main(["worlds", "show", str(tmp_path)]) == 2

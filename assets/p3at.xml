@@ -11,11 +11,11 @@
   <default>
     <default class="p3at">
       <default class="wheel">
-        <joint type="hinge" axis="0 1 0" armature="0.02" damping="0.0" frictionloss="0"/>
-        <velocity kv="20" ctrlrange="-10.81 10.81" forcerange="-12 12"/>
+        <joint type="hinge" axis="0 1 0" armature="0.1" damping="0.0" frictionloss="0"/>
+        <velocity kv="50" ctrlrange="-10.81 10.81" forcerange="-6 6"/>
         <default class="wheel_collision">
           <geom type="ellipsoid" size="0.111 0.05 0.111" group="3" condim="3" friction="0.9 0 0"
-            priority="1" solref="0.02 1" solimp="0.9 0.95 0.001" mass="0.5" rgba="0.2 0.2 0.2 0"/>
+            priority="1" solref="0.03 1" solimp="0 0.95 0.006 0.5 2" mass="0.5" rgba="0.2 0.2 0.2 0"/>
         </default>
         <default class="wheel_visual">
           <geom type="cylinder" size="0.111 0.0475" quat="0.7071068 0.7071068 0 0" group="2"
@@ -115,6 +115,6 @@
   </sensor>
 
   <keyframe>
-    <key name="home" qpos="0 0 0.111 1 0 0 0 0 0 0 0"/>
+    <key name="home" qpos="0 0 0.1074 1 0 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

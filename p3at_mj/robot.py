@@ -84,7 +84,7 @@ IMU_GYRO = "imu_gyro"
 HOME_KEY = "home"
 """The keyframe with the robot at rest on the floor at the origin."""
 
-CHI = 1.47
+CHI = 1.50
 """Effective track-width factor: yaw rate = (v_r - v_l) / (CHI * track).
 
 Calibrated in simulation with ``benchmarks/calibrate_drive.py`` (see ``docs/calibration.md``):

@@ -438,9 +438,9 @@ def _resolve_worlds(world: World | Sequence[World] | str | Path | None) -> list[
 
 
 def make_vector_env(
-    num_envs: int, vectorization_mode: str = "async", **kwargs: Any
+    num_envs: int, vectorization_mode: str = "batched", workers: int = 2, **kwargs: Any
 ) -> gym.vector.VectorEnv:
-    """Several ``P3AT-Nav-v0`` envs stepping together, one process each with ``async``.
+    """Several ``P3AT-Nav-v0`` envs stepping together.
 
     Episodes restart in the same step they end (``AutoresetMode.SAME_STEP``): the observation
     returned is the new episode's first, and the last one of the old episode is in
@@ -448,7 +448,10 @@ def make_vector_env(
 
     Args:
         num_envs: Number of envs.
-        vectorization_mode: ``async`` (subprocesses, uses every core) or ``sync``.
+        vectorization_mode: ``batched`` (:class:`p3at_mj.vector.BatchedNavEnv`: the envs split
+            over ``workers`` processes, the fastest), ``async`` (Gymnasium's, one process per env)
+            or ``sync`` (one process).
+        workers: Worker processes of the ``batched`` mode.
         **kwargs: Arguments of :class:`NavEnv` (and ``max_episode_steps``).
 
     Returns:
@@ -456,6 +459,14 @@ def make_vector_env(
     """
     if num_envs < 1:
         raise InputError(f"num_envs must be at least 1, got {num_envs}")
+    if vectorization_mode == "batched":
+        from p3at_mj.vector import BatchedNavEnv
+
+        return BatchedNavEnv(num_envs, workers=workers, **kwargs)
+    if vectorization_mode not in ("sync", "async"):
+        raise InputError(
+            f"vectorization_mode must be batched, async or sync, got {vectorization_mode!r}"
+        )
     return gym.make_vec(
         "P3AT-Nav-v0",
         num_envs=num_envs,

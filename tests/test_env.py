@@ -227,3 +227,25 @@ def test_vector_env_steps_and_resets():
         if (term | trunc).any():
             assert "final_obs" in info
     venv.close()
+
+
+def test_batched_vector_env_matches_single_envs():
+    from p3at_mj.env import make_vector_env
+
+    world = open_world(goal=(3.0, 0.0))
+    venv = make_vector_env(3, vectorization_mode="batched", workers=2, world=world)
+    obs, _ = venv.reset(seed=0)
+    single = NavEnv(world=world)
+    first, _ = single.reset(seed=0)
+    assert np.array_equal(obs[1], first)
+    ended = False
+    for _ in range(60):
+        obs, r, term, trunc, info = venv.step(np.zeros(3, dtype=int))
+        if term.any():
+            ended = True
+            assert info["_final_obs"].all() and info["is_success"].all()
+            assert np.array_equal(obs[0], first)  # restarted in the same step
+            assert info["episode_length"][0] > 0 and info["world_id"][0] == "open"
+            break
+    venv.close()
+    assert ended

@@ -1,0 +1,226 @@
+"""A batched vector env: many ``NavEnv`` copies split over a few worker processes.
+
+Gymnasium's ``AsyncVectorEnv`` runs one env per process and pays a pipe round trip per env and
+step; a ``NavEnv`` step is only a few hundred microseconds, so that overhead eats much of the
+second core. :class:`BatchedNavEnv` runs ``num_envs`` envs in ``workers`` processes, each stepping
+its share in a loop, and exchanges actions and results through shared memory with one short message
+per worker and step.
+
+Episodes restart in the step they end (Gymnasium's ``AutoresetMode.SAME_STEP``): the observation
+returned is the new episode's first and the old episode's last is in ``info["final_obs"]`` (an
+``(num_envs, obs_dim)`` array, valid where ``info["_final_obs"]`` is set), as off-policy learners
+need. ``info`` also carries per-env ``is_success``, ``collision``, ``world_id`` (at episode end),
+``episode_return`` and ``episode_length`` arrays.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import multiprocessing as mp
+from multiprocessing.connection import Connection
+from multiprocessing.shared_memory import SharedMemory
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from numpy.typing import NDArray
+
+from p3at_mj.errors import InputError
+
+
+def _layout(num_envs: int, obs_dim: int) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
+    return {
+        "obs": ((num_envs, obs_dim), np.dtype(np.float32)),
+        "final_obs": ((num_envs, obs_dim), np.dtype(np.float32)),
+        "reward": ((num_envs,), np.dtype(np.float64)),
+        "terminated": ((num_envs,), np.dtype(np.bool_)),
+        "truncated": ((num_envs,), np.dtype(np.bool_)),
+        "done": ((num_envs,), np.dtype(np.bool_)),
+        "success": ((num_envs,), np.dtype(np.bool_)),
+        "collision": ((num_envs,), np.dtype(np.bool_)),
+        "actions": ((num_envs,), np.dtype(np.int64)),
+        "ep_return": ((num_envs,), np.dtype(np.float64)),
+        "ep_length": ((num_envs,), np.dtype(np.int64)),
+    }
+
+
+class _Shared:
+    """Named numpy views over one shared memory block."""
+
+    def __init__(self, num_envs: int, obs_dim: int, name: str | None = None) -> None:
+        layout = _layout(num_envs, obs_dim)
+        sizes = {k: int(np.prod(shape)) * dt.itemsize for k, (shape, dt) in layout.items()}
+        total = sum(sizes.values())
+        self.shm = SharedMemory(name=name, create=name is None, size=total)
+        self.arrays: dict[str, NDArray[Any]] = {}
+        offset = 0
+        for key, (shape, dt) in layout.items():
+            self.arrays[key] = np.ndarray(shape, dtype=dt, buffer=self.shm.buf, offset=offset)
+            offset += sizes[key]
+
+    def close(self, unlink: bool = False) -> None:
+        self.arrays.clear()
+        self.shm.close()
+        if unlink:
+            self.shm.unlink()
+
+
+def _worker(
+    conn: Connection,
+    shm_name: str,
+    num_envs: int,
+    obs_dim: int,
+    indices: list[int],
+    env_kwargs: dict[str, Any],
+) -> None:
+    """Own the envs ``indices`` and step them on request."""
+    gym.logger.min_level = 40
+    shared = _Shared(num_envs, obs_dim, name=shm_name)
+    a = shared.arrays
+    envs = [gym.make("P3AT-Nav-v0", **env_kwargs) for _ in indices]
+    world_ids: dict[int, str] = {}
+    try:
+        while True:
+            cmd, payload = conn.recv()
+            if cmd == "reset":
+                seeds = payload
+                for env, i in zip(envs, indices, strict=True):
+                    obs, _ = env.reset(seed=seeds[i] if seeds is not None else None)
+                    a["obs"][i] = obs
+                    a["ep_return"][i] = 0.0
+                    a["ep_length"][i] = 0
+                conn.send(None)
+            elif cmd == "step":
+                world_ids.clear()
+                for env, i in zip(envs, indices, strict=True):
+                    obs, reward, term, trunc, info = env.step(a["actions"][i])
+                    a["reward"][i] = reward
+                    a["terminated"][i] = term
+                    a["truncated"][i] = trunc
+                    a["success"][i] = info["is_success"]
+                    a["collision"][i] = info["collision"]
+                    a["ep_return"][i] += reward
+                    a["ep_length"][i] += 1
+                    done = term or trunc
+                    a["done"][i] = done
+                    if done:
+                        a["final_obs"][i] = obs
+                        world_ids[i] = info["world_id"]
+                        obs, _ = env.reset()
+                    a["obs"][i] = obs
+                conn.send(dict(world_ids))
+            elif cmd == "close":
+                break
+    finally:
+        for env in envs:
+            env.close()
+        shared.close()
+        conn.close()
+
+
+class BatchedNavEnv(gym.vector.VectorEnv):
+    """``num_envs`` copies of ``P3AT-Nav-v0`` stepped by ``workers`` processes.
+
+    Args:
+        num_envs: Number of envs.
+        workers: Number of worker processes (at most ``num_envs``); one per core is right.
+        **env_kwargs: Arguments of :class:`~p3at_mj.env.NavEnv` (and ``max_episode_steps``).
+    """
+
+    def __init__(self, num_envs: int, workers: int = 2, **env_kwargs: Any) -> None:
+        if num_envs < 1 or workers < 1:
+            raise InputError(f"num_envs and workers must be >= 1, got {num_envs}, {workers}")
+        workers = min(workers, num_envs)
+        probe = gym.make("P3AT-Nav-v0", **env_kwargs)
+        self.single_observation_space = probe.observation_space
+        self.single_action_space = probe.action_space
+        probe.close()
+        self.num_envs = num_envs
+        self.observation_space = gym.vector.utils.batch_space(
+            self.single_observation_space, num_envs
+        )
+        self.action_space = gym.vector.utils.batch_space(self.single_action_space, num_envs)
+        self.metadata = {"autoreset_mode": gym.vector.AutoresetMode.SAME_STEP}
+        assert isinstance(self.single_observation_space, spaces.Box)
+        obs_dim = int(self.single_observation_space.shape[0])
+        self._shared = _Shared(num_envs, obs_dim)
+        ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
+        splits = np.array_split(np.arange(num_envs), workers)
+        self._conns: list[Connection] = []
+        self._procs: list[mp.process.BaseProcess] = []
+        for part in splits:
+            parent, child = ctx.Pipe()
+            proc = ctx.Process(
+                target=_worker,
+                args=(child, self._shared.shm.name, num_envs, obs_dim, part.tolist(), env_kwargs),
+                daemon=True,
+            )
+            proc.start()
+            child.close()
+            self._conns.append(parent)
+            self._procs.append(proc)
+        self._closed_flag = False
+
+    def reset(
+        self, *, seed: int | list[int] | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[NDArray[np.float32], dict[str, Any]]:
+        """Reset every env; ``seed`` (an int) seeds env ``i`` with ``seed + i``."""
+        if isinstance(seed, int):
+            seeds: list[int] | None = [seed + i for i in range(self.num_envs)]
+        else:
+            seeds = seed
+        for conn in self._conns:
+            conn.send(("reset", seeds))
+        for conn in self._conns:
+            conn.recv()
+        return self._shared.arrays["obs"].copy(), {}
+
+    def step(
+        self, actions: NDArray[np.integer]
+    ) -> tuple[
+        NDArray[np.float32], NDArray[np.float64], NDArray[np.bool_], NDArray[np.bool_], dict
+    ]:
+        """Step every env once; finished episodes restart in the same step."""
+        a = self._shared.arrays
+        a["actions"][:] = np.asarray(actions, dtype=np.int64)
+        for conn in self._conns:
+            conn.send(("step", None))
+        world_ids: dict[int, str] = {}
+        for conn in self._conns:
+            world_ids.update(conn.recv())
+        done = a["done"].copy()
+        info: dict[str, Any] = {
+            "final_obs": a["final_obs"].copy(),
+            "_final_obs": done,
+            "is_success": a["success"].copy(),
+            "collision": a["collision"].copy(),
+            "episode_return": a["ep_return"].copy(),
+            "episode_length": a["ep_length"].copy(),
+            "world_id": world_ids,
+        }
+        a["ep_return"][done] = 0.0
+        a["ep_length"][done] = 0
+        return (
+            a["obs"].copy(),
+            a["reward"].copy(),
+            a["terminated"].copy(),
+            a["truncated"].copy(),
+            info,
+        )
+
+    def close_extras(self, **kwargs: Any) -> None:
+        """Stop the workers and free the shared memory."""
+        if self._closed_flag:
+            return
+        self._closed_flag = True
+        for conn in self._conns:
+            with contextlib.suppress(BrokenPipeError, OSError):
+                conn.send(("close", None))
+        for proc in self._procs:
+            proc.join(timeout=5)
+            if proc.is_alive():
+                proc.terminate()
+        for conn in self._conns:
+            conn.close()
+        self._shared.close(unlink=True)

@@ -56,6 +56,9 @@ class TrainConfig:
     """Training world or suite directory; empty for a fresh random world every episode."""
     difficulty: str = "medium"
     """Difficulty of the random training worlds (easy, medium, hard)."""
+    world_pool: int = 1000
+    """Distinct training worlds, generated lazily and drawn per episode (0: a fresh world
+    every episode; generating one costs ~40 ms, about 100 steps)."""
     control_period: float = 0.1
     """Seconds between two decisions of the agent."""
     speed: float = 0.8
@@ -117,7 +120,8 @@ class TrainConfig:
     val_worlds: int = 20
     """Number of fixed validation worlds."""
     val_seed: int = 500_000
-    """Seed of the first validation world (test suites use seeds >= 1_000_000)."""
+    """Seed of the first validation world: in [500000, 1000000), above the training pool's
+    seeds and below the test suites' (>= 1000000)."""
     checkpoint_every: int = 50_000
     """Environment steps between checkpoints (written at the next episode end)."""
     record_every: int = 0
@@ -151,7 +155,8 @@ class TrainConfig:
             (self.max_grad_norm >= 0, "max_grad_norm must be >= 0"),
             (self.val_every >= 0, "val_every must be >= 0"),
             (self.val_worlds >= 0, "val_worlds must be >= 0"),
-            (0 <= self.val_seed < 1_000_000, "val_seed must lie in [0, 1000000)"),
+            (self.world_pool >= 0, "world_pool must be >= 0"),
+            (500_000 <= self.val_seed < 1_000_000, "val_seed must lie in [500000, 1000000)"),
             (self.checkpoint_every >= 0, "checkpoint_every must be >= 0"),
             (self.record_every >= 0, "record_every must be >= 0"),
             (self.difficulty in ("easy", "medium", "hard"), "difficulty must be easy|medium|hard"),

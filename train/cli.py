@@ -1,0 +1,143 @@
+"""The ``p3at train`` and ``p3at eval`` subcommands.
+
+Every :class:`~train.config.TrainConfig` field is a ``--flag`` of ``p3at train`` (its help is the
+field's docstring); flags override the chosen preset. torch and the env are imported inside the
+handlers only, so ``p3at --help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import logging
+import typing
+from typing import Any
+
+from p3at_mj.errors import InputError
+from train.config import (
+    DEFAULT_PRESET,
+    PRESETS,
+    TrainConfig,
+    field_help,
+    get_preset,
+    parse_value,
+)
+
+log = logging.getLogger(__name__)
+
+INTERRUPTED_EXIT = 130
+"""Exit status of a run stopped by Ctrl-C / SIGTERM after writing its checkpoint."""
+
+
+def register(subparsers: Any, name: str, help_text: str) -> None:
+    """Add the ``train`` or ``eval`` parser.
+
+    Args:
+        subparsers: The ``p3at`` subparsers action.
+        name: ``train`` or ``eval``.
+        help_text: One-line help.
+    """
+    if name == "train":
+        _register_train(subparsers, name, help_text)
+    elif name == "eval":
+        _register_eval(subparsers, name, help_text)
+    else:  # pragma: no cover - a wiring mistake in SUBCOMMANDS
+        raise ValueError(f"train.cli cannot register {name!r}")
+
+
+def _register_train(subparsers: Any, name: str, help_text: str) -> None:
+    p = subparsers.add_parser(
+        name,
+        help=help_text,
+        description=(
+            "Train a DQN headless. Presets: "
+            + ", ".join(PRESETS)
+            + f" (default {DEFAULT_PRESET}). Any field below overrides the preset. Ctrl-C stops "
+            f"at the end of the current episode, writes last.pt and exits {INTERRUPTED_EXIT}; "
+            "--resume continues it exactly."
+        ),
+    )
+    p.add_argument(
+        "--preset", default=DEFAULT_PRESET, help=f"configuration preset (default {DEFAULT_PRESET})"
+    )
+    p.add_argument("--out", default=None, help="run directory (default logs/<preset>-s<seed>)")
+    p.add_argument("--resume", action="store_true", help="continue the run in --out")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    group = p.add_argument_group("configuration (defaults of the improved preset)")
+    docs = field_help()
+    default = TrainConfig()
+    hints = typing.get_type_hints(TrainConfig)
+    for f in dataclasses.fields(TrainConfig):
+        value = getattr(default, f.name)
+        shown = ",".join(map(str, value)) if isinstance(value, tuple) else value
+        metavar = "BOOL" if hints[f.name] is bool else f.name.upper()
+        group.add_argument(
+            f"--{f.name.replace('_', '-')}",
+            dest=f"cfg_{f.name}",
+            default=None,
+            metavar=metavar,
+            help=f"{docs.get(f.name, '')} [improved: {shown}]",
+        )
+    p.set_defaults(func=_train_handler)
+
+
+def config_from_args(args: argparse.Namespace) -> tuple[TrainConfig, dict[str, Any]]:
+    """The configuration the parsed ``p3at train`` arguments ask for.
+
+    Returns:
+        The configuration and the overrides given on the command line.
+
+    Raises:
+        InputError: Unknown preset or a bad value.
+    """
+    base = get_preset(args.preset)
+    overrides = {
+        f.name: parse_value(f.name, getattr(args, f"cfg_{f.name}"))
+        for f in dataclasses.fields(TrainConfig)
+        if getattr(args, f"cfg_{f.name}", None) is not None
+    }
+    return base.replace(**overrides), overrides
+
+
+def _train_handler(args: argparse.Namespace) -> int:
+    cfg, overrides = config_from_args(args)
+    if args.resume:
+        if args.out is None:
+            raise InputError("--resume needs --out RUN")
+        changed = sorted(set(overrides) - {"total_steps"})
+        if changed:
+            raise InputError(
+                "--resume uses the run's saved configuration; only --total-steps may change "
+                f"(got {', '.join('--' + c.replace('_', '-') for c in changed)})"
+            )
+    out = args.out or f"logs/{args.preset}-s{cfg.seed}"
+    from train.loop import train
+
+    summary = train(cfg, out, resume=args.resume, progress=not args.no_progress)
+    return INTERRUPTED_EXIT if summary["interrupted"] else 0
+
+
+def _register_eval(subparsers: Any, name: str, help_text: str) -> None:
+    p = subparsers.add_parser(
+        name,
+        help=help_text,
+        description=(
+            "Evaluate a run (its best.pt), a checkpoint file or the APF planner ('apf') greedily "
+            "on a world suite and write metrics.json (rates, path length, turning points, SPL, "
+            "time to goal; per world and aggregated with 95%% bootstrap intervals)."
+        ),
+    )
+    p.add_argument("target", metavar="RUN_OR_CHECKPOINT", help="run directory, .pt file or apf")
+    p.add_argument("--suite", required=True, help="suite directory or shipped suite name")
+    p.add_argument("--episodes", type=int, default=None, help="episodes (default: one per world)")
+    p.add_argument("--mcap", default=None, help="record every episode to this MCAP file")
+    p.add_argument("--out", default=None, help="metrics file (default: next to the checkpoint)")
+    p.add_argument("--seed", type=int, default=0, help="reset and bootstrap seed")
+    p.set_defaults(func=_eval_handler)
+
+
+def _eval_handler(args: argparse.Namespace) -> int:
+    from train.evaluate import run_eval
+
+    run_eval(args.target, args.suite, args.episodes, args.mcap, args.out, args.seed)
+    return 0

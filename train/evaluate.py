@@ -1,0 +1,434 @@
+"""Greedy evaluation of a trained policy (or the APF baseline) on a world suite.
+
+``p3at eval RUN_OR_CHECKPOINT --suite DIR --episodes K`` loads a run's ``best.pt`` (or the given
+checkpoint), drives ``K`` episodes round-robin over the suite's worlds with the greedy policy and
+writes ``metrics.json``: success, collision and timeout rates, path length, turning points, SPL
+against each world's A* reference length and time to goal, per world and aggregated with 95%
+bootstrap confidence intervals. ``p3at eval apf --suite DIR`` runs the APF planner through the same
+code. The training loop's validation uses :func:`run_episode` too.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from numpy.typing import NDArray
+
+from p3at_mj import paths
+from p3at_mj.errors import FileFormatError, InputError
+from train.config import TrainConfig
+
+log = logging.getLogger(__name__)
+
+Policy = Callable[[NDArray[np.float32], gym.Env], int]
+"""A policy: ``(observation, env) -> action``; the env gives access to the robot's state."""
+
+OUTCOMES: tuple[str, ...] = ("success", "collision", "timeout")
+"""How an episode can end."""
+
+
+def env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
+    """The :class:`~p3at_mj.env.NavEnv` arguments a configuration implies (world aside)."""
+    return {
+        "difficulty": cfg.difficulty,
+        "control_period": cfg.control_period,
+        "speed": cfg.speed,
+        "observe_distance": cfg.goal_distance_obs,
+    }
+
+
+def make_env(cfg: TrainConfig, world: Any = None, shaping: bool = False) -> gym.Env:
+    """Build the env of a configuration: ``NavEnv`` in a ``TimeLimit``, optionally APF-shaped.
+
+    The env checker and order-enforcing wrappers of ``gymnasium.make`` are left out (they cost a
+    few microseconds a step and the loop calls the env correctly).
+
+    Args:
+        cfg: The configuration (control period, speed, observation, episode length).
+        world: ``NavEnv``'s ``world`` argument (None for procedural worlds).
+        shaping: Wrap in :class:`p3at_mj.apf.ApfShaping` with ``r_ate = cfg.apf_rate_start``.
+
+    Returns:
+        The env.
+    """
+    from gymnasium.wrappers import TimeLimit
+
+    from p3at_mj.env import NavEnv
+
+    kwargs = env_kwargs(cfg)
+    if world is not None and not isinstance(world, list):
+        kwargs["suite_order"] = "sample"  # the world then follows from the reset seed alone
+    env: gym.Env = TimeLimit(NavEnv(world=world, **kwargs), max_episode_steps=cfg.max_episode_steps)
+    if shaping:
+        from p3at_mj.apf import ApfShaping
+
+        env = ApfShaping(env, r_ate=cfg.apf_rate_start, mode=cfg.apf_mode)
+    return env
+
+
+@dataclass
+class Episode:
+    """What one episode produced.
+
+    Attributes:
+        world_id: The world it ran in.
+        outcome: ``success``, ``collision`` or ``timeout``.
+        steps: Decisions taken.
+        reward: Sum of the eq. 5 rewards (unshaped, unscaled).
+        path_length: Length of the driven path (m).
+        reference_length: Length of the world's A* reference path (m).
+        turning_points: Turning points of the driven path (:func:`p3at_mj.paths.turning_points`).
+        spl: Success weighted by path length.
+        time_to_goal: Simulated seconds to the goal; None unless successful.
+    """
+
+    world_id: str
+    outcome: str
+    steps: int
+    reward: float
+    path_length: float
+    reference_length: float
+    turning_points: int
+    spl: float
+    time_to_goal: float | None
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready form."""
+        return dict(self.__dict__)
+
+
+def run_episode(
+    env: gym.Env,
+    policy: Policy,
+    seed: int,
+    world: Any = None,
+    recorder: Any = None,
+    episode: int = 0,
+    stop: Callable[[], bool] | None = None,
+) -> Episode | None:
+    """Drive one episode with ``policy``.
+
+    Args:
+        env: An env from :func:`make_env`.
+        policy: The policy.
+        seed: Reset seed.
+        world: A :class:`~p3at_mj.worlds.World` to drive in (``reset`` option), or None.
+        recorder: A :class:`p3at_mj.recorder.Recorder` to log the episode to, or None.
+        episode: Episode number for the recorder.
+        stop: Polled every step; when it returns True the episode is abandoned.
+
+    Returns:
+        The episode's results, or None when ``stop`` ended it early.
+    """
+    nav = env.unwrapped
+    obs, _ = env.reset(seed=seed, options={"world": world} if world is not None else None)
+    if recorder is not None:
+        recorder.begin_episode(nav.world, episode)
+    total, steps, info = 0.0, 0, {}
+    while True:
+        action = policy(obs, env)
+        obs, reward, terminated, truncated, info = env.step(action)
+        steps += 1
+        total += float(info["apf"]["env_reward"]) if "apf" in info else float(reward)
+        if recorder is not None:
+            recorder.log_step(nav.pose, nav.ranges, {**info, "action": action, "reward": reward})
+        if terminated or truncated:
+            break
+        if stop is not None and stop():
+            return None
+    success = bool(info.get("is_success", False))
+    outcome = "success" if success else "collision" if info.get("collision") else "timeout"
+    length = float(nav.path_length)
+    reference = float(nav.world.reference_length)
+    if recorder is not None:
+        recorder.end_episode(outcome, steps, total)
+    return Episode(
+        world_id=str(nav.world.id),
+        outcome=outcome,
+        steps=steps,
+        reward=total,
+        path_length=length,
+        reference_length=reference,
+        turning_points=int(paths.turning_points(nav.path)),
+        spl=paths.spl(success, length, reference),
+        time_to_goal=steps * float(nav.dt) if success else None,
+    )
+
+
+def evaluate(
+    env: gym.Env,
+    policy: Policy,
+    worlds: Sequence[Any],
+    episodes: int,
+    seed: int = 0,
+    recorder: Any = None,
+    stop: Callable[[], bool] | None = None,
+) -> list[Episode] | None:
+    """Run ``episodes`` episodes round-robin over ``worlds``.
+
+    Args:
+        env: An env from :func:`make_env`.
+        policy: The policy.
+        worlds: The worlds, in order.
+        episodes: Number of episodes.
+        seed: Reset seed of the first episode (episode ``i`` uses ``seed + i``).
+        recorder: Optional recorder of every episode.
+        stop: Polled every step; when it returns True the evaluation is abandoned.
+
+    Returns:
+        One :class:`Episode` per episode, or None when stopped.
+    """
+    results = []
+    for i in range(episodes):
+        ep = run_episode(env, policy, seed + i, worlds[i % len(worlds)], recorder, i, stop)
+        if ep is None:
+            return None
+        results.append(ep)
+    return results
+
+
+def bootstrap_ci(
+    values: Sequence[float], rng: np.random.Generator, samples: int = 2000
+) -> tuple[float, float]:
+    """95% percentile bootstrap confidence interval of the mean.
+
+    Args:
+        values: The observations.
+        rng: Source of the resampling.
+        samples: Bootstrap resamples.
+
+    Returns:
+        ``(low, high)``; both equal the mean for fewer than two values.
+    """
+    x = np.asarray(values, dtype=np.float64)
+    if len(x) < 2:
+        m = float(x.mean()) if len(x) else float("nan")
+        return m, m
+    means = x[rng.integers(0, len(x), size=(samples, len(x)))].mean(axis=1)
+    lo, hi = np.percentile(means, [2.5, 97.5])
+    return float(lo), float(hi)
+
+
+def _stat(values: Sequence[float], rng: np.random.Generator | None) -> dict[str, Any]:
+    out: dict[str, Any] = {
+        "mean": float(np.mean(values)) if len(values) else None,
+        "n": len(values),
+    }
+    if rng is not None and len(values):
+        out["ci95"] = list(bootstrap_ci(values, rng))
+    return out
+
+
+def summarize(results: Sequence[Episode], seed: int = 0) -> dict[str, Any]:
+    """Aggregate episodes into rates and means, per world and overall.
+
+    Rates (success, collision, timeout) and SPL are over all episodes; path length, turning points
+    and time to goal over successful episodes only (a crash's path is not a plan).
+
+    Args:
+        results: The episodes.
+        seed: Seed of the bootstrap.
+
+    Returns:
+        ``{"aggregate": {...}, "per_world": {world_id: {...}}}``; aggregate statistics carry
+        ``ci95``.
+    """
+    rng = np.random.default_rng(seed)
+
+    def block(eps: Sequence[Episode], boot: np.random.Generator | None) -> dict[str, Any]:
+        ok = [e for e in eps if e.outcome == "success"]
+        out = {f"{o}_rate": _stat([float(e.outcome == o) for e in eps], boot) for o in OUTCOMES}
+        out["spl"] = _stat([e.spl for e in eps], boot)
+        out["reward"] = _stat([e.reward for e in eps], boot)
+        out["path_length"] = _stat([e.path_length for e in ok], boot)
+        out["turning_points"] = _stat([float(e.turning_points) for e in ok], boot)
+        out["time_to_goal"] = _stat([float(e.time_to_goal or 0.0) for e in ok], boot)
+        out["episodes"] = len(eps)
+        return out
+
+    per_world: dict[str, list[Episode]] = {}
+    for e in results:
+        per_world.setdefault(e.world_id, []).append(e)
+    return {
+        "aggregate": block(results, rng),
+        "per_world": {wid: block(eps, None) for wid, eps in per_world.items()},
+    }
+
+
+def q_policy(checkpoint: dict[str, Any]) -> tuple[TrainConfig, Policy]:
+    """The greedy policy of a checkpoint (``best.pt`` or ``last.pt``).
+
+    Args:
+        checkpoint: The loaded checkpoint.
+
+    Returns:
+        The run's configuration and its greedy policy.
+    """
+    import torch
+
+    from train.dqn import NumpyPolicy, QNetwork
+
+    cfg = TrainConfig.from_dict(checkpoint["config"])
+    net = QNetwork(checkpoint["obs_dim"], checkpoint["n_actions"], cfg.hidden, cfg.dueling)
+    state = checkpoint["agent"]["q"] if "agent" in checkpoint else checkpoint["q"]
+    with torch.no_grad():
+        net.load_state_dict(state)
+    numpy_policy = NumpyPolicy(net)
+
+    def policy(obs: NDArray[np.float32], env: gym.Env) -> int:
+        return int(np.argmax(numpy_policy.q_values(obs)))
+
+    return cfg, policy
+
+
+def load_checkpoint(path: Path) -> dict[str, Any]:
+    """Load a checkpoint written by the training loop.
+
+    Args:
+        path: A ``.pt`` file.
+
+    Returns:
+        The checkpoint dictionary.
+
+    Raises:
+        FileFormatError: When the file is missing, unreadable or not a checkpoint.
+    """
+    import torch
+
+    if not path.is_file():
+        raise FileFormatError(path, "checkpoint", str(path), "no such checkpoint file")
+    try:
+        ckpt = torch.load(path, map_location="cpu", weights_only=False)
+    except Exception as exc:  # a truncated or foreign file: report it, never a traceback
+        raise FileFormatError(path, "checkpoint", path.name, f"cannot be read ({exc})") from None
+    if not isinstance(ckpt, dict) or "config" not in ckpt or "obs_dim" not in ckpt:
+        raise FileFormatError(path, "checkpoint", path.name, "not a p3at training checkpoint")
+    return ckpt
+
+
+def resolve_checkpoint(target: str) -> Path:
+    """The checkpoint file a ``p3at eval`` target names: a run directory's ``best.pt`` or a file.
+
+    Raises:
+        InputError: When neither a run directory with a checkpoint nor a file exists there.
+    """
+    path = Path(target)
+    if path.is_dir():
+        for name in ("best.pt", "last.pt"):
+            if (path / name).is_file():
+                return path / name
+        raise InputError(f"run directory {target!r} holds no best.pt or last.pt")
+    if path.is_file():
+        return path
+    raise InputError(f"no run directory or checkpoint at {target!r}")
+
+
+def load_suite_worlds(suite: str) -> list[Any]:
+    """The worlds of a suite directory (or a shipped suite name, or one world).
+
+    Raises:
+        InputError: When the suite does not exist.
+    """
+    from p3at_mj import WORLDS_DIR
+    from p3at_mj.env import _resolve_worlds
+
+    if not Path(suite).exists() and not (WORLDS_DIR / suite).exists():
+        raise InputError(f"no suite at {suite!r}")
+    return list(_resolve_worlds(suite))
+
+
+def run_eval(
+    target: str,
+    suite: str,
+    episodes: int | None = None,
+    mcap: str | None = None,
+    out: str | None = None,
+    seed: int = 0,
+) -> dict[str, Any]:
+    """``p3at eval``: evaluate a run, a checkpoint or ``apf`` on a suite and write metrics.json.
+
+    Args:
+        target: A run directory (its ``best.pt``), a checkpoint file, or ``apf``.
+        suite: The suite directory or shipped suite name.
+        episodes: Number of episodes (default: one per world).
+        mcap: Write every episode to this MCAP file.
+        out: Where to write the metrics (default: ``metrics.json`` next to the checkpoint,
+            ``logs/apf-<suite>/metrics.json`` for ``apf``).
+        seed: Reset seed of the first episode and of the bootstrap.
+
+    Returns:
+        The metrics written.
+    """
+    if episodes is not None and episodes < 1:
+        raise InputError(f"--episodes must be at least 1, got {episodes}")
+    worlds = load_suite_worlds(suite)
+    if target == "apf":
+        from p3at_mj.apf import ApfPlanner
+
+        cfg = TrainConfig()
+        env = make_env(cfg, worlds)
+        planner = ApfPlanner(env.unwrapped.ray_angles)
+
+        def policy(obs: NDArray[np.float32], e: gym.Env) -> int:
+            return planner.act(e)
+
+        source = "apf"
+        default_out = Path("logs") / f"apf-{Path(suite).name}" / "metrics.json"
+    else:
+        ckpt_path = resolve_checkpoint(target)
+        cfg, policy = q_policy(load_checkpoint(ckpt_path))
+        env = make_env(cfg, worlds)
+        source = str(ckpt_path)
+        default_out = ckpt_path.parent / "metrics.json"
+    n = episodes or len(worlds)
+    recorder = _open_recorder(Path(mcap), env, {"policy": source, "suite": suite}) if mcap else None
+    try:
+        results = evaluate(env, policy, worlds, n, seed, recorder)
+    finally:
+        if recorder is not None:
+            recorder.close()
+        env.close()
+    assert results is not None
+    metrics = {
+        "policy": source,
+        "suite": suite,
+        "episodes": n,
+        "seed": seed,
+        "config": cfg.to_dict(),
+        **summarize(results, seed),
+        "episode_results": [e.to_dict() for e in results],
+    }
+    path = Path(out) if out else default_out
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(metrics, indent=2) + "\n")
+    agg = metrics["aggregate"]
+    log.info(
+        "%s on %s: success %.1f%% [%.1f, %.1f], collision %.1f%%, timeout %.1f%%, SPL %.3f -> %s",
+        source,
+        suite,
+        100 * agg["success_rate"]["mean"],
+        100 * agg["success_rate"]["ci95"][0],
+        100 * agg["success_rate"]["ci95"][1],
+        100 * agg["collision_rate"]["mean"],
+        100 * agg["timeout_rate"]["mean"],
+        agg["spl"]["mean"],
+        path,
+    )
+    return metrics
+
+
+def _open_recorder(path: Path, env: gym.Env, metadata: dict[str, Any]) -> Any:
+    """A :class:`p3at_mj.recorder.Recorder` for ``env``'s robot."""
+    from p3at_mj.recorder import Recorder
+
+    nav = env.unwrapped
+    path.parent.mkdir(parents=True, exist_ok=True)
+    meta = {k: str(v) for k, v in metadata.items()}
+    return Recorder(path, metadata=meta, ray_angles=list(nav.ray_angles), dt=float(nav.dt))

@@ -1,0 +1,614 @@
+"""The training loop: one DQN, headless, read top to bottom.
+
+``p3at train [--preset P] [--total-steps N] [--seed S] [--out logs/RUN] [--resume]`` runs
+:func:`train`. Per environment step: pick an epsilon-greedy action, step the env (eq. 5 reward,
+APF-shaped by eq. 6 for the improved DQN, its weight ``r_ate`` set from a linear schedule), store
+the transition, take a gradient step every ``train_frequency`` steps and copy the target network
+every ``target_update_every`` steps. At episode ends: log the episode, validate greedily on fixed
+validation worlds every ``val_every`` steps (keeping ``best.pt``), and checkpoint every
+``checkpoint_every`` steps (``last.pt``).
+
+Determinism and resume. Every episode starts with ``env.reset(seed=...)`` from a seed derived from
+``(seed, episode)``, so the env carries no state from one episode to the next; the loop's own
+randomness lives in the agent's numpy generator. Checkpoints are written only at episode ends and
+hold the networks, optimizer, replay buffer, generator states and counters, so ``--resume`` goes on
+exactly as the uninterrupted run would have: same curves, bit for bit (tested).
+
+Ctrl-C (SIGINT). The first one lets the current episode finish (at most ``max_episode_steps``
+decisions, under a second), writes ``last.pt``, closes the logs and exits with status 130; a second
+one aborts at once, leaving the previous checkpoint. SIGTERM is treated like the first SIGINT.
+
+Outputs in the run directory: ``config.json``, ``last.pt``, ``best.pt``, ``curves.csv`` (one row
+per episode), ``validation.csv`` (one row per validation), ``train.mcap`` (``/train`` scalars every
+episode, every ``record_every``-th episode in full; ``train.<k>.mcap`` for the ``k``-th resumed
+session), ``summary.json`` and ``train.log``.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import logging
+import os
+import platform
+import signal
+import subprocess
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from importlib import metadata as importlib_metadata
+from pathlib import Path
+from types import FrameType
+from typing import Any
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from p3at_mj.errors import FileFormatError, InputError
+from train.config import TrainConfig
+from train.dqn import DQN
+from train.evaluate import OUTCOMES, Episode, evaluate, load_checkpoint, make_env
+
+log = logging.getLogger(__name__)
+
+CHECKPOINT_VERSION = 1
+"""Format version of ``last.pt`` / ``best.pt``."""
+
+POOL_SEED_LIMIT = 500_000
+"""Training-pool worlds use seeds below this; validation worlds from it up to 1_000_000."""
+
+EPISODE_FIELDS: tuple[str, ...] = (
+    "episode",
+    "step",
+    "outcome",
+    "length",
+    "reward",
+    "shaped_reward",
+    "epsilon",
+    "r_ate",
+    "loss",
+    "success_rate_100",
+    "world_id",
+    "wall_s",
+)
+"""Columns of ``curves.csv``; all but ``wall_s`` are deterministic."""
+
+VALIDATION_FIELDS: tuple[str, ...] = (
+    "step",
+    "episode",
+    "success_rate",
+    "collision_rate",
+    "timeout_rate",
+    "spl",
+    "reward",
+    "best",
+    "wall_s",
+)
+"""Columns of ``validation.csv``; all but ``wall_s`` are deterministic."""
+
+
+def linear(start: float, end: float, duration: float, step: int) -> float:
+    """Linear schedule: ``start`` at step 0, ``end`` from step ``duration`` on."""
+    if duration <= 0:
+        return end
+    return start + min(step / duration, 1.0) * (end - start)
+
+
+def episode_seed(seed: int, episode: int) -> int:
+    """The reset seed of a training episode, a pure function of the run seed and its index."""
+    return int(np.random.SeedSequence([seed, episode]).generate_state(1)[0])
+
+
+class WorldPool:
+    """A fixed set of training worlds, generated lazily (world generation costs ~40 ms).
+
+    World ``i`` has seed ``(seed * 100_003 + i) % POOL_SEED_LIMIT``: always a training seed,
+    never a validation or test one.
+
+    Args:
+        size: Number of distinct worlds.
+        difficulty: Generator preset.
+        seed: The run seed.
+    """
+
+    def __init__(self, size: int, difficulty: str, seed: int) -> None:
+        self.size = size
+        self.difficulty = difficulty
+        self.base = seed * 100_003
+        self._worlds: dict[int, Any] = {}
+
+    def world(self, index: int) -> Any:
+        """World ``index`` of the pool (generated on first use)."""
+        if index not in self._worlds:
+            from p3at_mj.worlds import generate
+
+            self._worlds[index] = generate(self.difficulty, (self.base + index) % POOL_SEED_LIMIT)
+        return self._worlds[index]
+
+
+def validation_worlds(cfg: TrainConfig) -> list[Any]:
+    """The fixed validation worlds: seeds ``val_seed .. val_seed + val_worlds - 1``."""
+    from p3at_mj.worlds import generate
+
+    return [generate(cfg.difficulty, cfg.val_seed + i) for i in range(cfg.val_worlds)]
+
+
+@dataclass
+class Counters:
+    """The loop's position, saved in every checkpoint.
+
+    Attributes:
+        step: Environment steps taken.
+        episode: Episodes finished.
+        next_val: Step at or after which the next validation runs.
+        next_checkpoint: Step at or after which the next checkpoint is written.
+        best_score: Best validation score so far (success rate, then mean reward).
+        best_step: Step of the best validation.
+        last_val_step: Step of the most recent validation.
+        last_loss: Most recent TD loss.
+        wall_s: Wall-clock seconds of training in all sessions so far.
+        sessions: Number of sessions (1 + number of resumes).
+        recent: Outcomes of the last 100 episodes (1 = success).
+    """
+
+    step: int = 0
+    episode: int = 0
+    next_val: int = 0
+    next_checkpoint: int = 0
+    best_score: tuple[float, float] = (-1.0, -float("inf"))
+    best_step: int = -1
+    last_val_step: int = -1
+    last_loss: float = float("nan")
+    wall_s: float = 0.0
+    sessions: int = 1
+    recent: list[int] = field(default_factory=list)
+
+
+class StopFlag:
+    """Set by SIGINT/SIGTERM: finish the episode, checkpoint, exit (a second SIGINT aborts)."""
+
+    def __init__(self) -> None:
+        self.requested = False
+        self._previous: dict[int, Any] = {}
+
+    def __call__(self) -> bool:
+        """Whether a stop was requested."""
+        return self.requested
+
+    def _handle(self, signum: int, frame: FrameType | None) -> None:
+        if self.requested:
+            raise KeyboardInterrupt
+        self.requested = True
+        log.warning("signal %d: stopping at the end of this episode (again to abort)", signum)
+
+    def install(self) -> None:
+        """Install the handlers (main thread only; elsewhere a no-op)."""
+        try:
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._previous[sig] = signal.signal(sig, self._handle)
+        except ValueError:
+            self._previous.clear()
+
+    def restore(self) -> None:
+        """Put the previous handlers back."""
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+        self._previous.clear()
+
+
+def _git_commit() -> str | None:
+    try:
+        out = subprocess.run(
+            ["git", "rev-parse", "HEAD"],
+            capture_output=True,
+            text=True,
+            timeout=5,
+            cwd=Path(__file__).resolve().parent,
+            check=False,
+        )
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True,
+            text=True,
+            timeout=5,
+            cwd=Path(__file__).resolve().parent,
+            check=False,
+        )
+    except (OSError, subprocess.SubprocessError):
+        return None
+    commit = out.stdout.strip() or None
+    return f"{commit}-dirty" if commit and dirty.stdout.strip() else commit
+
+
+def _versions() -> dict[str, str]:
+    out = {"python": platform.python_version()}
+    for pkg in ("p3at-mj", "torch", "numpy", "mujoco", "gymnasium"):
+        try:
+            out[pkg] = importlib_metadata.version(pkg)
+        except importlib_metadata.PackageNotFoundError:
+            out[pkg] = "unknown"
+    return out
+
+
+def _atomic_save(obj: Any, path: Path) -> None:
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    torch.save(obj, tmp)
+    os.replace(tmp, path)
+
+
+def _rewrite_csv(path: Path, fields: tuple[str, ...], keep: Callable[[dict], bool]) -> None:
+    """Drop the rows written after the checkpoint being resumed (they will be written again)."""
+    rows: list[dict[str, str]] = []
+    if path.exists():
+        with path.open(newline="") as f:
+            rows = [r for r in csv.DictReader(f) if keep(r)]
+    with path.open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=fields)
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+class _CsvLog:
+    def __init__(self, path: Path, fields: tuple[str, ...], fresh: bool) -> None:
+        if fresh:
+            with path.open("w", newline="") as f:
+                csv.DictWriter(f, fieldnames=fields).writeheader()
+        self._file = path.open("a", newline="")
+        self._writer = csv.DictWriter(self._file, fieldnames=fields)
+
+    def write(self, row: dict[str, Any]) -> None:
+        self._writer.writerow({k: _fmt(v) for k, v in row.items()})
+
+    def flush(self) -> None:
+        self._file.flush()
+
+    def close(self) -> None:
+        self._file.close()
+
+
+def _fmt(value: Any) -> Any:
+    if isinstance(value, float):
+        return repr(value)  # shortest exact form: curves compare bit for bit
+    return value
+
+
+def _validation_score(results: list[Episode]) -> tuple[float, float]:
+    success = float(np.mean([e.outcome == "success" for e in results]))
+    return success, float(np.mean([e.reward for e in results]))
+
+
+def train(
+    cfg: TrainConfig,
+    out: str | Path,
+    resume: bool = False,
+    stop_after_steps: int | None = None,
+    progress: bool = True,
+) -> dict[str, Any]:
+    """Train one DQN run.
+
+    Args:
+        cfg: The configuration (with ``resume``, the one saved in ``last.pt`` is used instead,
+            except ``total_steps``).
+        out: The run directory.
+        resume: Continue from ``out/last.pt``.
+        stop_after_steps: Stop like a Ctrl-C at the first episode end after this many steps of
+            this session (tests and time slicing).
+        progress: Show the tqdm progress bar.
+
+    Returns:
+        The summary also written to ``summary.json``; ``interrupted`` says whether the run
+        stopped before ``total_steps``.
+    """
+    out = Path(out)
+    ckpt: dict[str, Any] | None = None
+    if resume:
+        last = out / "last.pt"
+        if not last.is_file():
+            raise InputError(f"--resume: no checkpoint {last}")
+        ckpt = load_checkpoint(last)
+        if ckpt.get("version") != CHECKPOINT_VERSION or "loop" not in ckpt:
+            raise FileFormatError(last, "version", ckpt.get("version"), "not a resumable run")
+        cfg = TrainConfig.from_dict({**ckpt["config"], "total_steps": cfg.total_steps})
+    elif (out / "last.pt").exists():
+        raise InputError(f"{out} already holds a run; use --resume or another --out")
+    out.mkdir(parents=True, exist_ok=True)
+    file_log = logging.FileHandler(out / "train.log")
+    file_log.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+    logging.getLogger().addHandler(file_log)
+    torch.set_num_threads(cfg.torch_threads)
+    (out / "config.json").write_text(json.dumps(cfg.to_dict(), indent=2) + "\n")
+
+    # --- env, agent, state -------------------------------------------------------------------
+    env = make_env(cfg, cfg.world, shaping=cfg.apf_shaping)
+    nav = env.unwrapped
+    obs_dim = int(np.prod(env.observation_space.shape))
+    n_actions = int(env.action_space.n)
+    agent = DQN(
+        obs_dim,
+        n_actions,
+        seed=cfg.seed,
+        hidden=cfg.hidden,
+        dueling=cfg.dueling,
+        double_dqn=cfg.double_dqn,
+        n_step=cfg.n_step,
+        gamma=cfg.gamma,
+        learning_rate=cfg.learning_rate,
+        loss=cfg.loss,
+        max_grad_norm=cfg.max_grad_norm,
+        buffer_size=cfg.buffer_size,
+        batch_size=cfg.batch_size,
+    )
+    c = Counters(next_val=cfg.val_every, next_checkpoint=cfg.checkpoint_every or cfg.total_steps)
+    if ckpt is not None:
+        agent.load_state_dict(ckpt["agent"])
+        torch.set_rng_state(ckpt["torch_rng"])
+        c = Counters(**{**ckpt["loop"], "best_score": tuple(ckpt["loop"]["best_score"])})
+        c.sessions += 1
+        _rewrite_csv(out / "curves.csv", EPISODE_FIELDS, lambda r: int(r["episode"]) < c.episode)
+        _rewrite_csv(out / "validation.csv", VALIDATION_FIELDS, lambda r: int(r["step"]) <= c.step)
+        log.info("resuming %s at step %d, episode %d", out, c.step, c.episode)
+    curves = _CsvLog(out / "curves.csv", EPISODE_FIELDS, fresh=ckpt is None)
+    val_log = _CsvLog(out / "validation.csv", VALIDATION_FIELDS, fresh=ckpt is None)
+    pool = WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed) if cfg.world_pool else None
+    val_worlds = validation_worlds(cfg) if cfg.val_every and cfg.val_worlds else []
+    val_env = make_env(cfg, val_worlds) if val_worlds else None
+    recorder = _open_train_recorder(out, cfg, nav, c.sessions)
+    recent: deque[int] = deque(c.recent, maxlen=100)
+    stop = StopFlag()
+    stop.install()
+
+    def checkpoint_state() -> dict[str, Any]:
+        c.recent = list(recent)
+        c.wall_s = wall_clock()
+        return {
+            "version": CHECKPOINT_VERSION,
+            "config": cfg.to_dict(),
+            "obs_dim": obs_dim,
+            "n_actions": n_actions,
+            "agent": agent.state_dict(),
+            "torch_rng": torch.get_rng_state(),
+            "loop": dict(c.__dict__),
+        }
+
+    def validate() -> None:
+        """Greedy validation on the fixed worlds; a stop request cuts it short (not logged)."""
+        results = evaluate(
+            val_env, lambda o, e: agent.greedy(o), val_worlds, len(val_worlds), seed=0, stop=stop
+        )
+        if results is None:
+            return
+        score = _validation_score(results)
+        better = score > c.best_score
+        rates = {o: float(np.mean([e.outcome == o for e in results])) for o in OUTCOMES}
+        row = {
+            "step": c.step,
+            "episode": c.episode,
+            "success_rate": rates["success"],
+            "collision_rate": rates["collision"],
+            "timeout_rate": rates["timeout"],
+            "spl": float(np.mean([e.spl for e in results])),
+            "reward": score[1],
+            "best": int(better),
+            "wall_s": round(wall_clock(), 3),
+        }
+        if better:
+            c.best_score, c.best_step = score, c.step
+            best = {
+                "version": CHECKPOINT_VERSION,
+                "config": cfg.to_dict(),
+                "obs_dim": obs_dim,
+                "n_actions": n_actions,
+                "q": agent.q.state_dict(),
+                "step": c.step,
+                "validation": row,
+            }
+            _atomic_save(best, out / "best.pt")
+        val_log.write(row)
+        val_log.flush()
+        recorder.log_train({f"val/{k}": v for k, v in row.items()}, t=c.step * nav.dt)
+        message = (
+            f"validation @ {c.step}: success {rates['success']:.0%}, "
+            f"collision {rates['collision']:.0%} (best {c.best_score[0]:.0%} @ {c.best_step})"
+        )
+        if progress:
+            tqdm.write(message)
+        log.debug(message)
+        c.last_val_step = c.step
+        c.next_val = c.step + cfg.val_every
+
+    # --- the loop ------------------------------------------------------------------------------
+    t_session = time.perf_counter()
+    wall_before = c.wall_s
+    session_start_step = c.step
+
+    def wall_clock() -> float:
+        return wall_before + time.perf_counter() - t_session
+
+    bar = tqdm(
+        total=cfg.total_steps,
+        initial=c.step,
+        disable=not progress,
+        unit="step",
+        dynamic_ncols=True,
+        smoothing=0.05,
+    )
+    interrupted = False
+    ep_len, ep_reward, ep_shaped = 0, 0.0, 0.0
+    epsilon = r_ate = 0.0
+    try:
+        if val_env is not None and 0 < c.step < cfg.total_steps and c.step >= c.next_val:
+            validate()  # due when the previous session stopped (a stop request skips it)
+        obs, _ = _reset(env, cfg, pool, c.episode)
+        while c.step < cfg.total_steps:
+            # -- act
+            epsilon = linear(
+                cfg.epsilon_start,
+                cfg.epsilon_end,
+                cfg.exploration_fraction * cfg.total_steps,
+                c.step,
+            )
+            if cfg.apf_shaping:
+                r_ate = linear(
+                    cfg.apf_rate_start,
+                    cfg.apf_rate_end,
+                    cfg.apf_decay_fraction * cfg.total_steps,
+                    c.step,
+                )
+                env.r_ate = r_ate
+            if c.step < cfg.learning_starts:
+                action = int(agent.rng.integers(n_actions))
+            else:
+                action = agent.act(obs, epsilon)
+            next_obs, reward, terminated, truncated, info = env.step(action)
+            c.step += 1
+            ep_len += 1
+            ep_shaped += float(reward)
+            ep_reward += float(info["apf"]["env_reward"]) if "apf" in info else float(reward)
+            agent.buffer.add(
+                obs, action, float(reward) * cfg.reward_scale, next_obs, terminated, truncated
+            )
+            recording = cfg.record_every > 0 and c.episode % cfg.record_every == 0
+            if recording:
+                if ep_len == 1:
+                    recorder.begin_episode(nav.world, c.episode)
+                step_info = {**info, "action": action, "reward": reward, "epsilon": epsilon}
+                recorder.log_step(nav.pose, nav.ranges, step_info)
+            obs = next_obs
+
+            # -- learn
+            if c.step > cfg.learning_starts and c.step % cfg.train_frequency == 0:
+                c.last_loss = agent.update()
+            if c.step % cfg.target_update_every == 0:
+                agent.sync_target()
+
+            if not (terminated or truncated):
+                continue
+
+            # -- episode end: log, validate, checkpoint
+            if info["is_success"]:
+                outcome = "success"
+            else:
+                outcome = "collision" if info["collision"] else "timeout"
+            recent.append(int(outcome == "success"))
+            row = {
+                "episode": c.episode,
+                "step": c.step,
+                "outcome": outcome,
+                "length": ep_len,
+                "reward": ep_reward,
+                "shaped_reward": ep_shaped,
+                "epsilon": epsilon,
+                "r_ate": r_ate,
+                "loss": c.last_loss,
+                "success_rate_100": float(np.mean(recent)),
+                "world_id": nav.world.id,
+                "wall_s": round(wall_clock(), 3),
+            }
+            curves.write(row)
+            if recording:
+                recorder.end_episode(outcome, ep_len, ep_reward)
+            scalars = {k: v for k, v in row.items() if k not in ("world_id", "outcome")}
+            recorder.log_train(scalars | {"success": int(outcome == "success")}, t=c.step * nav.dt)
+            sps = (c.step - session_start_step) / max(time.perf_counter() - t_session, 1e-9)
+            bar.update(c.step - bar.n)
+            bar.set_postfix(
+                ep=c.episode,
+                succ=f"{row['success_rate_100']:.0%}",
+                R=f"{ep_reward:.0f}",
+                sps=f"{sps:.0f}",
+                refresh=False,
+            )
+            c.episode += 1
+            ep_len, ep_reward, ep_shaped = 0, 0.0, 0.0
+            if stop_after_steps is not None and c.step - session_start_step >= stop_after_steps:
+                stop.requested = True
+            if val_env is not None and c.step >= c.next_val and not stop():
+                validate()
+            if stop() or c.step >= c.next_checkpoint:
+                c.next_checkpoint = c.step + (cfg.checkpoint_every or cfg.total_steps)
+                _atomic_save(checkpoint_state(), out / "last.pt")
+                curves.flush()
+            if stop():
+                interrupted = True
+                log.warning("stopped at step %d; --resume continues from %s", c.step, out)
+                break
+            obs, _ = _reset(env, cfg, pool, c.episode)
+        bar.update(c.step - bar.n)
+        if not interrupted:
+            # -- the end: final validation and checkpoint
+            if val_env is not None and c.last_val_step != c.step:
+                validate()
+            _atomic_save(checkpoint_state(), out / "last.pt")
+    except KeyboardInterrupt:
+        log.warning("aborted: %s/last.pt is the checkpoint written before", out)
+        raise
+    finally:
+        stop.restore()
+        bar.close()
+        curves.close()
+        val_log.close()
+        recorder.close()
+        env.close()
+        if val_env is not None:
+            val_env.close()
+        logging.getLogger().removeHandler(file_log)
+        file_log.close()
+
+    wall = wall_clock()
+    session_steps = c.step - session_start_step
+    summary = {
+        "config": cfg.to_dict(),
+        "seed": cfg.seed,
+        "git_commit": _git_commit(),
+        "versions": _versions(),
+        "interrupted": interrupted,
+        "steps": c.step,
+        "episodes": c.episode,
+        "sessions": c.sessions,
+        "wall_s": round(wall, 2),
+        "steps_per_s": round(session_steps / max(time.perf_counter() - t_session, 1e-9), 1),
+        "success_rate_last_100": float(np.mean(recent)) if recent else None,
+        "best_validation": {
+            "success_rate": c.best_score[0],
+            "reward": c.best_score[1],
+            "step": c.best_step,
+        },
+        "last_validation": _last_row(out / "validation.csv"),
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    log.info(
+        "%s: %d steps in %.0f s (%.0f steps/s), best validation success %.0f%% at step %d",
+        out,
+        c.step,
+        wall,
+        summary["steps_per_s"],
+        100 * max(c.best_score[0], 0.0),
+        c.best_step,
+    )
+    return summary
+
+
+def _reset(env: Any, cfg: TrainConfig, pool: WorldPool | None, episode: int) -> tuple[Any, Any]:
+    seed = episode_seed(cfg.seed, episode)
+    if pool is None:
+        return env.reset(seed=seed)
+    world = pool.world(seed % pool.size)
+    return env.reset(seed=seed, options={"world": world})
+
+
+def _last_row(path: Path) -> dict[str, str] | None:
+    if not path.exists():
+        return None
+    with path.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    return rows[-1] if rows else None
+
+
+def _open_train_recorder(out: Path, cfg: TrainConfig, nav: Any, session: int) -> Any:
+    from p3at_mj.recorder import Recorder
+
+    name = "train.mcap" if session == 1 else f"train.{session - 1}.mcap"
+    meta = {"config": cfg.to_dict(), "seed": str(cfg.seed), "session": str(session)}
+    return Recorder(out / name, metadata=meta, ray_angles=list(nav.ray_angles), dt=float(nav.dt))

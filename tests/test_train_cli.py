@@ -1,0 +1,99 @@
+"""``p3at train`` / ``p3at eval``: error paths (one line, exit 2) and evaluation end to end."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from p3at_mj.cli import main
+from train.evaluate import Episode, bootstrap_ci, summarize
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["train", "--preset", "nope"],
+        ["train", "--total-steps", "-5"],
+        ["train", "--gamma", "lots"],
+        ["train", "--resume"],
+        ["eval", "no/such/run", "--suite", "test-easy"],
+        ["eval", "apf", "--suite", "no/such/suite"],
+        ["eval", "apf", "--suite", "test-easy", "--episodes", "0"],
+    ],
+)
+def test_bad_input_exits_2_with_one_line(
+    argv: list[str], capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    if argv[0] == "train":
+        argv = [*argv, "--out", str(tmp_path / "run")]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"p3at {argv[0]}: error:"), err
+
+
+def test_resume_refuses_changed_config(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["train", "--resume", "--out", str(tmp_path), "--gamma", "0.9"]) == 2
+    assert "only --total-steps" in capsys.readouterr().err
+
+
+def test_bad_checkpoint_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    bad = tmp_path / "x.pt"
+    bad.write_bytes(b"not a checkpoint")
+    assert main(["eval", str(bad), "--suite", "test-easy"]) == 2
+    assert "cannot be read" in capsys.readouterr().err
+
+
+def test_no_traceback_in_a_subprocess() -> None:
+    proc = subprocess.run(
+        [sys.executable, "-m", "p3at_mj.cli", "train", "--preset", "bogus"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+    )
+    assert proc.returncode == 2
+    assert "Traceback" not in proc.stderr and "unknown preset 'bogus'" in proc.stderr
+
+
+def test_eval_apf_writes_metrics(tmp_path: Path) -> None:
+    out = tmp_path / "metrics.json"
+    mcap = tmp_path / "apf.mcap"
+    argv = ["eval", "apf", "--suite", "test-easy", "--episodes", "2", "--out", str(out)]
+    assert main([*argv, "--mcap", str(mcap)]) == 0
+    metrics = json.loads(out.read_text())
+    agg = metrics["aggregate"]
+    assert metrics["episodes"] == 2 and len(metrics["episode_results"]) == 2
+    rates = [agg[f"{o}_rate"]["mean"] for o in ("success", "collision", "timeout")]
+    assert sum(rates) == pytest.approx(1.0)
+    assert len(agg["success_rate"]["ci95"]) == 2
+    assert len(metrics["per_world"]) == 2
+    assert mcap.is_file()
+
+
+def _ep(world: str, outcome: str, length: float = 10.0) -> Episode:
+    ok = outcome == "success"
+    return Episode(world, outcome, 50, 1.0, length, 8.0, 2, 0.8 if ok else 0.0, 5.0 if ok else None)
+
+
+def test_summarize_and_bootstrap() -> None:
+    eps = [
+        _ep("a", "success"),
+        _ep("a", "collision"),
+        _ep("b", "success", 12.0),
+        _ep("b", "timeout"),
+    ]
+    s = summarize(eps)
+    agg = s["aggregate"]
+    assert agg["success_rate"]["mean"] == 0.5 and agg["collision_rate"]["mean"] == 0.25
+    assert agg["path_length"]["mean"] == 11.0 and agg["path_length"]["n"] == 2
+    assert agg["time_to_goal"]["mean"] == 5.0
+    lo, hi = agg["success_rate"]["ci95"]
+    assert 0.0 <= lo <= 0.5 <= hi <= 1.0
+    assert s["per_world"]["b"]["timeout_rate"]["mean"] == 0.5
+    rng = np.random.default_rng(0)
+    assert bootstrap_ci([1.0, 1.0, 1.0], rng) == (1.0, 1.0)

@@ -1,0 +1,133 @@
+"""The training loop: determinism, resume, Ctrl-C, outputs."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from p3at_mj.errors import InputError
+from train.config import TrainConfig
+from train.loop import train
+
+TINY = dict(
+    total_steps=900,
+    world_pool=3,
+    difficulty="easy",
+    max_episode_steps=60,
+    val_every=300,
+    val_worlds=2,
+    checkpoint_every=300,
+    learning_starts=150,
+    buffer_size=2_000,
+    batch_size=16,
+    hidden=(16, 16),
+    target_update_every=100,
+)
+
+
+def tiny(**changes: object) -> TrainConfig:
+    return TrainConfig(**{**TINY, **changes})
+
+
+def rows(path: Path) -> list[dict[str, str]]:
+    with path.open(newline="") as f:
+        return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(f)]
+
+
+def weights(path: Path) -> np.ndarray:
+    ckpt = torch.load(path, weights_only=False)
+    q = ckpt["agent"]["q"] if "agent" in ckpt else ckpt["q"]
+    return np.concatenate([v.numpy().ravel() for v in q.values()])
+
+
+def test_same_seed_same_curves(tmp_path: Path) -> None:
+    cfg = tiny(apf_rate_start=0.3, n_step=2)
+    a = train(cfg, tmp_path / "a", progress=False)
+    train(cfg, tmp_path / "b", progress=False)
+    assert not a["interrupted"] and a["steps"] == cfg.total_steps
+    ra = rows(tmp_path / "a" / "curves.csv")
+    assert len(ra) > 5 and ra == rows(tmp_path / "b" / "curves.csv")
+    assert rows(tmp_path / "a" / "validation.csv") == rows(tmp_path / "b" / "validation.csv")
+    np.testing.assert_array_equal(
+        weights(tmp_path / "a" / "last.pt"), weights(tmp_path / "b" / "last.pt")
+    )
+    other = train(cfg.replace(seed=1), tmp_path / "c", progress=False)
+    assert other["steps"] == cfg.total_steps
+    assert rows(tmp_path / "c" / "curves.csv") != ra
+
+
+def test_resume_equals_uninterrupted(tmp_path: Path) -> None:
+    cfg = tiny()
+    train(cfg, tmp_path / "full", progress=False)
+    part = train(cfg, tmp_path / "part", stop_after_steps=400, progress=False)
+    assert part["interrupted"] and part["steps"] < cfg.total_steps
+    resumed = train(cfg, tmp_path / "part", resume=True, progress=False)
+    assert not resumed["interrupted"] and resumed["sessions"] == 2
+    for name in ("curves.csv", "validation.csv"):
+        assert rows(tmp_path / "part" / name) == rows(tmp_path / "full" / name)
+    for name in ("last.pt", "best.pt"):
+        np.testing.assert_array_equal(
+            weights(tmp_path / "part" / name), weights(tmp_path / "full" / name)
+        )
+    assert (tmp_path / "part" / "train.1.mcap").exists()
+
+
+def test_outputs_and_errors(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    summary = train(tiny(total_steps=300, val_every=0), out, progress=False)
+    for name in ("config.json", "last.pt", "curves.csv", "summary.json", "train.mcap"):
+        assert (out / name).is_file(), name
+    saved = json.loads((out / "summary.json").read_text())
+    assert saved["steps"] == 300 and saved["versions"]["torch"] and "git_commit" in saved
+    assert summary["steps_per_s"] > 0
+    with pytest.raises(InputError, match="already holds a run"):
+        train(tiny(), out, progress=False)
+    with pytest.raises(InputError, match="no checkpoint"):
+        train(tiny(), tmp_path / "missing", resume=True, progress=False)
+
+
+def test_sigint_leaves_checkpoint_and_log(tmp_path: Path) -> None:
+    from p3at_mj.recorder import read_summary
+
+    out = tmp_path / "run"
+    cmd = [sys.executable, "-m", "p3at_mj.cli", "train", "--out", str(out), "--no-progress"]
+    flags = {**TINY, "total_steps": 200_000, "checkpoint_every": 100_000}
+    for k, v in flags.items():
+        cmd += [
+            f"--{k.replace('_', '-')}",
+            ",".join(map(str, v)) if isinstance(v, tuple) else str(v),
+        ]
+    proc = subprocess.Popen(
+        cmd,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env={**os.environ, "PYTHONUNBUFFERED": "1"},
+    )
+    curves = out / "curves.csv"
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        if curves.exists() and len(curves.read_text().splitlines()) > 3:
+            break
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err
+    ckpt = torch.load(out / "last.pt", weights_only=False)
+    assert 0 < ckpt["loop"]["step"] < 200_000
+    assert ckpt["loop"]["episode"] == len(rows(curves))
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["interrupted"] is True
+    log = read_summary(out / "train.mcap")
+    assert log.complete and log.message_count > 0

@@ -2,14 +2,22 @@
   <compiler angle="radian" autolimits="true"/>
 
   <!--
-    Physics options tuned for skid-steer contact (see docs/calibration.md). When this model is
-    attached into a world spec with mujoco.MjSpec.attach, the parent's <option> wins: copy these
-    with p3at_mj.robot.copy_physics_options(spec).
+    Physics options tuned for skid-steer contact (see docs/calibration.md). p3at_mj/scene.py uses
+    this file as the parent spec, so they hold; a spec that attaches this robot as a child keeps
+    its own <option> and must call p3at_mj.robot.copy_physics_options(spec).
   -->
   <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="1"/>
 
   <default>
     <default class="p3at">
+      <!--
+        Wheels: armature = reflected motor rotor inertia (order 4e-5 kg m^2 x 49.8^2 gearing);
+        velocity servo kv 50 N m s/rad, saturating at 6 N m (about twice the wheel torque at the
+        friction limit, 0.9 x 29 N x 0.111 m). Collision: an ellipsoid (one clean contact point)
+        with isotropic Coulomb friction 0.9, condim 3 (no torsional/rolling friction), a soft
+        "tyre" (solimp dmin 0 over 6 mm: 3.6 mm static deflection), priority 1 so these wheel
+        parameters win against any floor. See docs/calibration.md.
+      -->
       <default class="wheel">
         <joint type="hinge" axis="0 1 0" armature="0.1" damping="0.0" frictionloss="0"/>
         <velocity kv="50" ctrlrange="-10.81 10.81" forcerange="-6 6"/>

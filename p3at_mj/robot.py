@@ -85,13 +85,15 @@ HOME_KEY = "home"
 """The keyframe with the robot at rest on the floor at the origin."""
 
 CHI = 1.50
-"""Effective track-width factor: yaw rate = (v_r - v_l) / (CHI * track).
+"""Effective track-width factor: yaw rate = (v_r - v_l) / (CHI * track), v = commanded rim speeds.
 
-Calibrated in simulation with ``benchmarks/calibrate_drive.py`` (see ``docs/calibration.md``):
-the model turns with chi 1.4-1.6 in place and on arcs. The real P3-AT measures 1.41-1.47
-(Wang et al. 2015, Sensors 15(5):9681); ARIA's DiffConvFactor 0.0034/mm implies about 1.49. For
-isotropic Coulomb wheel-floor friction, spinning in place gives chi = 1 + (wheelbase/track)**2
-= 1.47, which is what the model reproduces.
+Calibrated with ``benchmarks/calibrate_drive.py`` on ``assets/scene.xml`` (``docs/calibration.md``).
+Against the wheel encoders (measured joint speed x radius) the model turns with chi 1.46-1.49 in
+place and on arcs of 0.25-2 m; against the commanded wheel speeds (what this drive sends, so the
+velocity servo's droop is included) chi is 1.48-1.57, and 1.50 puts the achieved yaw rate within
+-3.4..+0.6 % of the command. The real P3-AT measures 1.41-1.47 (Wang et al. 2015, Sensors
+15(5):9681); ARIA's DiffConvFactor 0.0034/mm implies about 1.49. For isotropic Coulomb friction and
+equal wheel loads, spinning in place gives chi = 1 + (wheelbase/track)**2 = 1.47.
 """
 
 

@@ -1,0 +1,108 @@
+"""Training throughput: our DQN loop next to Stable-Baselines3's DQN, same env, net, batch, period.
+
+Usage::
+
+    .venv/bin/python benchmarks/train_speed.py [--steps 6000] [--preset classic] [--threads 1]
+
+Both learners train on the same ``NavEnv`` settings and the same world pool (so world generation
+is out of the picture), with the same MLP, batch size, replay size, learning-starts, gradient-step
+period and target-copy period, with torch limited to ``--threads`` threads. Printed: the env alone
+under random actions (the ceiling), ours, SB3's, and the ratio.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from train.config import get_preset
+from train.evaluate import make_env
+from train.loop import WorldPool, train
+
+
+def env_only(cfg, worlds, steps: int) -> float:
+    env = make_env(cfg, worlds)
+    rng = np.random.default_rng(0)
+    env.reset(seed=0, options={"world": worlds[0]})
+    t = time.perf_counter()
+    for i in range(steps):
+        _, _, term, trunc, _ = env.step(int(rng.integers(5)))
+        if term or trunc:
+            env.reset(seed=i, options={"world": worlds[i % len(worlds)]})
+    return steps / (time.perf_counter() - t)
+
+
+def ours(cfg, steps: int) -> float:
+    with tempfile.TemporaryDirectory() as tmp:
+        run = cfg.replace(total_steps=steps, val_every=0, checkpoint_every=0)
+        t = time.perf_counter()
+        train(run, Path(tmp) / "run", progress=False)
+        return steps / (time.perf_counter() - t)
+
+
+def sb3(cfg, worlds, steps: int) -> float:
+    from stable_baselines3 import DQN as SB3DQN
+
+    env = make_env(cfg, worlds)
+    env.unwrapped.suite_order = "sample"
+    model = SB3DQN(
+        "MlpPolicy",
+        env,
+        learning_rate=cfg.learning_rate,
+        buffer_size=cfg.buffer_size,
+        learning_starts=cfg.learning_starts,
+        batch_size=cfg.batch_size,
+        gamma=cfg.gamma,
+        train_freq=cfg.train_frequency,
+        gradient_steps=1,
+        target_update_interval=cfg.target_update_every,
+        exploration_fraction=cfg.exploration_fraction,
+        exploration_initial_eps=cfg.epsilon_start,
+        exploration_final_eps=cfg.epsilon_end,
+        max_grad_norm=cfg.max_grad_norm or 1e9,
+        policy_kwargs={"net_arch": list(cfg.hidden)},
+        seed=cfg.seed,
+        device="cpu",
+        verbose=0,
+    )
+    t = time.perf_counter()
+    model.learn(total_timesteps=steps)
+    return steps / (time.perf_counter() - t)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--steps", type=int, default=6000)
+    parser.add_argument("--preset", default="classic")
+    parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--pool", type=int, default=20, help="training worlds")
+    args = parser.parse_args()
+    logging.basicConfig(level=logging.WARNING)
+    torch.set_num_threads(args.threads)
+    cfg = get_preset(args.preset).replace(
+        world_pool=args.pool, learning_starts=1000, torch_threads=args.threads
+    )
+    pool = WorldPool(args.pool, cfg.difficulty, cfg.seed)
+    worlds = [pool.world(i) for i in range(args.pool)]
+    print(
+        f"preset {args.preset}: hidden {cfg.hidden}, batch {cfg.batch_size}, gradient step every "
+        f"{cfg.train_frequency} env step(s), target copy every {cfg.target_update_every}, "
+        f"{args.steps} steps, torch threads {args.threads}"
+    )
+    e = env_only(cfg, worlds, args.steps)
+    print(f"env alone (random actions): {e:8.0f} steps/s")
+    a = ours(cfg, args.steps)
+    print(f"ours (train.loop):          {a:8.0f} steps/s")
+    b = sb3(cfg, worlds, args.steps)
+    print(f"stable-baselines3 DQN:      {b:8.0f} steps/s")
+    print(f"ratio ours / SB3:           {a / b:8.2f}x")
+
+
+if __name__ == "__main__":
+    main()

@@ -18,34 +18,53 @@ import mujoco
 import numpy as np
 
 from p3at_mj.env import NavEnv, make_vector_env
+from p3at_mj.worlds import generate
 
 
-def bare_rate(env: NavEnv, steps: int) -> float:
-    model, data = env.model, mujoco.MjData(env.model)
-    mujoco.mj_resetDataKeyframe(model, data, env.ids.home_key)
-    ctrl = env._ctrl  # the same wheel commands the env sends
+def env_run(env: NavEnv, steps: int) -> tuple[float, list[int], set[int]]:
+    """Step the env with random actions; returns steps/s and the actions and reset indices."""
     rng = np.random.default_rng(0)
-    acts = rng.integers(0, len(ctrl), steps)
-    t0 = time.perf_counter()
-    for a in acts:
-        data.ctrl[:] = ctrl[a]
-        mujoco.mj_step(model, data, nstep=env.n_substeps)
-    return steps / (time.perf_counter() - t0)
-
-
-def env_rate(env: NavEnv, steps: int) -> float:
-    rng = np.random.default_rng(0)
-    acts = rng.integers(0, env.action_space.n, steps)
+    acts = [int(a) for a in rng.integers(0, env.action_space.n, steps)]
     env.reset(seed=0)
     world = env.world
+    resets: set[int] = set()
     spent = 0.0
-    for a in acts:
+    for i, a in enumerate(acts):
         t0 = time.perf_counter()
         _, _, term, _, _ = env.step(a)
         spent += time.perf_counter() - t0
         if term or env.steps >= 500:
             env.reset(options={"world": world})
-    return steps / spent
+            resets.add(i)
+    return steps / spent, acts, resets
+
+
+def bare_run(env: NavEnv, acts: list[int], resets: set[int]) -> float:
+    """Replay the same control steps as bare ``mj_step`` calls (same states, no env code)."""
+    model, data = env.model, mujoco.MjData(env.model)
+    mujoco.mj_resetDataKeyframe(model, data, env.ids.home_key)
+    ctrl = env._ctrl  # the wheel commands the env sends for each action
+    spent = 0.0
+    for i, a in enumerate(acts):
+        t0 = time.perf_counter()
+        data.ctrl[:] = ctrl[a]
+        mujoco.mj_step(model, data, nstep=env.n_substeps)
+        spent += time.perf_counter() - t0
+        if i in resets:
+            mujoco.mj_resetDataKeyframe(model, data, env.ids.home_key)
+    return len(acts) / spent
+
+
+def vector_rate(mode: str, num_envs: int, workers: int, worlds: list, steps: int) -> float:
+    venv = make_vector_env(num_envs, vectorization_mode=mode, workers=workers, world=worlds)
+    venv.reset(seed=0)
+    rng = np.random.default_rng(0)
+    t0 = time.perf_counter()
+    for _ in range(steps // num_envs):
+        venv.step(rng.integers(0, 5, num_envs))
+    rate = (steps // num_envs) * num_envs / (time.perf_counter() - t0)
+    venv.close()
+    return rate
 
 
 def main() -> None:
@@ -58,34 +77,32 @@ def main() -> None:
         f"world {env.world.id}: {env.model.ngeom} geoms, {env.n_substeps} substeps of "
         f"{env.model.opt.timestep * 1e3:.1f} ms per {env.dt:.2f} s control step"
     )
-    bare = max(bare_rate(env, args.steps) for _ in range(3))
-    stepped = max(env_rate(env, args.steps) for _ in range(3))
-    print(f"bare physics   {bare:9.0f} control steps/s")
-    print(f"NavEnv.step    {stepped:9.0f} steps/s   overhead {100 * (bare / stepped - 1):5.1f} %")
+    best_env, best_bare = 0.0, 0.0
+    for _ in range(3):
+        rate, acts, resets = env_run(env, args.steps)
+        best_env = max(best_env, rate)
+        best_bare = max(best_bare, bare_run(env, acts, resets))
+    print(f"bare physics   {best_bare:9.0f} control steps/s (the same states, replayed)")
+    print(
+        f"NavEnv.step    {best_env:9.0f} steps/s   overhead {100 * (best_bare / best_env - 1):5.1f} %"
+    )
 
     t0 = time.perf_counter()
     n_resets = 30
     for i in range(n_resets):
         env.reset(seed=100 + i)
-    print(f"reset (new procedural world) {n_resets / (time.perf_counter() - t0):6.1f} /s")
+    print(
+        f"reset with a new procedural world: {1e3 * (time.perf_counter() - t0) / n_resets:.1f} ms"
+    )
 
-    for mode, n in (("sync", 1), ("async", 2)):
-        venv = make_vector_env(n, vectorization_mode=mode)
-        venv.reset(seed=0)
-        rng = np.random.default_rng(0)
-        total = args.steps // 2
-        t0 = time.perf_counter()
-        for _ in range(total // n):
-            venv.step(rng.integers(0, 5, n))
-        rate = total / (time.perf_counter() - t0)
-        venv.close()
-        if n == 1:
-            single = rate
-            print(f"vector x1 (sync, with resets)  {rate:9.0f} steps/s")
-        else:
-            print(
-                f"vector x2 (async, with resets) {rate:9.0f} steps/s   ratio {rate / single:4.2f}x"
-            )
+    worlds = [generate("medium", 1000 + i) for i in range(8)]
+    single = vector_rate("sync", 1, 1, worlds, args.steps)
+    print(f"vector sync x1                 {single:9.0f} steps/s (8 cached worlds, with resets)")
+    for mode, n, w in (("async", 2, 2), ("batched", 8, 2), ("batched", 16, 2)):
+        rate = vector_rate(mode, n, w, worlds, args.steps)
+        print(
+            f"vector {mode:7s} {n:2d} envs {w} proc {rate:9.0f} steps/s   ratio {rate / single:4.2f}x"
+        )
 
 
 if __name__ == "__main__":

@@ -28,7 +28,7 @@ from p3at_mj.robot import (
     set_ray_period,
     steering_to_omega,
 )
-from p3at_mj.scene import CHASE_CAMERA, TOPDOWN_CAMERA, build_model
+from p3at_mj.scene import CHASE_CAMERA, CONTACT_SENSOR, TOPDOWN_CAMERA, build_model
 from p3at_mj.worlds import World, config_for, generate_world, load_suite, load_world
 
 PAPER_STEERING_DEG: tuple[float, ...] = (0.0, 30.0, -30.0, 45.0, -45.0)
@@ -180,21 +180,20 @@ class NavEnv(gym.Env):
         self._models: OrderedDict[str, mujoco.MjModel] = OrderedDict()
         self._suite_index = 0
         self._renderer: mujoco.Renderer | None = None
-        self.world: World = self.worlds[0] if self.worlds else self._draw_world(0)
-        self._load(self.world)
         n_actions = len(self.steering)
         self.action_space = spaces.Discrete(n_actions)
         size = 10 + int(observe_distance) + (n_actions if observe_previous_action else 0)
         low = np.zeros(size, dtype=np.float32)
         low[9] = -1.0
         self.observation_space = spaces.Box(low, np.ones(size, dtype=np.float32), dtype=np.float32)
+        self.world: World = self.worlds[0] if self.worlds else self._draw_world(0)
+        self._load(self.world)
 
     # ------------------------------------------------------------------ model
     def _draw_world(self, seed: int) -> World:
+        wid = f"{self.world_config.difficulty}-{seed}"
         rng = np.random.default_rng(seed)
-        return generate_world(
-            self.world_config, rng, f"{self.world_config.difficulty}-{seed}", seed
-        )
+        return generate_world(self.world_config, rng, wid, seed, analyse=False)
 
     def _load(self, world: World) -> None:
         """Compile (or fetch from the cache) the model of ``world`` and bind ids."""
@@ -220,13 +219,17 @@ class NavEnv(gym.Env):
         set_ray_period(model, self.dt)
         self.ray_angles = np.asarray(self.robot.ray_angles)
         self.max_range = self.robot.ray_range
-        self._range_adr = np.asarray(self.ids.ray_adr)
-        self._qadr = self.ids.root_qpos
-        robot_geoms = _subtree_geoms(model, self.ids.base_body)
-        obstacle = np.ones(model.ngeom, dtype=bool)
-        obstacle[robot_geoms] = False
-        obstacle[model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE] = False
-        self._obstacle_geom = obstacle
+        adr = np.asarray(self.ids.ray_adr)
+        # Views into mjData: read every step without a lookup.
+        contiguous = bool(np.all(np.diff(adr) == 1))
+        self._rays = self.data.sensordata[adr[0] : adr[-1] + 1] if contiguous else None
+        self._ray_adr = adr
+        contact_adr = int(model.sensor_adr[model.sensor(CONTACT_SENSOR).id])
+        self._contact = self.data.sensordata[contact_adr : contact_adr + 1]
+        a = self.ids.root_qpos
+        self._xy = self.data.qpos[a : a + 2]
+        self._quat = self.data.qpos[a + 3 : a + 7]
+        self._obs = np.zeros(self.observation_space.shape, dtype=np.float32)
         omegas = [steering_to_omega(self.speed, d, self.robot.wheelbase) for d in self.steering]
         self._ctrl = np.array([self.drive.wheel_speeds(self.speed, w) for w in omegas])
         self.action_yaw_rates = np.array([self.drive.twist(c)[1] for c in self._ctrl])
@@ -236,29 +239,30 @@ class NavEnv(gym.Env):
             self._renderer = None
 
     # ------------------------------------------------------------------ state
+    def _planar(self) -> tuple[float, float, float]:
+        x, y = self._xy.tolist()
+        w, qx, qy, qz = self._quat.tolist()
+        return x, y, math.atan2(2.0 * (w * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
+
+    def _goal_polar(self, x: float, y: float, yaw: float) -> tuple[float, float]:
+        dx, dy = self._goal[0] - x, self._goal[1] - y
+        beta = (math.atan2(dy, dx) - yaw + math.pi) % (2 * math.pi) - math.pi
+        return math.hypot(dx, dy), (math.pi if beta == -math.pi else beta)
+
     @property
     def pose(self) -> tuple[float, float, float]:
         """The robot's planar pose ``(x, y, yaw)`` (m, m, rad)."""
-        q = self.data.qpos
-        a = self._qadr
-        w, z = q[a + 3], q[a + 6]
-        x_, y_ = q[a + 4], q[a + 5]
-        yaw = math.atan2(2.0 * (w * z + x_ * y_), 1.0 - 2.0 * (y_ * y_ + z * z))
-        return float(q[a]), float(q[a + 1]), yaw
+        return self._planar()
 
     @property
     def goal_distance(self) -> float:
         """Distance from the robot to the goal (m)."""
-        q = self.data.qpos
-        return math.hypot(self._goal[0] - q[self._qadr], self._goal[1] - q[self._qadr + 1])
+        return self._goal_polar(*self._planar())[0]
 
     @property
     def goal_bearing(self) -> float:
         """Bearing beta of the goal from the robot's heading, in (-pi, pi] (rad, left positive)."""
-        x, y, yaw = self.pose
-        beta = math.atan2(self._goal[1] - y, self._goal[0] - x) - yaw
-        beta = (beta + math.pi) % (2 * math.pi) - math.pi
-        return math.pi if beta == -math.pi else beta
+        return self._goal_polar(*self._planar())[1]
 
     @property
     def path(self) -> NDArray[np.float64]:
@@ -266,18 +270,12 @@ class NavEnv(gym.Env):
         return np.asarray(self._path, dtype=np.float64)
 
     def _read_ranges(self) -> NDArray[np.float64]:
-        r = self.data.sensordata[self._range_adr].astype(np.float64)
+        rays = self._rays if self._rays is not None else self.data.sensordata[self._ray_adr]
+        r = np.array(rays, dtype=np.float64)
         r[r < 0] = self.max_range  # rangefinders read -1 when nothing is within the cutoff
-        return np.minimum(r, self.max_range)
+        return r
 
-    def _touching(self) -> bool:
-        ncon = self.data.ncon
-        if ncon == 0:
-            return False
-        g = self.data.contact.geom[:ncon]
-        return bool(self._obstacle_geom[g].any())
-
-    def _observe(self) -> NDArray[np.float32]:
+    def _observe(self, distance: float, beta: float) -> NDArray[np.float32]:
         ranges = self.ranges
         if self.range_noise > 0 or self.range_dropout > 0:
             ranges = ranges.copy()
@@ -286,19 +284,21 @@ class NavEnv(gym.Env):
             if self.range_dropout > 0:
                 ranges[self.np_random.random(ranges.shape) < self.range_dropout] = self.max_range
             ranges = np.clip(ranges, 0.0, self.max_range)
-        parts = [ranges / self.max_range, [self.goal_bearing / math.pi]]
+        obs = self._obs
+        np.multiply(ranges, 1.0 / self.max_range, out=obs[:9], casting="unsafe")
+        obs[9] = beta / math.pi
+        i = 10
         if self.observe_distance:
-            parts.append([min(self.goal_distance / self.distance_scale, 1.0)])
+            obs[10] = min(distance / self.distance_scale, 1.0)
+            i = 11
         if self.observe_previous_action:
-            onehot = np.zeros(self.action_space.n)
+            obs[i:] = 0.0
             if self._prev_action >= 0:
-                onehot[self._prev_action] = 1.0
-            parts.append(onehot)
-        obs = np.concatenate(parts).astype(np.float32)
+                obs[i + self._prev_action] = 1.0
         if self.latency_steps:
-            self._obs_queue.append(obs)
+            self._obs_queue.append(obs.copy())
             return self._obs_queue[0]
-        return obs
+        return obs.copy()
 
     # ------------------------------------------------------------------ API
     def reset(
@@ -330,18 +330,19 @@ class NavEnv(gym.Env):
         refresh_rays(self.model, self.data, self.ids)
         self.ranges = self._read_ranges()
         self._prev_action = -1
-        self._distance = self.goal_distance
-        self._path = [tuple(self.data.qpos[self._qadr : self._qadr + 2])]
+        x, y, yaw = self._planar()
+        self._distance, beta = self._goal_polar(x, y, yaw)
+        self._path = [(x, y)]
         self.path_length = 0.0
         self.steps = 0
         if self.latency_steps:
             self._obs_queue = deque(maxlen=self.latency_steps + 1)
-            first = self._observe()
+            first = self._observe(self._distance, beta)
             for _ in range(self.latency_steps):
                 self._obs_queue.append(first)
             obs = self._obs_queue[0]
         else:
-            obs = self._observe()
+            obs = self._observe(self._distance, beta)
         return obs, {"world_id": self.world.id, "distance": self._distance}
 
     def step(
@@ -362,14 +363,13 @@ class NavEnv(gym.Env):
         self.data.ctrl[:] = self._ctrl[a]
         mujoco.mj_step(self.model, self.data, nstep=self.n_substeps)
         self.ranges = self._read_ranges()
-        q = self.data.qpos
-        xy = (float(q[self._qadr]), float(q[self._qadr + 1]))
+        x, y, yaw = self._planar()
         px, py = self._path[-1]
-        self.path_length += math.hypot(xy[0] - px, xy[1] - py)
-        self._path.append(xy)
+        self.path_length += math.hypot(x - px, y - py)
+        self._path.append((x, y))
         self.steps += 1
-        distance = self.goal_distance
-        collided = self._touching() or bool(self.ranges.min() < self.reward_config.d_o)
+        distance, beta = self._goal_polar(x, y, yaw)
+        collided = bool(self._contact[0] > 0 or self.ranges.min() < self.reward_config.d_o)
         terms = reward_terms(self.reward_config, collided, distance, self._distance)
         self._distance = distance
         self._prev_action = a
@@ -383,7 +383,7 @@ class NavEnv(gym.Env):
             "world_id": self.world.id,
             "path_length": self.path_length,
         }
-        return self._observe(), reward, collided or success, False, info
+        return self._observe(distance, beta), reward, collided or success, False, info
 
     def render(self) -> NDArray[np.uint8] | None:
         """Render the current state as an RGB array (``render_mode="rgb_array"``)."""
@@ -402,15 +402,6 @@ class NavEnv(gym.Env):
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
-
-
-def _subtree_geoms(model: mujoco.MjModel, root_body: int) -> list[int]:
-    bodies = {root_body}
-    for b in range(model.nbody):
-        parent = int(model.body_parentid[b])
-        if b != parent and parent in bodies:
-            bodies.add(b)
-    return [g for g in range(model.ngeom) if int(model.geom_bodyid[g]) in bodies]
 
 
 def _resolve_worlds(world: World | Sequence[World] | str | Path | None) -> list[World]:

@@ -14,12 +14,14 @@ import mujoco
 import numpy as np
 
 from p3at_mj import ROBOT_XML
-from p3at_mj.robot import ROOT_JOINT
+from p3at_mj.robot import BASE_LINK, CHASSIS_GEOM, ROOT_JOINT
 from p3at_mj.worlds.mjcf import world_spec
 from p3at_mj.worlds.spec import World
 
 TOPDOWN_CAMERA = "topdown"
 CHASE_CAMERA = "chase"
+CONTACT_SENSOR = "chassis_contact"
+"""Sensor counting the chassis' contacts (with obstacles, walls, or the floor if it tipped over)."""
 WORLD_PREFIX = "world/"
 """Prefix of the world's element names (floor, walls, obstacles) in the combined model."""
 
@@ -49,7 +51,14 @@ def build_spec(world: World, robot_xml: Path = ROBOT_XML) -> mujoco.MjSpec:
     fovy = 45.0
     height = 0.55 * span / math.tan(math.radians(fovy / 2))
     spec.worldbody.add_camera(name=TOPDOWN_CAMERA, pos=[cx, cy, height], fovy=fovy)
-    base = spec.body("base_link")
+    spec.add_sensor(
+        name=CONTACT_SENSOR,
+        type=mujoco.mjtSensor.mjSENS_CONTACT,
+        objtype=mujoco.mjtObj.mjOBJ_GEOM,
+        objname=CHASSIS_GEOM,
+        intprm=[1, 0, 1],  # data="found", unsorted, one slot: the number of matching contacts
+    )
+    base = spec.body(BASE_LINK)
     base.add_camera(
         name=CHASE_CAMERA,
         mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,

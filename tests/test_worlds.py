@@ -15,6 +15,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from p3at_mj.errors import FileFormatError, InputError
+from p3at_mj.paths import path_length
 from p3at_mj.worlds import (
     DIFFICULTIES,
     Obstacle,
@@ -32,7 +33,7 @@ from p3at_mj.worlds import (
     world_json,
 )
 from p3at_mj.worlds.geometry import convex_pieces, is_convex, shapely_footprint, signed_area
-from p3at_mj.worlds.grid import astar, polyline_length
+from p3at_mj.worlds.grid import astar
 from p3at_mj.worlds.metrics import METRIC_NAMES, ray_lengths, segments
 
 SETTINGS = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -72,7 +73,7 @@ def _check_world(world: World) -> None:
     assert path[-1] == pytest.approx(world.goal, abs=1e-3)
     for a, b in itertools.pairwise(path):
         assert grid.line_of_sight(a, b)
-    assert polyline_length(path) == pytest.approx(world.reference_length, abs=1e-3)
+    assert path_length(path) == pytest.approx(world.reference_length, abs=1e-3)
     assert world.reference_length >= math.dist(world.start[:2], world.goal) - 1e-4
     assert set(world.metrics) == set(METRIC_NAMES)
     assert all(math.isfinite(v) for v in world.metrics.values())
@@ -306,3 +307,16 @@ def test_training_seeds_are_disjoint_from_test_seeds() -> None:
     assert check_training_seed(5) == 5
     with pytest.raises(InputError, match="training"):
         check_training_seed(1_000_000)
+
+
+@pytest.mark.parametrize("difficulty", ["easy", "medium", "hard"])
+def test_unanalysed_worlds_have_the_same_layout(difficulty):
+    from p3at_mj.worlds import config_for, generate_world
+
+    cfg = config_for(difficulty)
+    for seed in range(6):
+        full = generate_world(cfg, np.random.default_rng(seed), "w", seed)
+        fast = generate_world(cfg, np.random.default_rng(seed), "w", seed, analyse=False)
+        assert fast.obstacles == full.obstacles
+        assert fast.start == full.start and fast.goal == full.goal
+        assert fast.reference_path == [] and full.reference_path

@@ -181,8 +181,9 @@ def check_world(folder: Path) -> World:
     import mujoco
     import shapely
 
+    from p3at_mj.paths import path_length
     from p3at_mj.worlds.geometry import shapely_footprint
-    from p3at_mj.worlds.grid import occupancy, polyline_length, reference_path
+    from p3at_mj.worlds.grid import occupancy, reference_path
     from p3at_mj.worlds.mjcf import obstacle_index
 
     world = load_world(folder)
@@ -213,10 +214,10 @@ def check_world(folder: Path) -> World:
     for a, b in itertools.pairwise(path):
         if not grid.line_of_sight(a, b):
             raise CheckFailedError(f"{jpath}: reference_path segment {a} -> {b} hits an obstacle")
-    if abs(polyline_length(path) - world.reference_length) > 1e-3:
+    if abs(path_length(path) - world.reference_length) > 1e-3:
         raise CheckFailedError(
             f"{jpath}: reference_length {world.reference_length} != path length "
-            f"{polyline_length(path):.4f}"
+            f"{path_length(path):.4f}"
         )
     if reference_path(world, grid) is None:
         raise CheckFailedError(f"{jpath}: A* finds no path from start to goal")

@@ -26,7 +26,7 @@ import shapely
 
 from p3at_mj.errors import InputError
 from p3at_mj.worlds.geometry import is_convex, shapely_footprint
-from p3at_mj.worlds.grid import occupancy, reference_path
+from p3at_mj.worlds.grid import connected, occupancy, reference_path
 from p3at_mj.worlds.metrics import compute_metrics
 from p3at_mj.worlds.spec import DIFFICULTIES, Obstacle, World, WorldConfig
 
@@ -162,7 +162,11 @@ def generate(difficulty: str, seed: int, world_id: str | None = None, **override
 
 
 def generate_world(
-    config: WorldConfig, rng: np.random.Generator, world_id: str, seed: int
+    config: WorldConfig,
+    rng: np.random.Generator,
+    world_id: str,
+    seed: int,
+    analyse: bool = True,
 ) -> World:
     """Draw a solvable world.
 
@@ -172,9 +176,13 @@ def generate_world(
             only on the stream's state at the call.
         world_id: The world's id.
         seed: The seed recorded in the world (the one ``rng`` was made from).
+        analyse: Compute the A* reference path and the difficulty metrics. Without, solvability
+            is checked by connectivity (the same verdict as A*, several times faster) and the
+            world has no reference path or metrics: what training on fresh worlds needs. The
+            obstacles, start and goal are the same either way.
 
     Returns:
-        A world with its reference path and metrics.
+        A world, with its reference path and metrics when ``analyse``.
 
     Raises:
         InputError: The configuration is invalid, or no solvable world was drawn in
@@ -186,6 +194,10 @@ def generate_world(
         if world is None:
             continue
         grid = occupancy(world)
+        if not analyse:
+            if connected(grid, grid.cell(*world.start[:2]), grid.cell(*world.goal)):
+                return world
+            continue
         found = reference_path(world, grid)
         if found is None:
             log.debug("world %s attempt %d has no path; redrawing", world_id, attempt)

@@ -14,7 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from scipy import ndimage
 
+from p3at_mj.paths import path_length
 from p3at_mj.worlds.geometry import world_outline
 from p3at_mj.worlds.spec import Obstacle, World
 
@@ -282,12 +284,25 @@ def reference_path(
     points[0] = (sx, sy)
     points[-1] = (gx, gy)
     path = shortcut(grid, shortcut(grid, points))
-    return path, polyline_length(path)
+    return path, path_length(path)
 
 
-def polyline_length(path: ArrayLike) -> float:
-    """Length of a polyline (m)."""
-    xy = np.asarray(path, dtype=np.float64)
-    if len(xy) < 2:
-        return 0.0
-    return float(np.hypot(*np.diff(xy, axis=0).T).sum())
+def connected(grid: Grid, start: tuple[int, int], goal: tuple[int, int]) -> bool:
+    """Whether :func:`astar` would find a path, without searching for it.
+
+    A* may not cut blocked corners, so every diagonal move it makes can be replaced by two
+    straight ones: reachability is 4-connectivity of the free cells, which a connected-component
+    labelling (in C) answers in a fraction of the search's time.
+
+    Args:
+        grid: The (inflated) occupancy grid.
+        start: Start cell ``(row, col)``.
+        goal: Goal cell ``(row, col)``.
+
+    Returns:
+        True when both cells are free and in the same 4-connected component.
+    """
+    if grid.blocked[start] or grid.blocked[goal]:
+        return False
+    labels, _ = ndimage.label(~grid.blocked)
+    return bool(labels[start] == labels[goal])

@@ -42,8 +42,10 @@ panel and parsed back by :func:`read_summary`::
 
 Robustness
 ----------
-Writes into the MCAP writer run with SIGINT and SIGTERM blocked (POSIX), so a Ctrl-C or a signal
-handler that calls :meth:`Recorder.close` never lands in the middle of a record; :meth:`close` is
+A Ctrl-C never lands in the middle of an MCAP record: while a recorder is open and SIGINT has
+Python's default handler, a ``KeyboardInterrupt`` that arrives during a write is raised right
+after it (see :class:`_SigintGuard`), and a signal handler of the application that calls
+:meth:`Recorder.close` during a write has the close carried out right after it. :meth:`close` is
 idempotent and ends an open episode with outcome ``interrupted``. Writes after ``close`` are
 ignored (with one warning), so a trainer may close the recorder from its SIGINT handler and let
 the current step finish.
@@ -68,6 +70,7 @@ import logging
 import math
 import shlex
 import signal
+import threading
 import time
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -165,10 +168,6 @@ TRAIN_SCHEMA: dict[str, Any] = {
 }
 """JSON schema of ``/train`` messages."""
 
-_SIGNALS: tuple[int, ...] = (
-    (signal.SIGINT, signal.SIGTERM) if hasattr(signal, "pthread_sigmask") else ()
-)
-
 # Colours (r, g, b, a).
 _FLOOR = (0.85, 0.85, 0.82, 1.0)
 _ARENA_WALL = (0.35, 0.35, 0.38, 1.0)
@@ -187,16 +186,56 @@ _TEXT = (0.05, 0.05, 0.05, 1.0)
 # --------------------------------------------------------------------------------------------
 
 
-def _block_signals() -> Any:
-    """Block SIGINT/SIGTERM; returns the previous mask (``None`` where unsupported)."""
-    if not _SIGNALS:
-        return None
-    return signal.pthread_sigmask(signal.SIG_BLOCK, _SIGNALS)
+class _SigintGuard:
+    """Defers Ctrl-C while a recorder is inside the MCAP writer.
+
+    A ``KeyboardInterrupt`` raised in the middle of a record would leave the writer's chunk
+    half-written, and a signal handler that closes the recorder there would finish a file around
+    a partial record. Masking the signal does not help: a process-directed SIGINT may be taken by
+    any thread (BLAS workers, for one), and Python then runs the handler in the main thread at the
+    next bytecode. So while any recorder is open and SIGINT has Python's default handler, this
+    handler replaces it; inside a write it only notes the interrupt, which is raised as soon as
+    the write is complete. A handler the application installs (the trainer's) may call
+    :meth:`Recorder.close` at any time: a close requested during a write is carried out right
+    after it.
+    """
+
+    def __init__(self) -> None:
+        self.busy = 0
+        self.pending = False
+        self.users = 0
+        self.installed = False
+
+    def handler(self, signum: int, frame: Any) -> None:
+        if self.busy:
+            self.pending = True
+            return
+        raise KeyboardInterrupt
+
+    def acquire(self) -> None:
+        self.users += 1
+        if self.installed or threading.current_thread() is not threading.main_thread():
+            return
+        if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+            signal.signal(signal.SIGINT, self.handler)
+            self.installed = True
+
+    def release(self) -> None:
+        self.users = max(self.users - 1, 0)
+        if self.users or not self.installed:
+            return
+        if threading.current_thread() is threading.main_thread():
+            if signal.getsignal(signal.SIGINT) == self.handler:
+                signal.signal(signal.SIGINT, signal.default_int_handler)
+            self.installed = False
+
+    def raise_pending(self) -> None:
+        if self.pending and not self.busy:
+            self.pending = False
+            raise KeyboardInterrupt
 
 
-def _restore_signals(previous: Any) -> None:
-    if previous is not None:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+_GUARD = _SigintGuard()
 
 
 def _set_time(stamp: Any, t_ns: int) -> None:
@@ -656,12 +695,15 @@ class Recorder:
         self._t_ns = 0
         self._episode: _Episode | None = None
         self._closed = False
+        self._busy = False
+        self._close_pending = False
         self._warned_closed = False
         self._calls = 0
         self._cos = np.cos(angles).tolist()
         self._sin = np.sin(angles).tolist()
         self._build_templates()
         self._file = self._open(0)
+        _GUARD.acquire()
 
     # ---------------------------------------------------------------- public API
 
@@ -698,13 +740,13 @@ class Recorder:
         t_ns = self._t_ns
         ep = _Episode(index=int(episode), world=world, start_ns=t_ns, xs=[x], ys=[y])
         self._episode = ep
-        batch = self._world_messages(world, t_ns)
+        line = _format_tokens("start", {"episode": ep.index, "world": world.id})
+        batch = [(TOPIC_EPISODE, self._log_line(line, t_ns, Log.INFO))]
+        batch += self._world_messages(world, t_ns)
         clear = SceneUpdate()
         _set_time(clear.deletions.add(type=SceneEntityDeletion.ALL).timestamp, t_ns)
         batch.append((TOPIC_PATH, clear.SerializeToString()))
         batch += self._pose_messages(x, y, yaw, t_ns)
-        line = _format_tokens("start", {"episode": ep.index, "world": world.id})
-        batch.append((TOPIC_EPISODE, self._log_line(line, t_ns, Log.INFO)))
         self._write(batch, t_ns)
 
     def log_step(
@@ -878,20 +920,32 @@ class Recorder:
         self._write([(TOPIC_TRAIN, _dumps(payload))], t_ns)
 
     def close(self) -> None:
-        """End any open episode (outcome ``interrupted``) and finish the file. Idempotent."""
+        """End any open episode (outcome ``interrupted``) and finish the file. Idempotent.
+
+        Safe to call from a signal handler: a close that arrives while a message is being
+        written happens right after that write.
+        """
         if self._closed:
+            return
+        if self._busy:
+            self._close_pending = True
             return
         try:
             ep = self._episode
             if ep is not None:
                 self.end_episode("interrupted", steps=ep.steps, reward=ep.reward_sum)
         finally:
-            previous = _block_signals()
-            try:
+            if not self._closed:
                 self._closed = True
-                self._file.close()
-            finally:
-                _restore_signals(previous)
+                self._busy = True
+                _GUARD.busy += 1
+                try:
+                    self._file.close()
+                finally:
+                    self._busy = False
+                    _GUARD.busy -= 1
+                    _GUARD.release()
+                _GUARD.raise_pending()
 
     def __enter__(self) -> Recorder:
         return self
@@ -974,22 +1028,24 @@ class Recorder:
             due = f.stream.tell() >= self.max_bytes
         if not due or f.messages == 0:
             return
-        previous = _block_signals()
+        self._enter()
         try:
             f.close()
             self._file = self._open(len(self.paths))
         finally:
-            _restore_signals(previous)
+            self._leave()
+        if self._closed:
+            return
         ep = self._episode
         if ep is not None:
             t_ns = self._t_ns
-            batch = self._world_messages(ep.world, t_ns)
-            batch += self._pose_messages(ep.xs[-1], ep.ys[-1], None, t_ns)
             line = _format_tokens(
                 "continue",
                 {"episode": ep.index, "world": ep.world.id, "t0": ep.start_ns * 1e-9},
             )
-            batch.append((TOPIC_EPISODE, self._log_line(line, t_ns, Log.INFO)))
+            batch = [(TOPIC_EPISODE, self._log_line(line, t_ns, Log.INFO))]
+            batch += self._world_messages(ep.world, t_ns)
+            batch += self._pose_messages(ep.xs[-1], ep.ys[-1], None, t_ns)
             ep.chunk_start = len(ep.xs) - 1
             self._write(batch, t_ns, rotate=False)
 
@@ -1003,11 +1059,11 @@ class Recorder:
         if world.id not in f.attached:
             f.attached.add(world.id)
             data = json.dumps(world.to_dict(), indent=1).encode()
-            previous = _block_signals()
+            self._enter()
             try:
                 f.writer.add_attachment(0, t_ns, f"{world.id}/world.json", "application/json", data)
             finally:
-                _restore_signals(previous)
+                self._leave()
         return batch
 
     def _pose_messages(
@@ -1057,17 +1113,30 @@ class Recorder:
         self._calls += 1
         if rotate and (self._calls & 31) == 0 and (self.rotate_every_s or self.max_bytes):
             self._maybe_rotate()
+        if self._closed:  # closed by a signal handler while the batch was being built
+            return
         f = self._file
-        previous = _block_signals()
+        self._enter()
         try:
-            if self._closed:  # closed by a signal handler while the batch was being built
-                return
             add, channels = f.writer.add_message, f.channels
             for topic, data in batch:
                 add(channels[topic], t_ns, data, t_ns)
             f.messages += len(batch)
         finally:
-            _restore_signals(previous)
+            self._leave()
+
+    def _enter(self) -> None:
+        self._busy = True
+        _GUARD.busy += 1
+
+    def _leave(self) -> None:
+        """End a write: carry out a close and raise a Ctrl-C that arrived during it."""
+        self._busy = False
+        _GUARD.busy -= 1
+        if self._close_pending:
+            self._close_pending = False
+            self.close()
+        _GUARD.raise_pending()
 
     def _check_closed(self) -> bool:
         if self._closed and not self._warned_closed:

@@ -507,6 +507,7 @@ def train(
                 "wall_s": round(wall_clock(), 3),
             }
             curves.write(row)
+            curves.flush()
             if recording:
                 recorder.end_episode(outcome, ep_len, ep_reward)
             scalars = {k: v for k, v in row.items() if k not in ("world_id", "outcome")}

@@ -245,9 +245,11 @@ def test_scene_holds_every_obstacle(run):
             n = len(ob.vertices)
             assert len(pts) == 3 * (2 * (n - 2) + 2 * n)
             # world-frame vertices of the mesh coincide with the footprint
-            c, s = math.cos(tri.pose.orientation.z * 0 + ob.yaw), math.sin(ob.yaw)
+            yaw = 2 * math.atan2(tri.pose.orientation.z, tri.pose.orientation.w)
+            c, s = math.cos(yaw), math.sin(yaw)
+            x0, y0 = tri.pose.position.x, tri.pose.position.y
             world_xy = {
-                (round(ob.x + c * x - s * y, 9), round(ob.y + s * x + c * y, 9)) for x, y, _ in pts
+                (round(x0 + c * x - s * y, 9), round(y0 + s * x + c * y, 9)) for x, y, _ in pts
             }
             assert world_xy == {(round(x, 9), round(y, 9)) for x, y in ob.footprint()}
     for entity in scene.entities:

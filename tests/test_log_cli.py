@@ -1,0 +1,145 @@
+"""``p3at log info`` / ``p3at log episodes`` against the files they describe."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from p3at_mj.cli import main
+from p3at_mj.recorder import Recorder, read_summary
+from p3at_mj.worlds.spec import Obstacle, World, WorldConfig
+
+RUNS = [
+    ("w-0001", 12, "success", 3.5),
+    ("w-0001", 7, "collision", -100.0),
+    ("w-0002", 20, "timeout", -2.0),
+]
+
+
+def world(wid: str) -> World:
+    return World(
+        id=wid,
+        seed=1,
+        config=WorldConfig(),
+        arena=(0.0, 0.0, 8.0, 8.0),
+        obstacles=[
+            Obstacle("box", 4.0, 4.0, 0.0, 0.6, (0.5, 0.5)),
+            Obstacle(
+                "polygon", 2.0, 5.0, 0.0, 0.6, (), ((0, 0), (1, 0), (0.5, 0.3), (1, 1), (0, 1))
+            ),
+        ],
+        start=(1.0, 1.0, 0.0),
+        goal=(7.0, 7.0),
+        reference_path=[(1.0, 1.0), (7.0, 7.0)],
+        reference_length=8.49,
+    )
+
+
+@pytest.fixture
+def log_file(tmp_path: Path) -> Path:
+    path = tmp_path / "eval.mcap"
+    with Recorder(path, metadata={"seed": "5", "git_commit": "deadbeef"}) as rec:
+        for k, (wid, steps, outcome, reward) in enumerate(RUNS):
+            rec.begin_episode(world(wid), k)
+            for i in range(steps):
+                # an L-shaped drive: east, then north
+                x, y = (1.0 + 0.1 * min(i, 6), 1.0 + 0.1 * max(i - 6, 0))
+                rec.log_step((x, y, 0.0 if i < 6 else math.pi / 2), np.full(9, 3.0), {"reward": 0})
+            rec.end_episode(outcome, steps, reward)
+    return path
+
+
+def test_info_matches_file(log_file: Path, capsys):
+    assert main(["log", "info", str(log_file)]) == 0
+    out = capsys.readouterr().out
+    summary = read_summary(log_file)
+    for channel in summary.channels:
+        line = next(row for row in out.splitlines() if row.startswith(channel.topic + " "))
+        assert line.split() == [channel.topic, channel.schema, channel.encoding, str(channel.count)]
+    steps = sum(r[1] for r in RUNS)
+    assert next(c.count for c in summary.channels if c.topic == "/lidar") == steps
+    assert f"messages:    {summary.message_count}" in out
+    assert f"({steps * 0.1:.3f} s of sim time)" in out
+    assert "episodes:    3 (collision 1, success 1, timeout 1)" in out
+    assert "attachments: w-0001/world.json, w-0002/world.json" in out
+    assert "metadata:    run: git_commit, seed" in out
+    assert "complete" in out.splitlines()[0]
+
+
+def test_episodes_table(log_file: Path, capsys):
+    assert main(["log", "episodes", str(log_file)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].split() == [
+        "episode",
+        "world",
+        "steps",
+        "outcome",
+        "reward",
+        "path_m",
+        "turns",
+        "t0_s",
+    ]
+    rows = [line.split() for line in lines[2:]]
+    assert [(r[1], int(r[2]), r[3], float(r[4])) for r in rows] == [
+        (w, s, o, rw) for w, s, o, rw in RUNS
+    ]
+    # first episode: 0.6 m east then 0.5 m north, one turn
+    assert float(rows[0][5]) == pytest.approx(1.1, abs=1e-3)
+    assert int(rows[0][6]) == 1
+    assert [float(r[7]) for r in rows] == pytest.approx([0.0, 1.2, 1.9])
+
+
+def test_json_output(log_file: Path, capsys):
+    assert main(["log", "episodes", "--json", str(log_file)]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert [d["outcome"] for d in data] == [r[2] for r in RUNS]
+    assert data[2]["steps"] == 20
+
+
+def test_rotated_parts_listed_together(tmp_path: Path, capsys):
+    path = tmp_path / "rot.mcap"
+    with Recorder(path, max_bytes=3000, chunk_size=2048) as rec:
+        for k in range(4):
+            rec.begin_episode(world("w-0001"), k)
+            for i in range(40):
+                rec.log_step((1.0 + 0.05 * i, 1.0, 0.0), np.full(9, 3.0), {})
+            rec.end_episode("timeout", 40, -1.0)
+    assert len(rec.paths) > 1
+    assert main(["log", "episodes", *map(str, rec.paths)]) == 0
+    rows = [line.split() for line in capsys.readouterr().out.splitlines()[2:]]
+    assert [(int(r[0]), r[3]) for r in rows] == [(k, "timeout") for k in range(4)]
+
+
+def _one_error_line(capsys, expect: str) -> str:
+    captured = capsys.readouterr()
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1, captured.err
+    assert expect in lines[0] and "Traceback" not in captured.err
+    return lines[0]
+
+
+def test_missing_file(tmp_path: Path, capsys):
+    missing = tmp_path / "nope.mcap"
+    assert main(["log", "info", str(missing)]) == 2
+    assert str(missing) in _one_error_line(capsys, "no such file")
+
+
+def test_corrupt_file(tmp_path: Path, capsys):
+    bad = tmp_path / "bad.mcap"
+    bad.write_bytes(b"\x00" * 100)
+    assert main(["log", "episodes", str(bad)]) == 2
+    assert str(bad) in _one_error_line(capsys, "not an MCAP file")
+
+
+def test_truncated_file(log_file: Path, tmp_path: Path, capsys):
+    cut = tmp_path / "cut.mcap"
+    data = log_file.read_bytes()
+    cut.write_bytes(data[: len(data) - 300])
+    assert main(["log", "info", str(cut)]) == 2
+    assert str(cut) in _one_error_line(capsys, "truncated")
+    assert main(["log", "info", "--partial", str(cut)]) == 0
+    assert "NOT closed" in capsys.readouterr().out

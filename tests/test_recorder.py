@@ -597,3 +597,32 @@ def test_ctrl_c_during_write_is_raised_after_it(tmp_path: Path):
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
     s = read_summary(path)
     assert s.complete and next(c.count for c in s.channels if c.topic == "/lidar") == 1
+
+
+def test_foxglove_layout_refers_to_recorded_fields():
+    layout_path = Path(__file__).resolve().parent.parent / "docs" / "foxglove-layout.json"
+    layout = json.loads(layout_path.read_text())
+    configs = layout["configById"]
+
+    def leaves(node):
+        if isinstance(node, str):
+            return [node]
+        assert 0 < node["splitPercentage"] < 100 and node["direction"] in ("row", "column")
+        return leaves(node["first"]) + leaves(node["second"])
+
+    panels = leaves(layout["layout"])
+    assert sorted(panels) == sorted(configs)
+    kinds = {p.split("!")[0] for p in panels}
+    assert {"3D", "Plot", "RawMessages"} <= kinds
+    three_d = next(configs[p] for p in panels if p.startswith("3D!"))
+    assert three_d["followTf"] == "base_link"
+    assert set(three_d["topics"]) <= set(PROTO_TOPICS)
+    schemas = {"/step": recorder_module.STEP_SCHEMA, "/train": recorder_module.TRAIN_SCHEMA}
+    plotted = set()
+    for pid in panels:
+        for path in configs[pid].get("paths", []):
+            topic, field = path["value"].split(".", 1)
+            assert field in schemas[topic]["properties"], path["value"]
+            plotted.add(path["value"])
+    assert {"/step.reward", "/train.loss", "/train.success_rate"} <= plotted
+    assert next(configs[p] for p in panels if p.startswith("RawMessages!"))["topicPath"] == "/step"

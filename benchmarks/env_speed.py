@@ -83,9 +83,8 @@ def main() -> None:
         best_env = max(best_env, rate)
         best_bare = max(best_bare, bare_run(env, acts, resets))
     print(f"bare physics   {best_bare:9.0f} control steps/s (the same states, replayed)")
-    print(
-        f"NavEnv.step    {best_env:9.0f} steps/s   overhead {100 * (best_bare / best_env - 1):5.1f} %"
-    )
+    overhead = 100 * (best_bare / best_env - 1)
+    print(f"NavEnv.step    {best_env:9.0f} steps/s   overhead {overhead:5.1f} %")
 
     t0 = time.perf_counter()
     n_resets = 30
@@ -100,9 +99,8 @@ def main() -> None:
     print(f"vector sync x1                 {single:9.0f} steps/s (8 cached worlds, with resets)")
     for mode, n, w in (("async", 2, 2), ("batched", 8, 2), ("batched", 16, 2)):
         rate = vector_rate(mode, n, w, worlds, args.steps)
-        print(
-            f"vector {mode:7s} {n:2d} envs {w} proc {rate:9.0f} steps/s   ratio {rate / single:4.2f}x"
-        )
+        label = f"vector {mode:7s} {n:2d} envs {w} proc"
+        print(f"{label} {rate:9.0f} steps/s   ratio {rate / single:4.2f}x")
 
 
 if __name__ == "__main__":

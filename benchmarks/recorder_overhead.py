@@ -159,6 +159,7 @@ def main() -> None:
     parser.add_argument("--substeps", type=int, default=20, help="mj_step calls per env step")
     parser.add_argument("--env-step-us", type=float, default=None, help="env step cost (us)")
     parser.add_argument("--env", action="store_true", help="also time the real NavEnv loop")
+    parser.add_argument("--repeats", type=int, default=3, help="NavEnv runs of each kind (best)")
     args = parser.parse_args()
 
     env_us = args.env_step_us
@@ -177,8 +178,11 @@ def main() -> None:
                 f"overhead {us / env_us:6.1%} of a {env_us:.0f} us env step ({source})"
             )
         if args.env:
-            bare = env_loop_us(args.steps, None)
-            logged = env_loop_us(args.steps, Path(tmp) / "env.mcap")
+            # Interleaved repeats, best of each: the machine is shared and timings are noisy.
+            bare, logged = math.inf, math.inf
+            for _ in range(args.repeats):
+                bare = min(bare, env_loop_us(args.steps, None))
+                logged = min(logged, env_loop_us(args.steps, Path(tmp) / "env.mcap"))
             print(
                 f"NavEnv loop: {bare:7.1f} us/step bare, {logged:7.1f} us/step logging every step: "
                 f"slowdown {logged / bare - 1:6.1%}, "

@@ -453,6 +453,8 @@ CHILD = textwrap.dedent(
                 rec.log_step((1 + 0.01 * i, 1.0, 0.0), np.full(9, 2.0), {{"reward": 0.1}})
                 if k == 1 and i == 50:
                     print("ready", flush=True)
+                    while not stop:  # hold the episode open until the signal lands
+                        time.sleep(0.005)
                 if stop:
                     break
             rec.end_episode("timeout", 200, 20.0)

@@ -16,6 +16,8 @@ $(STAMP): pyproject.toml
 
 demo: $(STAMP)
 	$(BIN)/p3at train --out logs/demo
+	$(BIN)/p3at eval logs/demo --suite test-medium --mcap logs/demo/eval.mcap
+	$(BIN)/p3at log episodes logs/demo/eval.mcap
 
 test: $(STAMP)
 	$(BIN)/ruff check .

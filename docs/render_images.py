@@ -10,10 +10,10 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-from p3at_mj.apf import ApfPlanner  # noqa: E402
-from p3at_mj.env import NavEnv  # noqa: E402
+from p3at_mj.apf import ApfPlanner
+from p3at_mj.env import NavEnv
 
 OUT = Path(__file__).resolve().parent / "images"
 

@@ -249,3 +249,17 @@ def test_batched_vector_env_matches_single_envs():
             break
     venv.close()
     assert ended
+
+
+def test_apf_baseline_reaches_the_goal_on_easy_worlds():
+    e = NavEnv(world="test-easy")
+    planner = ApfPlanner(e.ray_angles)
+    successes = 0
+    for i in range(10):
+        e.reset(seed=i)
+        for _ in range(500):
+            _, _, term, _, info = e.step(planner.act(e))
+            if term:
+                break
+        successes += info["is_success"]
+    assert successes >= 9

@@ -161,6 +161,7 @@ class BatchedNavEnv(gym.vector.VectorEnv):
             self._conns.append(parent)
             self._procs.append(proc)
         self._closed_flag = False
+        self._waiting = False
 
     def reset(
         self, *, seed: int | list[int] | None = None, options: dict[str, Any] | None = None
@@ -176,19 +177,33 @@ class BatchedNavEnv(gym.vector.VectorEnv):
             conn.recv()
         return self._shared.arrays["obs"].copy(), {}
 
-    def step(
-        self, actions: NDArray[np.integer]
-    ) -> tuple[
-        NDArray[np.float32], NDArray[np.float64], NDArray[np.bool_], NDArray[np.bool_], dict
-    ]:
+    def step(self, actions: NDArray[np.integer]) -> tuple[Any, Any, Any, Any, dict[str, Any]]:
         """Step every env once; finished episodes restart in the same step."""
-        a = self._shared.arrays
-        a["actions"][:] = np.asarray(actions, dtype=np.int64)
+        self.step_async(actions)
+        return self.step_wait()
+
+    def step_async(self, actions: NDArray[np.integer]) -> None:
+        """Send the actions and return at once; the workers step while the caller works on.
+
+        A learner can run its gradient update between :meth:`step_async` and :meth:`step_wait`,
+        so that acting and learning use different cores.
+        """
+        if self._waiting:
+            raise RuntimeError("step_async called twice without step_wait")
+        self._shared.arrays["actions"][:] = np.asarray(actions, dtype=np.int64)
         for conn in self._conns:
             conn.send(("step", None))
+        self._waiting = True
+
+    def step_wait(self) -> tuple[Any, Any, Any, Any, dict[str, Any]]:
+        """Wait for the step sent by :meth:`step_async` and return its results."""
+        if not self._waiting:
+            raise RuntimeError("step_wait called without step_async")
         world_ids: dict[int, str] = {}
         for conn in self._conns:
             world_ids.update(conn.recv())
+        self._waiting = False
+        a = self._shared.arrays
         done = a["done"].copy()
         info: dict[str, Any] = {
             "final_obs": a["final_obs"].copy(),

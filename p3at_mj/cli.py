@@ -25,6 +25,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "log": ("p3at_mj.log_cli", "summarise MCAP logs"),
     "train": ("train.cli", "train a DQN (classic or improved) headless"),
     "eval": ("train.cli", "evaluate a trained policy or the APF planner on a world suite"),
+    "bench": ("train.bench", "compare presets over seeds and write a report"),
 }
 
 

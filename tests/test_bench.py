@@ -1,0 +1,207 @@
+"""``p3at bench``: local and Ray backends, skipping finished jobs, failed jobs, input errors."""
+
+from __future__ import annotations
+
+import json
+import re
+import sys
+from pathlib import Path
+
+import pytest
+
+from p3at_mj.cli import main
+from p3at_mj.worlds import generate, save_suite
+from train import bench
+from train.report import FIGURES
+
+TINY = [
+    "--total-steps",
+    "300",
+    "--set",
+    "max_episode_steps=60",
+    "--set",
+    "val_worlds=2",
+    "--set",
+    "world_pool=3",
+    "--set",
+    "difficulty=easy",
+    "--set",
+    "learning_starts=100",
+    "--set",
+    "record_every=0",
+    "--no-progress",
+]
+
+
+@pytest.fixture(scope="module")
+def mini_suite(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    worlds = [generate("easy", 1_000_900 + i) for i in range(3)]
+    return save_suite("mini", worlds, tmp_path_factory.mktemp("suite") / "mini", preview=False)
+
+
+def args(suite: Path, out: Path, *extra: str, seeds: int = 2) -> list[str]:
+    return ["bench", "--seeds", str(seeds), "--suite", str(suite), *TINY, "--out", str(out), *extra]
+
+
+def structure(out: Path) -> tuple[list[str], list[str]]:
+    headings = [line for line in (out / "report.md").read_text().splitlines() if line[:1] == "#"]
+    figures = sorted(p.name for p in out.glob("*.png"))
+    return headings, figures
+
+
+@pytest.fixture(scope="module")
+def local_run(mini_suite: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("local") / "bench"
+    assert main(args(mini_suite, out, "--backend", "local", "--jobs", "2")) == 0
+    return out
+
+
+def test_local_report(local_run: Path) -> None:
+    headings, figures = structure(local_run)
+    assert figures == sorted(FIGURES)
+    for section in ("Figure 5", "Figure 6", "Figure 7", "Table 2", "claims hold"):
+        assert any(section in h for h in headings), section
+    data = json.loads((local_run / "report.json").read_text())
+    assert data["baseline"] == "paper-classic"
+    assert set(data["presets"]) == {"paper-classic", "paper-improved"}
+    assert data["presets"]["paper-classic"]["seeds"] == [0, 1]
+    assert {c["metric"] for c in data["comparisons"]} == {
+        "avg_loss",
+        "avg_reward",
+        "loss_stable",
+        "reward_stable",
+        "turning_points",
+    }
+    assert data["apf"]["suites"]["mini"]["success_rate"] is not None
+    assert data["reference"]["length"] == pytest.approx(28.6, abs=0.2)
+    text = (local_run / "report.md").read_text()
+    assert re.search(r"Of 5 claims checked, \d+ hold", text)
+    for name in ("paper-classic-s0", "paper-classic-s1", "paper-improved-s1", "apf"):
+        job = local_run / "runs" / name
+        assert (job / "done.json").is_file() and (job / "paper.json").is_file()
+        assert (job / "eval" / "mini.json").is_file()
+    assert (local_run / "runs" / "paper-improved-s0" / "run" / "best.pt").is_file()
+
+
+def test_repeat_skips_finished_jobs(local_run: Path, mini_suite: Path) -> None:
+    marks = {
+        p: p.stat().st_mtime_ns
+        for p in (local_run / "runs").glob("*/*")
+        if p.name in ("done.json", "job.json") or p.name == "run"
+    }
+    summaries = {p: p.stat().st_mtime_ns for p in (local_run / "runs").glob("*/run/summary.json")}
+    assert len(summaries) == 4
+
+    def no_runner(jobs: object) -> object:
+        assert list(jobs) == [], "a finished job was run again"  # type: ignore[call-overload]
+        return iter(())
+
+    opts = bench.BenchOptions(
+        presets=["paper-classic", "paper-improved"],
+        seeds=2,
+        total_steps=300,
+        suites=[str(mini_suite)],
+        out=str(local_run),
+        overrides=[TINY[i + 1] for i in range(len(TINY)) if TINY[i] == "--set"],
+        progress=False,
+    )
+    report, results = bench.bench(opts, runner=no_runner)  # type: ignore[arg-type]
+    assert report == local_run / "report.md"
+    assert len(results) == 5 and all(r.ok and r.skipped for r in results)
+    assert "skipped (done before)" in report.read_text()
+    # The command itself (real backend) runs nothing either.
+    assert main(args(mini_suite, local_run, "--backend", "local")) == 0
+    assert {p: p.stat().st_mtime_ns for p in summaries} == summaries
+    assert {p: p.stat().st_mtime_ns for p in marks} == marks
+    # A different budget in the same folder is refused, not silently mixed in.
+    changed = args(mini_suite, local_run, "--backend", "local")
+    changed[changed.index("300")] = "400"
+    assert main(changed) == 2
+
+
+def test_failed_job_is_reported_and_others_kept(
+    mini_suite: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    bad = tmp_path / "broken.json"
+    bad.write_text(json.dumps({"preset": "paper-improved", "world": str(tmp_path / "nowhere")}))
+    out = tmp_path / "bench"
+    argv = [*args(mini_suite, out, "--backend", "local", "--no-apf", seeds=1)]
+    argv += ["--presets", f"paper-classic,{bad}"]
+    assert main(argv) == 1
+    assert (out / "runs" / "paper-classic-s0" / "done.json").is_file()
+    failed = out / "runs" / "broken-s0"
+    assert not (failed / "done.json").exists()
+    error = json.loads((failed / "error.json").read_text())
+    assert "nowhere" in error["error"]
+    text = (out / "report.md").read_text()
+    assert "FAILED" in text and "nowhere" in text and str(failed / "job.log") in text
+    assert structure(out)[1] == sorted(FIGURES)
+    # Repeating retries only the failed job.
+    done = (out / "runs" / "paper-classic-s0" / "done.json").stat().st_mtime_ns
+    assert main(argv) == 1
+    assert (out / "runs" / "paper-classic-s0" / "done.json").stat().st_mtime_ns == done
+
+
+def test_ray_backend_same_structure(local_run: Path, mini_suite: Path, tmp_path: Path) -> None:
+    pytest.importorskip("ray")
+    out = tmp_path / "bench"
+    assert main(args(mini_suite, out, "--backend", "ray", "--jobs", "2")) == 0
+    assert structure(out) == structure(local_run)
+    ours = json.loads((out / "report.json").read_text())
+    theirs = json.loads((local_run / "report.json").read_text())
+    # Same seeds, same numbers: the backend does not change the results.
+    assert (
+        ours["presets"]["paper-classic"]["avg_reward"]
+        == (theirs["presets"]["paper-classic"]["avg_reward"])
+    )
+    assert ours["comparisons"] == theirs["comparisons"]
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--presets", "paper-classic,nope"], "unknown preset 'nope'"),
+        (["--seeds", "0"], "--seeds must be at least 1"),
+        (["--suite", "/no/such/suite"], "no suite at"),
+        (["--backend", "slurm"], "--backend must be one of local, ray"),
+        (["--set", "learning_rate=-1"], "learning_rate must be > 0"),
+        (["--set", "colour=red"], "unknown configuration field"),
+        (["--address", "auto"], "--address needs --backend ray"),
+        (["--jobs", "0"], "--jobs must be at least 1"),
+    ],
+)
+def test_input_errors(
+    extra: list[str], message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = ["bench", "--total-steps", "10", "--out", str(tmp_path / "b"), "--no-progress", *extra]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0] and "Traceback" not in err[0]
+    assert not (tmp_path / "b" / "runs").exists()
+
+
+def test_ray_not_installed(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    monkeypatch.setitem(sys.modules, "ray", None)  # import ray -> ImportError
+    assert main(["bench", "--backend", "ray", "--out", str(tmp_path / "b")]) == 2
+    assert "pip install 'p3at-mj[ray]'" in capsys.readouterr().err
+
+
+def test_plan_jobs_order_and_seeds(mini_suite: Path, tmp_path: Path) -> None:
+    labels, jobs = bench.plan_jobs(
+        ["paper-classic", "improved"], 3, 500, [str(mini_suite)], tmp_path
+    )
+    assert labels == ["paper-classic", "improved"]
+    assert [j.name for j in jobs] == [
+        "paper-classic-s0",
+        "paper-classic-s1",
+        "paper-classic-s2",
+        "improved-s0",
+        "improved-s1",
+        "improved-s2",
+        "apf",
+    ]
+    assert all(j.config and j.config["total_steps"] == 500 for j in jobs[:-1])
+    assert [j.config["seed"] for j in jobs[:3] if j.config] == [0, 1, 2]
+    assert jobs[-1].config is None

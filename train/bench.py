@@ -1,0 +1,803 @@
+"""``p3at bench``: train presets over seeds, evaluate them, and write a report beside the paper's.
+
+::
+
+    p3at bench --presets paper-classic,paper-improved --seeds 5 --backend local --out logs/bench
+
+One *job* trains one preset with one seed (:func:`train.loop.train`), evaluates its ``best.pt`` on
+every test suite (:func:`train.evaluate.run_eval`) and drives it greedily through the ``paper``
+world, keeping the path (Figure 7, Table 2). One more job runs the APF planner, the classical
+baseline, through the same evaluation code. Jobs run in parallel processes on this machine
+(``--backend local``, ``--jobs`` at a time) or as tasks on a Ray cluster (``--backend ray``,
+``ray.init(address=...)``; without ``--address`` a local Ray instance is started). Either way the
+job directories are written under ``OUT/runs/``, so a Ray cluster needs ``OUT`` on a filesystem its
+nodes share, and ``p3at-mj`` installed on them.
+
+Re-running the command skips finished jobs: a job is finished when its directory holds
+``done.json``, written after its last stage. An unfinished job starts again from scratch. A failing
+job is logged with its error and log file, listed in the report, and makes the command exit 1 once
+the other jobs are done. Once all jobs have ended, :func:`train.report.write_report` writes
+``OUT/report.md``, ``OUT/report.json`` and the figures.
+
+Job directory ``OUT/runs/<preset>-s<seed>/`` (``OUT/runs/apf/`` for the planner)::
+
+    job.json      the job: preset, seed, configuration, suites (written first)
+    job.log       everything the job logged
+    run/          the training run (train.loop: summary.json, curves.csv, best.pt, ...)
+    eval/<suite>.json   metrics of best.pt on each suite (train.evaluate.run_eval)
+    paper.json    the greedy episode in the paper world: metrics and the driven path
+    done.json     the finish marker: wall time and steps per second
+    error.json    only for a failed job: the error and its traceback
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import logging
+import math
+import os
+import shutil
+import sys
+import time
+import traceback
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from p3at_mj.errors import InputError
+from train.config import PRESETS, TrainConfig, field_names, get_preset, parse_value
+
+log = logging.getLogger(__name__)
+
+DEFAULT_PRESETS = ("paper-classic", "paper-improved")
+"""The presets compared by default: Table 1 without and with APF shaping."""
+
+DEFAULT_SEEDS = 5
+"""Seeds per preset by default."""
+
+DEFAULT_TOTAL_STEPS = 100_000
+"""Training steps per job by default: ten jobs (two presets x five seeds) plus the APF job take
+about 45 minutes on a 2-core machine (measured ~250 steps/s per job with two jobs at once, see
+docs/benchmark.md)."""
+
+DEFAULT_SUITES = ("test-easy", "test-medium", "test-hard")
+"""The held-out suites every job is evaluated on by default."""
+
+DEFAULT_PAPER_WORLD = "paper"
+"""The world of Figure 7 and Table 2."""
+
+PAPER_EPISODE_SLACK = 3.0
+"""The paper-world episode may last this many times the decisions its A* path needs (the
+presets' 400 decisions cover only 32 m at 0.8 m/s, against a 28.6 m reference)."""
+
+APF_JOB = "apf"
+"""Name of the APF planner's job and its label in the report."""
+
+BACKENDS = ("local", "ray")
+"""Where the jobs run."""
+
+
+@dataclass(frozen=True)
+class Job:
+    """One unit of work: train one preset with one seed and evaluate it (or evaluate the APF).
+
+    Attributes:
+        name: Directory name, ``<preset>-s<seed>`` or ``apf``.
+        preset: The preset's label (``apf`` for the planner).
+        seed: The training seed (None for the APF).
+        config: The full :class:`~train.config.TrainConfig` as a dict (None for the APF).
+        suites: Suites to evaluate on (directories or shipped names).
+        paper_world: The suite or world of Figure 7.
+        directory: The job directory.
+    """
+
+    name: str
+    preset: str
+    seed: int | None
+    config: dict[str, Any] | None
+    suites: tuple[str, ...]
+    paper_world: str
+    directory: str
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready form."""
+        return {**dataclasses.asdict(self), "suites": list(self.suites)}
+
+
+@dataclass
+class JobResult:
+    """What a job reported back.
+
+    Attributes:
+        name: The job's name.
+        ok: Whether it finished.
+        wall_s: Seconds it ran.
+        error: One line naming the error (failed jobs).
+        log: The job's log file.
+        skipped: Whether it had finished in an earlier invocation.
+    """
+
+    name: str
+    ok: bool
+    wall_s: float = 0.0
+    error: str | None = None
+    log: str | None = None
+    skipped: bool = False
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready form."""
+        return dataclasses.asdict(self)
+
+
+def suite_key(suite: str) -> str:
+    """The name under which a suite's metrics are filed: its folder name."""
+    return Path(suite.rstrip("/")).name
+
+
+# --- planning -------------------------------------------------------------------------------------
+
+
+def resolve_preset(spec: str) -> tuple[str, TrainConfig]:
+    """A preset name, or a JSON file of configuration fields, as ``(label, config)``.
+
+    A JSON file holds :class:`~train.config.TrainConfig` fields and optionally ``"preset"``, the
+    preset they override (default: the ``improved`` defaults); its label is the file's stem.
+
+    Raises:
+        InputError: For an unknown preset or an unreadable or invalid file.
+    """
+    if spec in PRESETS:
+        return spec, get_preset(spec)
+    path = Path(spec)
+    if path.suffix == ".json":
+        if not path.is_file():
+            raise InputError(f"no preset file {spec!r}")
+        try:
+            data = json.loads(path.read_text())
+        except (OSError, ValueError) as exc:
+            raise InputError(f"preset file {spec!r} cannot be read: {exc}") from None
+        if not isinstance(data, dict):
+            raise InputError(f"preset file {spec!r} must hold a JSON object")
+        base = get_preset(str(data.pop("preset"))) if "preset" in data else TrainConfig()
+        return path.stem, TrainConfig.from_dict({**base.to_dict(), **data})
+    raise InputError(
+        f"unknown preset {spec!r}; choose from {', '.join(PRESETS)} or give a .json config file"
+    )
+
+
+def parse_overrides(items: Sequence[str]) -> dict[str, Any]:
+    """``FIELD=VALUE`` strings as typed configuration overrides.
+
+    Raises:
+        InputError: For a malformed item, an unknown field or a value that does not parse.
+    """
+    names = set(field_names())
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        key = key.strip().replace("-", "_")
+        if not sep or not key:
+            raise InputError(f"--set expects FIELD=VALUE, got {item!r}")
+        if key not in names:
+            raise InputError(f"--set: unknown configuration field {key!r}")
+        if key in ("seed", "total_steps"):
+            raise InputError(f"--set {key}: use --seeds / --total-steps")
+        out[key] = parse_value(key, value)
+    return out
+
+
+def check_suite(suite: str) -> None:
+    """Fail early with one line when a suite does not exist.
+
+    Raises:
+        InputError: When ``suite`` is neither a path nor a shipped suite.
+    """
+    from p3at_mj import WORLDS_DIR
+
+    if not Path(suite).exists() and not (WORLDS_DIR / suite).exists():
+        raise InputError(f"no suite at {suite!r} (neither a path nor a shipped suite)")
+
+
+def plan_jobs(
+    presets: Sequence[str],
+    seeds: int,
+    total_steps: int,
+    suites: Sequence[str],
+    out: Path,
+    overrides: dict[str, Any] | None = None,
+    paper_world: str = DEFAULT_PAPER_WORLD,
+    apf: bool = True,
+) -> tuple[list[str], list[Job]]:
+    """Every job of a benchmark, in a fixed order (presets, then seeds, then the APF).
+
+    Args:
+        presets: Preset names or JSON config files.
+        seeds: Seeds per preset (seeds ``0 .. seeds - 1``).
+        total_steps: Training steps per job.
+        suites: Suites to evaluate on.
+        out: The benchmark directory.
+        overrides: Configuration fields set in every preset.
+        paper_world: The world of Figure 7.
+        apf: Add the APF planner's job.
+
+    Returns:
+        The preset labels, in order, and the jobs.
+
+    Raises:
+        InputError: On a bad preset, seed count, budget, override or suite.
+    """
+    if not presets:
+        raise InputError("--presets needs at least one preset")
+    if seeds < 1:
+        raise InputError(f"--seeds must be at least 1, got {seeds}")
+    if total_steps < 1:
+        raise InputError(f"--total-steps must be at least 1, got {total_steps}")
+    if not suites:
+        raise InputError("--suite needs at least one suite")
+    for suite in (*suites, paper_world):
+        check_suite(suite)
+    keys = [suite_key(s) for s in suites]
+    if len(set(keys)) != len(keys):
+        raise InputError(f"suites must have distinct folder names, got {', '.join(keys)}")
+    labels: list[str] = []
+    jobs: list[Job] = []
+    for spec in presets:
+        label, base = resolve_preset(spec)
+        if label in labels or label == APF_JOB:
+            raise InputError(f"preset {label!r} is given twice (or is named {APF_JOB!r})")
+        labels.append(label)
+        for seed in range(seeds):
+            cfg = base.replace(**(overrides or {}), total_steps=total_steps, seed=seed)
+            name = f"{label}-s{seed}"
+            jobs.append(
+                Job(name, label, seed, cfg.to_dict(), tuple(suites), paper_world, str(out / name))
+            )
+    if apf:
+        jobs.append(
+            Job(APF_JOB, APF_JOB, None, None, tuple(suites), paper_world, str(out / APF_JOB))
+        )
+    return labels, jobs
+
+
+def job_done(job: Job) -> bool:
+    """Whether a job finished in an earlier invocation (its ``done.json`` exists)."""
+    return (Path(job.directory) / "done.json").is_file()
+
+
+def check_finished_match(job: Job) -> None:
+    """Refuse to reuse a finished job that was run with another configuration or suites.
+
+    Raises:
+        InputError: When ``job.json`` of a finished job differs from ``job``.
+    """
+    spec_file = Path(job.directory) / "job.json"
+    if not spec_file.is_file():
+        return
+    try:
+        old = json.loads(spec_file.read_text())
+    except (OSError, ValueError):
+        return
+    new = job.to_dict()
+    differ = sorted(
+        k
+        for k in ("config", "suites", "paper_world")
+        if json.dumps(old.get(k), sort_keys=True) != json.dumps(new[k], sort_keys=True)
+    )
+    if not differ:
+        return
+    fields: list[str] = []
+    if "config" in differ and old.get("config") and new["config"]:
+        fields = sorted(k for k in new["config"] if old["config"].get(k) != new["config"][k])
+    what = ", ".join(differ) + (f" ({', '.join(fields)})" if fields else "")
+    raise InputError(
+        f"{job.directory} finished with another {what}; use another --out or delete that folder"
+    )
+
+
+# --- one job, in a worker -------------------------------------------------------------------------
+
+
+def paper_episode_limit(cfg: TrainConfig, reference_length: float) -> int:
+    """Decisions allowed in the paper world: :data:`PAPER_EPISODE_SLACK` times the A* path."""
+    per_step = cfg.speed * cfg.control_period
+    return max(cfg.max_episode_steps, math.ceil(PAPER_EPISODE_SLACK * reference_length / per_step))
+
+
+def rollout(target: str, world_source: str, seed: int = 0) -> dict[str, Any]:
+    """Drive a policy greedily through the first world of a suite and keep its path.
+
+    Args:
+        target: A run directory, a checkpoint, or ``apf``.
+        world_source: A suite directory, shipped suite name or world directory.
+        seed: Reset seed.
+
+    Returns:
+        ``{"world_id", "episode": Episode.to_dict(), "path": [[x, y], ...], "max_steps"}``.
+    """
+    import numpy as np
+
+    from train.evaluate import (
+        load_checkpoint,
+        load_suite_worlds,
+        make_env,
+        q_policy,
+        resolve_checkpoint,
+        run_episode,
+    )
+
+    world = load_suite_worlds(world_source)[0]
+    if target == APF_JOB:
+        from p3at_mj.apf import ApfPlanner
+
+        cfg = TrainConfig()
+        planner: Any = None
+
+        def policy(obs: Any, env: Any) -> int:
+            return planner.act(env)
+
+    else:
+        cfg, policy = q_policy(load_checkpoint(resolve_checkpoint(target)))
+    limit = paper_episode_limit(cfg, float(world.reference_length))
+    env = make_env(cfg.replace(max_episode_steps=limit), world)
+    if target == APF_JOB:
+        planner = ApfPlanner(env.unwrapped.ray_angles)
+    try:
+        episode = run_episode(env, policy, seed, world)
+        assert episode is not None
+        path = np.asarray(env.unwrapped.path, dtype=np.float64)
+    finally:
+        env.close()
+    return {
+        "world_id": str(world.id),
+        "max_steps": limit,
+        "episode": episode.to_dict(),
+        "path": [[round(float(x), 4), round(float(y), 4)] for x, y in path],
+    }
+
+
+def _write_json(path: Path, data: Any) -> None:
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(json.dumps(data, indent=2) + "\n")
+    os.replace(tmp, path)
+
+
+def run_job(job: Job) -> JobResult:
+    """Run one job to its end; never raises (a failure comes back as a :class:`JobResult`).
+
+    An unfinished directory from an earlier attempt is removed first, so a job always starts
+    from scratch.
+
+    Args:
+        job: The job.
+
+    Returns:
+        Its result.
+    """
+    directory = Path(job.directory)
+    if job_done(job):
+        return JobResult(job.name, True, log=str(directory / "job.log"), skipped=True)
+    if directory.exists():
+        shutil.rmtree(directory)
+    directory.mkdir(parents=True)
+    log_path = directory / "job.log"
+    handler = logging.FileHandler(log_path)
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+    root = logging.getLogger()
+    old_level = root.level
+    root.addHandler(handler)
+    if root.level == logging.NOTSET or root.level > logging.INFO:
+        root.setLevel(logging.INFO)
+    t0 = time.perf_counter()
+    try:
+        _write_json(directory / "job.json", job.to_dict())
+        done = _run_stages(job, directory)
+        wall = time.perf_counter() - t0
+        _write_json(directory / "done.json", {"name": job.name, "wall_s": round(wall, 2), **done})
+        log.info("job %s finished in %.0f s", job.name, wall)
+        return JobResult(job.name, True, wall_s=wall, log=str(log_path))
+    except Exception as exc:  # a job's failure must not take the others down
+        wall = time.perf_counter() - t0
+        message = f"{type(exc).__name__}: {exc}".splitlines()[0]
+        log.error("job %s failed: %s\n%s", job.name, message, traceback.format_exc())
+        _write_json(
+            directory / "error.json",
+            {"name": job.name, "error": message, "traceback": traceback.format_exc()},
+        )
+        return JobResult(job.name, False, wall_s=wall, error=message, log=str(log_path))
+    finally:
+        root.removeHandler(handler)
+        root.setLevel(old_level)
+        handler.close()
+
+
+def _run_stages(job: Job, directory: Path) -> dict[str, Any]:
+    """Train (unless APF), evaluate on every suite, roll out in the paper world."""
+    from train.evaluate import run_eval
+
+    target = APF_JOB
+    done: dict[str, Any] = {}
+    if job.config is not None:
+        from train.loop import train
+
+        cfg = TrainConfig.from_dict(job.config)
+        summary = train(cfg, directory / "run", progress=False)
+        if summary.get("interrupted"):
+            raise RuntimeError("training was interrupted")
+        done = {"steps": summary["steps"], "steps_per_s": summary["steps_per_s"]}
+        target = str(directory / "run")
+    (directory / "eval").mkdir(exist_ok=True)
+    for suite in job.suites:
+        run_eval(target, suite, out=str(directory / "eval" / f"{suite_key(suite)}.json"))
+    _write_json(directory / "paper.json", rollout(target, job.paper_world))
+    return done
+
+
+# --- backends -------------------------------------------------------------------------------------
+
+
+def run_local(jobs: Sequence[Job], workers: int) -> Iterator[JobResult]:
+    """Run jobs in parallel processes on this machine (``spawn``: no state shared with us).
+
+    Args:
+        jobs: The jobs.
+        workers: Processes at once.
+
+    Yields:
+        Each job's result as it ends.
+    """
+    import multiprocessing
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+    if not jobs:
+        return
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+        futures = {pool.submit(run_job, job): job for job in jobs}
+        pending = set(futures)
+        while pending:
+            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for future in finished:
+                job = futures[future]
+                try:
+                    yield future.result()
+                except Exception as exc:  # the worker process died (e.g. killed for memory)
+                    yield _crashed(job, exc)
+
+
+def run_ray(jobs: Sequence[Job], workers: int, address: str | None = None) -> Iterator[JobResult]:
+    """Run jobs as Ray tasks, one CPU each.
+
+    Args:
+        jobs: The jobs.
+        workers: CPUs of the local Ray instance started when no ``address`` is given.
+        address: The cluster to connect to (``ray.init(address=...)``), e.g. ``auto`` or
+            ``ray://host:10001``.
+
+    Yields:
+        Each job's result as it ends.
+
+    Raises:
+        InputError: When ray is not installed or the cluster cannot be reached.
+    """
+    ray = import_ray()
+    if not jobs:
+        return
+    started = not ray.is_initialized()
+    if started:
+        try:
+            if address:
+                ray.init(address=address, log_to_driver=False)
+            else:
+                ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
+        except (ConnectionError, RuntimeError, ValueError) as exc:
+            raise InputError(f"cannot start or reach Ray at {address or 'local'}: {exc}") from None
+    try:
+        task = ray.remote(num_cpus=1, max_retries=0)(run_job)
+        refs = {task.remote(job): job for job in jobs}
+        while refs:
+            ready, _ = ray.wait(list(refs), num_returns=1)
+            for ref in ready:
+                job = refs.pop(ref)
+                try:
+                    yield ray.get(ref)
+                except Exception as exc:  # the task's worker died
+                    yield _crashed(job, exc)
+    finally:
+        if started:
+            ray.shutdown()
+
+
+def import_ray() -> Any:
+    """Import ray, or fail with one line saying how to install it.
+
+    Raises:
+        InputError: When ray is not installed.
+    """
+    try:
+        import ray
+    except ImportError:
+        raise InputError(
+            "--backend ray needs ray: pip install 'p3at-mj[ray]' (or use --backend local)"
+        ) from None
+    return ray
+
+
+def _crashed(job: Job, exc: BaseException) -> JobResult:
+    message = f"worker died: {type(exc).__name__}: {exc}".splitlines()[0]
+    return JobResult(job.name, False, error=message, log=str(Path(job.directory) / "job.log"))
+
+
+# --- the command ----------------------------------------------------------------------------------
+
+
+@dataclass
+class BenchOptions:
+    """Everything ``p3at bench`` was asked for.
+
+    Attributes:
+        presets: Preset names or JSON config files.
+        seeds: Seeds per preset.
+        total_steps: Training steps per job.
+        suites: Suites to evaluate on.
+        out: The benchmark directory.
+        backend: ``local`` or ``ray``.
+        address: Ray cluster address.
+        jobs: Jobs at once (local processes, or CPUs of a local Ray instance).
+        overrides: ``FIELD=VALUE`` configuration overrides for every preset.
+        paper_world: The world of Figure 7.
+        apf: Include the APF baseline.
+        progress: Show the progress bar.
+    """
+
+    presets: list[str] = field(default_factory=lambda: list(DEFAULT_PRESETS))
+    seeds: int = DEFAULT_SEEDS
+    total_steps: int = DEFAULT_TOTAL_STEPS
+    suites: list[str] = field(default_factory=lambda: list(DEFAULT_SUITES))
+    out: str = "logs/bench"
+    backend: str = "local"
+    address: str | None = None
+    jobs: int = 2
+    overrides: list[str] = field(default_factory=list)
+    paper_world: str = DEFAULT_PAPER_WORLD
+    apf: bool = True
+    progress: bool = True
+
+
+def bench(
+    opts: BenchOptions,
+    runner: Callable[[Sequence[Job]], Iterator[JobResult]] | None = None,
+) -> tuple[Path, list[JobResult]]:
+    """Run a benchmark and write its report.
+
+    Args:
+        opts: The options.
+        runner: Runs the pending jobs (default: the backend of ``opts``); tests pass their own.
+
+    Returns:
+        The report file and every job's result (finished earlier ones marked ``skipped``).
+
+    Raises:
+        InputError: On bad options (before any job starts).
+    """
+    from tqdm import tqdm
+    from tqdm.contrib.logging import logging_redirect_tqdm
+
+    from train.report import write_report
+
+    if opts.backend not in BACKENDS:
+        raise InputError(f"--backend must be one of {', '.join(BACKENDS)}, got {opts.backend!r}")
+    if opts.jobs < 1:
+        raise InputError(f"--jobs must be at least 1, got {opts.jobs}")
+    if opts.address and opts.backend != "ray":
+        raise InputError("--address needs --backend ray")
+    if opts.backend == "ray":
+        import_ray()
+    out = Path(opts.out)
+    labels, jobs = plan_jobs(
+        opts.presets,
+        opts.seeds,
+        opts.total_steps,
+        opts.suites,
+        out / "runs",
+        parse_overrides(opts.overrides),
+        opts.paper_world,
+        opts.apf,
+    )
+    finished = [j for j in jobs if job_done(j)]
+    for job in finished:
+        check_finished_match(job)
+    pending = [j for j in jobs if not job_done(j)]
+    log.info(
+        "bench %s: %d jobs, %d finished before, %d to run on %s (%d at once)",
+        out,
+        len(jobs),
+        len(finished),
+        len(pending),
+        opts.backend,
+        opts.jobs,
+    )
+    if runner is None:
+        if opts.backend == "ray":
+
+            def runner(js: Sequence[Job]) -> Iterator[JobResult]:
+                return run_ray(js, opts.jobs, opts.address)
+        else:
+
+            def runner(js: Sequence[Job]) -> Iterator[JobResult]:
+                return run_local(js, opts.jobs)
+
+    results = {
+        j.name: JobResult(j.name, True, log=str(Path(j.directory) / "job.log"), skipped=True)
+        for j in finished
+    }
+    t0 = time.perf_counter()
+    with (
+        logging_redirect_tqdm(),
+        tqdm(total=len(pending), unit="job", disable=not opts.progress or not pending) as bar,
+    ):
+        for result in runner(pending):
+            results[result.name] = result
+            if result.ok:
+                log.info("job %s done in %.0f s", result.name, result.wall_s)
+            else:
+                log.error("job %s failed: %s (log: %s)", result.name, result.error, result.log)
+            bar.update(1)
+    failures = [r for r in results.values() if not r.ok]
+    ordered = [results[j.name] for j in jobs if j.name in results]
+    meta = {
+        "command": "p3at bench " + " ".join(_command_line(opts)),
+        "backend": opts.backend,
+        "presets": labels,
+        "seeds": opts.seeds,
+        "total_steps": opts.total_steps,
+        "suites": [suite_key(s) for s in opts.suites],
+        "suite_sources": list(opts.suites),
+        "paper_world": opts.paper_world,
+        "overrides": list(opts.overrides),
+        "wall_s": round(time.perf_counter() - t0, 1),
+        "jobs": [r.to_dict() for r in ordered],
+    }
+    report = write_report(out, meta)
+    if failures:
+        log.error("%d of %d jobs failed; see %s", len(failures), len(jobs), report)
+    log.info("report: %s", report)
+    return report, ordered
+
+
+def _command_line(opts: BenchOptions) -> list[str]:
+    args = [
+        f"--presets {','.join(opts.presets)}",
+        f"--seeds {opts.seeds}",
+        f"--total-steps {opts.total_steps}",
+        f"--suite {','.join(opts.suites)}",
+        f"--backend {opts.backend}",
+    ]
+    if opts.address:
+        args.append(f"--address {opts.address}")
+    args += [f"--set {o}" for o in opts.overrides]
+    if opts.paper_world != DEFAULT_PAPER_WORLD:
+        args.append(f"--paper-world {opts.paper_world}")
+    if not opts.apf:
+        args.append("--no-apf")
+    args.append(f"--out {opts.out}")
+    return args
+
+
+def default_jobs() -> int:
+    """Processes at once by default: the cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def register(subparsers: Any, name: str, help_text: str) -> None:
+    """Add the ``bench`` parser.
+
+    Args:
+        subparsers: The ``p3at`` subparsers action.
+        name: ``bench``.
+        help_text: One-line help.
+    """
+    p = subparsers.add_parser(
+        name,
+        help=help_text,
+        description=(
+            "Train every preset on every seed, evaluate each on the suites and in the paper "
+            "world, add the APF planner, and write OUT/report.md with figures (the paper's "
+            "Figures 5-7 and Table 2 beside ours). Finished jobs are not run again; a failed "
+            "job is reported and the command exits 1 after the others."
+        ),
+    )
+    p.add_argument(
+        "--presets",
+        default=",".join(DEFAULT_PRESETS),
+        help="comma-separated preset names or .json config files "
+        f"(default {','.join(DEFAULT_PRESETS)}; presets: {', '.join(PRESETS)})",
+    )
+    p.add_argument("--seeds", type=int, default=DEFAULT_SEEDS, help="seeds 0..K-1 per preset")
+    p.add_argument(
+        "--total-steps",
+        type=int,
+        default=DEFAULT_TOTAL_STEPS,
+        help=f"training steps per job (default {DEFAULT_TOTAL_STEPS}: ~45 min for the default "
+        "10 jobs on 2 cores)",
+    )
+    p.add_argument(
+        "--suite",
+        action="append",
+        default=None,
+        help=f"suite(s) to evaluate on, comma-separated or repeated (default "
+        f"{','.join(DEFAULT_SUITES)})",
+    )
+    p.add_argument(
+        "--paper-world",
+        default=DEFAULT_PAPER_WORLD,
+        help=f"suite or world of Figure 7 and Table 2 (default {DEFAULT_PAPER_WORLD})",
+    )
+    p.add_argument("--backend", default="local", help="local (processes here) or ray")
+    p.add_argument("--address", default=None, help="Ray cluster address (default: start one)")
+    p.add_argument(
+        "--jobs",
+        type=int,
+        default=default_jobs(),
+        help="jobs at once: local processes or CPUs of a local Ray (default: the cores)",
+    )
+    p.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="override a configuration field in every preset (repeatable)",
+    )
+    p.add_argument("--no-apf", action="store_true", help="leave out the APF baseline")
+    p.add_argument("--out", default="logs/bench", help="benchmark directory (default logs/bench)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=_handler)
+
+
+def _split(values: Sequence[str]) -> list[str]:
+    return [part.strip() for v in values for part in v.split(",") if part.strip()]
+
+
+def _handler(args: argparse.Namespace) -> int:
+    opts = BenchOptions(
+        presets=_split([args.presets]),
+        seeds=args.seeds,
+        total_steps=args.total_steps,
+        suites=_split(args.suite) if args.suite else list(DEFAULT_SUITES),
+        out=args.out,
+        backend=args.backend,
+        address=args.address,
+        jobs=args.jobs,
+        overrides=list(args.overrides),
+        paper_world=args.paper_world,
+        apf=not args.no_apf,
+        progress=not args.no_progress and sys.stderr.isatty(),
+    )
+    _, results = bench(opts)
+    return 1 if any(not r.ok for r in results) else 0
+
+
+__all__ = [
+    "APF_JOB",
+    "BACKENDS",
+    "DEFAULT_PRESETS",
+    "DEFAULT_SEEDS",
+    "DEFAULT_SUITES",
+    "DEFAULT_TOTAL_STEPS",
+    "BenchOptions",
+    "Job",
+    "JobResult",
+    "bench",
+    "plan_jobs",
+    "register",
+    "rollout",
+    "run_job",
+    "run_local",
+    "run_ray",
+]

@@ -1,0 +1,286 @@
+"""Statistics for comparing training runs across seeds.
+
+Following Agarwal et al. 2021, "Deep Reinforcement Learning at the Edge of the Statistical
+Precipice" (NeurIPS), a method's score over seeds is summarised by its interquartile mean (IQM: the
+mean of the middle 50% of the runs) with a percentile-bootstrap confidence interval over runs,
+rather than by a mean alone.
+
+Curves (loss, reward per episode) are compared with:
+
+* :func:`moving_average`: the trailing mean over a window of episodes;
+* :func:`stable_episode`: the first episode after which the smoothed curve stays within a band
+  around its final value (the rule the paper's "tends to be stable at about 270 / 200" is read
+  with, see :func:`stable_episode`);
+* :func:`curve_band`: the mean over seeds with a pointwise bootstrap confidence band.
+
+All randomness comes from a :class:`numpy.random.Generator` passed in, so results are
+reproducible.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Callable, Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+Statistic = Callable[[NDArray[np.float64]], float]
+"""A function of a 1-D sample (the last axis of an array) to a number."""
+
+STABLE_WINDOW = 20
+"""Episodes in the moving average of :func:`stable_episode`."""
+
+STABLE_BAND = 0.1
+"""Half-width of the stability band as a fraction of the smoothed curve's range."""
+
+
+def _finite(values: ArrayLike) -> NDArray[np.float64]:
+    x = np.asarray(values, dtype=np.float64).ravel()
+    return x[np.isfinite(x)]
+
+
+def iqm(values: ArrayLike) -> float:
+    """Interquartile mean: the mean of the values between the 25th and 75th percentiles.
+
+    The lowest and highest quarter of the sorted values are dropped (``floor(n / 4)`` from each
+    end, as :func:`scipy.stats.trim_mean` with ``proportiontocut=0.25`` does), and the rest are
+    averaged. Non-finite values are ignored.
+
+    Args:
+        values: The sample (e.g. one score per seed).
+
+    Returns:
+        The IQM; NaN for an empty sample.
+    """
+    x = np.sort(_finite(values))
+    n = len(x)
+    if n == 0:
+        return float("nan")
+    cut = n // 4
+    return float(x[cut : n - cut].mean())
+
+
+def _iqm_rows(samples: NDArray[np.float64]) -> NDArray[np.float64]:
+    """IQM of every row of a 2-D array (vectorised, for the bootstrap)."""
+    n = samples.shape[-1]
+    cut = n // 4
+    return np.sort(samples, axis=-1)[..., cut : n - cut].mean(axis=-1)
+
+
+def bootstrap_ci(
+    values: ArrayLike,
+    rng: np.random.Generator,
+    statistic: str = "iqm",
+    samples: int = 2000,
+    confidence: float = 0.95,
+) -> tuple[float, float]:
+    """Percentile bootstrap confidence interval of a statistic over runs.
+
+    Args:
+        values: The sample (one score per seed); non-finite values are ignored.
+        rng: Source of the resampling.
+        statistic: ``iqm`` or ``mean``.
+        samples: Bootstrap resamples.
+        confidence: Coverage of the interval.
+
+    Returns:
+        ``(low, high)``; both equal the statistic for fewer than two values (NaN for none).
+
+    Raises:
+        ValueError: For an unknown statistic or a confidence outside (0, 1).
+    """
+    if statistic not in ("iqm", "mean"):
+        raise ValueError(f"statistic must be iqm or mean, got {statistic!r}")
+    if not 0.0 < confidence < 1.0:
+        raise ValueError(f"confidence must lie in (0, 1), got {confidence}")
+    x = _finite(values)
+    point = iqm(x) if statistic == "iqm" else (float(x.mean()) if len(x) else float("nan"))
+    if len(x) < 2:
+        return point, point
+    resampled = x[rng.integers(0, len(x), size=(samples, len(x)))]
+    stats = _iqm_rows(resampled) if statistic == "iqm" else resampled.mean(axis=1)
+    alpha = 100.0 * (1.0 - confidence) / 2.0
+    lo, hi = np.percentile(stats, [alpha, 100.0 - alpha])
+    return float(lo), float(hi)
+
+
+def relative_change(value: float, baseline: float) -> float:
+    """Relative change of ``value`` against ``baseline``: ``(value - baseline) / |baseline|``.
+
+    Dividing by the magnitude keeps the sign meaningful for a negative baseline (a reward that
+    rises from -10 to -5 is a +50% change).
+
+    Args:
+        value: The new value (e.g. the improved method's).
+        baseline: The reference value (e.g. the classic method's).
+
+    Returns:
+        The change as a fraction (-0.3687 for the paper's loss reduction); NaN when the baseline is
+        zero or either value is not finite.
+    """
+    if not (math.isfinite(value) and math.isfinite(baseline)) or baseline == 0.0:
+        return float("nan")
+    return (value - baseline) / abs(baseline)
+
+
+def relative_change_ci(
+    values: ArrayLike,
+    baselines: ArrayLike,
+    rng: np.random.Generator,
+    statistic: str = "iqm",
+    samples: int = 2000,
+    confidence: float = 0.95,
+) -> tuple[float, float]:
+    """Bootstrap confidence interval of the relative change of one group of runs against another.
+
+    The two groups (e.g. the seeds of the improved and of the classic method) are resampled
+    independently; each resample gives ``relative_change(stat(values*), stat(baselines*))``.
+
+    Args:
+        values: Scores of the new method, one per seed.
+        baselines: Scores of the reference method, one per seed.
+        rng: Source of the resampling.
+        statistic: ``iqm`` or ``mean``.
+        samples: Bootstrap resamples.
+        confidence: Coverage of the interval.
+
+    Returns:
+        ``(low, high)``; NaN for an empty group; the point value twice when both groups have a
+        single run.
+    """
+    x, y = _finite(values), _finite(baselines)
+    if not len(x) or not len(y):
+        return float("nan"), float("nan")
+    stat = iqm if statistic == "iqm" else (lambda a: float(np.mean(a)))
+    if len(x) < 2 and len(y) < 2:
+        point = relative_change(stat(x), stat(y))
+        return point, point
+    rows = _iqm_rows if statistic == "iqm" else (lambda a: a.mean(axis=-1))
+    sx = rows(x[rng.integers(0, len(x), size=(samples, len(x)))])
+    sy = rows(y[rng.integers(0, len(y), size=(samples, len(y)))])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        change = (sx - sy) / np.abs(sy)
+    change = change[np.isfinite(change)]
+    if not len(change):
+        return float("nan"), float("nan")
+    alpha = 100.0 * (1.0 - confidence) / 2.0
+    lo, hi = np.percentile(change, [alpha, 100.0 - alpha])
+    return float(lo), float(hi)
+
+
+def moving_average(values: ArrayLike, window: int) -> NDArray[np.float64]:
+    """Trailing moving average; the first ``window - 1`` points average what is there so far.
+
+    Non-finite values (e.g. the loss before learning starts) are skipped: each point is the mean
+    of the finite values among the last ``window``; NaN where there are none.
+
+    Args:
+        values: The curve.
+        window: Points per average (>= 1).
+
+    Returns:
+        An array as long as ``values``.
+    """
+    if window < 1:
+        raise ValueError(f"window must be >= 1, got {window}")
+    x = np.asarray(values, dtype=np.float64).ravel()
+    ok = np.isfinite(x)
+    csum = np.concatenate([[0.0], np.cumsum(np.where(ok, x, 0.0))])
+    ccount = np.concatenate([[0], np.cumsum(ok)])
+    idx = np.arange(1, len(x) + 1)
+    start = np.maximum(idx - window, 0)
+    total = csum[idx] - csum[start]
+    count = ccount[idx] - ccount[start]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(count > 0, total / np.maximum(count, 1), np.nan)
+
+
+def stable_episode(
+    values: ArrayLike, window: int = STABLE_WINDOW, band: float = STABLE_BAND
+) -> int | None:
+    """The episode from which a curve is stable.
+
+    The rule: smooth the curve with a trailing moving average of ``window`` episodes; take the
+    final smoothed value as the level it settles at; the stable episode is the first episode
+    ``i`` such that the smoothed curve stays within ``band`` times the smoothed curve's range
+    (max - min) of that final level at every episode from ``i`` to the end.
+
+    Args:
+        values: One value per episode (non-finite values are skipped by the smoothing).
+        window: Episodes in the moving average.
+        band: Half-width of the band as a fraction of the smoothed range, in (0, 1].
+
+    Returns:
+        The 0-based episode index; None when the curve has fewer than ``2 * window`` episodes
+        (too short to call anything stable) or no finite value.
+    """
+    if not 0.0 < band <= 1.0:
+        raise ValueError(f"band must lie in (0, 1], got {band}")
+    x = np.asarray(values, dtype=np.float64).ravel()
+    if len(x) < 2 * window:
+        return None
+    smooth = moving_average(x, window)
+    finite = np.isfinite(smooth)
+    if not finite.any():
+        return None
+    final = smooth[finite][-1]
+    spread = float(np.nanmax(smooth) - np.nanmin(smooth))
+    tol = band * spread
+    outside = finite & (np.abs(smooth - final) > tol + 1e-12 * max(abs(final), 1.0))
+    outside |= ~finite  # no information yet: not stable
+    bad = np.flatnonzero(outside)
+    return 0 if not len(bad) else int(bad[-1] + 1)
+
+
+def curve_band(
+    curves: Sequence[ArrayLike],
+    rng: np.random.Generator,
+    samples: int = 1000,
+    confidence: float = 0.95,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Mean over seeds of several curves, with a pointwise bootstrap confidence band.
+
+    The curves are cut to the length of the shortest one (runs of the same number of steps finish
+    different numbers of episodes).
+
+    Args:
+        curves: One curve per seed.
+        rng: Source of the resampling.
+        samples: Bootstrap resamples of the seeds.
+        confidence: Coverage of the band.
+
+    Returns:
+        ``(mean, low, high)``, each as long as the shortest curve (empty without curves); with one
+        curve, low and high equal the mean.
+    """
+    arrays = [np.asarray(c, dtype=np.float64).ravel() for c in curves]
+    if not arrays:
+        empty = np.zeros(0)
+        return empty, empty, empty
+    length = min(len(a) for a in arrays)
+    stack = np.stack([a[:length] for a in arrays])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN columns (loss before learning)
+        mean = np.nanmean(stack, axis=0)
+        if len(arrays) < 2:
+            return mean, mean.copy(), mean.copy()
+        pick = rng.integers(0, len(arrays), size=(samples, len(arrays)))
+        means = np.nanmean(stack[pick], axis=1)
+        alpha = 100.0 * (1.0 - confidence) / 2.0
+        lo, hi = np.nanpercentile(means, [alpha, 100.0 - alpha], axis=0)
+    return mean, lo, hi
+
+
+__all__ = [
+    "STABLE_BAND",
+    "STABLE_WINDOW",
+    "bootstrap_ci",
+    "curve_band",
+    "iqm",
+    "moving_average",
+    "relative_change",
+    "relative_change_ci",
+    "stable_episode",
+]

@@ -67,6 +67,8 @@ class TrainConfig:
     """Decisions after which an episode is cut off (truncated, not terminated)."""
     goal_distance_obs: bool = True
     """Append the normalised goal distance to the observation (without it the agent orbits)."""
+    previous_action_obs: bool = False
+    """Append the previous action, one-hot, to the observation (Algorithm 1's a_{t-1})."""
     reward_scale: float = 0.1
     """Factor applied to every reward before it is stored (eq. 5 spans -100..20)."""
 

@@ -41,6 +41,7 @@ def env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
         "control_period": cfg.control_period,
         "speed": cfg.speed,
         "observe_distance": cfg.goal_distance_obs,
+        "observe_previous_action": cfg.previous_action_obs,
     }
 
 

@@ -131,3 +131,15 @@ def test_sigint_leaves_checkpoint_and_log(tmp_path: Path) -> None:
     assert summary["interrupted"] is True
     log = read_summary(out / "train.mcap")
     assert log.complete and log.message_count > 0
+
+
+def test_cli_resume_keeps_saved_config(tmp_path: Path) -> None:
+    from p3at_mj.cli import main
+
+    out = tmp_path / "run"
+    train(tiny(total_steps=300, val_every=0), out, stop_after_steps=100, progress=False)
+    assert main(["train", "--resume", "--out", str(out), "--no-progress"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["steps"] == 300 and summary["config"]["hidden"] == [16, 16]
+    with pytest.raises(InputError, match="differs"):
+        train(tiny(total_steps=300, gamma=0.5), out, resume=True, progress=False)

@@ -111,7 +111,10 @@ def _train_handler(args: argparse.Namespace) -> int:
                 f"(got {', '.join('--' + c.replace('_', '-') for c in changed)})"
             )
     out = args.out or f"logs/{args.preset}-s{cfg.seed}"
-    from train.loop import train
+    from train.loop import resume_config, train
+
+    if args.resume:
+        cfg = resume_config(out, overrides.get("total_steps"))
 
     summary = train(cfg, out, resume=args.resume, progress=not args.no_progress)
     return INTERRUPTED_EXIT if summary["interrupted"] else 0

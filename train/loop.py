@@ -47,7 +47,7 @@ import torch
 from tqdm import tqdm
 
 from p3at_mj.errors import FileFormatError, InputError
-from train.config import TrainConfig
+from train.config import TrainConfig, preset_diff
 from train.dqn import DQN
 from train.evaluate import OUTCOMES, Episode, evaluate, load_checkpoint, make_env
 
@@ -289,8 +289,8 @@ def train(
     """Train one DQN run.
 
     Args:
-        cfg: The configuration (with ``resume``, the one saved in ``last.pt`` is used instead,
-            except ``total_steps``).
+        cfg: The configuration; with ``resume`` it must equal the one saved in ``last.pt`` except
+            for ``total_steps`` (see :func:`resume_config`).
         out: The run directory.
         resume: Continue from ``out/last.pt``.
         stop_after_steps: Stop like a Ctrl-C at the first episode end after this many steps of
@@ -310,7 +310,12 @@ def train(
         ckpt = load_checkpoint(last)
         if ckpt.get("version") != CHECKPOINT_VERSION or "loop" not in ckpt:
             raise FileFormatError(last, "version", ckpt.get("version"), "not a resumable run")
-        cfg = TrainConfig.from_dict({**ckpt["config"], "total_steps": cfg.total_steps})
+        saved = TrainConfig.from_dict(ckpt["config"])
+        changed = sorted(k for k in preset_diff(saved, cfg) if k != "total_steps")
+        if changed:
+            raise InputError(
+                f"--resume: the configuration differs from the saved one in {', '.join(changed)}"
+            )
     elif (out / "last.pt").exists():
         raise InputError(f"{out} already holds a run; use --resume or another --out")
     out.mkdir(parents=True, exist_ok=True)
@@ -589,6 +594,19 @@ def train(
         c.best_step,
     )
     return summary
+
+
+def resume_config(out: str | Path, total_steps: int | None = None) -> TrainConfig:
+    """The saved configuration of a run, optionally with a new ``total_steps``.
+
+    Raises:
+        InputError: When the run directory holds no checkpoint.
+    """
+    last = Path(out) / "last.pt"
+    if not last.is_file():
+        raise InputError(f"--resume: no checkpoint {last}")
+    cfg = TrainConfig.from_dict(load_checkpoint(last)["config"])
+    return cfg if total_steps is None else cfg.replace(total_steps=total_steps)
 
 
 def _reset(env: Any, cfg: TrainConfig, pool: WorldPool | None, episode: int) -> tuple[Any, Any]:

@@ -98,6 +98,9 @@ def test_stable_episode_on_synthetic_curves() -> None:
     late = np.ones(300)
     late[250] = 100.0
     assert stats.stable_episode(late, window=5, band=0.1) == 255
+    # Still rising at the end: it has not stayed anywhere long enough.
+    assert stats.stable_episode(np.arange(200.0)) is None
+    assert stats.stable_episode(np.arange(200.0), min_stable=1) == 181  # 181 - 9.5 >= 0.9 * 189.5
     # Too short, or empty of finite values.
     assert stats.stable_episode(np.ones(39), window=20) is None
     assert stats.stable_episode(np.full(100, np.nan)) is None

@@ -58,10 +58,10 @@ DEFAULT_PRESETS = ("paper-classic", "paper-improved")
 DEFAULT_SEEDS = 5
 """Seeds per preset by default."""
 
-DEFAULT_TOTAL_STEPS = 100_000
+DEFAULT_TOTAL_STEPS = 200_000
 """Training steps per job by default: ten jobs (two presets x five seeds) plus the APF job take
-about 45 minutes on a 2-core machine (measured ~250 steps/s per job with two jobs at once, see
-docs/benchmark.md)."""
+about 40 minutes on a 2-core machine (measured 520-590 training steps/s per job with two jobs at
+once, plus validation and evaluation; see docs/benchmark.md)."""
 
 DEFAULT_SUITES = ("test-easy", "test-medium", "test-hard")
 """The held-out suites every job is evaluated on by default."""
@@ -723,7 +723,7 @@ def register(subparsers: Any, name: str, help_text: str) -> None:
         "--total-steps",
         type=int,
         default=DEFAULT_TOTAL_STEPS,
-        help=f"training steps per job (default {DEFAULT_TOTAL_STEPS}: ~45 min for the default "
+        help=f"training steps per job (default {DEFAULT_TOTAL_STEPS}: ~40 min for the default "
         "10 jobs on 2 cores)",
     )
     p.add_argument(

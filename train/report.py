@@ -143,6 +143,14 @@ def _agg(metrics: dict[str, Any] | None, key: str) -> float | None:
     return None if value is None else float(value)
 
 
+def _stable(curve: np.ndarray) -> float | None:
+    """The stable episode of a curve; a curve never stable counts as its length (censored)."""
+    if not len(curve):
+        return None
+    at = stats.stable_episode(curve)
+    return float(len(curve) if at is None else at)
+
+
 def preset_numbers(
     jobs: list[dict[str, Any]], suites: Sequence[str], rng: np.random.Generator
 ) -> dict[str, Any]:
@@ -163,8 +171,10 @@ def preset_numbers(
         "seeds": seeds,
         "avg_loss": _score([_nanmean(c) for c in losses], rng),
         "avg_reward": _score([_nanmean(c) for c in rewards], rng),
-        "loss_stable": _score([stats.stable_episode(c) for c in losses], rng),
-        "reward_stable": _score([stats.stable_episode(c) for c in rewards], rng),
+        "loss_stable": _score([_stable(c) for c in losses], rng),
+        "reward_stable": _score([_stable(c) for c in rewards], rng),
+        "loss_stable_seeds": sum(stats.stable_episode(c) is not None for c in losses),
+        "reward_stable_seeds": sum(stats.stable_episode(c) is not None for c in rewards),
         "episodes": _score([len(c) for c in rewards], rng),
         "steps_per_s": _score([(j["summary"] or {}).get("steps_per_s") for j in jobs], rng),
         "suites": {},
@@ -271,6 +281,19 @@ def compare(
         else:
             change, lo, hi = float("nan"), float("nan"), float("nan")
         verdict = _verdict(lo, hi, sign)
+        note = ""
+        if metric.endswith("_stable"):
+            # Never-stable seeds count as their episode count, a lower bound: a win for `other`
+            # needs all its seeds stable, a loss needs all the baseline's.
+            curve = metric.removesuffix("_stable")
+            k_other = numbers[other][f"{curve}_stable_seeds"]
+            k_base = numbers[baseline][f"{curve}_stable_seeds"]
+            n_other, n_base = len(numbers[other]["seeds"]), len(numbers[baseline]["seeds"])
+            note = f"; {k_other}/{n_other} and {k_base}/{n_base} seeds stable"
+            if (verdict == "holds" and k_other < n_other) or (
+                verdict == "does not hold" and k_base < n_base
+            ):
+                verdict = "unsettled"
         claim = f"{other} {text} than {baseline}"
         if verdict == "unchecked":
             why = "no successful paper-world path" if metric == "turning_points" else "no data"
@@ -283,7 +306,8 @@ def compare(
             }[verdict]
             sentence = (
                 f"The claim that {claim} (paper: {paper_change:+.1%}) {said}: "
-                f"{change:+.1%} [95% CI {lo:+.1%}, {hi:+.1%}] over {len(xa)} and {len(xb)} seeds."
+                f"{change:+.1%} [95% CI {lo:+.1%}, {hi:+.1%}] over {len(xa)} and {len(xb)} "
+                f"seeds{note}."
             )
         out.append(
             {
@@ -366,7 +390,7 @@ def _paths_figure(path: Path, world: Any, panels: list[dict[str, Any]]) -> None:
     from p3at_mj.worlds.geometry import world_outline
 
     n = max(len(panels), 1)
-    fig = _figure(4.2 * n, 4.6)
+    fig = _figure(4.2 * n, 5.0)
     for i in range(n):
         ax = fig.add_subplot(1, n, i + 1)
         if world is not None:
@@ -476,6 +500,11 @@ def _score_cell(score: dict[str, Any] | None, kind: str = "f3") -> str:
     return text
 
 
+def _stable_cell(numbers: dict[str, Any], curve: str) -> str:
+    cell = _score_cell(numbers[f"{curve}_stable"], "f0")
+    return f"{cell} ({numbers[f'{curve}_stable_seeds']}/{len(numbers['seeds'])} seeds stable)"
+
+
 def _table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:
     lines = ["| " + " | ".join(header) + " |", "|" + "|".join(" --- " for _ in header) + "|"]
     lines += ["| " + " | ".join(r) + " |" for r in rows]
@@ -541,8 +570,8 @@ def write_report(out: Path, meta: dict[str, Any]) -> Path:
         loss_curves,
         {lb: numbers[lb]["loss_stable"]["iqm"] for lb in labels},
         "TD loss (moving average)",
-        f"Figure 5: training loss, mean over seeds, 95% bootstrap band; dashed: stable episode "
-        f"(IQM)\nsmoothed over {SMOOTH_WINDOW} episodes",
+        f"Figure 5: TD loss ({SMOOTH_WINDOW}-episode average), mean and 95% band over seeds\n"
+        "dashed: stable episode (IQM over seeds)",
         fig_rng,
     )
     _curve_figure(
@@ -550,8 +579,8 @@ def write_report(out: Path, meta: dict[str, Any]) -> Path:
         reward_curves,
         {lb: numbers[lb]["reward_stable"]["iqm"] for lb in labels},
         "episode reward, eq. 5 (moving average)",
-        f"Figure 6: episode reward, mean over seeds, 95% bootstrap band; dashed: stable episode "
-        f"(IQM)\nsmoothed over {SMOOTH_WINDOW} episodes",
+        f"Figure 6: reward ({SMOOTH_WINDOW}-episode average), mean and 95% band over seeds\n"
+        "dashed: stable episode (IQM over seeds)",
         fig_rng,
     )
     try:
@@ -706,7 +735,7 @@ def _markdown(
                 [
                     lb,
                     _score_cell(numbers[lb]["avg_loss"], "f4"),
-                    _score_cell(numbers[lb]["loss_stable"], "f0"),
+                    _stable_cell(numbers[lb], "loss"),
                     str(pl[_paper_label(lb, baseline)]),
                     str(PAPER["loss_stable"][_paper_label(lb, baseline)]),
                 ]
@@ -735,7 +764,7 @@ def _markdown(
                 [
                     lb,
                     _score_cell(numbers[lb]["avg_reward"], "f2"),
-                    _score_cell(numbers[lb]["reward_stable"], "f0"),
+                    _stable_cell(numbers[lb], "reward"),
                     _score_cell(numbers[lb]["episodes"], "f0"),
                     str(PAPER["reward_stable"][_paper_label(lb, baseline)]),
                 ]
@@ -750,7 +779,8 @@ def _markdown(
         f"Stability rule: each seed's curve is smoothed with a trailing moving average of "
         f"{stats.STABLE_WINDOW} episodes; it is stable from the first episode after which the "
         f"smoothed curve stays within {stats.STABLE_BAND:.0%} of its range (max - min) of its "
-        f"final value; curves shorter than {2 * stats.STABLE_WINDOW} episodes have none. The "
+        f"final value, and has stayed there for at least {stats.STABLE_WINDOW} episodes; a seed "
+        "whose curve is never stable counts as its number of episodes (a lower bound). The "
         "average loss is the mean TD loss over the episodes after learning starts (the improved "
         "method's is on shaped rewards, as in the paper); the reward is eq. 5 unshaped.",
         "",

@@ -198,23 +198,29 @@ def moving_average(values: ArrayLike, window: int) -> NDArray[np.float64]:
 
 
 def stable_episode(
-    values: ArrayLike, window: int = STABLE_WINDOW, band: float = STABLE_BAND
+    values: ArrayLike,
+    window: int = STABLE_WINDOW,
+    band: float = STABLE_BAND,
+    min_stable: int | None = None,
 ) -> int | None:
     """The episode from which a curve is stable.
 
     The rule: smooth the curve with a trailing moving average of ``window`` episodes; take the
     final smoothed value as the level it settles at; the stable episode is the first episode
     ``i`` such that the smoothed curve stays within ``band`` times the smoothed curve's range
-    (max - min) of that final level at every episode from ``i`` to the end.
+    (max - min) of that final level at every episode from ``i`` to the end. A curve that has
+    stayed there for fewer than ``min_stable`` episodes (default ``window``) is still moving:
+    not stable.
 
     Args:
         values: One value per episode (non-finite values are skipped by the smoothing).
         window: Episodes in the moving average.
         band: Half-width of the band as a fraction of the smoothed range, in (0, 1].
+        min_stable: Episodes the curve must have stayed in the band (default ``window``).
 
     Returns:
-        The 0-based episode index; None when the curve has fewer than ``2 * window`` episodes
-        (too short to call anything stable) or no finite value.
+        The 0-based episode index; None when the curve is not stable, has fewer than
+        ``2 * window`` episodes (too short to call anything stable) or no finite value.
     """
     if not 0.0 < band <= 1.0:
         raise ValueError(f"band must lie in (0, 1], got {band}")
@@ -231,7 +237,8 @@ def stable_episode(
     outside = finite & (np.abs(smooth - final) > tol + 1e-12 * max(abs(final), 1.0))
     outside |= ~finite  # no information yet: not stable
     bad = np.flatnonzero(outside)
-    return 0 if not len(bad) else int(bad[-1] + 1)
+    at = 0 if not len(bad) else int(bad[-1] + 1)
+    return at if len(x) - at >= (window if min_stable is None else min_stable) else None
 
 
 def curve_band(

@@ -67,7 +67,7 @@ class TrainConfig:
     """Decisions after which an episode is cut off (truncated, not terminated)."""
     goal_distance_obs: bool = True
     """Append the normalised goal distance to the observation (without it the agent orbits)."""
-    previous_action_obs: bool = False
+    previous_action_obs: bool = True
     """Append the previous action, one-hot, to the observation (Algorithm 1's a_{t-1})."""
     reward_scale: float = 0.1
     """Factor applied to every reward before it is stored (eq. 5 spans -100..20)."""
@@ -109,7 +109,7 @@ class TrainConfig:
     """Double DQN target: the online network picks the next action, the target one values it."""
     dueling: bool = False
     """Dueling head: separate state value and action advantage streams."""
-    n_step: int = 1
+    n_step: int = 3
     """Steps of the n-step return."""
     loss: str = "huber"
     """TD loss: huber (smooth L1) or mse (the paper's squared error)."""
@@ -221,6 +221,7 @@ _PAPER_TABLE1: dict[str, Any] = {
     "double_dqn": False,
     "dueling": False,
     "n_step": 1,
+    "previous_action_obs": True,  # Algorithm 1's input [s_t, a_{t-1}]
     "loss": "mse",
     "max_grad_norm": 0.0,
     "train_frequency": 1,

@@ -69,8 +69,9 @@ class NavEnv(gym.Env):
     ## Observation Space
     ``Box(float32)``, dimensionless, in this order:
 
-    * 0-8: lidar ranges at -90, -67.5, ..., +90 deg (right to left) divided by 10 m (eq. 3),
-      in [0, 1]; a ray that hits nothing within 10 m reads 1.
+    * 0-8: lidar ranges at -90, -67.5, ..., +90 deg (right to left) divided by ``range_scale``
+      (10 m, the lidar's range, as in eq. 3) and clipped to [0, 1]; a ray that hits nothing
+      within 10 m reads 1.
     * 9: beta, the bearing of the goal from the heading, divided by pi (left positive), in
       (-1, 1].
     * 10: the goal distance divided by ``distance_scale`` and clipped to [0, 1]
@@ -109,6 +110,9 @@ class NavEnv(gym.Env):
     * ``real_limits`` (False): cap the drive at the real robot's 0.7 m/s and 140 deg/s.
     * ``steering_deg`` ((0, 30, -30, 45, -45)): steering angle of each action (deg).
     * ``reward`` (RewardConfig()): eq. 5 thresholds (d_o 0.35 m, d_g 0.5 m, d_n 1.5 m) and values.
+    * ``range_scale`` (10 m): the range that reads 1. Eq. 3 divides by the lidar's 10 m, which
+      squeezes the 0.35 m between a safe pass and a collision into 0.035 of the input; a smaller
+      scale (say 3 m) spreads the near field over more of it.
     * ``observe_distance`` (True), ``distance_scale`` (10 m), ``observe_previous_action``
       (False): the optional observation entries.
     * ``range_noise`` (0 m, Gaussian standard deviation), ``range_dropout`` (0, probability a ray
@@ -136,6 +140,7 @@ class NavEnv(gym.Env):
         reward: RewardConfig | None = None,
         observe_distance: bool = True,
         distance_scale: float = 10.0,
+        range_scale: float = 10.0,
         observe_previous_action: bool = False,
         range_noise: float = 0.0,
         range_dropout: float = 0.0,
@@ -168,6 +173,9 @@ class NavEnv(gym.Env):
         self.reward_config = reward or RewardConfig()
         self.observe_distance = observe_distance
         self.distance_scale = float(distance_scale)
+        if range_scale <= 0:
+            raise InputError(f"range_scale must be positive, got {range_scale}")
+        self.range_scale = float(range_scale)
         self.observe_previous_action = observe_previous_action
         self.range_noise = float(range_noise)
         self.range_dropout = float(range_dropout)
@@ -285,7 +293,8 @@ class NavEnv(gym.Env):
                 ranges[self.np_random.random(ranges.shape) < self.range_dropout] = self.max_range
             ranges = np.clip(ranges, 0.0, self.max_range)
         obs = self._obs
-        np.multiply(ranges, 1.0 / self.max_range, out=obs[:9], casting="unsafe")
+        np.multiply(ranges, 1.0 / self.range_scale, out=obs[:9], casting="unsafe")
+        np.minimum(obs[:9], 1.0, out=obs[:9])
         obs[9] = beta / math.pi
         i = 10
         if self.observe_distance:

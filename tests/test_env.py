@@ -263,3 +263,18 @@ def test_apf_baseline_reaches_the_goal_on_easy_worlds():
                 break
         successes += info["is_success"]
     assert successes >= 9
+
+
+def test_range_scale_spreads_the_near_field():
+    wall = Obstacle(kind="box", x=2.0, y=0.0, yaw=0.0, height=0.6, size=(0.1, 3.0), role="wall")
+    world = open_world(goal=(8.0, 0.0), obstacles=[wall])
+    paper, near = NavEnv(world=world), NavEnv(world=world, range_scale=3.0)
+    o1, _ = paper.reset(seed=0)
+    o2, _ = near.reset(seed=0)
+    front = paper.ranges[4]
+    assert 1.5 < front < 2.0
+    assert o1[4] == pytest.approx(front / 10.0, rel=1e-5)
+    assert o2[4] == pytest.approx(front / 3.0, rel=1e-5)
+    assert o2[0] == 1.0  # the side ray sees the arena wall 5 m away: clipped
+    with pytest.raises(InputError, match="range_scale"):
+        NavEnv(range_scale=0.0)

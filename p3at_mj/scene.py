@@ -7,6 +7,7 @@ to its worldbody as a frame. The robot's start pose goes into the ``home`` keyfr
 
 from __future__ import annotations
 
+import functools
 import math
 from pathlib import Path
 
@@ -31,6 +32,12 @@ def yaw_quat(yaw: float) -> np.ndarray:
     return np.array([math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)])
 
 
+@functools.lru_cache(maxsize=4)
+def _robot_text(path: Path) -> str:
+    """The robot's MJCF, read once per process (it references no mesh or include files)."""
+    return path.read_text()
+
+
 def build_spec(world: World, robot_xml: Path = ROBOT_XML) -> mujoco.MjSpec:
     """The spec of a world with the robot in it, before compilation.
 
@@ -42,7 +49,7 @@ def build_spec(world: World, robot_xml: Path = ROBOT_XML) -> mujoco.MjSpec:
         The combined spec, with a top-down camera over the arena and a chase camera behind the
         robot.
     """
-    spec = mujoco.MjSpec.from_file(str(robot_xml))
+    spec = mujoco.MjSpec.from_string(_robot_text(Path(robot_xml).resolve()))
     child = world_spec(world)
     spec.attach(child, frame=spec.worldbody.add_frame(), prefix=WORLD_PREFIX)
     xmin, ymin, xmax, ymax = world.arena

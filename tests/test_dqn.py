@@ -152,3 +152,17 @@ def test_same_seed_same_init_and_global_rng_untouched() -> None:
     np.testing.assert_array_equal(a.q.flat.numpy(), b.q.flat.numpy())
     np.testing.assert_array_equal(a.q.flat.numpy(), a.target.flat.numpy())
     assert not np.array_equal(a.q.flat.numpy(), DQN(4, 3, seed=8).q.flat.numpy())
+
+
+@pytest.mark.parametrize("backend", ["numpy", "torch"])
+def test_set_learning_rate_scales_the_step(backend: str) -> None:
+    kwargs = dict(hidden=(8,), learning_rate=1e-2, batch_size=16, buffer_size=200, seed=1)
+    full, none = DQN(4, 3, backend=backend, **kwargs), DQN(4, 3, backend=backend, **kwargs)
+    _filled(full)
+    _filled(none)
+    none.set_learning_rate(1e-12)
+    before = full.q.flat.numpy().copy()
+    full.update()
+    none.update()
+    assert np.abs(full.q.flat.numpy() - before).max() > 1e-4
+    np.testing.assert_allclose(none.q.flat.numpy(), before, atol=1e-8)

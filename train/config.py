@@ -69,6 +69,9 @@ class TrainConfig:
     """Append the normalised goal distance to the observation (without it the agent orbits)."""
     previous_action_obs: bool = True
     """Append the previous action, one-hot, to the observation (Algorithm 1's a_{t-1})."""
+    range_scale: float = 10.0
+    """Range (m) that reads 1 in the observation; eq. 3's 10 m, or less to resolve the near
+    field (NavEnv's ``range_scale``)."""
     reward_scale: float = 0.1
     """Factor applied to every reward before it is stored (eq. 5 spans -100..20)."""
 
@@ -85,6 +88,9 @@ class TrainConfig:
     # --- DQN -------------------------------------------------------------------------------
     learning_rate: float = 3e-4
     """Adam learning rate."""
+    lr_final_fraction: float = 1.0
+    """Learning rate at the end of training as a fraction of learning_rate, reached linearly
+    (1: constant). Annealing damps the late swings of the greedy policy."""
     gamma: float = 0.95
     """Discount factor (Table 1's "reward decline")."""
     buffer_size: int = 100_000
@@ -137,11 +143,13 @@ class TrainConfig:
             (self.speed > 0, "speed must be > 0"),
             (self.max_episode_steps >= 1, "max_episode_steps must be >= 1"),
             (self.reward_scale > 0, "reward_scale must be > 0"),
+            (self.range_scale > 0, "range_scale must be > 0"),
             (0.0 <= self.apf_rate_start <= 1.0, "apf_rate_start must lie in [0, 1]"),
             (0.0 <= self.apf_rate_end <= 1.0, "apf_rate_end must lie in [0, 1]"),
             (0.0 <= self.apf_decay_fraction <= 1.0, "apf_decay_fraction must lie in [0, 1]"),
             (self.apf_mode in ("follow", "literal"), "apf_mode must be follow or literal"),
             (self.learning_rate > 0, "learning_rate must be > 0"),
+            (0.0 < self.lr_final_fraction <= 1.0, "lr_final_fraction must lie in (0, 1]"),
             (0.0 <= self.gamma <= 1.0, "gamma must lie in [0, 1]"),
             (self.buffer_size >= 1, "buffer_size must be >= 1"),
             (self.batch_size >= 1, "batch_size must be >= 1"),

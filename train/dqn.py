@@ -384,6 +384,14 @@ class DQN:
             self._grad_layers = _layer_views(self._grad, self.q)
         self.updates = 0
 
+    def set_learning_rate(self, lr: float) -> None:
+        """Change Adam's step size (the loop's learning-rate schedule calls this)."""
+        if isinstance(self.optimizer, NumpyAdam):
+            self.optimizer.lr = lr
+        else:
+            for group in self.optimizer.param_groups:
+                group["lr"] = lr
+
     def act(self, obs: NDArray[np.float32], epsilon: float) -> int:
         """Epsilon-greedy action.
 

@@ -42,6 +42,7 @@ def env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
         "speed": cfg.speed,
         "observe_distance": cfg.goal_distance_obs,
         "observe_previous_action": cfg.previous_action_obs,
+        "range_scale": cfg.range_scale,
     }
 
 

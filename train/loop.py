@@ -462,6 +462,15 @@ def train(
                     c.step,
                 )
                 env.r_ate = r_ate
+            if cfg.lr_final_fraction != 1.0:
+                agent.set_learning_rate(
+                    linear(
+                        cfg.learning_rate,
+                        cfg.learning_rate * cfg.lr_final_fraction,
+                        cfg.total_steps,
+                        c.step,
+                    )
+                )
             if c.step < cfg.learning_starts:
                 action = int(agent.rng.integers(n_actions))
             else:

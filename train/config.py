@@ -44,7 +44,7 @@ class TrainConfig:
     """Every setting of a training run; defaults are those of the ``improved`` preset."""
 
     # --- run -------------------------------------------------------------------------------
-    total_steps: int = 400_000
+    total_steps: int = 300_000
     """Environment steps to train for."""
     seed: int = 0
     """Seed of everything: network initialisation, exploration, replay sampling, worlds."""
@@ -59,17 +59,17 @@ class TrainConfig:
     world_pool: int = 1000
     """Distinct training worlds, generated lazily and drawn per episode (0: a fresh world
     every episode; generating one costs ~40 ms, about 100 steps)."""
-    control_period: float = 0.1
+    control_period: float = 0.2
     """Seconds between two decisions of the agent."""
     speed: float = 0.8
     """Forward speed of the robot (m/s); the paper's 0.8."""
-    max_episode_steps: int = 400
+    max_episode_steps: int = 250
     """Decisions after which an episode is cut off (truncated, not terminated)."""
     goal_distance_obs: bool = True
     """Append the normalised goal distance to the observation (without it the agent orbits)."""
     previous_action_obs: bool = True
     """Append the previous action, one-hot, to the observation (Algorithm 1's a_{t-1})."""
-    range_scale: float = 10.0
+    range_scale: float = 3.0
     """Range (m) that reads 1 in the observation; eq. 3's 10 m, or less to resolve the near
     field (NavEnv's ``range_scale``)."""
     reward_scale: float = 0.1
@@ -88,7 +88,7 @@ class TrainConfig:
     # --- DQN -------------------------------------------------------------------------------
     learning_rate: float = 3e-4
     """Adam learning rate."""
-    lr_final_fraction: float = 1.0
+    lr_final_fraction: float = 0.1
     """Learning rate at the end of training as a fraction of learning_rate, reached linearly
     (1: constant). Annealing damps the late swings of the greedy policy."""
     gamma: float = 0.95
@@ -216,7 +216,12 @@ class TrainConfig:
 _CLASSIC_BEST: dict[str, Any] = {"apf_rate_start": 0.0, "apf_rate_end": 0.0}
 
 _PAPER_TABLE1: dict[str, Any] = {
+    # The env as the paper describes it: eq. 3's 10 m normalisation; T = 0.1 s (not given).
+    "control_period": 0.1,
+    "max_episode_steps": 400,
+    "range_scale": 10.0,
     "learning_rate": 0.005,
+    "lr_final_fraction": 1.0,
     "gamma": 0.8,
     "target_update_every": 400,
     "buffer_size": 10_000,

@@ -13,9 +13,12 @@ next position ``P1`` into the eq. 5 reward with a weight ``r_ate`` that decays o
 
 As printed, ``shaping = norm(P0 - P1)`` is a bonus for *leaving* the APF's way, the opposite of the
 text's intent ("guides the robot to the end faster"). :class:`ApfShaping` defaults to the reading
-that rewards following it, ``mode="follow"``: ``shaping = scale * (1 - |P0 - P1| / (v T))``, which
-is ``+scale`` on the APF's path and falls off linearly with the deviation (``v T`` is the distance
-driven in one control period). ``mode="literal"`` keeps the printed form, ``|P0 - P1|`` in metres.
+that rewards following it, ``mode="follow"``: ``shaping = scale * (1 - |P0 - P1| / (v T))``,
+which is ``+scale`` on the APF's path and falls off linearly with the deviation (``v T`` is the
+distance driven straight in one control period). P0 lies along the field's direction, as far as
+the action the APF itself would pick drives in one period (the drive slows sharp turns down), so
+following the APF into a sharp turn is not penalised for being slow. ``mode="literal"`` keeps the
+printed form, ``|P0 - P1|`` in metres.
 """
 
 from __future__ import annotations
@@ -110,27 +113,6 @@ class ApfPlanner:
         return int(np.argmin(np.abs(turns - want)))
 
 
-def linear_decay(start: float, end: float, duration: int) -> Any:
-    """A schedule ``step -> value`` going linearly from ``start`` to ``end`` over ``duration``.
-
-    Args:
-        start: Value at step 0.
-        end: Value from step ``duration`` on.
-        duration: Length of the ramp in steps (0 gives ``end`` at once).
-
-    Returns:
-        The schedule, a callable of the step count.
-    """
-
-    def schedule(step: int) -> float:
-        if duration <= 0:
-            return end
-        frac = min(max(step / duration, 0.0), 1.0)
-        return start + frac * (end - start)
-
-    return schedule
-
-
 class ApfShaping(gym.Wrapper):
     """Eq. 6: mix the APF-following term into the reward with a weight ``r_ate``.
 
@@ -173,16 +155,18 @@ class ApfShaping(gym.Wrapper):
     def step(self, action: Any) -> tuple[Any, float, bool, bool, dict[str, Any]]:
         """Step the env and shape its reward by eq. 6."""
         nav = self.env.unwrapped
-        step_length = nav.speed * nav.dt
-        p0_local = self.planner.predicted_step(nav.ranges, nav.goal_bearing, step_length)
+        full_step = nav.speed * nav.dt
+        step_length = float(nav.action_speeds[self.planner.act(self.env)]) * nav.dt
         x, y, yaw = nav.pose
+        beta = nav.goal_bearing
+        p0_local = self.planner.predicted_step(nav.ranges, beta, step_length)
         c, s = math.cos(yaw), math.sin(yaw)
         p0 = (x + c * p0_local[0] - s * p0_local[1], y + s * p0_local[0] + c * p0_local[1])
         obs, reward, terminated, truncated, info = self.env.step(action)
         x1, y1, _ = nav.pose
         deviation = math.hypot(x1 - p0[0], y1 - p0[1])
         if self.mode == "follow":
-            shaping = self.scale * (1.0 - deviation / max(step_length, 1e-9))
+            shaping = self.scale * (1.0 - deviation / max(full_step, 1e-9))
         else:
             shaping = deviation
         terms = info.get("reward_terms", {})

@@ -30,12 +30,14 @@ from p3at_mj.robot import (
 )
 from p3at_mj.scene import CHASE_CAMERA, CONTACT_SENSOR, TOPDOWN_CAMERA, build_model
 from p3at_mj.worlds import World, config_for, generate_world, load_suite, load_world
+from p3at_mj.worlds.seeds import VALIDATION_SEED_BASE
 
 PAPER_STEERING_DEG: tuple[float, ...] = (0.0, 30.0, -30.0, 45.0, -45.0)
 """The paper's eq. 4 steering angles in action-index order (degrees, left positive)."""
 
-TRAINING_SEED_LIMIT = 1_000_000
-"""Procedural worlds draw seeds below this; the shipped test suites use seeds from it up."""
+TRAINING_SEED_LIMIT = VALIDATION_SEED_BASE
+"""Procedural worlds draw seeds below this; validation worlds and the shipped test suites use
+seeds from it up (``p3at_mj/worlds/seeds.py``)."""
 
 PAPER_SPEED = 0.8
 """Forward speed of the paper (m/s)."""
@@ -52,14 +54,15 @@ class NavEnv(gym.Env):
 
     ## Description
     The robot starts at a world's start pose and must reach its goal without touching an
-    obstacle, driving at a constant forward speed and choosing one of five steering angles every
+    obstacle, driving at a set forward speed and choosing one of five steering angles every
     control period, as in the paper "Path Planning Method of Mobile Robot Using Improved Deep
     Reinforcement Learning" (sections 3.2 to 3.5). The steering angle ``delta`` becomes a yaw
     rate by the paper's eq. 2, ``omega = v tan(delta) / d`` with ``d`` the wheelbase, and a
     skid-steer differential controller turns ``(v, omega)`` into the four wheel speeds,
     compensating the wheels' lateral slip (the effective track-width factor chi) and scaling both
-    sides down at the wheel speed limit. Worlds are fixed, drawn from a suite, or generated anew
-    from the reset seed.
+    sides down at the wheel speed limit (so the sharpest turns drive slower: at 0.8 m/s the
+    +-30 and +-45 degree actions move at about 0.74 and 0.57 m/s, ``action_speeds``). Worlds are
+    fixed, drawn from a suite, or generated anew from the reset seed.
 
     ## Action Space
     ``Discrete(5)``: the steering angle, index -> degrees (left positive): 0 -> 0, 1 -> +30,
@@ -91,11 +94,11 @@ class NavEnv(gym.Env):
     gives the same world and the same trajectory for the same actions.
 
     ## Episode End
-    Terminated when the robot touches an obstacle (a contact of any robot geom with an obstacle
-    or wall) or a lidar ray reads less than ``d_o`` (``info["collision"]``), or when the goal
-    distance drops below ``d_g`` (``info["is_success"]``). Truncated after ``max_episode_steps``
-    steps by Gymnasium's ``TimeLimit`` (500 for ``P3AT-Nav-v0``, 50 s at the default control
-    period).
+    Terminated when the robot touches an obstacle (a contact of the chassis, whose box covers
+    the wheels' footprint, with an obstacle or wall) or a lidar ray reads less than ``d_o``
+    (``info["collision"]``), or when the goal distance drops below ``d_g``
+    (``info["is_success"]``). Truncated after ``max_episode_steps`` steps by Gymnasium's
+    ``TimeLimit`` (500 for ``P3AT-Nav-v0``, 50 s at the default control period).
 
     ## Arguments
     ``gymnasium.make("P3AT-Nav-v0", **kwargs)`` takes every argument of ``__init__``:
@@ -188,6 +191,7 @@ class NavEnv(gym.Env):
         self._models: OrderedDict[str, mujoco.MjModel] = OrderedDict()
         self._suite_index = 0
         self._renderer: mujoco.Renderer | None = None
+        self._robot: RobotSpec | None = None
         n_actions = len(self.steering)
         self.action_space = spaces.Discrete(n_actions)
         size = 10 + int(observe_distance) + (n_actions if observe_previous_action else 0)
@@ -215,7 +219,9 @@ class NavEnv(gym.Env):
         self.world = world
         self.model = model
         self.data = mujoco.MjData(model)
-        self.robot = RobotSpec.from_model(model)
+        if self._robot is None:  # the same robot in every world: read its dimensions once
+            self._robot = RobotSpec.from_model(model)
+        self.robot = self._robot
         self.ids = RobotIds.from_model(model)
         self.drive = DifferentialDrive(
             self.robot,
@@ -238,9 +244,14 @@ class NavEnv(gym.Env):
         self._xy = self.data.qpos[a : a + 2]
         self._quat = self.data.qpos[a + 3 : a + 7]
         self._obs = np.zeros(self.observation_space.shape, dtype=np.float32)
-        omegas = [steering_to_omega(self.speed, d, self.robot.wheelbase) for d in self.steering]
-        self._ctrl = np.array([self.drive.wheel_speeds(self.speed, w) for w in omegas])
-        self.action_yaw_rates = np.array([self.drive.twist(c)[1] for c in self._ctrl])
+        v = min(self.speed, P3AT_TOP_SPEED) if self.real_limits else self.speed
+        omegas = [steering_to_omega(v, d, self.robot.wheelbase) for d in self.steering]
+        self._ctrl = np.array([self.drive.wheel_speeds(v, w) for w in omegas])
+        twists = np.array([self.drive.twist(c) for c in self._ctrl])
+        self.action_speeds = twists[:, 0]
+        """Forward speed (m/s) each action drives at, after wheel-speed saturation."""
+        self.action_yaw_rates = twists[:, 1]
+        """Yaw rate (rad/s) each action commands, after saturation."""
         self._goal = np.asarray(world.goal, dtype=np.float64)
         if self._renderer is not None:
             self._renderer.close()
@@ -306,7 +317,7 @@ class NavEnv(gym.Env):
                 obs[i + self._prev_action] = 1.0
         if self.latency_steps:
             self._obs_queue.append(obs.copy())
-            return self._obs_queue[0]
+            return self._obs_queue[0].copy()
         return obs.copy()
 
     # ------------------------------------------------------------------ API
@@ -348,8 +359,8 @@ class NavEnv(gym.Env):
             self._obs_queue = deque(maxlen=self.latency_steps + 1)
             first = self._observe(self._distance, beta)
             for _ in range(self.latency_steps):
-                self._obs_queue.append(first)
-            obs = self._obs_queue[0]
+                self._obs_queue.append(first.copy())
+            obs = self._obs_queue[0].copy()
         else:
             obs = self._observe(self._distance, beta)
         return obs, {"world_id": self.world.id, "distance": self._distance}

@@ -162,6 +162,32 @@ def test_noise_and_latency_options_are_seeded():
     assert np.array_equal(oa, ob)
 
 
+def test_noise_changes_the_ranges_and_latency_delays_them():
+    world = open_world(goal=(8.0, 0.0))
+    clean = NavEnv(world=world)
+    noisy = NavEnv(world=world, range_noise=0.05)
+    late = NavEnv(world=world, latency_steps=2)
+    c0, _ = clean.reset(seed=0)
+    n0, _ = noisy.reset(seed=0)
+    l0, _ = late.reset(seed=0)
+    assert not np.array_equal(c0[:9], n0[:9]) and np.allclose(c0[:9], n0[:9], atol=0.05)
+    assert np.array_equal(l0, c0)
+    clean_obs = [clean.step(0)[0] for _ in range(3)]
+    late_obs = [late.step(0)[0] for _ in range(3)]
+    assert np.array_equal(late_obs[1], c0)  # two control periods late
+    assert np.array_equal(late_obs[2], clean_obs[0])
+
+
+def test_bearing_and_side_ray_geometry():
+    block = Obstacle(kind="box", x=0.0, y=-1.5, yaw=0.0, height=0.6, size=(2.0, 0.2))
+    e = NavEnv(world=open_world(goal=(0.0, 4.0), obstacles=[block]))
+    obs, _ = e.reset(seed=0)
+    assert obs[9] == pytest.approx(0.5, abs=0.01)  # goal straight left: beta = +pi/2
+    assert e.ranges[0] == pytest.approx(1.3, abs=0.03)  # the -90 degree ray sees the box
+    assert obs[0] == pytest.approx(e.ranges[0] / 10.0, rel=1e-5)
+    assert e.ranges[8] > 4.0  # nothing close on the left
+
+
 def test_apf_shaping_changes_only_the_reward():
     plain = NavEnv(world=open_world())
     shaped = ApfShaping(NavEnv(world=open_world()), r_ate=0.5)
@@ -218,15 +244,20 @@ def test_rgb_render_topdown_and_chase():
 def test_vector_env_steps_and_resets():
     from p3at_mj.env import make_vector_env
 
-    venv = make_vector_env(2, vectorization_mode="sync")
+    venv = make_vector_env(2, vectorization_mode="sync", world=open_world(goal=(2.0, 0.0)))
     obs, _ = venv.reset(seed=0)
     assert obs.shape == (2, 11)
+    ended = False
     for _ in range(50):
-        obs, r, term, trunc, info = venv.step(np.array([0, 1]))
+        obs, r, term, trunc, info = venv.step(np.array([0, 0]))
         assert obs.shape == (2, 11) and r.shape == (2,)
-        if (term | trunc).any():
-            assert "final_obs" in info
+        if term.any():
+            ended = True
+            assert info["_final_obs"].all() and "final_obs" in info
+            assert r[0] == pytest.approx(20.0)
+            break
     venv.close()
+    assert ended
 
 
 def test_batched_vector_env_matches_single_envs():

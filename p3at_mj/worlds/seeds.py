@@ -6,7 +6,8 @@ above it, so a policy is never evaluated on a world it trained on.
 =================  ======================  =====================================
 range              use                     helper
 =================  ======================  =====================================
-0 .. 999_999       training (fresh draws)  :func:`training_seed`
+0 .. 499_999       training (fresh draws)  :func:`training_seed`, :data:`VALIDATION_SEED_BASE`
+500_000 .. 999_999 validation (training)   ``TrainConfig.val_seed``
 1_000_000 ..       ``test-easy``           :data:`TEST_SUITES` (+ index)
 1_100_000 ..       ``test-medium``
 1_200_000 ..       ``test-hard``
@@ -20,6 +21,10 @@ from p3at_mj.errors import InputError
 
 TEST_SEED_BASE = 1_000_000
 """The smallest seed reserved for evaluation; training seeds are below it."""
+
+VALIDATION_SEED_BASE = 500_000
+"""Seeds from here up to :data:`TEST_SEED_BASE` are kept for validation during training; fresh
+training worlds draw below it."""
 
 TEST_SUITES: dict[str, tuple[str, int]] = {
     "test-easy": ("easy", 1_000_000),

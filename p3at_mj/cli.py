@@ -81,6 +81,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except P3atError as exc:
         print(f"p3at {args.command}: error: {exc}", file=sys.stderr)
         return exc.exit_code
+    except OSError as exc:  # an unwritable --out, a folder where a file was expected, a full disk
+        where = f" {exc.filename!r}" if exc.filename else ""
+        print(f"p3at {args.command}: error:{where} {exc.strerror or exc}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print(f"p3at {args.command}: interrupted", file=sys.stderr)
         return 130

@@ -204,4 +204,5 @@ def test_plan_jobs_order_and_seeds(mini_suite: Path, tmp_path: Path) -> None:
     ]
     assert all(j.config and j.config["total_steps"] == 500 for j in jobs[:-1])
     assert [j.config["seed"] for j in jobs[:3] if j.config] == [0, 1, 2]
-    assert jobs[-1].config is None
+    # the planner drives in the first preset's env
+    assert jobs[-1].config == jobs[0].config

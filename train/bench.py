@@ -33,6 +33,7 @@ Job directory ``OUT/runs/<preset>-s<seed>/`` (``OUT/runs/apf/`` for the planner)
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import json
 import logging
@@ -47,7 +48,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from p3at_mj.errors import InputError
+from p3at_mj.errors import InputError, P3atError
 from train.config import PRESETS, TrainConfig, field_names, get_preset, parse_value
 
 log = logging.getLogger(__name__)
@@ -256,8 +257,11 @@ def plan_jobs(
                 Job(name, label, seed, cfg.to_dict(), tuple(suites), paper_world, str(out / name))
             )
     if apf:
+        # The planner drives in the env of the first preset (control period, speed, episode
+        # length), so its numbers compare with the learners'.
+        env_cfg = jobs[0].config
         jobs.append(
-            Job(APF_JOB, APF_JOB, None, None, tuple(suites), paper_world, str(out / APF_JOB))
+            Job(APF_JOB, APF_JOB, None, env_cfg, tuple(suites), paper_world, str(out / APF_JOB))
         )
     return labels, jobs
 
@@ -281,6 +285,11 @@ def check_finished_match(job: Job) -> None:
     except (OSError, ValueError):
         return
     new = job.to_dict()
+    if isinstance(old.get("config"), dict):
+        # Fields added to TrainConfig since (with defaults that keep the old behaviour) do not
+        # make a finished job different.
+        with contextlib.suppress(P3atError):
+            old["config"] = TrainConfig.from_dict(old["config"]).to_dict()
     differ = sorted(
         k
         for k in ("config", "suites", "paper_world")
@@ -306,13 +315,17 @@ def paper_episode_limit(cfg: TrainConfig, reference_length: float) -> int:
     return max(cfg.max_episode_steps, math.ceil(PAPER_EPISODE_SLACK * reference_length / per_step))
 
 
-def rollout(target: str, world_source: str, seed: int = 0) -> dict[str, Any]:
+def rollout(
+    target: str, world_source: str, seed: int = 0, apf_config: TrainConfig | None = None
+) -> dict[str, Any]:
     """Drive a policy greedily through the first world of a suite and keep its path.
 
     Args:
         target: A run directory, a checkpoint, or ``apf``.
         world_source: A suite directory, shipped suite name or world directory.
         seed: Reset seed.
+        apf_config: The env settings the APF planner drives with (the default preset's if
+            None).
 
     Returns:
         ``{"world_id", "episode": Episode.to_dict(), "path": [[x, y], ...], "max_steps"}``.
@@ -332,7 +345,7 @@ def rollout(target: str, world_source: str, seed: int = 0) -> dict[str, Any]:
     if target == APF_JOB:
         from p3at_mj.apf import ApfPlanner
 
-        cfg = TrainConfig()
+        cfg = apf_config or TrainConfig()
         planner: Any = None
 
         def policy(obs: Any, env: Any) -> int:
@@ -419,7 +432,10 @@ def _run_stages(job: Job, directory: Path) -> dict[str, Any]:
 
     target = APF_JOB
     done: dict[str, Any] = {}
-    if job.config is not None:
+    apf_config = None
+    if job.name == APF_JOB:
+        apf_config = TrainConfig.from_dict(job.config) if job.config else None
+    else:
         from train.loop import train
 
         cfg = TrainConfig.from_dict(job.config)
@@ -430,8 +446,9 @@ def _run_stages(job: Job, directory: Path) -> dict[str, Any]:
         target = str(directory / "run")
     (directory / "eval").mkdir(exist_ok=True)
     for suite in job.suites:
-        run_eval(target, suite, out=str(directory / "eval" / f"{suite_key(suite)}.json"))
-    _write_json(directory / "paper.json", rollout(target, job.paper_world))
+        out = str(directory / "eval" / f"{suite_key(suite)}.json")
+        run_eval(target, suite, out=out, apf_config=apf_config)
+    _write_json(directory / "paper.json", rollout(target, job.paper_world, apf_config=apf_config))
     return done
 
 
@@ -457,14 +474,18 @@ def run_local(jobs: Sequence[Job], workers: int) -> Iterator[JobResult]:
     with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
         futures = {pool.submit(run_job, job): job for job in jobs}
         pending = set(futures)
-        while pending:
-            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for future in finished:
-                job = futures[future]
-                try:
-                    yield future.result()
-                except Exception as exc:  # the worker process died (e.g. killed for memory)
-                    yield _crashed(job, exc)
+        try:
+            while pending:
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for future in finished:
+                    job = futures[future]
+                    try:
+                        yield future.result()
+                    except Exception as exc:  # the worker process died (e.g. killed for memory)
+                        yield _crashed(job, exc)
+        except BaseException:  # Ctrl-C: do not start the queued jobs
+            pool.shutdown(wait=True, cancel_futures=True)
+            raise
 
 
 def run_ray(jobs: Sequence[Job], workers: int, address: str | None = None) -> Iterator[JobResult]:

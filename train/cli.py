@@ -76,7 +76,7 @@ def _register_train(subparsers: Any, name: str, help_text: str) -> None:
             dest=f"cfg_{f.name}",
             default=None,
             metavar=metavar,
-            help=f"{docs.get(f.name, '')} [improved: {shown}]",
+            help=f"{docs.get(f.name, '')} [improved: {shown}]".replace("%", "%%"),
         )
     p.set_defaults(func=_train_handler)
 
@@ -127,7 +127,7 @@ def _register_eval(subparsers: Any, name: str, help_text: str) -> None:
         description=(
             "Evaluate a run (its best.pt), a checkpoint file or the APF planner ('apf') greedily "
             "on a world suite and write metrics.json (rates, path length, turning points, SPL, "
-            "time to goal; per world and aggregated with 95%% bootstrap intervals)."
+            "time to goal; per world and aggregated with 95% bootstrap intervals)."
         ),
     )
     p.add_argument("target", metavar="RUN_OR_CHECKPOINT", help="run directory, .pt file or apf")
@@ -136,11 +136,18 @@ def _register_eval(subparsers: Any, name: str, help_text: str) -> None:
     p.add_argument("--mcap", default=None, help="record every episode to this MCAP file")
     p.add_argument("--out", default=None, help="metrics file (default: next to the checkpoint)")
     p.add_argument("--seed", type=int, default=0, help="reset and bootstrap seed")
+    p.add_argument(
+        "--preset",
+        default=DEFAULT_PRESET,
+        help=f"with apf: drive in this preset's env (control period, speed, episode length; "
+        f"default {DEFAULT_PRESET})",
+    )
     p.set_defaults(func=_eval_handler)
 
 
 def _eval_handler(args: argparse.Namespace) -> int:
     from train.evaluate import run_eval
 
-    run_eval(args.target, args.suite, args.episodes, args.mcap, args.out, args.seed)
+    apf_config = get_preset(args.preset) if args.target == "apf" else None
+    run_eval(args.target, args.suite, args.episodes, args.mcap, args.out, args.seed, apf_config)
     return 0

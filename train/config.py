@@ -46,6 +46,9 @@ class TrainConfig:
     # --- run -------------------------------------------------------------------------------
     total_steps: int = 300_000
     """Environment steps to train for."""
+    schedule_steps: int = 0
+    """Steps over which epsilon, r_ate and the learning rate follow their schedules; 0 means
+    total_steps. A --resume with a new --total-steps keeps the run's original horizon here."""
     seed: int = 0
     """Seed of everything: network initialisation, exploration, replay sampling, worlds."""
     torch_threads: int = 1
@@ -53,7 +56,8 @@ class TrainConfig:
 
     # --- environment -----------------------------------------------------------------------
     world: str | None = None
-    """Training world or suite directory; empty for a fresh random world every episode."""
+    """Training world or suite directory (then world_pool is not used); empty for random
+    worlds of the given difficulty, drawn from the world pool."""
     difficulty: str = "medium"
     """Difficulty of the random training worlds (easy, medium, hard)."""
     world_pool: int = 1000
@@ -138,6 +142,8 @@ class TrainConfig:
     def __post_init__(self) -> None:
         checks: list[tuple[bool, str]] = [
             (self.total_steps >= 0, "total_steps must be >= 0"),
+            (self.schedule_steps >= 0, "schedule_steps must be >= 0"),
+            (self.seed >= 0, "seed must be >= 0"),
             (self.torch_threads >= 1, "torch_threads must be >= 1"),
             (self.control_period > 0, "control_period must be > 0"),
             (self.speed > 0, "speed must be > 0"),

@@ -353,6 +353,7 @@ def run_eval(
     mcap: str | None = None,
     out: str | None = None,
     seed: int = 0,
+    apf_config: TrainConfig | None = None,
 ) -> dict[str, Any]:
     """``p3at eval``: evaluate a run, a checkpoint or ``apf`` on a suite and write metrics.json.
 
@@ -364,6 +365,8 @@ def run_eval(
         out: Where to write the metrics (default: ``metrics.json`` next to the checkpoint,
             ``logs/apf-<suite>/metrics.json`` for ``apf``).
         seed: Reset seed of the first episode and of the bootstrap.
+        apf_config: For ``apf``: the configuration whose env the planner drives in (control
+            period, speed, episode length); the default preset's when None.
 
     Returns:
         The metrics written.
@@ -371,10 +374,16 @@ def run_eval(
     if episodes is not None and episodes < 1:
         raise InputError(f"--episodes must be at least 1, got {episodes}")
     worlds = load_suite_worlds(suite)
+    if episodes is not None and episodes > len(worlds):
+        raise InputError(
+            f"--episodes {episodes} exceeds the {len(worlds)} worlds of {suite}: the env is "
+            "deterministic, so a second episode on a world repeats the first and would only "
+            "narrow the confidence intervals falsely"
+        )
     if target == "apf":
         from p3at_mj.apf import ApfPlanner
 
-        cfg = TrainConfig()
+        cfg = apf_config or TrainConfig()
         env = make_env(cfg, worlds)
         planner = ApfPlanner(env.unwrapped.ray_angles)
 

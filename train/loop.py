@@ -311,7 +311,9 @@ def train(
         if ckpt.get("version") != CHECKPOINT_VERSION or "loop" not in ckpt:
             raise FileFormatError(last, "version", ckpt.get("version"), "not a resumable run")
         saved = TrainConfig.from_dict(ckpt["config"])
-        changed = sorted(k for k in preset_diff(saved, cfg) if k != "total_steps")
+        changed = sorted(
+            k for k in preset_diff(saved, cfg) if k not in ("total_steps", "schedule_steps")
+        )
         if changed:
             raise InputError(
                 f"--resume: the configuration differs from the saved one in {', '.join(changed)}"
@@ -322,123 +324,141 @@ def train(
     file_log = logging.FileHandler(out / "train.log")
     file_log.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
     logging.getLogger().addHandler(file_log)
-    torch.set_num_threads(cfg.torch_threads)
-    (out / "config.json").write_text(json.dumps(cfg.to_dict(), indent=2) + "\n")
+    try:  # until the loop's own try/finally takes over, release the log file on errors
+        torch.set_num_threads(cfg.torch_threads)
+        (out / "config.json").write_text(json.dumps(cfg.to_dict(), indent=2) + "\n")
 
-    # --- env, agent, state -------------------------------------------------------------------
-    env = make_env(cfg, cfg.world, shaping=cfg.apf_shaping)
-    nav = env.unwrapped
-    obs_dim = int(np.prod(env.observation_space.shape))
-    n_actions = int(env.action_space.n)
-    agent = DQN(
-        obs_dim,
-        n_actions,
-        seed=cfg.seed,
-        hidden=cfg.hidden,
-        dueling=cfg.dueling,
-        double_dqn=cfg.double_dqn,
-        n_step=cfg.n_step,
-        gamma=cfg.gamma,
-        learning_rate=cfg.learning_rate,
-        loss=cfg.loss,
-        max_grad_norm=cfg.max_grad_norm,
-        buffer_size=cfg.buffer_size,
-        batch_size=cfg.batch_size,
-    )
-    c = Counters(next_val=cfg.val_every, next_checkpoint=cfg.checkpoint_every or cfg.total_steps)
-    if ckpt is not None:
-        agent.load_state_dict(ckpt["agent"])
-        torch.set_rng_state(ckpt["torch_rng"])
-        c = Counters(**{**ckpt["loop"], "best_score": tuple(ckpt["loop"]["best_score"])})
-        c.sessions += 1
-        _rewrite_csv(out / "curves.csv", EPISODE_FIELDS, lambda r: int(r["episode"]) < c.episode)
-        _rewrite_csv(out / "validation.csv", VALIDATION_FIELDS, lambda r: int(r["step"]) <= c.step)
-        log.info("resuming %s at step %d, episode %d", out, c.step, c.episode)
-    curves = _CsvLog(out / "curves.csv", EPISODE_FIELDS, fresh=ckpt is None)
-    val_log = _CsvLog(out / "validation.csv", VALIDATION_FIELDS, fresh=ckpt is None)
-    pool = WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed) if cfg.world_pool else None
-    val_worlds = validation_worlds(cfg) if cfg.val_every and cfg.val_worlds else []
-    val_env = make_env(cfg, val_worlds) if val_worlds else None
-    recorder = _open_train_recorder(out, cfg, nav, c.sessions)
-    recent: deque[int] = deque(c.recent, maxlen=100)
-    stop = StopFlag()
-    stop.install()
-
-    def checkpoint_state() -> dict[str, Any]:
-        c.recent = list(recent)
-        c.wall_s = wall_clock()
-        return {
-            "version": CHECKPOINT_VERSION,
-            "config": cfg.to_dict(),
-            "obs_dim": obs_dim,
-            "n_actions": n_actions,
-            "agent": agent.state_dict(),
-            "torch_rng": torch.get_rng_state(),
-            "loop": dict(c.__dict__),
-        }
-
-    def validate() -> None:
-        """Greedy validation on the fixed worlds; a stop request cuts it short (not logged)."""
-        results = evaluate(
-            val_env, lambda o, e: agent.greedy(o), val_worlds, len(val_worlds), seed=0, stop=stop
+        # --- env, agent, state -------------------------------------------------------------------
+        env = make_env(cfg, cfg.world, shaping=cfg.apf_shaping)
+        nav = env.unwrapped
+        obs_dim = int(np.prod(env.observation_space.shape))
+        n_actions = int(env.action_space.n)
+        agent = DQN(
+            obs_dim,
+            n_actions,
+            seed=cfg.seed,
+            hidden=cfg.hidden,
+            dueling=cfg.dueling,
+            double_dqn=cfg.double_dqn,
+            n_step=cfg.n_step,
+            gamma=cfg.gamma,
+            learning_rate=cfg.learning_rate,
+            loss=cfg.loss,
+            max_grad_norm=cfg.max_grad_norm,
+            buffer_size=cfg.buffer_size,
+            batch_size=cfg.batch_size,
         )
-        if results is None:
-            return
-        score = _validation_score(results)
-        better = score > c.best_score
-        rates = {o: float(np.mean([e.outcome == o for e in results])) for o in OUTCOMES}
-        row = {
-            "step": c.step,
-            "episode": c.episode,
-            "success_rate": rates["success"],
-            "collision_rate": rates["collision"],
-            "timeout_rate": rates["timeout"],
-            "spl": float(np.mean([e.spl for e in results])),
-            "reward": score[1],
-            "best": int(better),
-            "wall_s": round(wall_clock(), 3),
-        }
-        if better:
-            c.best_score, c.best_step = score, c.step
-            best = {
+        c = Counters(
+            next_val=cfg.val_every, next_checkpoint=cfg.checkpoint_every or cfg.total_steps
+        )
+        if ckpt is not None:
+            agent.load_state_dict(ckpt["agent"])
+            torch.set_rng_state(ckpt["torch_rng"])
+            c = Counters(**{**ckpt["loop"], "best_score": tuple(ckpt["loop"]["best_score"])})
+            c.sessions += 1
+            _rewrite_csv(
+                out / "curves.csv", EPISODE_FIELDS, lambda r: int(r["episode"]) < c.episode
+            )
+            _rewrite_csv(
+                out / "validation.csv", VALIDATION_FIELDS, lambda r: int(r["step"]) <= c.step
+            )
+            log.info("resuming %s at step %d, episode %d", out, c.step, c.episode)
+        curves = _CsvLog(out / "curves.csv", EPISODE_FIELDS, fresh=ckpt is None)
+        val_log = _CsvLog(out / "validation.csv", VALIDATION_FIELDS, fresh=ckpt is None)
+        use_pool = cfg.world_pool and cfg.world is None  # a given world or suite replaces the pool
+        pool = WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed) if use_pool else None
+        horizon = cfg.schedule_steps or cfg.total_steps
+        val_worlds = validation_worlds(cfg) if cfg.val_every and cfg.val_worlds else []
+        val_env = make_env(cfg, val_worlds) if val_worlds else None
+        recorder = _open_train_recorder(out, cfg, nav, c.sessions)
+        recent: deque[int] = deque(c.recent, maxlen=100)
+        stop = StopFlag()
+        stop.install()
+
+        def checkpoint_state() -> dict[str, Any]:
+            c.recent = list(recent)
+            c.wall_s = wall_clock()
+            return {
                 "version": CHECKPOINT_VERSION,
                 "config": cfg.to_dict(),
                 "obs_dim": obs_dim,
                 "n_actions": n_actions,
-                "q": agent.q.state_dict(),
-                "step": c.step,
-                "validation": row,
+                "agent": agent.state_dict(),
+                "torch_rng": torch.get_rng_state(),
+                "loop": dict(c.__dict__),
             }
-            _atomic_save(best, out / "best.pt")
-        val_log.write(row)
-        val_log.flush()
-        recorder.log_train({f"val/{k}": v for k, v in row.items()}, t=c.step * nav.dt)
-        message = (
-            f"validation @ {c.step}: success {rates['success']:.0%}, "
-            f"collision {rates['collision']:.0%} (best {c.best_score[0]:.0%} @ {c.best_step})"
+
+        def validate() -> None:
+            """Greedy validation on the fixed worlds; a stop request cuts it short (not logged)."""
+            results = evaluate(
+                val_env,
+                lambda o, e: agent.greedy(o),
+                val_worlds,
+                len(val_worlds),
+                seed=0,
+                stop=stop,
+            )
+            if results is None:
+                return
+            score = _validation_score(results)
+            better = score > c.best_score
+            rates = {o: float(np.mean([e.outcome == o for e in results])) for o in OUTCOMES}
+            row = {
+                "step": c.step,
+                "episode": c.episode,
+                "success_rate": rates["success"],
+                "collision_rate": rates["collision"],
+                "timeout_rate": rates["timeout"],
+                "spl": float(np.mean([e.spl for e in results])),
+                "reward": score[1],
+                "best": int(better),
+                "wall_s": round(wall_clock(), 3),
+            }
+            if better:
+                c.best_score, c.best_step = score, c.step
+                best = {
+                    "version": CHECKPOINT_VERSION,
+                    "config": cfg.to_dict(),
+                    "obs_dim": obs_dim,
+                    "n_actions": n_actions,
+                    "q": agent.q.state_dict(),
+                    "step": c.step,
+                    "validation": row,
+                }
+                _atomic_save(best, out / "best.pt")
+            val_log.write(row)
+            val_log.flush()
+            recorder.log_train({f"val/{k}": v for k, v in row.items()}, t=c.step * nav.dt)
+            message = (
+                f"validation @ {c.step}: success {rates['success']:.0%}, "
+                f"collision {rates['collision']:.0%} (best {c.best_score[0]:.0%} @ {c.best_step})"
+            )
+            if progress:
+                tqdm.write(message)
+            log.debug(message)
+            c.last_val_step = c.step
+            c.next_val = c.step + cfg.val_every
+
+        # --- the loop --------------------------------------------------------------------------
+        t_session = time.perf_counter()
+        wall_before = c.wall_s
+        session_start_step = c.step
+
+        def wall_clock() -> float:
+            return wall_before + time.perf_counter() - t_session
+
+        bar = tqdm(
+            total=cfg.total_steps,
+            initial=c.step,
+            disable=not progress,
+            unit="step",
+            dynamic_ncols=True,
+            smoothing=0.05,
         )
-        if progress:
-            tqdm.write(message)
-        log.debug(message)
-        c.last_val_step = c.step
-        c.next_val = c.step + cfg.val_every
-
-    # --- the loop ------------------------------------------------------------------------------
-    t_session = time.perf_counter()
-    wall_before = c.wall_s
-    session_start_step = c.step
-
-    def wall_clock() -> float:
-        return wall_before + time.perf_counter() - t_session
-
-    bar = tqdm(
-        total=cfg.total_steps,
-        initial=c.step,
-        disable=not progress,
-        unit="step",
-        dynamic_ncols=True,
-        smoothing=0.05,
-    )
+    except BaseException:
+        logging.getLogger().removeHandler(file_log)
+        file_log.close()
+        raise
     interrupted = False
     ep_len, ep_reward, ep_shaped = 0, 0.0, 0.0
     epsilon = r_ate = 0.0
@@ -451,14 +471,14 @@ def train(
             epsilon = linear(
                 cfg.epsilon_start,
                 cfg.epsilon_end,
-                cfg.exploration_fraction * cfg.total_steps,
+                cfg.exploration_fraction * horizon,
                 c.step,
             )
             if cfg.apf_shaping:
                 r_ate = linear(
                     cfg.apf_rate_start,
                     cfg.apf_rate_end,
-                    cfg.apf_decay_fraction * cfg.total_steps,
+                    cfg.apf_decay_fraction * horizon,
                     c.step,
                 )
                 env.r_ate = r_ate
@@ -467,7 +487,7 @@ def train(
                     linear(
                         cfg.learning_rate,
                         cfg.learning_rate * cfg.lr_final_fraction,
-                        cfg.total_steps,
+                        horizon,
                         c.step,
                     )
                 )
@@ -492,7 +512,8 @@ def train(
             obs = next_obs
 
             # -- learn
-            if c.step > cfg.learning_starts and c.step % cfg.train_frequency == 0:
+            learn = c.step > cfg.learning_starts and len(agent.buffer) >= cfg.batch_size
+            if learn and c.step % cfg.train_frequency == 0:
                 c.last_loss = agent.update()
             if c.step % cfg.target_update_every == 0:
                 agent.sync_target()
@@ -586,9 +607,9 @@ def train(
         "steps_per_s": round(session_steps / max(time.perf_counter() - t_session, 1e-9), 1),
         "success_rate_last_100": float(np.mean(recent)) if recent else None,
         "best_validation": {
-            "success_rate": c.best_score[0],
-            "reward": c.best_score[1],
-            "step": c.best_step,
+            "success_rate": c.best_score[0] if c.best_step >= 0 else None,
+            "reward": c.best_score[1] if c.best_step >= 0 else None,
+            "step": c.best_step if c.best_step >= 0 else None,
         },
         "last_validation": _last_row(out / "validation.csv"),
     }
@@ -615,7 +636,12 @@ def resume_config(out: str | Path, total_steps: int | None = None) -> TrainConfi
     if not last.is_file():
         raise InputError(f"--resume: no checkpoint {last}")
     cfg = TrainConfig.from_dict(load_checkpoint(last)["config"])
-    return cfg if total_steps is None else cfg.replace(total_steps=total_steps)
+    if total_steps is None or total_steps == cfg.total_steps:
+        return cfg
+    # The schedules keep the horizon the run started with, so the curve goes on unchanged.
+    return cfg.replace(
+        total_steps=total_steps, schedule_steps=cfg.schedule_steps or cfg.total_steps
+    )
 
 
 def _reset(env: Any, cfg: TrainConfig, pool: WorldPool | None, episode: int) -> tuple[Any, Any]:

@@ -14,8 +14,10 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
 
+# Run again to continue an interrupted demo (or re-evaluate a finished one).
 demo: $(STAMP)
-	$(BIN)/p3at train --out logs/demo
+	if [ -f logs/demo/last.pt ]; then $(BIN)/p3at train --out logs/demo --resume; \
+	else $(BIN)/p3at train --out logs/demo; fi
 	$(BIN)/p3at eval logs/demo --suite test-medium --mcap logs/demo/eval.mcap
 	$(BIN)/p3at log episodes logs/demo/eval.mcap
 

@@ -60,9 +60,9 @@ DEFAULT_SEEDS = 5
 """Seeds per preset by default."""
 
 DEFAULT_TOTAL_STEPS = 200_000
-"""Training steps per job by default: ten jobs (two presets x five seeds) plus the APF job take
-about 40 minutes on a 2-core machine (measured 520-590 training steps/s per job with two jobs at
-once, plus validation and evaluation; see docs/benchmark.md)."""
+"""Training steps per job by default: ten jobs (two presets x five seeds) plus the APF job took
+12.4 minutes on the 2-core development machine (about 1400 training steps/s per job with two jobs
+at once, 150 s per job with validation and evaluation; see docs/benchmark.md)."""
 
 DEFAULT_SUITES = ("test-easy", "test-medium", "test-hard")
 """The held-out suites every job is evaluated on by default."""
@@ -744,8 +744,8 @@ def register(subparsers: Any, name: str, help_text: str) -> None:
         "--total-steps",
         type=int,
         default=DEFAULT_TOTAL_STEPS,
-        help=f"training steps per job (default {DEFAULT_TOTAL_STEPS}: ~40 min for the default "
-        "10 jobs on 2 cores)",
+        help=f"training steps per job (default {DEFAULT_TOTAL_STEPS}: about 12 min for the "
+        "default 10 jobs on 2 cores)",
     )
     p.add_argument(
         "--suite",

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import contextlib
 import multiprocessing as mp
+import signal
 from multiprocessing.connection import Connection
 from multiprocessing.shared_memory import SharedMemory
 from typing import Any
@@ -74,49 +75,64 @@ def _worker(
     indices: list[int],
     env_kwargs: dict[str, Any],
 ) -> None:
-    """Own the envs ``indices`` and step them on request."""
+    """Own the envs ``indices`` and step them on request; errors go back to the parent."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     gym.logger.min_level = 40
     shared = _Shared(num_envs, obs_dim, name=shm_name)
     a = shared.arrays
     envs = [gym.make("P3AT-Nav-v0", **env_kwargs) for _ in indices]
-    world_ids: dict[int, str] = {}
     try:
         while True:
             cmd, payload = conn.recv()
-            if cmd == "reset":
-                seeds = payload
-                for env, i in zip(envs, indices, strict=True):
-                    obs, _ = env.reset(seed=seeds[i] if seeds is not None else None)
-                    a["obs"][i] = obs
-                    a["ep_return"][i] = 0.0
-                    a["ep_length"][i] = 0
-                conn.send(None)
-            elif cmd == "step":
-                world_ids.clear()
-                for env, i in zip(envs, indices, strict=True):
-                    obs, reward, term, trunc, info = env.step(a["actions"][i])
-                    a["reward"][i] = reward
-                    a["terminated"][i] = term
-                    a["truncated"][i] = trunc
-                    a["success"][i] = info["is_success"]
-                    a["collision"][i] = info["collision"]
-                    a["ep_return"][i] += reward
-                    a["ep_length"][i] += 1
-                    done = term or trunc
-                    a["done"][i] = done
-                    if done:
-                        a["final_obs"][i] = obs
-                        world_ids[i] = info["world_id"]
-                        obs, _ = env.reset()
-                    a["obs"][i] = obs
-                conn.send(dict(world_ids))
-            elif cmd == "close":
+            try:
+                reply = _serve(cmd, payload, envs, indices, a)
+            except Exception as exc:  # reported to the parent, which raises it
+                conn.send(("error", f"{type(exc).__name__}: {exc}"))
+                continue
+            if cmd == "close":
                 break
+            conn.send(("ok", reply))
     finally:
         for env in envs:
             env.close()
         shared.close()
         conn.close()
+
+
+def _serve(
+    cmd: str, payload: Any, envs: list[gym.Env], indices: list[int], a: dict[str, NDArray[Any]]
+) -> Any:
+    """Carry out one command of the parent on this worker's envs; returns the reply."""
+    if cmd == "reset":
+        seeds = payload
+        for env, i in zip(envs, indices, strict=True):
+            obs, _ = env.reset(seed=seeds[i] if seeds is not None else None)
+            a["obs"][i] = obs
+            a["ep_return"][i] = 0.0
+            a["ep_length"][i] = 0
+        return None
+    if cmd == "step":
+        world_ids: dict[int, str] = {}
+        for env, i in zip(envs, indices, strict=True):
+            obs, reward, term, trunc, info = env.step(a["actions"][i])
+            a["reward"][i] = reward
+            a["terminated"][i] = term
+            a["truncated"][i] = trunc
+            a["success"][i] = info["is_success"]
+            a["collision"][i] = info["collision"]
+            a["ep_return"][i] += reward
+            a["ep_length"][i] += 1
+            done = term or trunc
+            a["done"][i] = done
+            if done:
+                a["final_obs"][i] = obs
+                world_ids[i] = info["world_id"]
+                obs, _ = env.reset()
+            a["obs"][i] = obs
+        return world_ids
+    if cmd == "close":
+        return None
+    raise ValueError(f"unknown command {cmd!r}")
 
 
 class BatchedNavEnv(gym.vector.VectorEnv):
@@ -174,8 +190,18 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         for conn in self._conns:
             conn.send(("reset", seeds))
         for conn in self._conns:
-            conn.recv()
+            self._receive(conn)
         return self._shared.arrays["obs"].copy(), {}
+
+    def _receive(self, conn: Connection) -> Any:
+        """A worker's reply; its error, or its death, raised here."""
+        try:
+            status, reply = conn.recv()
+        except EOFError:
+            raise RuntimeError("a BatchedNavEnv worker died") from None
+        if status == "error":
+            raise RuntimeError(f"a BatchedNavEnv worker failed: {reply}")
+        return reply
 
     def step(self, actions: NDArray[np.integer]) -> tuple[Any, Any, Any, Any, dict[str, Any]]:
         """Step every env once; finished episodes restart in the same step."""
@@ -200,9 +226,15 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         if not self._waiting:
             raise RuntimeError("step_wait called without step_async")
         world_ids: dict[int, str] = {}
-        for conn in self._conns:
-            world_ids.update(conn.recv())
+        errors: list[RuntimeError] = []
+        for conn in self._conns:  # read every reply, so no worker is left out of step
+            try:
+                world_ids.update(self._receive(conn))
+            except RuntimeError as exc:
+                errors.append(exc)
         self._waiting = False
+        if errors:
+            raise errors[0]
         a = self._shared.arrays
         done = a["done"].copy()
         info: dict[str, Any] = {

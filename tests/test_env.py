@@ -309,3 +309,13 @@ def test_range_scale_spreads_the_near_field():
     assert o2[0] == 1.0  # the side ray sees the arena wall 5 m away: clipped
     with pytest.raises(InputError, match="range_scale"):
         NavEnv(range_scale=0.0)
+
+
+def test_batched_vector_env_reports_worker_errors():
+    from p3at_mj.env import make_vector_env
+
+    venv = make_vector_env(2, vectorization_mode="batched", workers=2, world=open_world())
+    venv.reset(seed=0)
+    with pytest.raises(RuntimeError, match="action must be in"):
+        venv.step(np.array([0, 9]))
+    venv.close()

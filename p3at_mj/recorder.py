@@ -707,6 +707,38 @@ class Recorder:
 
     # ---------------------------------------------------------------- public API
 
+    @classmethod
+    def for_env(
+        cls, path: str | Path, env: Any, metadata: dict[str, Any] | None = None, **kwargs: Any
+    ) -> Recorder:
+        """A recorder set up for a :class:`~p3at_mj.env.NavEnv` (or a wrapper of it).
+
+        The ray angles, control period, lidar range and the robot's frames come from the env's
+        compiled model, so the log cannot disagree with the simulation.
+
+        Args:
+            path: The MCAP file.
+            env: The env whose episodes will be logged.
+            metadata: Metadata records (config, seed, commit, ...).
+            **kwargs: Further :class:`Recorder` arguments (rotation, ``path_every``, ...).
+
+        Returns:
+            The recorder.
+        """
+        nav = env.unwrapped
+        robot = nav.robot
+        lidar_z = robot.lidar_height - robot.wheel_radius  # base_link sits at axle height
+        return cls(
+            path,
+            metadata=metadata,
+            ray_angles=list(nav.ray_angles),
+            dt=float(nav.dt),
+            max_range=float(nav.max_range),
+            base_height=float(robot.wheel_radius),
+            lidar_offset=(robot.lidar_offset[0], robot.lidar_offset[1], lidar_z),
+            **kwargs,
+        )
+
     @property
     def closed(self) -> bool:
         """Whether :meth:`close` has run."""

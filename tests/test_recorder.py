@@ -628,3 +628,21 @@ def test_foxglove_layout_refers_to_recorded_fields():
             plotted.add(path["value"])
     assert {"/step.reward", "/train.loss", "/train.success_rate"} <= plotted
     assert next(configs[p] for p in panels if p.startswith("RawMessages!"))["topicPath"] == "/step"
+
+
+def test_for_env_takes_the_robot_frames_from_the_model(tmp_path: Path):
+    from p3at_mj.env import NavEnv
+
+    env = NavEnv(world=make_world())
+    env.reset(seed=0)
+    rec = Recorder.for_env(tmp_path / "env.mcap", env, {"run": "x"})
+    assert rec.max_range == env.max_range == 10.0
+    assert rec._base_height == pytest.approx(env.robot.wheel_radius)
+    assert rec._lidar_offset[2] == pytest.approx(env.robot.lidar_height - env.robot.wheel_radius)
+    rec.begin_episode(env.world, 0)
+    for _ in range(3):
+        env.step(0)
+        rec.log_step(env.pose, env.ranges, {"reward": 0.0})
+    rec.end_episode("timeout", 3, 0.0)
+    rec.close()
+    assert read_summary(tmp_path / "env.mcap").complete

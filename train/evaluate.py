@@ -439,7 +439,6 @@ def _open_recorder(path: Path, env: gym.Env, metadata: dict[str, Any]) -> Any:
     """A :class:`p3at_mj.recorder.Recorder` for ``env``'s robot."""
     from p3at_mj.recorder import Recorder
 
-    nav = env.unwrapped
     path.parent.mkdir(parents=True, exist_ok=True)
     meta = {k: str(v) for k, v in metadata.items()}
-    return Recorder(path, metadata=meta, ray_angles=list(nav.ray_angles), dt=float(nav.dt))
+    return Recorder.for_env(path, env, meta)

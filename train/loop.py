@@ -665,4 +665,4 @@ def _open_train_recorder(out: Path, cfg: TrainConfig, nav: Any, session: int) ->
 
     name = "train.mcap" if session == 1 else f"train.{session - 1}.mcap"
     meta = {"config": cfg.to_dict(), "seed": str(cfg.seed), "session": str(session)}
-    return Recorder(out / name, metadata=meta, ray_angles=list(nav.ray_angles), dt=float(nav.dt))
+    return Recorder.for_env(out / name, nav, meta)

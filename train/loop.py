@@ -482,15 +482,6 @@ def train(
                     c.step,
                 )
                 env.r_ate = r_ate
-            if cfg.lr_final_fraction != 1.0:
-                agent.set_learning_rate(
-                    linear(
-                        cfg.learning_rate,
-                        cfg.learning_rate * cfg.lr_final_fraction,
-                        horizon,
-                        c.step,
-                    )
-                )
             if c.step < cfg.learning_starts:
                 action = int(agent.rng.integers(n_actions))
             else:
@@ -514,6 +505,15 @@ def train(
             # -- learn
             learn = c.step > cfg.learning_starts and len(agent.buffer) >= cfg.batch_size
             if learn and c.step % cfg.train_frequency == 0:
+                if cfg.lr_final_fraction != 1.0:
+                    agent.set_learning_rate(
+                        linear(
+                            cfg.learning_rate,
+                            cfg.learning_rate * cfg.lr_final_fraction,
+                            horizon,
+                            c.step,
+                        )
+                    )
                 c.last_loss = agent.update()
             if c.step % cfg.target_update_every == 0:
                 agent.sync_target()

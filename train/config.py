@@ -129,8 +129,9 @@ class TrainConfig:
     # --- validation, checkpoints, logs -------------------------------------------------------
     val_every: int = 20_000
     """Environment steps between greedy validations (0 for none)."""
-    val_worlds: int = 20
-    """Number of fixed validation worlds."""
+    val_worlds: int = 50
+    """Number of fixed validation worlds. With 20, an early checkpoint that happened to score
+    100% could not be beaten later and became best.pt (80% on test-medium); 50 pick better."""
     val_seed: int = 500_000
     """Seed of the first validation world: in [500000, 1000000), above the training pool's
     seeds and below the test suites' (>= 1000000)."""

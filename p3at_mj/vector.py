@@ -140,7 +140,8 @@ class BatchedNavEnv(gym.vector.VectorEnv):
 
     Args:
         num_envs: Number of envs.
-        workers: Number of worker processes (at most ``num_envs``); one per core is right.
+        workers: Number of processes stepping envs, the calling one included (at most
+            ``num_envs``); one per core is right.
         **env_kwargs: Arguments of :class:`~p3at_mj.env.NavEnv` (and ``max_episode_steps``).
     """
 
@@ -163,9 +164,14 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         self._shared = _Shared(num_envs, obs_dim)
         ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
         splits = np.array_split(np.arange(num_envs), workers)
+        # The calling process steps the first share itself while the others step theirs: the
+        # wake-up latency of the worker processes (a few hundred microseconds on a VM) is then
+        # hidden behind useful work instead of being waited for.
+        self._local = splits[0].tolist()
+        self._local_envs = [gym.make("P3AT-Nav-v0", **env_kwargs) for _ in self._local]
         self._conns: list[Connection] = []
         self._procs: list[mp.process.BaseProcess] = []
-        for part in splits:
+        for part in splits[1:]:
             parent, child = ctx.Pipe()
             proc = ctx.Process(
                 target=_worker,
@@ -189,6 +195,7 @@ class BatchedNavEnv(gym.vector.VectorEnv):
             seeds = seed
         for conn in self._conns:
             conn.send(("reset", seeds))
+        _serve("reset", seeds, self._local_envs, self._local, self._shared.arrays)
         for conn in self._conns:
             self._receive(conn)
         return self._shared.arrays["obs"].copy(), {}
@@ -209,10 +216,11 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         return self.step_wait()
 
     def step_async(self, actions: NDArray[np.integer]) -> None:
-        """Send the actions and return at once; the workers step while the caller works on.
+        """Send the actions and return at once; the worker processes step while the caller works.
 
-        A learner can run its gradient update between :meth:`step_async` and :meth:`step_wait`,
-        so that acting and learning use different cores.
+        The caller's own share of the envs is stepped in :meth:`step_wait`. A learner can run
+        its gradient update between :meth:`step_async` and :meth:`step_wait`, so that acting and
+        learning use different cores.
         """
         if self._waiting:
             raise RuntimeError("step_async called twice without step_wait")
@@ -227,6 +235,12 @@ class BatchedNavEnv(gym.vector.VectorEnv):
             raise RuntimeError("step_wait called without step_async")
         world_ids: dict[int, str] = {}
         errors: list[RuntimeError] = []
+        try:
+            world_ids.update(
+                _serve("step", None, self._local_envs, self._local, self._shared.arrays)
+            )
+        except Exception as exc:
+            errors.append(RuntimeError(f"a BatchedNavEnv env failed: {type(exc).__name__}: {exc}"))
         for conn in self._conns:  # read every reply, so no worker is left out of step
             try:
                 world_ids.update(self._receive(conn))
@@ -270,4 +284,6 @@ class BatchedNavEnv(gym.vector.VectorEnv):
                 proc.terminate()
         for conn in self._conns:
             conn.close()
+        for env in self._local_envs:
+            env.close()
         self._shared.close(unlink=True)

@@ -97,10 +97,10 @@ def main() -> None:
     worlds = [generate("medium", 1000 + i) for i in range(8)]
     single = vector_rate("sync", 1, 1, worlds, args.steps)
     print(f"vector sync x1                 {single:9.0f} steps/s (8 cached worlds, with resets)")
-    one_proc = {n: vector_rate("batched", n, 1, worlds, args.steps) for n in (8, 16)}
+    one_proc = {n: vector_rate("batched", n, 1, worlds, args.steps) for n in (8, 16, 64)}
     for n, rate in one_proc.items():
         print(f"vector batched {n:2d} envs 1 proc  {rate:9.0f} steps/s   (the one-core baseline)")
-    for mode, n, w in (("async", 2, 2), ("batched", 8, 2), ("batched", 16, 2)):
+    for mode, n, w in (("async", 2, 2), ("batched", 8, 2), ("batched", 16, 2), ("batched", 64, 2)):
         rate = vector_rate(mode, n, w, worlds, args.steps)
         base = one_proc.get(n, single)
         label = f"vector {mode:7s} {n:2d} envs {w} proc"

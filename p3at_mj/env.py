@@ -188,7 +188,7 @@ class NavEnv(gym.Env):
         self.render_size = render_size
         self._requested_period = float(control_period)
 
-        self._models: OrderedDict[str, mujoco.MjModel] = OrderedDict()
+        self._bound: OrderedDict[str, tuple[Any, ...]] = OrderedDict()
         self._suite_index = 0
         self._renderer: mujoco.Renderer | None = None
         self._robot: RobotSpec | None = None
@@ -208,41 +208,53 @@ class NavEnv(gym.Env):
         return generate_world(self.world_config, rng, wid, seed, analyse=False)
 
     def _load(self, world: World) -> None:
-        """Compile (or fetch from the cache) the model of ``world`` and bind ids."""
-        model = self._models.get(world.id) if self.worlds else None
-        if model is None:
-            model = build_model(world)
+        """Bind ``world``'s model and data: compiled once per world of a suite, then cached."""
+        bound = self._bound.get(world.id) if self.worlds else None
+        if bound is None:
+            bound = self._bind(build_model(world))
             if self.worlds:
-                self._models[world.id] = model
-                while len(self._models) > 64:
-                    self._models.popitem(last=False)
+                self._bound[world.id] = bound
+                while len(self._bound) > 64:
+                    self._bound.popitem(last=False)
         self.world = world
-        self.model = model
-        self.data = mujoco.MjData(model)
+        (self.model, self.data, self.ids, self._rays, self._contact, self._xy, self._quat) = bound
+        self._goal = np.asarray(world.goal, dtype=np.float64)
+        if not hasattr(self, "drive"):  # first world: bind what depends on the robot alone
+            self._bind_robot()
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+
+    def _bind(self, model: mujoco.MjModel) -> tuple[Any, ...]:
+        """Data, ids and the views into mjData the step reads, for one compiled model."""
+        data = mujoco.MjData(model)
+        ids = RobotIds.from_model(model)
         if self._robot is None:  # the same robot in every world: read its dimensions once
             self._robot = RobotSpec.from_model(model)
+        n_substeps = max(1, round(self._requested_period / model.opt.timestep))
+        set_ray_period(model, n_substeps * model.opt.timestep)
+        adr = np.asarray(ids.ray_adr)
+        if not np.all(np.diff(adr) == 1):
+            raise ValueError("the robot's rangefinders must be consecutive sensors")
+        rays = data.sensordata[adr[0] : adr[-1] + 1]
+        contact_adr = int(model.sensor_adr[model.sensor(CONTACT_SENSOR).id])
+        contact = data.sensordata[contact_adr : contact_adr + 1]
+        a = ids.root_qpos
+        return (model, data, ids, rays, contact, data.qpos[a : a + 2], data.qpos[a + 3 : a + 7])
+
+    def _bind_robot(self) -> None:
+        """What depends on the robot alone: limits, timing and the wheel commands per action."""
+        assert self._robot is not None
         self.robot = self._robot
-        self.ids = RobotIds.from_model(model)
         self.drive = DifferentialDrive(
             self.robot,
             max_speed=P3AT_TOP_SPEED if self.real_limits else None,
             max_yaw_rate=math.radians(P3AT_TOP_YAW_RATE_DEG) if self.real_limits else None,
         )
-        self.n_substeps = max(1, round(self._requested_period / model.opt.timestep))
-        self.dt = self.n_substeps * model.opt.timestep
-        set_ray_period(model, self.dt)
+        self.n_substeps = max(1, round(self._requested_period / self.model.opt.timestep))
+        self.dt = self.n_substeps * self.model.opt.timestep
         self.ray_angles = np.asarray(self.robot.ray_angles)
         self.max_range = self.robot.ray_range
-        adr = np.asarray(self.ids.ray_adr)
-        # Views into mjData: read every step without a lookup.
-        contiguous = bool(np.all(np.diff(adr) == 1))
-        self._rays = self.data.sensordata[adr[0] : adr[-1] + 1] if contiguous else None
-        self._ray_adr = adr
-        contact_adr = int(model.sensor_adr[model.sensor(CONTACT_SENSOR).id])
-        self._contact = self.data.sensordata[contact_adr : contact_adr + 1]
-        a = self.ids.root_qpos
-        self._xy = self.data.qpos[a : a + 2]
-        self._quat = self.data.qpos[a + 3 : a + 7]
         self._obs = np.zeros(self.observation_space.shape, dtype=np.float32)
         v = min(self.speed, P3AT_TOP_SPEED) if self.real_limits else self.speed
         omegas = [steering_to_omega(v, d, self.robot.wheelbase) for d in self.steering]
@@ -252,10 +264,6 @@ class NavEnv(gym.Env):
         """Forward speed (m/s) each action drives at, after wheel-speed saturation."""
         self.action_yaw_rates = twists[:, 1]
         """Yaw rate (rad/s) each action commands, after saturation."""
-        self._goal = np.asarray(world.goal, dtype=np.float64)
-        if self._renderer is not None:
-            self._renderer.close()
-            self._renderer = None
 
     # ------------------------------------------------------------------ state
     def _planar(self) -> tuple[float, float, float]:
@@ -289,8 +297,7 @@ class NavEnv(gym.Env):
         return np.asarray(self._path, dtype=np.float64)
 
     def _read_ranges(self) -> NDArray[np.float64]:
-        rays = self._rays if self._rays is not None else self.data.sensordata[self._ray_adr]
-        r = np.array(rays, dtype=np.float64)
+        r = np.array(self._rays, dtype=np.float64)
         r[r < 0] = self.max_range  # rangefinders read -1 when nothing is within the cutoff
         return r
 

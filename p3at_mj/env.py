@@ -17,7 +17,6 @@ import numpy as np
 from gymnasium import spaces
 from numpy.typing import NDArray
 
-from p3at_mj import WORLDS_DIR
 from p3at_mj.errors import InputError
 from p3at_mj.reward import RewardConfig, reward_terms
 from p3at_mj.robot import (
@@ -30,6 +29,7 @@ from p3at_mj.robot import (
 )
 from p3at_mj.scene import CHASE_CAMERA, CONTACT_SENSOR, TOPDOWN_CAMERA, build_model
 from p3at_mj.worlds import World, config_for, generate_world, load_suite, load_world
+from p3at_mj.worlds.io import locate
 from p3at_mj.worlds.seeds import VALIDATION_SEED_BASE
 
 PAPER_STEERING_DEG: tuple[float, ...] = (0.0, 30.0, -30.0, 45.0, -45.0)
@@ -167,7 +167,7 @@ class NavEnv(gym.Env):
             raise InputError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
         if render_camera not in (TOPDOWN_CAMERA, CHASE_CAMERA):
             raise InputError(f"render_camera must be 'topdown' or 'chase', got {render_camera!r}")
-        self.worlds = _resolve_worlds(world)
+        self.worlds = resolve_worlds(world)
         self.world_config = config_for(difficulty, **(world_overrides or {}))
         self.suite_order = suite_order
         self.speed = float(speed)
@@ -431,21 +431,19 @@ class NavEnv(gym.Env):
             self._renderer = None
 
 
-def _resolve_worlds(world: World | Sequence[World] | str | Path | None) -> list[World]:
-    """Turn the ``world`` argument into a list of worlds (empty: procedural)."""
+def resolve_worlds(world: World | Sequence[World] | str | Path | None) -> list[World]:
+    """Turn NavEnv's ``world`` argument into a list of worlds (empty: procedural).
+
+    Raises:
+        InputError: A path that does not exist and is no shipped suite, or an empty list.
+        FileFormatError: A world or suite file is broken.
+    """
     if world is None:
         return []
     if isinstance(world, World):
         return [world]
     if isinstance(world, str | Path):
-        path = Path(world)
-        if not path.exists() and (WORLDS_DIR / str(world)).exists():
-            path = WORLDS_DIR / str(world)
-        if not path.exists():
-            shipped = sorted(p.name for p in WORLDS_DIR.iterdir() if p.is_dir())
-            raise InputError(
-                f"world {str(world)!r} is neither a path nor a shipped suite ({', '.join(shipped)})"
-            )
+        path = locate(world)
         if path.is_dir() and (path / "suite.json").exists():
             return list(load_suite(path))
         return [load_world(path)]

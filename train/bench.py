@@ -196,10 +196,9 @@ def check_suite(suite: str) -> None:
     Raises:
         InputError: When ``suite`` is neither a path nor a shipped suite.
     """
-    from p3at_mj import WORLDS_DIR
+    from p3at_mj.worlds.io import locate
 
-    if not Path(suite).exists() and not (WORLDS_DIR / suite).exists():
-        raise InputError(f"no suite at {suite!r} (neither a path nor a shipped suite)")
+    locate(suite)
 
 
 def plan_jobs(

@@ -338,12 +338,9 @@ def load_suite_worlds(suite: str) -> list[Any]:
     Raises:
         InputError: When the suite does not exist.
     """
-    from p3at_mj import WORLDS_DIR
-    from p3at_mj.env import _resolve_worlds
+    from p3at_mj.env import resolve_worlds
 
-    if not Path(suite).exists() and not (WORLDS_DIR / suite).exists():
-        raise InputError(f"no suite at {suite!r}")
-    return list(_resolve_worlds(suite))
+    return resolve_worlds(suite)
 
 
 def run_eval(

@@ -16,7 +16,7 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
-from p3at_mj.errors import FileFormatError
+from p3at_mj.errors import FileFormatError, InputError
 from p3at_mj.worlds.spec import FORMAT_VERSION, World
 
 WORLD_FILE = "world.json"
@@ -175,6 +175,32 @@ def read_suite_index(directory: str | Path) -> dict[str, Any]:
         if isinstance(seed, bool) or not isinstance(seed, int):
             raise FileFormatError(path, f"worlds[{i}].seed", seed, "expected an integer")
     return data
+
+
+def locate(source: str | Path) -> Path:
+    """The path of a world or suite given by path or by the name of a shipped suite.
+
+    Args:
+        source: A ``world.json``, a world folder, a suite folder, or a shipped suite name
+            (``test-medium``, ``paper``).
+
+    Returns:
+        The existing path.
+
+    Raises:
+        InputError: Neither an existing path nor a shipped suite (the message lists those).
+    """
+    from p3at_mj import WORLDS_DIR
+
+    path = Path(source)
+    if path.exists():
+        return path
+    if (WORLDS_DIR / str(source)).exists():
+        return WORLDS_DIR / str(source)
+    shipped = sorted(p.name for p in WORLDS_DIR.iterdir() if p.is_dir())
+    raise InputError(
+        f"no suite at {str(source)!r}: neither a path nor a shipped suite ({', '.join(shipped)})"
+    )
 
 
 def resolve_suite(name_or_path: str | Path) -> Path:

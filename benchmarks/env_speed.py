@@ -4,9 +4,11 @@ Prints, all measured in this one run on one world:
   * bare physics: control steps/s of ``mj_step(model, data, nstep=n_substeps)`` alone,
   * env: ``NavEnv.step`` steps/s (ray readout, reward, observation, Python) and its overhead,
   * reset: resets/s with a fresh procedural world each time (generation + compile),
-  * vector: steps/s of ``make_vector_env(2, "async")`` and its ratio to one env.
+  * vector: steps/s of the batched vector env on 2 processes against the same envs stepped in
+    one (the one-core rate), in alternating rounds so that the machine's drifts hit both alike;
+    the ratio is the median of the rounds'. Gymnasium's AsyncVectorEnv for comparison.
 
-Usage: .venv/bin/python benchmarks/env_speed.py [--steps 5000]
+Usage: .venv/bin/python benchmarks/env_speed.py [--steps 5000] [--rounds 3]
 """
 
 from __future__ import annotations
@@ -56,9 +58,12 @@ def bare_run(env: NavEnv, acts: list[int], resets: set[int]) -> float:
 
 
 def vector_rate(mode: str, num_envs: int, workers: int, worlds: list, steps: int) -> float:
+    """Steps/s of a vector env on random actions, after every env has met every world."""
     venv = make_vector_env(num_envs, vectorization_mode=mode, workers=workers, world=worlds)
     venv.reset(seed=0)
     rng = np.random.default_rng(0)
+    for _ in range(max(50, steps // (2 * num_envs))):
+        venv.step(rng.integers(0, 5, num_envs))
     t0 = time.perf_counter()
     for _ in range(steps // num_envs):
         venv.step(rng.integers(0, 5, num_envs))
@@ -70,6 +75,7 @@ def vector_rate(mode: str, num_envs: int, workers: int, worlds: list, steps: int
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=5000)
+    parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
     env = NavEnv()
     env.reset(seed=0)
@@ -96,17 +102,19 @@ def main() -> None:
 
     worlds = [generate("medium", 1000 + i) for i in range(8)]
     single = vector_rate("sync", 1, 1, worlds, args.steps)
-    print(f"vector sync x1                 {single:9.0f} steps/s (8 cached worlds, with resets)")
-    one_proc = {n: vector_rate("batched", n, 1, worlds, args.steps) for n in (8, 16, 64)}
-    for n, rate in one_proc.items():
-        print(f"vector batched {n:2d} envs 1 proc  {rate:9.0f} steps/s   (the one-core baseline)")
-    for mode, n, w in (("async", 2, 2), ("batched", 8, 2), ("batched", 16, 2), ("batched", 64, 2)):
-        rate = vector_rate(mode, n, w, worlds, args.steps)
-        base = one_proc.get(n, single)
-        label = f"vector {mode:7s} {n:2d} envs {w} proc"
+    print(f"vector sync x1                   {single:6.0f} steps/s (8 cached worlds, with resets)")
+    rate = vector_rate("async", 2, 2, worlds, args.steps)
+    print(f"vector async    2 envs 2 procs   {rate:6.0f} steps/s   {rate / single:4.2f}x sync x1")
+    for n in (2, 8, 16, 64):
+        one, two = [], []
+        for _ in range(args.rounds):
+            one.append(vector_rate("batched", n, 1, worlds, args.steps))
+            two.append(vector_rate("batched", n, 2, worlds, args.steps))
+        ratio = float(np.median(np.divide(two, one)))
         print(
-            f"{label} {rate:9.0f} steps/s   {rate / base:4.2f}x one core, "
-            f"{rate / single:4.2f}x sync x1"
+            f"vector batched {n:2d} envs: 1 proc {max(one):6.0f}, 2 procs {max(two):6.0f} steps/s"
+            f"   {ratio:4.2f}x one core (median of {args.rounds} rounds:"
+            f" {min(two) / max(one):4.2f}-{max(two) / min(one):4.2f}x)"
         )
 
 

@@ -2,9 +2,20 @@
 
 Gymnasium's ``AsyncVectorEnv`` runs one env per process and pays a pipe round trip per env and
 step; a ``NavEnv`` step is only a few hundred microseconds, so that overhead eats much of the
-second core. :class:`BatchedNavEnv` runs ``num_envs`` envs in ``workers`` processes, each stepping
-its share in a loop, and exchanges actions and results through shared memory with one short message
-per worker and step.
+second core. :class:`BatchedNavEnv` runs ``num_envs`` envs in ``workers`` processes, the calling
+one included, each stepping its share in a loop.
+
+Actions and results travel through one shared memory block. So does the handshake: per worker, a
+count of commands sent and of commands served. A step is a number written, not a message sent:
+on a virtual machine a pipe message costs a few tens of microseconds to write and read, and waking
+the sleeping process it is for costs a few hundred more, as much as stepping one env. The waiting
+side watches the count for ``spin_s`` seconds, yielding its core between looks, then sleeps in
+short naps until it changes. Commands with arguments (reset, close) and replies the block cannot
+hold (errors) still go through a pipe, announced by the same counts.
+
+Where the hardware may reorder stores (anything but x86), the counts alone would not guarantee
+that the results written before them are visible, so there every command and reply also goes
+through the pipe, whose system calls order memory.
 
 Episodes restart in the step they end (Gymnasium's ``AutoresetMode.SAME_STEP``): the observation
 returned is the new episode's first and the old episode's last is in ``info["final_obs"]`` (an
@@ -17,7 +28,11 @@ from __future__ import annotations
 
 import contextlib
 import multiprocessing as mp
+import os
+import platform
 import signal
+import time
+from collections.abc import Callable
 from multiprocessing.connection import Connection
 from multiprocessing.shared_memory import SharedMemory
 from typing import Any
@@ -29,9 +44,28 @@ from numpy.typing import NDArray
 
 from p3at_mj.errors import InputError
 
+STORES_IN_ORDER = platform.machine().lower() in ("x86_64", "amd64", "i386", "i686", "x86")
+"""Whether other processes see this machine's stores in program order (x86's TSO model)."""
 
-def _layout(num_envs: int, obs_dim: int) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
+WORLD_ID_BYTES = 128
+"""Room for a world id in the shared block; longer ids are sent through the pipe."""
+
+MAX_NAP_S = 0.002
+"""Longest nap between two looks at a count, once ``spin_s`` has passed."""
+
+# Columns of the per-worker control rows.
+_SENT, _SERVED, _CMD, _REPLY = range(4)
+# _CMD values: step the envs with the actions in the block, or read the command from the pipe.
+_CMD_STEP, _CMD_PIPE = 0, 1
+# _REPLY values: everything is in the block, or a reply waits in the pipe.
+_REPLY_BLOCK, _REPLY_PIPE = 0, 1
+
+
+def _layout(
+    num_envs: int, obs_dim: int, workers: int
+) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
     return {
+        "control": ((max(workers, 1), 4), np.dtype(np.int64)),
         "obs": ((num_envs, obs_dim), np.dtype(np.float32)),
         "final_obs": ((num_envs, obs_dim), np.dtype(np.float32)),
         "reward": ((num_envs,), np.dtype(np.float64)),
@@ -43,17 +77,17 @@ def _layout(num_envs: int, obs_dim: int) -> dict[str, tuple[tuple[int, ...], np.
         "actions": ((num_envs,), np.dtype(np.int64)),
         "ep_return": ((num_envs,), np.dtype(np.float64)),
         "ep_length": ((num_envs,), np.dtype(np.int64)),
+        "world_id": ((num_envs,), np.dtype(f"S{WORLD_ID_BYTES}")),
     }
 
 
 class _Shared:
     """Named numpy views over one shared memory block."""
 
-    def __init__(self, num_envs: int, obs_dim: int, name: str | None = None) -> None:
-        layout = _layout(num_envs, obs_dim)
+    def __init__(self, num_envs: int, obs_dim: int, workers: int, name: str | None = None) -> None:
+        layout = _layout(num_envs, obs_dim, workers)
         sizes = {k: int(np.prod(shape)) * dt.itemsize for k, (shape, dt) in layout.items()}
-        total = sum(sizes.values())
-        self.shm = SharedMemory(name=name, create=name is None, size=total)
+        self.shm = SharedMemory(name=name, create=name is None, size=sum(sizes.values()))
         self.arrays: dict[str, NDArray[Any]] = {}
         offset = 0
         for key, (shape, dt) in layout.items():
@@ -67,42 +101,85 @@ class _Shared:
             self.shm.unlink()
 
 
+def _await(
+    row: NDArray[np.int64], column: int, target: int, spin_s: float, alive: Callable[[], bool]
+) -> None:
+    """Return once ``row[column] >= target``.
+
+    Looks for ``spin_s`` seconds, yielding the core between looks (a process with other work gets
+    it), then naps up to :data:`MAX_NAP_S` between looks.
+
+    Raises:
+        RuntimeError: ``alive()`` turned false while waiting.
+    """
+    if row[column] >= target:
+        return
+    deadline = time.perf_counter() + spin_s
+    while row[column] < target and time.perf_counter() < deadline:
+        os.sched_yield()
+    nap = 1e-5
+    while row[column] < target:
+        if not alive():
+            raise RuntimeError("the BatchedNavEnv process on the other side has died")
+        time.sleep(nap)
+        nap = min(2 * nap, MAX_NAP_S)
+
+
 def _worker(
     conn: Connection,
     shm_name: str,
-    num_envs: int,
-    obs_dim: int,
+    layout: tuple[int, int, int],
+    slot: int,
     indices: list[int],
     env_kwargs: dict[str, Any],
+    spin_s: float,
 ) -> None:
-    """Own the envs ``indices`` and step them on request; errors go back to the parent."""
+    """Own the envs ``indices`` and serve the parent's commands; errors go back to it."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     gym.logger.min_level = 40
-    shared = _Shared(num_envs, obs_dim, name=shm_name)
+    parent = os.getppid()
+    shared = _Shared(*layout, name=shm_name)
     a = shared.arrays
+    row = a["control"][slot]
     envs = [gym.make("P3AT-Nav-v0", **env_kwargs) for _ in indices]
+    served = 0
     try:
         while True:
-            cmd, payload = conn.recv()
-            try:
-                reply = _serve(cmd, payload, envs, indices, a)
-            except Exception as exc:  # reported to the parent, which raises it
-                conn.send(("error", f"{type(exc).__name__}: {exc}"))
-                continue
+            _await(row, _SENT, served + 1, spin_s, lambda: os.getppid() == parent)
+            served += 1
+            cmd, payload = ("step", None) if row[_CMD] == _CMD_STEP else conn.recv()
             if cmd == "close":
                 break
-            conn.send(("ok", reply))
+            try:
+                reply: Any = _serve(cmd, payload, envs, indices, a)
+                status = "ok"
+            except Exception as exc:  # reported to the parent, which raises it
+                reply, status = f"{type(exc).__name__}: {exc}", "error"
+            if status == "ok" and not reply and STORES_IN_ORDER:
+                row[_REPLY] = _REPLY_BLOCK
+            else:
+                conn.send((status, reply))
+                row[_REPLY] = _REPLY_PIPE
+            row[_SERVED] = served
+    except RuntimeError:  # the parent is gone: nobody to report to
+        pass
     finally:
         for env in envs:
             env.close()
+        row = None
         shared.close()
         conn.close()
 
 
 def _serve(
     cmd: str, payload: Any, envs: list[gym.Env], indices: list[int], a: dict[str, NDArray[Any]]
-) -> Any:
-    """Carry out one command of the parent on this worker's envs; returns the reply."""
+) -> dict[int, str]:
+    """Carry out one command of the parent on this process's envs.
+
+    Returns:
+        The world ids of ended episodes that do not fit the shared block (usually none).
+    """
+    long_ids: dict[int, str] = {}
     if cmd == "reset":
         seeds = payload
         for env, i in zip(envs, indices, strict=True):
@@ -110,9 +187,8 @@ def _serve(
             a["obs"][i] = obs
             a["ep_return"][i] = 0.0
             a["ep_length"][i] = 0
-        return None
+        return long_ids
     if cmd == "step":
-        world_ids: dict[int, str] = {}
         for env, i in zip(envs, indices, strict=True):
             obs, reward, term, trunc, info = env.step(a["actions"][i])
             a["reward"][i] = reward
@@ -126,12 +202,14 @@ def _serve(
             a["done"][i] = done
             if done:
                 a["final_obs"][i] = obs
-                world_ids[i] = info["world_id"]
+                world_id = info["world_id"].encode()
+                if len(world_id) <= WORLD_ID_BYTES:
+                    a["world_id"][i] = world_id
+                else:
+                    long_ids[i] = info["world_id"]
                 obs, _ = env.reset()
             a["obs"][i] = obs
-        return world_ids
-    if cmd == "close":
-        return None
+        return long_ids
     raise ValueError(f"unknown command {cmd!r}")
 
 
@@ -142,13 +220,20 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         num_envs: Number of envs.
         workers: Number of processes stepping envs, the calling one included (at most
             ``num_envs``); one per core is right.
+        spin_s: How long (s) a process waiting for the other side keeps looking before it naps.
+            Covers the gap between two steps, a learner's update included; 0 naps at once.
         **env_kwargs: Arguments of :class:`~p3at_mj.env.NavEnv` (and ``max_episode_steps``).
     """
 
-    def __init__(self, num_envs: int, workers: int = 2, **env_kwargs: Any) -> None:
+    def __init__(
+        self, num_envs: int, workers: int = 2, spin_s: float = 0.005, **env_kwargs: Any
+    ) -> None:
         if num_envs < 1 or workers < 1:
             raise InputError(f"num_envs and workers must be >= 1, got {num_envs}, {workers}")
+        if spin_s < 0:
+            raise InputError(f"spin_s must be >= 0, got {spin_s}")
         workers = min(workers, num_envs)
+        self.spin_s = float(spin_s)
         probe = gym.make("P3AT-Nav-v0", **env_kwargs)
         self.single_observation_space = probe.observation_space
         self.single_action_space = probe.action_space
@@ -161,23 +246,20 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         self.metadata = {"autoreset_mode": gym.vector.AutoresetMode.SAME_STEP}
         assert isinstance(self.single_observation_space, spaces.Box)
         obs_dim = int(self.single_observation_space.shape[0])
-        self._shared = _Shared(num_envs, obs_dim)
+        layout = (num_envs, obs_dim, workers - 1)
+        self._shared = _Shared(*layout)
+        self._control = self._shared.arrays["control"]
         ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
         splits = np.array_split(np.arange(num_envs), workers)
-        # The calling process steps the first share itself while the others step theirs: the
-        # wake-up latency of the worker processes (a few hundred microseconds on a VM) is then
-        # hidden behind useful work instead of being waited for.
+        # The calling process steps the first share itself while the others step theirs.
         self._local = splits[0].tolist()
         self._local_envs = [gym.make("P3AT-Nav-v0", **env_kwargs) for _ in self._local]
         self._conns: list[Connection] = []
         self._procs: list[mp.process.BaseProcess] = []
-        for part in splits[1:]:
+        for slot, part in enumerate(splits[1:]):
             parent, child = ctx.Pipe()
-            proc = ctx.Process(
-                target=_worker,
-                args=(child, self._shared.shm.name, num_envs, obs_dim, part.tolist(), env_kwargs),
-                daemon=True,
-            )
+            args = (child, self._shared.shm.name, layout, slot, part.tolist(), env_kwargs, spin_s)
+            proc = ctx.Process(target=_worker, args=args, daemon=True)
             proc.start()
             child.close()
             self._conns.append(parent)
@@ -193,22 +275,57 @@ class BatchedNavEnv(gym.vector.VectorEnv):
             seeds: list[int] | None = [seed + i for i in range(self.num_envs)]
         else:
             seeds = seed
-        for conn in self._conns:
-            conn.send(("reset", seeds))
-        _serve("reset", seeds, self._local_envs, self._local, self._shared.arrays)
-        for conn in self._conns:
-            self._receive(conn)
+        self._send("reset", seeds)
+        errors = self._collect(lambda: _serve("reset", seeds, *self._local_args()), {})
+        if errors:
+            raise errors[0]
         return self._shared.arrays["obs"].copy(), {}
 
-    def _receive(self, conn: Connection) -> Any:
-        """A worker's reply; its error, or its death, raised here."""
-        try:
-            status, reply = conn.recv()
-        except EOFError:
-            raise RuntimeError("a BatchedNavEnv worker died") from None
+    def _local_args(self) -> tuple[list[gym.Env], list[int], dict[str, NDArray[Any]]]:
+        return self._local_envs, self._local, self._shared.arrays
+
+    def _send(self, cmd: str, payload: Any) -> None:
+        """Hand a command to every worker: in the block for a step, else through the pipe."""
+        for slot, conn in enumerate(self._conns):
+            row = self._control[slot]
+            if cmd == "step" and STORES_IN_ORDER:
+                row[_CMD] = _CMD_STEP
+            else:
+                row[_CMD] = _CMD_PIPE
+                conn.send((cmd, payload))
+            row[_SENT] += 1
+
+    def _receive(self, slot: int) -> dict[int, str]:
+        """Wait for worker ``slot``'s reply; its error, or its death, raised here."""
+        row, proc = self._control[slot], self._procs[slot]
+        _await(row, _SERVED, int(row[_SENT]), self.spin_s, proc.is_alive)
+        if row[_REPLY] == _REPLY_BLOCK:
+            return {}
+        status, reply = self._conns[slot].recv()
         if status == "error":
             raise RuntimeError(f"a BatchedNavEnv worker failed: {reply}")
         return reply
+
+    def _collect(
+        self, local: Callable[[], dict[int, str]], long_ids: dict[int, str]
+    ) -> list[RuntimeError]:
+        """Run the caller's share, then read every worker's reply (none is left a step behind).
+
+        Returns:
+            The errors met, the caller's first; world ids too long for the block go in
+            ``long_ids``.
+        """
+        errors: list[RuntimeError] = []
+        try:
+            long_ids.update(local())
+        except Exception as exc:
+            errors.append(RuntimeError(f"a BatchedNavEnv env failed: {type(exc).__name__}: {exc}"))
+        for slot in range(len(self._conns)):
+            try:
+                long_ids.update(self._receive(slot))
+            except RuntimeError as exc:
+                errors.append(exc)
+        return errors
 
     def step(self, actions: NDArray[np.integer]) -> tuple[Any, Any, Any, Any, dict[str, Any]]:
         """Step every env once; finished episodes restart in the same step."""
@@ -216,7 +333,7 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         return self.step_wait()
 
     def step_async(self, actions: NDArray[np.integer]) -> None:
-        """Send the actions and return at once; the worker processes step while the caller works.
+        """Hand out the actions and return at once; the workers step while the caller works.
 
         The caller's own share of the envs is stepped in :meth:`step_wait`. A learner can run
         its gradient update between :meth:`step_async` and :meth:`step_wait`, so that acting and
@@ -225,32 +342,22 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         if self._waiting:
             raise RuntimeError("step_async called twice without step_wait")
         self._shared.arrays["actions"][:] = np.asarray(actions, dtype=np.int64)
-        for conn in self._conns:
-            conn.send(("step", None))
+        self._send("step", None)
         self._waiting = True
 
     def step_wait(self) -> tuple[Any, Any, Any, Any, dict[str, Any]]:
-        """Wait for the step sent by :meth:`step_async` and return its results."""
+        """Wait for the step handed out by :meth:`step_async` and return its results."""
         if not self._waiting:
             raise RuntimeError("step_wait called without step_async")
-        world_ids: dict[int, str] = {}
-        errors: list[RuntimeError] = []
-        try:
-            world_ids.update(
-                _serve("step", None, self._local_envs, self._local, self._shared.arrays)
-            )
-        except Exception as exc:
-            errors.append(RuntimeError(f"a BatchedNavEnv env failed: {type(exc).__name__}: {exc}"))
-        for conn in self._conns:  # read every reply, so no worker is left out of step
-            try:
-                world_ids.update(self._receive(conn))
-            except RuntimeError as exc:
-                errors.append(exc)
+        long_ids: dict[int, str] = {}
+        errors = self._collect(lambda: _serve("step", None, *self._local_args()), long_ids)
         self._waiting = False
         if errors:
             raise errors[0]
         a = self._shared.arrays
         done = a["done"].copy()
+        world_ids = {int(i): a["world_id"][i].decode() for i in np.flatnonzero(done)}
+        world_ids.update(long_ids)
         info: dict[str, Any] = {
             "final_obs": a["final_obs"].copy(),
             "_final_obs": done,
@@ -275,9 +382,8 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         if self._closed_flag:
             return
         self._closed_flag = True
-        for conn in self._conns:
-            with contextlib.suppress(BrokenPipeError, OSError):
-                conn.send(("close", None))
+        with contextlib.suppress(BrokenPipeError, OSError):
+            self._send("close", None)
         for proc in self._procs:
             proc.join(timeout=5)
             if proc.is_alive():
@@ -286,4 +392,5 @@ class BatchedNavEnv(gym.vector.VectorEnv):
             conn.close()
         for env in self._local_envs:
             env.close()
+        self._control = None
         self._shared.close(unlink=True)

@@ -5,10 +5,12 @@ Prints, all measured in this one run on one world:
   * env: ``NavEnv.step`` steps/s (ray readout, reward, observation, Python) and its overhead,
   * reset: resets/s with a fresh procedural world each time (generation + compile),
   * vector: steps/s of the batched vector env on 2 processes against the same envs stepped in
-    one (the one-core rate), in alternating rounds so that the machine's drifts hit both alike;
-    the ratio is the median of the rounds'. Gymnasium's AsyncVectorEnv for comparison.
+    one (the one-core rate), in alternating rounds so that the machine's drifts hit both alike:
+    the median of the rounds' ratios, and the ratio of the best rates (timeit's rule: the
+    fastest run is the one least disturbed). Gymnasium's AsyncVectorEnv for comparison.
+  * the same with a fresh procedural world per episode, where a reset costs ~20 ms.
 
-Usage: .venv/bin/python benchmarks/env_speed.py [--steps 5000] [--rounds 3]
+Usage: .venv/bin/python benchmarks/env_speed.py [--steps 5000] [--rounds 5]
 """
 
 from __future__ import annotations
@@ -57,7 +59,7 @@ def bare_run(env: NavEnv, acts: list[int], resets: set[int]) -> float:
     return len(acts) / spent
 
 
-def vector_rate(mode: str, num_envs: int, workers: int, worlds: list, steps: int) -> float:
+def vector_rate(mode: str, num_envs: int, workers: int, worlds: list | None, steps: int) -> float:
     """Steps/s of a vector env on random actions, after every env has met every world."""
     venv = make_vector_env(num_envs, vectorization_mode=mode, workers=workers, world=worlds)
     venv.reset(seed=0)
@@ -75,7 +77,7 @@ def vector_rate(mode: str, num_envs: int, workers: int, worlds: list, steps: int
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=5000)
-    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--rounds", type=int, default=5)
     args = parser.parse_args()
     env = NavEnv()
     env.reset(seed=0)
@@ -106,16 +108,22 @@ def main() -> None:
     rate = vector_rate("async", 2, 2, worlds, args.steps)
     print(f"vector async    2 envs 2 procs   {rate:6.0f} steps/s   {rate / single:4.2f}x sync x1")
     for n in (2, 8, 16, 64):
-        one, two = [], []
-        for _ in range(args.rounds):
-            one.append(vector_rate("batched", n, 1, worlds, args.steps))
-            two.append(vector_rate("batched", n, 2, worlds, args.steps))
-        ratio = float(np.median(np.divide(two, one)))
-        print(
-            f"vector batched {n:2d} envs: 1 proc {max(one):6.0f}, 2 procs {max(two):6.0f} steps/s"
-            f"   {ratio:4.2f}x one core (median of {args.rounds} rounds:"
-            f" {min(two) / max(one):4.2f}-{max(two) / min(one):4.2f}x)"
-        )
+        compare(n, worlds, args.steps, args.rounds, "")
+    for n in (8, 16):
+        compare(n, None, args.steps, args.rounds, " procedural")
+
+
+def compare(n: int, worlds: list | None, steps: int, rounds: int, label: str) -> None:
+    """Print the batched env's 2-process rate against its 1-process rate over ``rounds``."""
+    one, two = [], []
+    for _ in range(rounds):
+        one.append(vector_rate("batched", n, 1, worlds, steps))
+        two.append(vector_rate("batched", n, 2, worlds, steps))
+    print(
+        f"vector batched {n:2d} envs{label}: 1 proc {max(one):5.0f}, 2 procs {max(two):5.0f}"
+        f" steps/s  {float(np.median(np.divide(two, one))):4.2f}x one core (median of {rounds}),"
+        f" {max(two) / max(one):4.2f}x best to best"
+    )
 
 
 if __name__ == "__main__":

@@ -6,7 +6,7 @@ Registered as ``P3AT-Nav-v0``; see :class:`NavEnv` for its spaces, rewards and a
 from __future__ import annotations
 
 import math
-from collections import OrderedDict, deque
+from collections import deque
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -27,7 +27,14 @@ from p3at_mj.robot import (
     set_ray_period,
     steering_to_omega,
 )
-from p3at_mj.scene import CHASE_CAMERA, CONTACT_SENSOR, TOPDOWN_CAMERA, build_model
+from p3at_mj.scene import (
+    CHASE_CAMERA,
+    CONTACT_SENSOR,
+    SHARED_MODELS,
+    TOPDOWN_CAMERA,
+    ModelCache,
+    build_model,
+)
 from p3at_mj.worlds import World, config_for, generate_world, load_suite, load_world
 from p3at_mj.worlds.io import locate
 from p3at_mj.worlds.seeds import VALIDATION_SEED_BASE
@@ -123,6 +130,10 @@ class NavEnv(gym.Env):
     * ``render_mode`` (None or ``rgb_array``), ``render_camera`` (``topdown`` or ``chase``),
       ``render_size`` ((480, 480) pixels): offscreen rendering through ``mujoco.Renderer``
       (EGL, no display).
+    * ``model_cache`` (the process's :data:`p3at_mj.scene.SHARED_MODELS`): where compiled worlds
+      live; envs of one process that drive the same world share its model, and a data an env
+      leaves behind when it moves on is reused by the next. ``None`` gives this env a cache of
+      its own, for an env whose model is to be changed (domain randomisation).
 
     ## Version History
     * v0: first release (eq. 5 reward, eq. 2 steering, chi-compensated skid-steer drive).
@@ -151,6 +162,7 @@ class NavEnv(gym.Env):
         render_mode: str | None = None,
         render_camera: str = TOPDOWN_CAMERA,
         render_size: tuple[int, int] = (480, 480),
+        model_cache: ModelCache | None = SHARED_MODELS,
     ) -> None:
         if suite_order not in ("cycle", "sample"):
             raise InputError(f"suite_order must be 'cycle' or 'sample', got {suite_order!r}")
@@ -188,10 +200,10 @@ class NavEnv(gym.Env):
         self.render_size = render_size
         self._requested_period = float(control_period)
 
-        self._bound: OrderedDict[str, tuple[Any, ...]] = OrderedDict()
+        self._models = model_cache if model_cache is not None else ModelCache()
+        self._held: tuple[str, tuple[Any, ...]] | None = None
         self._suite_index = 0
         self._renderer: mujoco.Renderer | None = None
-        self._robot: RobotSpec | None = None
         n_actions = len(self.steering)
         self.action_space = spaces.Discrete(n_actions)
         size = 10 + int(observe_distance) + (n_actions if observe_previous_action else 0)
@@ -199,7 +211,7 @@ class NavEnv(gym.Env):
         low[9] = -1.0
         self.observation_space = spaces.Box(low, np.ones(size, dtype=np.float32), dtype=np.float32)
         self.world: World = self.worlds[0] if self.worlds else self._draw_world(0)
-        self._load(self.world)
+        self._load(self.world, procedural=not self.worlds)
 
     # ------------------------------------------------------------------ model
     def _draw_world(self, seed: int) -> World:
@@ -207,15 +219,21 @@ class NavEnv(gym.Env):
         rng = np.random.default_rng(seed)
         return generate_world(self.world_config, rng, wid, seed, analyse=False)
 
-    def _load(self, world: World) -> None:
-        """Bind ``world``'s model and data: compiled once per world of a suite, then cached."""
-        bound = self._bound.get(world.id) if self.worlds else None
-        if bound is None:
+    def _load(self, world: World, procedural: bool) -> None:
+        """Bind ``world``'s model and a data for it.
+
+        A procedural world is compiled for its one episode. Any other world comes from the model
+        cache, compiled once per process and period, with a data another env left there if any.
+        """
+        if self._held is not None:
+            self._models.give_back(*self._held)
+            self._held = None
+        if procedural:
             bound = self._bind(build_model(world))
-            if self.worlds:
-                self._bound[world.id] = bound
-                while len(self._bound) > 64:
-                    self._bound.popitem(last=False)
+        else:
+            key = self._models.key(world, f"{self._requested_period!r}")
+            bound = self._models.take(key, world, self._bind)
+            self._held = (key, bound)
         self.world = world
         (self.model, self.data, self.ids, self._rays, self._contact, self._xy, self._quat) = bound
         self._goal = np.asarray(world.goal, dtype=np.float64)
@@ -229,8 +247,6 @@ class NavEnv(gym.Env):
         """Data, ids and the views into mjData the step reads, for one compiled model."""
         data = mujoco.MjData(model)
         ids = RobotIds.from_model(model)
-        if self._robot is None:  # the same robot in every world: read its dimensions once
-            self._robot = RobotSpec.from_model(model)
         n_substeps = max(1, round(self._requested_period / model.opt.timestep))
         set_ray_period(model, n_substeps * model.opt.timestep)
         adr = np.asarray(ids.ray_adr)
@@ -244,8 +260,7 @@ class NavEnv(gym.Env):
 
     def _bind_robot(self) -> None:
         """What depends on the robot alone: limits, timing and the wheel commands per action."""
-        assert self._robot is not None
-        self.robot = self._robot
+        self.robot = RobotSpec.from_model(self.model)  # the same robot in every world
         self.drive = DifferentialDrive(
             self.robot,
             max_speed=P3AT_TOP_SPEED if self.real_limits else None,
@@ -342,17 +357,19 @@ class NavEnv(gym.Env):
             The first observation and an info dict with ``world_id``.
         """
         super().reset(seed=seed)
+        procedural = False
         if options and "world" in options:
             world = options["world"]
         elif not self.worlds:
             world = self._draw_world(int(self.np_random.integers(TRAINING_SEED_LIMIT)))
+            procedural = True
         elif self.suite_order == "sample":
             world = self.worlds[int(self.np_random.integers(len(self.worlds)))]
         else:
             world = self.worlds[self._suite_index % len(self.worlds)]
             self._suite_index += 1
-        if world is not self.world or not self.worlds:
-            self._load(world)
+        if world is not self.world or procedural:
+            self._load(world, procedural)
         mujoco.mj_resetDataKeyframe(self.model, self.data, self.ids.home_key)
         refresh_rays(self.model, self.data, self.ids)
         self.ranges = self._read_ranges()
@@ -425,7 +442,10 @@ class NavEnv(gym.Env):
         return self._renderer.render()
 
     def close(self) -> None:
-        """Release the renderer."""
+        """Release the renderer, and leave the world's data in the cache for other envs."""
+        if self._held is not None:
+            self._models.give_back(*self._held)
+            self._held = None
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None

@@ -8,14 +8,19 @@ to its worldbody as a frame. The robot's start pose goes into the ``home`` keyfr
 from __future__ import annotations
 
 import functools
+import hashlib
 import math
+from collections import OrderedDict
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import mujoco
 import numpy as np
 
 from p3at_mj import ROBOT_XML
 from p3at_mj.robot import BASE_LINK, CHASSIS_GEOM, ROOT_JOINT
+from p3at_mj.worlds.io import world_json
 from p3at_mj.worlds.mjcf import world_spec
 from p3at_mj.worlds.spec import World
 
@@ -97,3 +102,72 @@ def set_start_pose(model: mujoco.MjModel, start: tuple[float, float, float]) -> 
     x, y, yaw = start
     key.qpos[adr : adr + 2] = (x, y)
     key.qpos[adr + 3 : adr + 7] = yaw_quat(yaw)
+
+
+class ModelCache:
+    """Compiled worlds, and spare simulation states for them, shared by the envs of a process.
+
+    Envs that drive the same world share its ``MjModel``, and an env that moves on to another
+    world leaves its ``MjData`` (with whatever the env derived from it) here for the next env to
+    drive that world. A process with many envs over a suite then holds one model per world and
+    about one data per env, instead of one of each per env and world, which keeps the working set
+    in the CPU's caches (``benchmarks/env_speed.py`` measures the difference).
+
+    Worlds are keyed by their content, so two worlds that share an id but not their obstacles
+    never share a model. A shared model is read-only by convention: an env that changes its model
+    (to randomise its physics, say) needs a cache of its own.
+
+    Args:
+        capacity: Most models kept; the least recently used one goes first.
+    """
+
+    def __init__(self, capacity: int = 64) -> None:
+        if capacity < 1:
+            raise ValueError(f"capacity must be >= 1, got {capacity}")
+        self.capacity = capacity
+        self._models: OrderedDict[str, mujoco.MjModel] = OrderedDict()
+        self._spares: dict[str, list[Any]] = {}
+        self._keys: OrderedDict[int, tuple[World, str]] = OrderedDict()
+
+    def __len__(self) -> int:
+        return len(self._models)
+
+    def key(self, world: World, variant: str = "") -> str:
+        """A digest of ``world``'s content (and of ``variant``), memoised per world object."""
+        memo = self._keys.get(id(world))
+        if memo is None or memo[0] is not world:
+            digest = hashlib.blake2b(world_json(world).encode(), digest_size=16).hexdigest()
+            memo = (world, digest)
+            self._keys[id(world)] = memo  # holding the world keeps its id from being reused
+            while len(self._keys) > 4 * self.capacity:
+                self._keys.popitem(last=False)
+        return f"{memo[1]}:{variant}"
+
+    def take(self, key: str, world: World, bind: Callable[[mujoco.MjModel], Any]) -> Any:
+        """A spare state of ``key``'s model, or ``bind(model)`` of a new one.
+
+        Args:
+            key: From :meth:`key`.
+            world: The world, compiled with :func:`build_model` on first use.
+            bind: Makes a new state (an ``MjData`` and what goes with it) for the model.
+        """
+        model = self._models.get(key)
+        if model is None:
+            model = build_model(world)
+            self._models[key] = model
+            while len(self._models) > self.capacity:
+                old, _ = self._models.popitem(last=False)
+                self._spares.pop(old, None)
+        else:
+            self._models.move_to_end(key)
+        spares = self._spares.get(key)
+        return spares.pop() if spares else bind(model)
+
+    def give_back(self, key: str, state: Any) -> None:
+        """Leave a state taken with :meth:`take` for the next env to drive ``key``'s world."""
+        if key in self._models:
+            self._spares.setdefault(key, []).append(state)
+
+
+SHARED_MODELS = ModelCache()
+"""The process's cache, used by every ``NavEnv`` unless it is given its own."""

@@ -1,0 +1,84 @@
+"""The process's model cache: shared models, handed-on data, and trajectories left unchanged."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from p3at_mj.env import NavEnv
+from p3at_mj.scene import ModelCache
+from p3at_mj.worlds import load_suite
+from p3at_mj.worlds.spec import Obstacle
+
+
+@pytest.fixture(scope="module")
+def worlds():
+    return list(load_suite("test-easy"))[:2]
+
+
+def rollout(env, world, steps=80):
+    obs, _ = env.reset(seed=3, options={"world": world})
+    out = [obs]
+    actions = np.random.default_rng(7).integers(0, 5, steps)
+    for a in actions:
+        obs, reward, term, _, _ = env.step(a)
+        out.append(np.append(obs, reward))
+        if term:
+            break
+    return np.concatenate(out)
+
+
+def test_envs_on_one_world_share_its_model_and_hand_on_their_data(worlds):
+    cache = ModelCache()
+    a = NavEnv(world=worlds, model_cache=cache)
+    b = NavEnv(world=worlds, model_cache=cache)
+    assert a.model is b.model and a.data is not b.data
+    assert len(cache) == 1
+    first_data = a.data
+    a.reset(options={"world": worlds[1]})  # a moves on and leaves world 0's data behind
+    assert len(cache) == 2
+    c = NavEnv(world=worlds, model_cache=cache)
+    assert c.data is first_data
+
+
+def test_a_handed_on_data_drives_exactly_like_a_fresh_one(worlds):
+    cache = ModelCache()
+    used = NavEnv(world=worlds, model_cache=cache)
+    rollout(used, worlds[0], steps=150)  # leaves contacts, warm start and rays behind
+    assert used.data.time > 0
+    old = used.data
+    used.reset(options={"world": worlds[1]})
+    heir = NavEnv(world=worlds, model_cache=cache)
+    fresh = NavEnv(world=worlds, model_cache=None)
+    assert heir.data is old
+    assert np.array_equal(rollout(heir, worlds[0]), rollout(fresh, worlds[0]))
+
+
+def test_worlds_are_told_apart_by_content_not_id(worlds):
+    cache = ModelCache()
+    block = Obstacle(kind="box", x=1.0, y=1.0, yaw=0.0, height=0.5, size=(0.3, 0.3))
+    twin = dataclasses.replace(worlds[0], obstacles=[*worlds[0].obstacles, block])
+    assert twin.id == worlds[0].id
+    a = NavEnv(world=worlds[0], model_cache=cache)
+    b = NavEnv(world=twin, model_cache=cache)
+    assert a.model is not b.model and b.model.ngeom == a.model.ngeom + 1
+    # the control period is part of the key: the rays' sensor interval lives in the model
+    c = NavEnv(world=worlds[0], model_cache=cache, control_period=0.2)
+    assert c.model is not a.model and len(cache) == 3
+
+
+def test_an_env_with_its_own_cache_shares_nothing(worlds):
+    a = NavEnv(world=worlds[0])
+    b = NavEnv(world=worlds[0], model_cache=None)
+    assert a.model is not b.model
+    b.model.geom_friction[:] *= 0.5  # randomising b's physics leaves a's alone
+    assert not np.array_equal(a.model.geom_friction, b.model.geom_friction)
+
+
+def test_the_cache_keeps_at_most_its_capacity(worlds):
+    cache = ModelCache(capacity=1)
+    env = NavEnv(world=worlds, model_cache=cache)
+    env.reset(options={"world": worlds[1]})
+    assert len(cache) == 1
+    with pytest.raises(ValueError, match="capacity"):
+        ModelCache(capacity=0)

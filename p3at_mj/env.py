@@ -202,6 +202,7 @@ class NavEnv(gym.Env):
 
         self._models = model_cache if model_cache is not None else ModelCache()
         self._held: tuple[str, tuple[Any, ...]] | None = None
+        self._prepared: tuple[int, World, tuple[Any, ...]] | None = None
         self._suite_index = 0
         self._renderer: mujoco.Renderer | None = None
         n_actions = len(self.steering)
@@ -219,16 +220,21 @@ class NavEnv(gym.Env):
         rng = np.random.default_rng(seed)
         return generate_world(self.world_config, rng, wid, seed, analyse=False)
 
-    def _load(self, world: World, procedural: bool) -> None:
+    def _load(
+        self, world: World, procedural: bool, prepared: tuple[Any, ...] | None = None
+    ) -> None:
         """Bind ``world``'s model and a data for it.
 
-        A procedural world is compiled for its one episode. Any other world comes from the model
-        cache, compiled once per process and period, with a data another env left there if any.
+        A procedural world is compiled for its one episode (unless ``prepared`` holds it
+        already). Any other world comes from the model cache, compiled once per process and
+        period, with a data another env left there if any.
         """
         if self._held is not None:
             self._models.give_back(*self._held)
             self._held = None
-        if procedural:
+        if prepared is not None:
+            bound = prepared
+        elif procedural:
             bound = self._bind(build_model(world))
         else:
             key = self._models.key(world, f"{self._requested_period!r}")
@@ -358,10 +364,16 @@ class NavEnv(gym.Env):
         """
         super().reset(seed=seed)
         procedural = False
+        prepared: tuple[Any, ...] | None = None
         if options and "world" in options:
             world = options["world"]
         elif not self.worlds:
-            world = self._draw_world(int(self.np_random.integers(TRAINING_SEED_LIMIT)))
+            world_seed = int(self.np_random.integers(TRAINING_SEED_LIMIT))
+            ahead, self._prepared = self._prepared, None
+            if ahead is not None and ahead[0] == world_seed:
+                world, prepared = ahead[1], ahead[2]
+            else:
+                world = self._draw_world(world_seed)
             procedural = True
         elif self.suite_order == "sample":
             world = self.worlds[int(self.np_random.integers(len(self.worlds)))]
@@ -369,7 +381,7 @@ class NavEnv(gym.Env):
             world = self.worlds[self._suite_index % len(self.worlds)]
             self._suite_index += 1
         if world is not self.world or procedural:
-            self._load(world, procedural)
+            self._load(world, procedural, prepared)
         mujoco.mj_resetDataKeyframe(self.model, self.data, self.ids.home_key)
         refresh_rays(self.model, self.data, self.ids)
         self.ranges = self._read_ranges()
@@ -428,6 +440,29 @@ class NavEnv(gym.Env):
             "path_length": self.path_length,
         }
         return self._observe(distance, beta), reward, collided or success, False, info
+
+    def prepare_next_world(self) -> bool:
+        """Generate and compile now the procedural world that the next reset will draw.
+
+        For a process that would otherwise wait: :class:`p3at_mj.vector.BatchedNavEnv` calls
+        it while one process waits for another, so that the 20 ms of a new world are spent in
+        time that was idle, and a reset only binds what is ready. The next world's seed is read
+        from a copy of ``np_random``; the reset draws its own as always and uses the prepared
+        world only if the seeds agree (not after ``reset(seed=...)``), so trajectories are the
+        same with or without it. Nothing is prepared for suites, or when noise or dropout draw
+        from ``np_random`` during the episode.
+
+        Returns:
+            Whether a world was prepared (False: one is ready, or there is none to prepare).
+        """
+        if self._prepared is not None or self.worlds or self.range_noise or self.range_dropout:
+            return False
+        peek = np.random.Generator(type(self.np_random.bit_generator)())
+        peek.bit_generator.state = self.np_random.bit_generator.state
+        world_seed = int(peek.integers(TRAINING_SEED_LIMIT))
+        world = self._draw_world(world_seed)
+        self._prepared = (world_seed, world, self._bind(build_model(world)))
+        return True
 
     def render(self) -> NDArray[np.uint8] | None:
         """Render the current state as an RGB array (``render_mode="rgb_array"``)."""

@@ -102,18 +102,27 @@ class _Shared:
 
 
 def _await(
-    row: NDArray[np.int64], column: int, target: int, spin_s: float, alive: Callable[[], bool]
+    row: NDArray[np.int64],
+    column: int,
+    target: int,
+    spin_s: float,
+    alive: Callable[[], bool],
+    envs: list[gym.Env] = (),  # type: ignore[assignment]
 ) -> None:
     """Return once ``row[column] >= target``.
 
-    Looks for ``spin_s`` seconds, yielding the core between looks (a process with other work gets
-    it), then naps up to :data:`MAX_NAP_S` between looks.
+    Meanwhile prepares the next procedural world of ``envs``, one env at a time, as long as
+    one needs it; then looks for ``spin_s`` seconds, yielding the core between looks (a process
+    with other work gets it), then naps up to :data:`MAX_NAP_S` between looks.
 
     Raises:
         RuntimeError: ``alive()`` turned false while waiting.
     """
     if row[column] >= target:
         return
+    pending = [env.unwrapped for env in envs]
+    while pending and row[column] < target:
+        pending.pop().prepare_next_world()  # type: ignore[attr-defined]
     deadline = time.perf_counter() + spin_s
     while row[column] < target and time.perf_counter() < deadline:
         os.sched_yield()
@@ -145,7 +154,7 @@ def _worker(
     served = 0
     try:
         while True:
-            _await(row, _SENT, served + 1, spin_s, lambda: os.getppid() == parent)
+            _await(row, _SENT, served + 1, spin_s, lambda: os.getppid() == parent, envs)
             served += 1
             cmd, payload = ("step", None) if row[_CMD] == _CMD_STEP else conn.recv()
             if cmd == "close":
@@ -298,7 +307,7 @@ class BatchedNavEnv(gym.vector.VectorEnv):
     def _receive(self, slot: int) -> dict[int, str]:
         """Wait for worker ``slot``'s reply; its error, or its death, raised here."""
         row, proc = self._control[slot], self._procs[slot]
-        _await(row, _SERVED, int(row[_SENT]), self.spin_s, proc.is_alive)
+        _await(row, _SERVED, int(row[_SENT]), self.spin_s, proc.is_alive, self._local_envs)
         if row[_REPLY] == _REPLY_BLOCK:
             return {}
         status, reply = self._conns[slot].recv()

@@ -82,3 +82,41 @@ def test_the_cache_keeps_at_most_its_capacity(worlds):
     assert len(cache) == 1
     with pytest.raises(ValueError, match="capacity"):
         ModelCache(capacity=0)
+
+
+def episodes(env, prepare, count=3):
+    """Observations and world ids over ``count`` short episodes of random actions."""
+    rng = np.random.default_rng(0)
+    out, hits = [env.reset(seed=5)[0]], 0
+    for _ in range(count):
+        for _ in range(40):
+            obs, _, term, _, _ = env.step(rng.integers(0, 5))
+            out.append(obs)
+            if term:
+                break
+        ready = env._prepared[1] if prepare and env.prepare_next_world() else None
+        out.append(env.reset()[0])
+        hits += env.world is ready
+        out.append(env.world.id)
+    return out, hits
+
+
+def test_a_prepared_world_is_the_one_the_reset_would_draw():
+    with_prep, hits = episodes(NavEnv(), prepare=True)
+    without, _ = episodes(NavEnv(), prepare=False)
+    assert hits == 3  # every reset used the world prepared for it
+    assert len(with_prep) == len(without)
+    for a, b in zip(with_prep, without, strict=True):
+        assert a == b if isinstance(a, str) else np.array_equal(a, b)
+
+
+def test_a_reseeded_reset_ignores_the_prepared_world():
+    env, plain = NavEnv(), NavEnv()
+    env.reset(seed=1)
+    assert env.prepare_next_world() and not env.prepare_next_world()  # one at a time
+    obs, _ = env.reset(seed=2)
+    want, _ = plain.reset(seed=2)
+    assert np.array_equal(obs, want) and env.world.id == plain.world.id
+    # nothing to prepare for suites, or when noise draws from np_random during the episode
+    assert not NavEnv(world="test-easy").prepare_next_world()
+    assert not NavEnv(range_noise=0.01).prepare_next_world()

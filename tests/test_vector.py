@@ -37,11 +37,19 @@ def single_rollout(worlds, n, steps, actions):
 
 
 @pytest.mark.parametrize(
-    ("workers", "spin_s", "in_order"), [(2, 0.005, True), (3, 0.0, True), (2, 0.005, False)]
+    ("workers", "spin_s", "in_order", "suite"),
+    [
+        (2, 0.005, True, True),
+        (3, 0.0, True, True),
+        (2, 0.005, False, True),
+        (2, 0.005, True, False),
+    ],
 )
-def test_batched_steps_match_single_envs(worlds, monkeypatch, workers, spin_s, in_order):
+def test_batched_steps_match_single_envs(worlds, monkeypatch, workers, spin_s, in_order, suite):
     # in_order=False is the protocol of machines that may reorder stores: all through the pipe.
+    # suite=False: fresh procedural worlds, which the processes prepare while they wait.
     monkeypatch.setattr(vector, "STORES_IN_ORDER", in_order)
+    worlds = worlds if suite else None
     n, steps = 5, 60
     actions = np.random.default_rng(1).integers(0, 5, (steps, n))
     expected = single_rollout(worlds, n, steps, actions)

@@ -17,7 +17,7 @@ import torch
 
 from p3at_mj.errors import InputError
 from train.config import TrainConfig
-from train.loop import train
+from train.loop import WorldPool, train
 
 TINY = dict(
     total_steps=900,
@@ -143,3 +143,14 @@ def test_cli_resume_keeps_saved_config(tmp_path: Path) -> None:
     assert summary["steps"] == 300 and summary["config"]["hidden"] == [16, 16]
     with pytest.raises(InputError, match="differs"):
         train(tiny(total_steps=300, gamma=0.5), out, resume=True, progress=False)
+
+
+def test_pool_worlds_are_analysed_only_when_asked():
+    pool = WorldPool(4, "easy", seed=2)
+    plain = pool.world(1)
+    assert not plain.reference_path and not plain.metrics
+    assert pool.world(1) is plain  # generated once
+    analysed = pool.world(1, analyse=True)
+    assert analysed.reference_path and analysed.metrics and analysed.reference_length > 0
+    assert analysed.obstacles == plain.obstacles and analysed.goal == plain.goal
+    assert pool.world(1) is analysed  # the analysed one serves both from now on

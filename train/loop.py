@@ -102,7 +102,11 @@ def episode_seed(seed: int, episode: int) -> int:
 
 
 class WorldPool:
-    """A fixed set of training worlds, generated lazily (world generation costs ~40 ms).
+    """A fixed set of training worlds, generated lazily.
+
+    Worlds are generated without their reference path and metrics (~10 ms instead of ~70 ms for
+    a medium world; the obstacles are the same), unless an episode asks for them: a recorded one
+    shows the reference path.
 
     World ``i`` has seed ``(seed * 100_003 + i) % POOL_SEED_LIMIT``: always a training seed,
     never a validation or test one.
@@ -119,13 +123,15 @@ class WorldPool:
         self.base = seed * 100_003
         self._worlds: dict[int, Any] = {}
 
-    def world(self, index: int) -> Any:
-        """World ``index`` of the pool (generated on first use)."""
-        if index not in self._worlds:
+    def world(self, index: int, analyse: bool = False) -> Any:
+        """World ``index`` of the pool (generated on first use; analysed when ``analyse``)."""
+        world = self._worlds.get(index)
+        if world is None or (analyse and not world.reference_path):
             from p3at_mj.worlds import generate
 
-            self._worlds[index] = generate(self.difficulty, (self.base + index) % POOL_SEED_LIMIT)
-        return self._worlds[index]
+            seed = (self.base + index) % POOL_SEED_LIMIT
+            world = self._worlds[index] = generate(self.difficulty, seed, analyse=analyse)
+        return world
 
 
 def validation_worlds(cfg: TrainConfig) -> list[Any]:
@@ -494,7 +500,7 @@ def train(
             agent.buffer.add(
                 obs, action, float(reward) * cfg.reward_scale, next_obs, terminated, truncated
             )
-            recording = cfg.record_every > 0 and c.episode % cfg.record_every == 0
+            recording = _recorded(cfg, c.episode)
             if recording:
                 if ep_len == 1:
                     recorder.begin_episode(nav.world, c.episode)
@@ -644,11 +650,16 @@ def resume_config(out: str | Path, total_steps: int | None = None) -> TrainConfi
     )
 
 
+def _recorded(cfg: TrainConfig, episode: int) -> bool:
+    """Whether training episode ``episode`` goes into the MCAP log."""
+    return cfg.record_every > 0 and episode % cfg.record_every == 0
+
+
 def _reset(env: Any, cfg: TrainConfig, pool: WorldPool | None, episode: int) -> tuple[Any, Any]:
     seed = episode_seed(cfg.seed, episode)
     if pool is None:
         return env.reset(seed=seed)
-    world = pool.world(seed % pool.size)
+    world = pool.world(seed % pool.size, analyse=_recorded(cfg, episode))
     return env.reset(seed=seed, options={"world": world})
 
 

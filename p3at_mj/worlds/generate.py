@@ -142,13 +142,20 @@ def check_config(config: WorldConfig) -> None:
         raise bad("wall_thickness", "wall thickness and obstacle height must be positive")
 
 
-def generate(difficulty: str, seed: int, world_id: str | None = None, **overrides: Any) -> World:
+def generate(
+    difficulty: str,
+    seed: int,
+    world_id: str | None = None,
+    analyse: bool = True,
+    **overrides: Any,
+) -> World:
     """Generate the world of a difficulty preset and a seed.
 
     Args:
         difficulty: ``easy``, ``medium`` or ``hard``.
         seed: The seed (non-negative); the same seed and configuration give the same world.
         world_id: The world's id; ``<difficulty>-<seed>`` when None.
+        analyse: Compute the reference path and metrics (see :func:`generate_world`).
         **overrides: Fields of :class:`WorldConfig` to change.
 
     Returns:
@@ -158,7 +165,7 @@ def generate(difficulty: str, seed: int, world_id: str | None = None, **override
         raise InputError(f"seed = {seed!r}: expected a non-negative integer")
     config = config_for(difficulty, **overrides)
     wid = world_id if world_id is not None else f"{difficulty}-{int(seed)}"
-    return generate_world(config, np.random.default_rng(int(seed)), wid, int(seed))
+    return generate_world(config, np.random.default_rng(int(seed)), wid, int(seed), analyse)
 
 
 def generate_world(

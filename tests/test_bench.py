@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import re
 import sys
@@ -206,3 +207,41 @@ def test_plan_jobs_order_and_seeds(mini_suite: Path, tmp_path: Path) -> None:
     assert [j.config["seed"] for j in jobs[:3] if j.config] == [0, 1, 2]
     # the planner drives in the first preset's env
     assert jobs[-1].config == jobs[0].config
+
+
+def test_an_interrupted_job_continues_from_its_checkpoint(mini_suite: Path, tmp_path: Path) -> None:
+    from train.config import TrainConfig
+    from train.loop import train
+
+    overrides = {"max_episode_steps": 60, "val_worlds": 2, "world_pool": 3, "difficulty": "easy"}
+    overrides |= {"learning_starts": 100, "record_every": 0}
+    _, jobs = bench.plan_jobs(["paper-classic"], 1, 300, [str(mini_suite)], tmp_path, overrides)
+    job = jobs[0]
+    directory = Path(job.directory)
+    directory.mkdir(parents=True)
+    (directory / "job.json").write_text(json.dumps(job.to_dict()))
+    cfg = TrainConfig.from_dict(job.config)
+    first = train(cfg, directory / "run", stop_after_steps=150, progress=False)
+    assert first["interrupted"] and first["steps"] < 300
+    assert bench.resumable(job)
+
+    result = bench.run_job(job)
+    assert result.ok and not result.skipped
+    assert "continuing the unfinished training" in (directory / "job.log").read_text()
+    summary = json.loads((directory / "run" / "summary.json").read_text())
+    assert summary["steps"] == 300 and summary["sessions"] == 2
+    straight = train(cfg, tmp_path / "straight", progress=False)
+    assert straight["steps"] == 300
+
+    def rows(run: Path) -> list[dict[str, str]]:
+        lines = (run / "curves.csv").read_text().splitlines()
+        head = lines[0].split(",")
+        return [
+            {k: v for k, v in zip(head, r.split(","), strict=True) if k != "wall_s"}
+            for r in lines[1:]
+        ]
+
+    assert rows(directory / "run") == rows(tmp_path / "straight")
+    # another job in the same folder (a changed budget) is not resumed but started afresh
+    other = dataclasses.replace(job, config={**job.config, "total_steps": 400})
+    assert not bench.resumable(other)

@@ -14,7 +14,8 @@ job directories are written under ``OUT/runs/``, so a Ray cluster needs ``OUT`` 
 nodes share, and ``p3at-mj`` installed on them.
 
 Re-running the command skips finished jobs: a job is finished when its directory holds
-``done.json``, written after its last stage. An unfinished job starts again from scratch. A failing
+``done.json``, written after its last stage. An unfinished job continues its training from its
+last checkpoint (Ctrl-C writes one), or starts again from scratch when it has none. A failing
 job is logged with its error and log file, listed in the report, and makes the command exit 1 once
 the other jobs are done. Once all jobs have ended, :func:`train.report.write_report` writes
 ``OUT/report.md``, ``OUT/report.json`` and the figures.
@@ -379,8 +380,10 @@ def _write_json(path: Path, data: Any) -> None:
 def run_job(job: Job) -> JobResult:
     """Run one job to its end; never raises (a failure comes back as a :class:`JobResult`).
 
-    An unfinished directory from an earlier attempt is removed first, so a job always starts
-    from scratch.
+    A job whose training an earlier attempt left unfinished (Ctrl-C, or a failure after a
+    checkpoint) continues from its ``run/last.pt``, exactly as ``p3at train --resume`` would, when
+    it is the same job (its ``job.json`` is unchanged); any other unfinished directory is removed
+    and the job starts from scratch.
 
     Args:
         job: The job.
@@ -391,9 +394,11 @@ def run_job(job: Job) -> JobResult:
     directory = Path(job.directory)
     if job_done(job):
         return JobResult(job.name, True, log=str(directory / "job.log"), skipped=True)
-    if directory.exists():
+    resume = resumable(job)
+    if directory.exists() and not resume:
         shutil.rmtree(directory)
-    directory.mkdir(parents=True)
+    directory.mkdir(parents=True, exist_ok=True)
+    (directory / "error.json").unlink(missing_ok=True)
     log_path = directory / "job.log"
     handler = logging.FileHandler(log_path)
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
@@ -405,7 +410,9 @@ def run_job(job: Job) -> JobResult:
     t0 = time.perf_counter()
     try:
         _write_json(directory / "job.json", job.to_dict())
-        done = _run_stages(job, directory)
+        if resume:
+            log.info("job %s: continuing the unfinished training in %s", job.name, directory)
+        done = _run_stages(job, directory, resume)
         wall = time.perf_counter() - t0
         _write_json(directory / "done.json", {"name": job.name, "wall_s": round(wall, 2), **done})
         log.info("job %s finished in %.0f s", job.name, wall)
@@ -425,8 +432,23 @@ def run_job(job: Job) -> JobResult:
         handler.close()
 
 
-def _run_stages(job: Job, directory: Path) -> dict[str, Any]:
-    """Train (unless APF), evaluate on every suite, roll out in the paper world."""
+def resumable(job: Job) -> bool:
+    """Whether an earlier attempt at ``job`` left a training checkpoint to continue from."""
+    directory = Path(job.directory)
+    if job.config is None or not (directory / "run" / "last.pt").is_file():
+        return False
+    try:
+        earlier = json.loads((directory / "job.json").read_text())
+    except (OSError, ValueError):
+        return False
+    return earlier == json.loads(json.dumps(job.to_dict()))
+
+
+def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, Any]:
+    """Train (unless APF), evaluate on every suite, roll out in the paper world.
+
+    With ``resume``, the training continues from ``run/last.pt``.
+    """
     from train.evaluate import run_eval
 
     target = APF_JOB
@@ -438,7 +460,7 @@ def _run_stages(job: Job, directory: Path) -> dict[str, Any]:
         from train.loop import train
 
         cfg = TrainConfig.from_dict(job.config)
-        summary = train(cfg, directory / "run", progress=False)
+        summary = train(cfg, directory / "run", resume=resume, progress=False)
         if summary.get("interrupted"):
             raise RuntimeError("training was interrupted")
         done = {"steps": summary["steps"], "steps_per_s": summary["steps_per_s"]}

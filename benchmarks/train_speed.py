@@ -7,7 +7,9 @@ Usage::
 Both learners train on the same ``NavEnv`` settings and the same world pool (so world generation
 is out of the picture), with the same MLP, batch size, replay size, learning-starts, gradient-step
 period and target-copy period, with torch limited to ``--threads`` threads. Printed: the env alone
-under random actions (the ceiling), ours, SB3's, and the ratio.
+under random actions (the one-process ceiling), ours in one process, SB3's, and the ratio; then
+ours with the env in a second process (the default on 2+ cores, the same run bit for bit) and its
+ratio to one process.
 """
 
 from __future__ import annotations
@@ -38,11 +40,11 @@ def env_only(cfg, worlds, steps: int) -> float:
     return steps / (time.perf_counter() - t)
 
 
-def ours(cfg, steps: int) -> float:
+def ours(cfg, steps: int, actor: bool) -> float:
     with tempfile.TemporaryDirectory() as tmp:
         run = cfg.replace(total_steps=steps, val_every=0, checkpoint_every=0)
         t = time.perf_counter()
-        train(run, Path(tmp) / "run", progress=False)
+        train(run, Path(tmp) / "run", progress=False, actor=actor)
         return steps / (time.perf_counter() - t)
 
 
@@ -97,11 +99,13 @@ def main() -> None:
     )
     e = env_only(cfg, worlds, args.steps)
     print(f"env alone (random actions): {e:8.0f} steps/s")
-    a = ours(cfg, args.steps)
-    print(f"ours (train.loop):          {a:8.0f} steps/s")
+    a = ours(cfg, args.steps, actor=False)
+    print(f"ours (train.loop), 1 proc:  {a:8.0f} steps/s")
     b = sb3(cfg, worlds, args.steps)
     print(f"stable-baselines3 DQN:      {b:8.0f} steps/s")
     print(f"ratio ours / SB3:           {a / b:8.2f}x")
+    c = ours(cfg, args.steps, actor=True)
+    print(f"ours, env in a 2nd process: {c:8.0f} steps/s   {c / a:4.2f}x one process")
 
 
 if __name__ == "__main__":

@@ -101,7 +101,7 @@ class _Shared:
             self.shm.unlink()
 
 
-def _await(
+def await_count(
     row: NDArray[np.int64],
     column: int,
     target: int,
@@ -154,7 +154,7 @@ def _worker(
     served = 0
     try:
         while True:
-            _await(row, _SENT, served + 1, spin_s, lambda: os.getppid() == parent, envs)
+            await_count(row, _SENT, served + 1, spin_s, lambda: os.getppid() == parent, envs)
             served += 1
             cmd, payload = ("step", None) if row[_CMD] == _CMD_STEP else conn.recv()
             if cmd == "close":
@@ -307,7 +307,7 @@ class BatchedNavEnv(gym.vector.VectorEnv):
     def _receive(self, slot: int) -> dict[int, str]:
         """Wait for worker ``slot``'s reply; its error, or its death, raised here."""
         row, proc = self._control[slot], self._procs[slot]
-        _await(row, _SERVED, int(row[_SENT]), self.spin_s, proc.is_alive, self._local_envs)
+        await_count(row, _SERVED, int(row[_SENT]), self.spin_s, proc.is_alive, self._local_envs)
         if row[_REPLY] == _REPLY_BLOCK:
             return {}
         status, reply = self._conns[slot].recv()

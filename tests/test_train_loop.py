@@ -154,3 +154,31 @@ def test_pool_worlds_are_analysed_only_when_asked():
     assert analysed.reference_path and analysed.metrics and analysed.reference_length > 0
     assert analysed.obstacles == plain.obstacles and analysed.goal == plain.goal
     assert pool.world(1) is analysed  # the analysed one serves both from now on
+
+
+def mcap_messages(path: Path, topics: tuple[str, ...]) -> list[tuple[str, int, bytes]]:
+    from mcap.reader import make_reader
+
+    with path.open("rb") as f:
+        return [
+            (channel.topic, message.log_time, message.data)
+            for _, channel, message in make_reader(f).iter_messages(topics=list(topics))
+        ]
+
+
+def test_the_actor_process_gives_the_same_run(tmp_path: Path) -> None:
+    # shaping on, n-step returns, recorded episodes: everything that crosses the process line
+    cfg = tiny(apf_rate_start=0.3, n_step=3, record_every=2)
+    one = train(cfg, tmp_path / "one", progress=False, actor=False)
+    two = train(cfg, tmp_path / "two", progress=False, actor=True)
+    assert one["steps"] == two["steps"] == cfg.total_steps
+    for name in ("curves.csv", "validation.csv"):
+        assert rows(tmp_path / "one" / name) == rows(tmp_path / "two" / name)
+    for name in ("last.pt", "best.pt"):
+        np.testing.assert_array_equal(
+            weights(tmp_path / "one" / name), weights(tmp_path / "two" / name)
+        )
+    topics = ("/step", "/lidar", "/tf", "/world")
+    logged = mcap_messages(tmp_path / "one" / "train.mcap", topics)
+    assert len(logged) > 100
+    assert logged == mcap_messages(tmp_path / "two" / "train.mcap", topics)

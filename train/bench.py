@@ -460,7 +460,8 @@ def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, An
         from train.loop import train
 
         cfg = TrainConfig.from_dict(job.config)
-        summary = train(cfg, directory / "run", resume=resume, progress=False)
+        # one process per job: the benchmark fills the cores with jobs already
+        summary = train(cfg, directory / "run", resume=resume, progress=False, actor=False)
         if summary.get("interrupted"):
             raise RuntimeError("training was interrupted")
         done = {"steps": summary["steps"], "steps_per_s": summary["steps_per_s"]}

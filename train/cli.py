@@ -63,6 +63,12 @@ def _register_train(subparsers: Any, name: str, help_text: str) -> None:
     p.add_argument("--out", default=None, help="run directory (default logs/<preset>-s<seed>)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument(
+        "--one-process",
+        action="store_true",
+        help="step the env in this process, not in a second one beside the learner (the run is"
+        " the same bit for bit; the second process is the default on 2+ cores)",
+    )
     group = p.add_argument_group("configuration (defaults of the improved preset)")
     docs = field_help()
     default = TrainConfig()
@@ -116,7 +122,13 @@ def _train_handler(args: argparse.Namespace) -> int:
     if args.resume:
         cfg = resume_config(out, overrides.get("total_steps"))
 
-    summary = train(cfg, out, resume=args.resume, progress=not args.no_progress)
+    summary = train(
+        cfg,
+        out,
+        resume=args.resume,
+        progress=not args.no_progress,
+        actor=False if args.one_process else None,
+    )
     return INTERRUPTED_EXIT if summary["interrupted"] else 0
 
 

@@ -17,6 +17,7 @@ The pieces, each small enough to read at once:
 from __future__ import annotations
 
 from collections import deque
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -264,23 +265,38 @@ class ReplayBuffer:
         obs, action, _ = self._pending.popleft()
         self._write(obs, action, ret, next_obs, 0.0 if terminated else self.gamma**k)
 
-    def sample(self, batch_size: int, rng: np.random.Generator) -> tuple[NDArray[Any], ...]:
+    def next_write(self) -> tuple[int, list[int]]:
+        """What the next :meth:`add` of a step that does not end the episode will do.
+
+        Returns:
+            The size after it, and the rows it will write.
+        """
+        writes = self.n_step == 1 or len(self._pending) == self.n_step - 1
+        rows = [self.pos] if writes else []
+        return min(self.size + len(rows), self.capacity), rows
+
+    def sample(
+        self, batch_size: int, rng: np.random.Generator, size: int | None = None
+    ) -> tuple[NDArray[Any], ...]:
         """Draw a batch uniformly with replacement.
 
         Args:
             batch_size: Number of transitions.
             rng: Source of the indices.
+            size: Draw from the first ``size`` rows instead of the filled ones (a size the buffer
+                is about to have, see :meth:`next_write`).
 
         Returns:
-            ``(obs, actions, rewards, next_obs, discounts)`` as numpy arrays.
+            ``(obs, actions, rewards, next_obs, discounts)`` as numpy arrays, and the indices.
         """
-        idx = rng.integers(0, self.size, size=batch_size)
+        idx = rng.integers(0, self.size if size is None else size, size=batch_size)
         return (
             self.obs[idx],
             self.actions[idx],
             self.rewards[idx],
             self.next_obs[idx],
             self.discounts[idx],
+            idx,
         )
 
     def state_dict(self) -> dict[str, Any]:
@@ -307,6 +323,28 @@ class ReplayBuffer:
         for name in ("obs", "next_obs", "actions", "rewards", "discounts"):
             getattr(self, name)[:n] = state[name]
         self._pending = deque(state["pending"])
+
+
+@dataclass
+class Speculation:
+    """An update made ahead of the ``buffer.add`` it follows (:meth:`DQN.update_ahead`).
+
+    Attributes:
+        size: The buffer size the batch was drawn for.
+        params, moments, rng, updates: What the update changed, as it was before.
+        loss: The update's TD loss.
+    """
+
+    size: int
+    params: NDArray[np.float32]
+    moments: tuple[NDArray[np.float32], NDArray[np.float32], int]
+    rng: dict[str, Any]
+    updates: int
+    loss: float = 0.0
+
+    def holds(self, buffer: ReplayBuffer, episode_ended: bool) -> bool:
+        """Whether the add that came is the one the update assumed."""
+        return not episode_ended and len(buffer) == self.size
 
 
 class DQN:
@@ -412,7 +450,7 @@ class DQN:
 
     def _targets(self, batch: tuple[NDArray[Any], ...]) -> NDArray[np.float32]:
         """TD targets ``r + discount * Q_target(s', a*)`` of a batch (numpy, no gradient)."""
-        _, _, rewards, next_obs, discounts = batch
+        rewards, next_obs, discounts = batch[2], batch[3], batch[4]
         next_target = self.target_policy.q_values(next_obs)
         if self.double_dqn:
             best = np.argmax(self.policy.q_values(next_obs), axis=1)
@@ -428,6 +466,51 @@ class DQN:
             The TD loss of the batch (before the step).
         """
         batch = self.buffer.sample(self.batch_size, self.rng)
+        return self._update(batch)
+
+    def update_ahead(self) -> Speculation | None:
+        """The update that will follow the next ``buffer.add``, made before that add.
+
+        It is the same update when the step being added does not end the episode and the batch
+        misses the rows the add writes. This checks the second; the caller checks the first
+        with :meth:`Speculation.holds` after the add, and calls :meth:`undo` when it fails. A
+        trainer calls this while the env computes the step, so that learning and stepping
+        overlap while the result stays the one of the plain order (add, then update).
+
+        Returns:
+            The speculation, or None when the batch hit a row the add writes or the backend is
+            torch (nothing was changed then).
+        """
+        if self.backend != "numpy":
+            return None
+        size, rows = self.buffer.next_write()
+        if size < self.batch_size:
+            return None
+        assert isinstance(self.optimizer, NumpyAdam)
+        saved = Speculation(
+            size=size,
+            params=self._params.copy(),
+            moments=(self.optimizer.m.copy(), self.optimizer.v.copy(), self.optimizer.t),
+            rng=self.rng.bit_generator.state,
+            updates=self.updates,
+        )
+        batch = self.buffer.sample(self.batch_size, self.rng, size=size)
+        if rows and np.isin(batch[-1], rows).any():
+            self.rng.bit_generator.state = saved.rng
+            return None
+        saved.loss = self._update(batch)
+        return saved
+
+    def undo(self, saved: Speculation) -> None:
+        """Return the network, optimizer and generator to their state before ``saved``."""
+        assert isinstance(self.optimizer, NumpyAdam)
+        self._params[:] = saved.params
+        self.optimizer.m[:], self.optimizer.v[:] = saved.moments[0], saved.moments[1]
+        self.optimizer.t = saved.moments[2]
+        self.rng.bit_generator.state = saved.rng
+        self.updates = saved.updates
+
+    def _update(self, batch: tuple[NDArray[Any], ...]) -> float:
         y = self._targets(batch)
         loss = self._step_torch(batch, y) if self.backend == "torch" else self._step_numpy(batch, y)
         self.updates += 1

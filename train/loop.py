@@ -291,6 +291,7 @@ def train(
     resume: bool = False,
     stop_after_steps: int | None = None,
     progress: bool = True,
+    actor: bool | None = None,
 ) -> dict[str, Any]:
     """Train one DQN run.
 
@@ -302,6 +303,10 @@ def train(
         stop_after_steps: Stop like a Ctrl-C at the first episode end after this many steps of
             this session (tests and time slicing).
         progress: Show the tqdm progress bar.
+        actor: Step the env in a second process (:class:`train.actor.EnvActor`) while the
+            learner makes the update that follows the step; the run is the same bit for bit,
+            about 1.5x faster with two free cores. None: when the machine has two cores or
+            more.
 
     Returns:
         The summary also written to ``summary.json``; ``interrupted`` says whether the run
@@ -336,7 +341,14 @@ def train(
 
         # --- env, agent, state -------------------------------------------------------------------
         env = make_env(cfg, cfg.world, shaping=cfg.apf_shaping)
-        nav = env.unwrapped
+        nav = env.unwrapped  # with an actor, this env is only read (spaces, frames, dt)
+        if actor is None:
+            actor = (os.cpu_count() or 1) >= 2
+        remote = None
+        if actor:
+            from train.actor import EnvActor
+
+            remote = EnvActor(cfg)
         obs_dim = int(np.prod(env.observation_space.shape))
         n_actions = int(env.action_space.n)
         agent = DQN(
@@ -393,6 +405,23 @@ def train(
                 "torch_rng": torch.get_rng_state(),
                 "loop": dict(c.__dict__),
             }
+
+        def learn_due(step: int) -> bool:
+            """Whether env step ``step`` is followed by an update (given a batch's worth)."""
+            return step > cfg.learning_starts and step % cfg.train_frequency == 0
+
+        def set_learning_rate(step: int) -> None:
+            if cfg.lr_final_fraction != 1.0:
+                final = cfg.learning_rate * cfg.lr_final_fraction
+                agent.set_learning_rate(linear(cfg.learning_rate, final, horizon, step))
+
+        def start_episode() -> tuple[Any, Any]:
+            """Reset for episode ``c.episode``: the first observation, and the world."""
+            if remote is not None:
+                obs, info = remote.reset(c.episode, _recorded(cfg, c.episode))
+                return obs, info.get("world")
+            obs, _ = reset_episode(env, cfg, pool, c.episode)
+            return obs, nav.world
 
         def validate() -> None:
             """Greedy validation on the fixed worlds; a stop request cuts it short (not logged)."""
@@ -471,7 +500,7 @@ def train(
     try:
         if val_env is not None and 0 < c.step < cfg.total_steps and c.step >= c.next_val:
             validate()  # due when the previous session stopped (a stop request skips it)
-        obs, _ = _reset(env, cfg, pool, c.episode)
+        obs, world = start_episode()
         while c.step < cfg.total_steps:
             # -- act
             epsilon = linear(
@@ -492,7 +521,18 @@ def train(
                 action = int(agent.rng.integers(n_actions))
             else:
                 action = agent.act(obs, epsilon)
-            next_obs, reward, terminated, truncated, info = env.step(action)
+            recording = _recorded(cfg, c.episode)
+            ahead = None
+            if remote is not None:
+                remote.step_async(action, r_ate if cfg.apf_shaping else None, recording)
+                if learn_due(c.step + 1):  # the update after this step, made while it runs
+                    set_learning_rate(c.step + 1)
+                    ahead = agent.update_ahead()
+                next_obs, reward, terminated, truncated, info = remote.step_wait()
+                pose, ranges = info.pop("pose", None), info.pop("ranges", None)
+            else:
+                next_obs, reward, terminated, truncated, info = env.step(action)
+                pose, ranges = nav.pose, nav.ranges
             c.step += 1
             ep_len += 1
             ep_shaped += float(reward)
@@ -500,27 +540,24 @@ def train(
             agent.buffer.add(
                 obs, action, float(reward) * cfg.reward_scale, next_obs, terminated, truncated
             )
-            recording = _recorded(cfg, c.episode)
             if recording:
                 if ep_len == 1:
-                    recorder.begin_episode(nav.world, c.episode)
+                    recorder.begin_episode(world, c.episode)
                 step_info = {**info, "action": action, "reward": reward, "epsilon": epsilon}
-                recorder.log_step(nav.pose, nav.ranges, step_info)
+                recorder.log_step(pose, ranges, step_info)
             obs = next_obs
 
             # -- learn
-            learn = c.step > cfg.learning_starts and len(agent.buffer) >= cfg.batch_size
-            if learn and c.step % cfg.train_frequency == 0:
-                if cfg.lr_final_fraction != 1.0:
-                    agent.set_learning_rate(
-                        linear(
-                            cfg.learning_rate,
-                            cfg.learning_rate * cfg.lr_final_fraction,
-                            horizon,
-                            c.step,
-                        )
-                    )
-                c.last_loss = agent.update()
+            if learn_due(c.step) and len(agent.buffer) >= cfg.batch_size:
+                if ahead is not None and ahead.holds(agent.buffer, terminated or truncated):
+                    c.last_loss = ahead.loss
+                else:
+                    if ahead is not None:
+                        agent.undo(ahead)
+                    set_learning_rate(c.step)
+                    c.last_loss = agent.update()
+            elif ahead is not None:
+                agent.undo(ahead)
             if c.step % cfg.target_update_every == 0:
                 agent.sync_target()
 
@@ -544,7 +581,7 @@ def train(
                 "r_ate": r_ate,
                 "loss": c.last_loss,
                 "success_rate_100": float(np.mean(recent)),
-                "world_id": nav.world.id,
+                "world_id": info["world_id"],
                 "wall_s": round(wall_clock(), 3),
             }
             curves.write(row)
@@ -576,7 +613,7 @@ def train(
                 interrupted = True
                 log.warning("stopped at step %d; --resume continues from %s", c.step, out)
                 break
-            obs, _ = _reset(env, cfg, pool, c.episode)
+            obs, world = start_episode()
         bar.update(c.step - bar.n)
         if not interrupted:
             # -- the end: final validation and checkpoint
@@ -593,6 +630,8 @@ def train(
         val_log.close()
         recorder.close()
         env.close()
+        if remote is not None:
+            remote.close()
         if val_env is not None:
             val_env.close()
         logging.getLogger().removeHandler(file_log)
@@ -655,7 +694,10 @@ def _recorded(cfg: TrainConfig, episode: int) -> bool:
     return cfg.record_every > 0 and episode % cfg.record_every == 0
 
 
-def _reset(env: Any, cfg: TrainConfig, pool: WorldPool | None, episode: int) -> tuple[Any, Any]:
+def reset_episode(
+    env: Any, cfg: TrainConfig, pool: WorldPool | None, episode: int
+) -> tuple[Any, Any]:
+    """Reset ``env`` for training episode ``episode``: its seed, and its pool world if any."""
     seed = episode_seed(cfg.seed, episode)
     if pool is None:
         return env.reset(seed=seed)

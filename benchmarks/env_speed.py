@@ -7,7 +7,9 @@ Prints, all measured in this one run on one world:
   * vector: steps/s of the batched vector env on 2 processes against the same envs stepped in
     one (the one-core rate), in alternating rounds so that the machine's drifts hit both alike:
     the median of the rounds' ratios, and the ratio of the best rates (timeit's rule: the
-    fastest run is the one least disturbed). Gymnasium's AsyncVectorEnv for comparison.
+    fastest run is the one least disturbed). Beside them, the ceiling: two processes stepping
+    half the envs each with no step in common (the machine's own 2-core scaling). Gymnasium's
+    AsyncVectorEnv for comparison.
   * the same with a fresh procedural world per episode, where a reset costs ~20 ms.
 
 Usage: .venv/bin/python benchmarks/env_speed.py [--steps 5000] [--rounds 5]
@@ -16,6 +18,7 @@ Usage: .venv/bin/python benchmarks/env_speed.py [--steps 5000] [--rounds 5]
 from __future__ import annotations
 
 import argparse
+import multiprocessing as mp
 import time
 
 import mujoco
@@ -113,16 +116,29 @@ def main() -> None:
         compare(n, None, args.steps, args.rounds, " procedural")
 
 
+def _half(args: tuple[int, list | None, int]) -> float:
+    n, worlds, steps = args
+    return vector_rate("batched", n, 1, worlds, steps)
+
+
+def ceiling(n: int, worlds: list | None, steps: int) -> float:
+    """Two unsynchronised processes stepping ``n / 2`` envs each: what 2 cores give at best."""
+    with mp.get_context("spawn").Pool(2) as pool:
+        return sum(pool.map(_half, [(n // 2, worlds, steps // 2)] * 2))
+
+
 def compare(n: int, worlds: list | None, steps: int, rounds: int, label: str) -> None:
     """Print the batched env's 2-process rate against its 1-process rate over ``rounds``."""
-    one, two = [], []
+    one, two, free = [], [], []
     for _ in range(rounds):
         one.append(vector_rate("batched", n, 1, worlds, steps))
         two.append(vector_rate("batched", n, 2, worlds, steps))
+        free.append(ceiling(n, worlds, steps))
     print(
         f"vector batched {n:2d} envs{label}: 1 proc {max(one):5.0f}, 2 procs {max(two):5.0f}"
         f" steps/s  {float(np.median(np.divide(two, one))):4.2f}x one core (median of {rounds}),"
-        f" {max(two) / max(one):4.2f}x best to best"
+        f" {max(two) / max(one):4.2f}x best to best; 2 free processes"
+        f" {float(np.median(np.divide(free, one))):4.2f}x"
     )
 
 

@@ -107,31 +107,36 @@ def await_count(
     target: int,
     spin_s: float,
     alive: Callable[[], bool],
-    envs: list[gym.Env] = (),  # type: ignore[assignment]
+    idle: Callable[[], bool] | None = None,
 ) -> None:
     """Return once ``row[column] >= target``.
 
-    Meanwhile prepares the next procedural world of ``envs``, one env at a time, as long as
-    one needs it; then looks for ``spin_s`` seconds, yielding the core between looks (a process
+    Meanwhile calls ``idle`` (work for a waiting process, one piece a call) for as long as it
+    returns True; then looks for ``spin_s`` seconds, yielding the core between looks (a process
     with other work gets it), then naps up to :data:`MAX_NAP_S` between looks.
 
     Raises:
         RuntimeError: ``alive()`` turned false while waiting.
     """
+    while row[column] < target and idle is not None and idle():
+        pass
     if row[column] >= target:
         return
-    pending = [env.unwrapped for env in envs]
-    while pending and row[column] < target:
-        pending.pop().prepare_next_world()  # type: ignore[attr-defined]
     deadline = time.perf_counter() + spin_s
     while row[column] < target and time.perf_counter() < deadline:
         os.sched_yield()
     nap = 1e-5
     while row[column] < target:
         if not alive():
-            raise RuntimeError("the BatchedNavEnv process on the other side has died")
+            raise RuntimeError("the process on the other side of the handover has died")
         time.sleep(nap)
         nap = min(2 * nap, MAX_NAP_S)
+
+
+def _preparer(envs: list[gym.Env]) -> Callable[[], bool]:
+    """Idle work for a process waiting on the other: the next procedural world of one env."""
+    navs = [env.unwrapped for env in envs]
+    return lambda: any(nav.prepare_next_world() for nav in navs)  # type: ignore[attr-defined]
 
 
 def _worker(
@@ -151,10 +156,15 @@ def _worker(
     a = shared.arrays
     row = a["control"][slot]
     envs = [gym.make("P3AT-Nav-v0", **env_kwargs) for _ in indices]
+    prepare = _preparer(envs)
+
+    def parent_alive() -> bool:
+        return os.getppid() == parent
+
     served = 0
     try:
         while True:
-            await_count(row, _SENT, served + 1, spin_s, lambda: os.getppid() == parent, envs)
+            await_count(row, _SENT, served + 1, spin_s, parent_alive, prepare)
             served += 1
             cmd, payload = ("step", None) if row[_CMD] == _CMD_STEP else conn.recv()
             if cmd == "close":
@@ -263,6 +273,7 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         # The calling process steps the first share itself while the others step theirs.
         self._local = splits[0].tolist()
         self._local_envs = [gym.make("P3AT-Nav-v0", **env_kwargs) for _ in self._local]
+        self._prepare = _preparer(self._local_envs)
         self._conns: list[Connection] = []
         self._procs: list[mp.process.BaseProcess] = []
         for slot, part in enumerate(splits[1:]):
@@ -307,7 +318,7 @@ class BatchedNavEnv(gym.vector.VectorEnv):
     def _receive(self, slot: int) -> dict[int, str]:
         """Wait for worker ``slot``'s reply; its error, or its death, raised here."""
         row, proc = self._control[slot], self._procs[slot]
-        await_count(row, _SERVED, int(row[_SENT]), self.spin_s, proc.is_alive, self._local_envs)
+        await_count(row, _SERVED, int(row[_SENT]), self.spin_s, proc.is_alive, self._prepare)
         if row[_REPLY] == _REPLY_BLOCK:
             return {}
         status, reply = self._conns[slot].recv()

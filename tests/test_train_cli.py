@@ -48,6 +48,27 @@ def test_bad_checkpoint_file(tmp_path: Path, capsys: pytest.CaptureFixture[str])
     assert "cannot be read" in capsys.readouterr().err
 
 
+class Payload:
+    """Unpickling this runs code: what a checkpoint from a stranger must not be able to do."""
+
+    def __reduce__(self) -> tuple[object, tuple[str]]:
+        return (print, ("payload ran",))
+
+
+def test_a_checkpoint_that_would_run_code_is_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import torch
+
+    bad = tmp_path / "best.pt"
+    torch.save({"config": {}, "obs_dim": 11, "n_actions": 5, "q": Payload()}, bad)
+    assert main(["eval", str(bad), "--suite", "test-easy"]) == 2
+    out = capsys.readouterr()
+    assert "payload ran" not in out.out
+    err = out.err.strip().splitlines()
+    assert len(err) == 1 and "cannot be read" in err[0] and "best.pt" in err[0]
+
+
 def test_no_traceback_in_a_subprocess() -> None:
     proc = subprocess.run(
         [sys.executable, "-m", "p3at_mj.cli", "train", "--preset", "bogus"],

@@ -299,17 +299,27 @@ def load_checkpoint(path: Path) -> dict[str, Any]:
     Returns:
         The checkpoint dictionary.
 
+    The file is unpickled with ``weights_only=True``: tensors, containers, numbers, strings and
+    numpy arrays (the replay buffer of ``last.pt``) only, so a checkpoint from someone else
+    cannot run code when it is loaded.
+
     Raises:
-        FileFormatError: When the file is missing, unreadable or not a checkpoint.
+        FileFormatError: When the file is missing, unreadable, holds other objects, or is not a
+            checkpoint.
     """
     import torch
 
     if not path.is_file():
         raise FileFormatError(path, "checkpoint", str(path), "no such checkpoint file")
+    core = getattr(np, "_core", None) or np.core
+    numpy_types = [core.multiarray._reconstruct, np.ndarray, np.dtype]
+    numpy_types += [type(np.dtype(t)) for t in (np.float32, np.float64, np.int64, np.bool_)]
     try:
-        ckpt = torch.load(path, map_location="cpu", weights_only=False)
+        with torch.serialization.safe_globals(numpy_types):
+            ckpt = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # a truncated or foreign file: report it, never a traceback
-        raise FileFormatError(path, "checkpoint", path.name, f"cannot be read ({exc})") from None
+        reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise FileFormatError(path, "checkpoint", path.name, f"cannot be read ({reason})") from None
     if not isinstance(ckpt, dict) or "config" not in ckpt or "obs_dim" not in ckpt:
         raise FileFormatError(path, "checkpoint", path.name, "not a p3at training checkpoint")
     return ckpt

@@ -532,7 +532,7 @@ def train(
                 pose, ranges = info.pop("pose", None), info.pop("ranges", None)
             else:
                 next_obs, reward, terminated, truncated, info = env.step(action)
-                pose, ranges = nav.pose, nav.ranges
+                pose, ranges = (nav.pose, nav.ranges) if recording else (None, None)
             c.step += 1
             ep_len += 1
             ep_shaped += float(reward)

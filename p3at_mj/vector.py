@@ -81,11 +81,17 @@ def _layout(
     }
 
 
-class _Shared:
-    """Named numpy views over one shared memory block."""
+class SharedArrays:
+    """Named numpy arrays in one shared memory block.
 
-    def __init__(self, num_envs: int, obs_dim: int, workers: int, name: str | None = None) -> None:
-        layout = _layout(num_envs, obs_dim, workers)
+    Args:
+        layout: Name -> ``(shape, dtype)`` of each array, in block order.
+        name: The block of another process to attach to; None creates one.
+    """
+
+    def __init__(
+        self, layout: dict[str, tuple[tuple[int, ...], np.dtype]], name: str | None = None
+    ) -> None:
         sizes = {k: int(np.prod(shape)) * dt.itemsize for k, (shape, dt) in layout.items()}
         self.shm = SharedMemory(name=name, create=name is None, size=sum(sizes.values()))
         self.arrays: dict[str, NDArray[Any]] = {}
@@ -95,6 +101,7 @@ class _Shared:
             offset += sizes[key]
 
     def close(self, unlink: bool = False) -> None:
+        """Drop the views and detach (``unlink``: and free the block; its creator does)."""
         self.arrays.clear()
         self.shm.close()
         if unlink:
@@ -152,7 +159,7 @@ def _worker(
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     gym.logger.min_level = 40
     parent = os.getppid()
-    shared = _Shared(*layout, name=shm_name)
+    shared = SharedArrays(_layout(*layout), name=shm_name)
     a = shared.arrays
     row = a["control"][slot]
     envs = [gym.make("P3AT-Nav-v0", **env_kwargs) for _ in indices]
@@ -266,7 +273,7 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         assert isinstance(self.single_observation_space, spaces.Box)
         obs_dim = int(self.single_observation_space.shape[0])
         layout = (num_envs, obs_dim, workers - 1)
-        self._shared = _Shared(*layout)
+        self._shared = SharedArrays(_layout(*layout))
         self._control = self._shared.arrays["control"]
         ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
         splits = np.array_split(np.arange(num_envs), workers)

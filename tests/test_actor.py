@@ -6,37 +6,52 @@ import signal
 import numpy as np
 import pytest
 
+from train import actor as actor_module
 from train.actor import EnvActor
 from train.config import TrainConfig
 from train.evaluate import make_env
 from train.loop import WorldPool, reset_episode
 
 CFG = TrainConfig(world_pool=3, difficulty="easy", max_episode_steps=40, apf_rate_start=0.3)
+OBS_DIM = int(make_env(CFG).observation_space.shape[0])
 
 
-def test_steps_match_the_env_in_this_process():
+@pytest.mark.parametrize("in_order", [True, False])
+def test_steps_match_the_env_in_this_process(monkeypatch, in_order):
+    # in_order=False: the protocol of CPUs that may reorder stores, everything through the pipe
+    monkeypatch.setattr(actor_module, "STORES_IN_ORDER", in_order)
     env = make_env(CFG, None, shaping=True)
     pool = WorldPool(CFG.world_pool, CFG.difficulty, CFG.seed)
-    actor = EnvActor(CFG)
+    actor = EnvActor(CFG, OBS_DIM)
     try:
         here, _ = reset_episode(env, CFG, pool, 0)
         there, info = actor.reset(0, recorded=True)
         assert np.array_equal(here, there) and info["world"].id == env.unwrapped.world.id
-        for action in [0, 3, 3, 1, 4, 0, 2, 2]:
-            env.r_ate = 0.25
+        for i, action in enumerate([0, 3, 3, 1, 4, 0, 2, 2, 0, 0, 1, 3]):
+            recorded = i % 2 == 0  # recorded steps come whole through the pipe
+            env.r_ate = 0.25 + 0.01 * i
             want = env.step(action)
-            actor.step_async(action, 0.25, recorded=True)
+            actor.step_async(action, 0.25 + 0.01 * i, recorded=recorded)
             got = actor.step_wait()
             assert np.array_equal(want[0], got[0]) and want[1:4] == got[1:4]
-            assert got[4].pop("pose") == env.unwrapped.pose
-            assert np.array_equal(got[4].pop("ranges"), env.unwrapped.ranges)
-            assert got[4] == want[4]
+            if recorded:
+                assert got[4].pop("pose") == env.unwrapped.pose
+                assert np.array_equal(got[4].pop("ranges"), env.unwrapped.ranges)
+                assert got[4] == want[4]
+            elif in_order:  # the usual step, through the shared block: what the loop reads
+                assert got[4]["apf"]["env_reward"] == want[4]["apf"]["env_reward"]
+                assert got[4]["is_success"] is want[4]["is_success"] is False
+                assert got[4]["collision"] is want[4]["collision"] is False
+            else:
+                assert got[4] == want[4]
+            if want[2] or want[3]:
+                break
     finally:
         actor.close()
 
 
 def test_an_env_error_is_raised_here():
-    actor = EnvActor(CFG)
+    actor = EnvActor(CFG, OBS_DIM)
     try:
         actor.reset(0, recorded=False)
         actor.step_async(9, None, recorded=False)
@@ -50,7 +65,7 @@ def test_an_env_error_is_raised_here():
 
 @pytest.mark.timeout(60)
 def test_a_dead_actor_is_reported_not_waited_for():
-    actor = EnvActor(CFG)
+    actor = EnvActor(CFG, OBS_DIM)
     try:
         actor.reset(0, recorded=False)
         os.kill(actor._proc.pid, signal.SIGKILL)

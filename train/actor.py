@@ -6,60 +6,86 @@ gradient update that will follow the step (``DQN.update_ahead``), and then colle
 actor process; they are built from the same configuration and reset with the same seeds as in the
 one-process loop, so the run is the same bit for bit (``tests/test_train_loop.py``).
 
-Commands and replies are pickled through a pipe. As in :mod:`p3at_mj.vector`, each is counted in
-a small shared block right after it is sent, and the receiving side watches the count before it
-reads the pipe, so that it never sleeps in the read waiting for the scheduler to wake it.
+The handover is :mod:`p3at_mj.vector`'s: counts in a shared block that the waiting side watches,
+so that neither side sleeps in a pipe read. A step's action and, on most steps, its result travel
+in the block too. Resets, episode ends, recorded steps and errors carry whole info dicts and go
+through the pipe, pickled; so does everything on CPUs that may reorder stores.
 """
 
 from __future__ import annotations
 
 import contextlib
+import math
 import multiprocessing as mp
 import os
 import signal
 import traceback
 from multiprocessing.connection import Connection
-from multiprocessing.shared_memory import SharedMemory
 from typing import Any
 
 import numpy as np
 
-from p3at_mj.vector import await_count
+from p3at_mj.vector import STORES_IN_ORDER, SharedArrays, await_count
 from train.config import TrainConfig
 
 SPIN_S = 0.005
 """How long a waiting side watches the count before it naps (s); covers a learner's update."""
 
-_SENT, _SERVED = 0, 1
+# Columns of the control row, and their values (as in p3at_mj.vector).
+_SENT, _SERVED, _CMD, _REPLY = range(4)
+_CMD_STEP, _CMD_PIPE = 0, 1
+_REPLY_BLOCK, _REPLY_PIPE = 0, 1
 
 
-def _serve(conn: Connection, shm_name: str, cfg: TrainConfig, parent: int) -> None:
+def _layout(obs_dim: int) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
+    return {
+        "control": ((4,), np.dtype(np.int64)),
+        "action": ((1,), np.dtype(np.int64)),
+        "r_ate": ((1,), np.dtype(np.float64)),
+        "obs": ((obs_dim,), np.dtype(np.float32)),
+        "reward": ((1,), np.dtype(np.float64)),
+        "env_reward": ((1,), np.dtype(np.float64)),
+    }
+
+
+def _serve(conn: Connection, shm_name: str, obs_dim: int, cfg: TrainConfig, parent: int) -> None:
     """The actor process: build the env and pool, then answer the trainer's commands."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the trainer's to handle
     from train.evaluate import make_env
     from train.loop import WorldPool, reset_episode
 
-    shm = SharedMemory(name=shm_name)
-    counts = np.ndarray((2,), dtype=np.int64, buffer=shm.buf)
+    shared = SharedArrays(_layout(obs_dim), name=shm_name)
+    a = shared.arrays
+    row = a["control"]
     env = make_env(cfg, cfg.world, shaping=cfg.apf_shaping)
     nav = env.unwrapped
     use_pool = cfg.world_pool and cfg.world is None
     pool = WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed) if use_pool else None
+
+    def parent_alive() -> bool:
+        return os.getppid() == parent
+
     received = 0
     try:
         while True:
-            await_count(counts, _SENT, received + 1, SPIN_S, lambda: os.getppid() == parent)
-            cmd, arg = conn.recv()
+            await_count(row, _SENT, received + 1, SPIN_S, parent_alive)
             received += 1
+            if row[_CMD] == _CMD_STEP:
+                rate: float | None = float(a["r_ate"][0])
+                rate = None if math.isnan(rate) else rate  # type: ignore[arg-type]
+                cmd, arg = "step", (int(a["action"][0]), rate, False)
+            else:
+                cmd, arg = conn.recv()
             if cmd == "close":
                 break
+            reply: Any = None
             try:
                 if cmd == "reset":
                     episode, recorded = arg
                     obs, info = reset_episode(env, cfg, pool, episode)
                     if recorded:
                         info["world"] = nav.world
-                    reply: Any = ("ok", (obs, info))
+                    reply = ("ok", (obs, info))
                 else:  # step
                     action, r_ate, recorded = arg
                     if r_ate is not None:
@@ -67,17 +93,26 @@ def _serve(conn: Connection, shm_name: str, cfg: TrainConfig, parent: int) -> No
                     obs, reward, terminated, truncated, info = env.step(action)
                     if recorded:
                         info["pose"], info["ranges"] = nav.pose, nav.ranges.copy()
-                    reply = ("ok", (obs, reward, terminated, truncated, info))
+                    if recorded or terminated or truncated or not STORES_IN_ORDER:
+                        reply = ("ok", (obs, reward, terminated, truncated, info))
+                    else:  # the usual step: the block holds all that the loop reads of it
+                        a["obs"][:] = obs
+                        a["reward"][0] = reward
+                        a["env_reward"][0] = info["apf"]["env_reward"] if "apf" in info else reward
             except Exception as exc:  # reported to the trainer, which raises it
                 reply = ("error", f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}")
-            conn.send(reply)
-            counts[_SERVED] = received
+            if reply is None:
+                row[_REPLY] = _REPLY_BLOCK
+            else:
+                conn.send(reply)
+                row[_REPLY] = _REPLY_PIPE
+            row[_SERVED] = received
     except RuntimeError:  # the trainer is gone
         pass
     finally:
         env.close()
-        del counts
-        shm.close()
+        row = None
+        shared.close()
         conn.close()
 
 
@@ -86,31 +121,42 @@ class EnvActor:
 
     Args:
         cfg: The training configuration (env, shaping and world pool settings are used).
+        obs_dim: Size of the env's observation.
     """
 
-    def __init__(self, cfg: TrainConfig) -> None:
-        self._shm = SharedMemory(create=True, size=16)
-        self._counts = np.ndarray((2,), dtype=np.int64, buffer=self._shm.buf)
-        self._counts[:] = 0
+    def __init__(self, cfg: TrainConfig, obs_dim: int) -> None:
+        self._shared = SharedArrays(_layout(obs_dim))
+        self._a = self._shared.arrays
+        self._row = self._a["control"]
+        self._row[:] = 0
+        self._shaping = cfg.apf_shaping
         ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
         self._conn, child = ctx.Pipe()
-        self._proc = ctx.Process(
-            target=_serve, args=(child, self._shm.name, cfg, os.getpid()), daemon=True
-        )
+        args = (child, self._shared.shm.name, obs_dim, cfg, os.getpid())
+        self._proc = ctx.Process(target=_serve, args=args, daemon=True)
         self._proc.start()
         child.close()
         self._pending = False
         self._closed = False
 
     def _send(self, cmd: str, arg: Any) -> None:
-        try:
-            self._conn.send((cmd, arg))
-        except (BrokenPipeError, ConnectionResetError):
-            raise RuntimeError("the training env process has died") from None
-        self._counts[_SENT] += 1
+        """Hand a command over: a plain step in the block, anything else through the pipe."""
+        if cmd == "step" and not arg[2] and STORES_IN_ORDER:
+            self._a["action"][0] = arg[0]
+            self._a["r_ate"][0] = math.nan if arg[1] is None else arg[1]
+            self._row[_CMD] = _CMD_STEP
+        else:
+            self._row[_CMD] = _CMD_PIPE
+            try:
+                self._conn.send((cmd, arg))
+            except (BrokenPipeError, ConnectionResetError):
+                raise RuntimeError("the training env process has died") from None
+        self._row[_SENT] += 1
 
     def _receive(self) -> Any:
-        await_count(self._counts, _SERVED, int(self._counts[_SENT]), SPIN_S, self._proc.is_alive)
+        await_count(self._row, _SERVED, int(self._row[_SENT]), SPIN_S, self._proc.is_alive)
+        if self._row[_REPLY] == _REPLY_BLOCK:
+            return None
         status, reply = self._conn.recv()
         if status == "error":
             raise RuntimeError(f"the training env failed: {reply}")
@@ -141,11 +187,23 @@ class EnvActor:
         self._pending = True
 
     def step_wait(self) -> tuple[Any, float, bool, bool, dict[str, Any]]:
-        """The result of the step started by :meth:`step_async`."""
+        """The result of the step started by :meth:`step_async`.
+
+        ``info`` is the env's whole info on recorded steps and at episode ends. On the other
+        steps it holds what the training loop reads of it: ``is_success`` and ``collision``
+        (both False: the episode goes on) and, with shaping, ``apf["env_reward"]``.
+        """
         if not self._pending:
             raise RuntimeError("step_wait called without step_async")
         self._pending = False
-        return self._receive()
+        reply = self._receive()
+        if reply is not None:
+            return reply
+        reward = float(self._a["reward"][0])
+        info: dict[str, Any] = {"is_success": False, "collision": False}
+        if self._shaping:
+            info["apf"] = {"env_reward": float(self._a["env_reward"][0])}
+        return self._a["obs"].copy(), reward, False, False, info
 
     def close(self) -> None:
         """Stop the actor process and free the shared block."""
@@ -158,6 +216,5 @@ class EnvActor:
         if self._proc.is_alive():
             self._proc.terminate()
         self._conn.close()
-        del self._counts
-        self._shm.close()
-        self._shm.unlink()
+        self._row = self._a = None  # type: ignore[assignment]
+        self._shared.close(unlink=True)

@@ -344,12 +344,12 @@ def train(
         nav = env.unwrapped  # with an actor, this env is only read (spaces, frames, dt)
         if actor is None:
             actor = (os.cpu_count() or 1) >= 2
+        obs_dim = int(np.prod(env.observation_space.shape))
         remote = None
         if actor:
             from train.actor import EnvActor
 
-            remote = EnvActor(cfg)
-        obs_dim = int(np.prod(env.observation_space.shape))
+            remote = EnvActor(cfg, obs_dim)
         n_actions = int(env.action_space.n)
         agent = DQN(
             obs_dim,

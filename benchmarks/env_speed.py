@@ -12,7 +12,9 @@ Prints, all measured in this one run on one world:
     AsyncVectorEnv for comparison.
   * the same with a fresh procedural world per episode, where a reset costs ~20 ms.
 
-Usage: .venv/bin/python benchmarks/env_speed.py [--steps 5000] [--rounds 5]
+Usage: .venv/bin/python benchmarks/env_speed.py [--steps 5000] [--rounds 5] [--plot PNG]
+
+``--plot`` also draws the vector env's rates (median of the rounds) as a bar chart.
 """
 
 from __future__ import annotations
@@ -81,6 +83,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=5000)
     parser.add_argument("--rounds", type=int, default=5)
+    parser.add_argument("--plot", default=None, help="write a bar chart of the vector rates here")
     args = parser.parse_args()
     env = NavEnv()
     env.reset(seed=0)
@@ -110,10 +113,35 @@ def main() -> None:
     print(f"vector sync x1                   {single:6.0f} steps/s (8 cached worlds, with resets)")
     rate = vector_rate("async", 2, 2, worlds, args.steps)
     print(f"vector async    2 envs 2 procs   {rate:6.0f} steps/s   {rate / single:4.2f}x sync x1")
-    for n in (2, 8, 16, 64):
-        compare(n, worlds, args.steps, args.rounds, "")
-    for n in (8, 16):
-        compare(n, None, args.steps, args.rounds, " procedural")
+    rows = [compare(n, worlds, args.steps, args.rounds, "") for n in (2, 8, 16, 64)]
+    rows += [compare(n, None, args.steps, args.rounds, " procedural") for n in (8, 16)]
+    if args.plot:
+        plot(rows, args.plot)
+
+
+def plot(rows: list[tuple[str, float, float, float]], path: str) -> None:
+    """Bars of the 1-process, 2-process and ceiling rates per line, the ratios written on top."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 3.6), dpi=120)
+    x = np.arange(len(rows))
+    width = 0.27
+    series = (("1 process", 1, "#9aa5b1"), ("2 processes", 2, "#2f6fb0"), ("ceiling", 3, "#c9d6e3"))
+    for k, (name, col, color) in enumerate(series):
+        ax.bar(x + (k - 1) * width, [r[col] for r in rows], width, label=name, color=color)
+    for i, r in enumerate(rows):
+        ax.text(i, r[2] * 1.02, f"{r[2] / r[1]:.2f}x", ha="center", fontsize=8)
+    ax.set_xticks(x, [r[0] for r in rows], fontsize=8)
+    ax.set_ylabel("env steps/s")
+    ax.set_title("BatchedNavEnv on 2 cores (median of the rounds)", fontsize=10)
+    ax.legend(fontsize=8, frameon=False)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    print(f"wrote {path}")
 
 
 def _half(args: tuple[int, list | None, int]) -> float:
@@ -127,8 +155,14 @@ def ceiling(n: int, worlds: list | None, steps: int) -> float:
         return sum(pool.map(_half, [(n // 2, worlds, steps // 2)] * 2))
 
 
-def compare(n: int, worlds: list | None, steps: int, rounds: int, label: str) -> None:
-    """Print the batched env's 2-process rate against its 1-process rate over ``rounds``."""
+def compare(
+    n: int, worlds: list | None, steps: int, rounds: int, label: str
+) -> tuple[str, float, float, float]:
+    """Print the batched env's 2-process rate against its 1-process rate over ``rounds``.
+
+    Returns:
+        The line's label and the medians of the 1-process, 2-process and ceiling rates.
+    """
     one, two, free = [], [], []
     for _ in range(rounds):
         one.append(vector_rate("batched", n, 1, worlds, steps))
@@ -140,6 +174,8 @@ def compare(n: int, worlds: list | None, steps: int, rounds: int, label: str) ->
         f" {max(two) / max(one):4.2f}x best to best; 2 free processes"
         f" {float(np.median(np.divide(free, one))):4.2f}x"
     )
+    name = f"{n} envs" + ("\nprocedural" if label else "")
+    return name, float(np.median(one)), float(np.median(two)), float(np.median(free))
 
 
 if __name__ == "__main__":

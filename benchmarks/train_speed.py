@@ -3,6 +3,7 @@
 Usage::
 
     .venv/bin/python benchmarks/train_speed.py [--steps 6000] [--preset classic] [--threads 1]
+        [--pool 20] [--rounds 3]
 
 Both learners train on the same ``NavEnv`` settings and the same world pool (so world generation
 is out of the picture), with the same MLP, batch size, replay size, learning-starts, gradient-step
@@ -84,6 +85,7 @@ def main() -> None:
     parser.add_argument("--preset", default="classic")
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--pool", type=int, default=20, help="training worlds")
+    parser.add_argument("--rounds", type=int, default=3, help="rounds of one vs two processes")
     args = parser.parse_args()
     logging.basicConfig(level=logging.WARNING)
     torch.set_num_threads(args.threads)
@@ -104,8 +106,15 @@ def main() -> None:
     b = sb3(cfg, worlds, args.steps)
     print(f"stable-baselines3 DQN:      {b:8.0f} steps/s")
     print(f"ratio ours / SB3:           {a / b:8.2f}x")
-    c = ours(cfg, args.steps, actor=True)
-    print(f"ours, env in a 2nd process: {c:8.0f} steps/s   {c / a:4.2f}x one process")
+    ones, twos = [a], [ours(cfg, args.steps, actor=True)]
+    for _ in range(args.rounds - 1):  # alternate, so the machine's drifts hit both alike
+        ones.append(ours(cfg, args.steps, actor=False))
+        twos.append(ours(cfg, args.steps, actor=True))
+    ratio = float(np.median(np.divide(twos, ones)))
+    print(
+        f"ours, env in a 2nd process: {max(twos):8.0f} steps/s   {ratio:4.2f}x one process"
+        f" (median of {args.rounds} alternating rounds; one process best {max(ones):.0f})"
+    )
 
 
 if __name__ == "__main__":

@@ -305,7 +305,7 @@ def train(
         progress: Show the tqdm progress bar.
         actor: Step the env in a second process (:class:`train.actor.EnvActor`) while the
             learner makes the update that follows the step; the run is the same bit for bit,
-            about 1.5x faster with two free cores. None: when the machine has two cores or
+            1.2-1.3x faster with two free cores. None: when the machine has two cores or
             more.
 
     Returns:

@@ -20,6 +20,7 @@ Usage: .venv/bin/python benchmarks/env_speed.py [--steps 5000] [--rounds 5] [--p
 from __future__ import annotations
 
 import argparse
+import math
 import multiprocessing as mp
 import time
 
@@ -119,8 +120,8 @@ def main() -> None:
         plot(rows, args.plot)
 
 
-def plot(rows: list[tuple[str, float, float, float]], path: str) -> None:
-    """Bars of the 1-process, 2-process and ceiling rates per line, the ratios written on top."""
+def plot(rows: list[tuple[str, float, float, float, float]], path: str) -> None:
+    """Bars of the 1-process, 2-process and ceiling rates per line, the median ratio on top."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -133,10 +134,13 @@ def plot(rows: list[tuple[str, float, float, float]], path: str) -> None:
     for k, (name, col, color) in enumerate(series):
         ax.bar(x + (k - 1) * width, [r[col] for r in rows], width, label=name, color=color)
     for i, r in enumerate(rows):
-        ax.text(i, r[2] * 1.02, f"{r[2] / r[1]:.2f}x", ha="center", fontsize=8)
+        ax.text(i, r[2] * 1.02, f"{r[4]:.2f}x", ha="center", fontsize=8)
     ax.set_xticks(x, [r[0] for r in rows], fontsize=8)
     ax.set_ylabel("env steps/s")
-    ax.set_title("BatchedNavEnv on 2 cores (median of the rounds)", fontsize=10)
+    ax.set_title(
+        "BatchedNavEnv on 2 cores: steps/s, median of the rounds (ratio: to 1 process)",
+        fontsize=10,
+    )
     ax.legend(fontsize=8, frameon=False)
     fig.tight_layout()
     fig.savefig(path)
@@ -157,25 +161,34 @@ def ceiling(n: int, worlds: list | None, steps: int) -> float:
 
 def compare(
     n: int, worlds: list | None, steps: int, rounds: int, label: str
-) -> tuple[str, float, float, float]:
+) -> tuple[str, float, float, float, float]:
     """Print the batched env's 2-process rate against its 1-process rate over ``rounds``.
 
+    The ceiling is measured for suite worlds only: with procedural worlds the two halves draw
+    other worlds than the full run, so they would measure another workload.
+
     Returns:
-        The line's label and the medians of the 1-process, 2-process and ceiling rates.
+        The line's label, the medians of the 1-process, 2-process and ceiling rates (NaN when
+        not measured) and the median of the rounds' ratios.
     """
     one, two, free = [], [], []
     for _ in range(rounds):
         one.append(vector_rate("batched", n, 1, worlds, steps))
         two.append(vector_rate("batched", n, 2, worlds, steps))
-        free.append(ceiling(n, worlds, steps))
-    print(
+        if worlds is not None:
+            free.append(ceiling(n, worlds, steps))
+    ratio = float(np.median(np.divide(two, one)))
+    line = (
         f"vector batched {n:2d} envs{label}: 1 proc {max(one):5.0f}, 2 procs {max(two):5.0f}"
-        f" steps/s  {float(np.median(np.divide(two, one))):4.2f}x one core (median of {rounds}),"
-        f" {max(two) / max(one):4.2f}x best to best; 2 free processes"
-        f" {float(np.median(np.divide(free, one))):4.2f}x"
+        f" steps/s  {ratio:4.2f}x one core (median of {rounds}),"
+        f" {max(two) / max(one):4.2f}x best to best"
     )
+    if free:
+        line += f"; 2 free processes {float(np.median(np.divide(free, one))):4.2f}x"
+    print(line)
     name = f"{n} envs" + ("\nprocedural" if label else "")
-    return name, float(np.median(one)), float(np.median(two)), float(np.median(free))
+    ceiling_rate = float(np.median(free)) if free else math.nan
+    return name, float(np.median(one)), float(np.median(two)), ceiling_rate, ratio
 
 
 if __name__ == "__main__":

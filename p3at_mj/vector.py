@@ -53,12 +53,12 @@ WORLD_ID_BYTES = 128
 MAX_NAP_S = 0.002
 """Longest nap between two looks at a count, once ``spin_s`` has passed."""
 
-# Columns of the per-worker control rows.
-_SENT, _SERVED, _CMD, _REPLY = range(4)
-# _CMD values: step the envs with the actions in the block, or read the command from the pipe.
-_CMD_STEP, _CMD_PIPE = 0, 1
-# _REPLY values: everything is in the block, or a reply waits in the pipe.
-_REPLY_BLOCK, _REPLY_PIPE = 0, 1
+# The handover's control row (one per worker; the training actor uses the same): its columns,
+SENT, SERVED, CMD, REPLY = range(4)
+# CMD's values: step with what the block holds, or read the command from the pipe,
+CMD_STEP, CMD_PIPE = 0, 1
+# REPLY's values: the block holds everything, or a reply waits in the pipe.
+REPLY_BLOCK, REPLY_PIPE = 0, 1
 
 
 def _layout(
@@ -171,9 +171,9 @@ def _worker(
     served = 0
     try:
         while True:
-            await_count(row, _SENT, served + 1, spin_s, parent_alive, prepare)
+            await_count(row, SENT, served + 1, spin_s, parent_alive, prepare)
             served += 1
-            cmd, payload = ("step", None) if row[_CMD] == _CMD_STEP else conn.recv()
+            cmd, payload = ("step", None) if row[CMD] == CMD_STEP else conn.recv()
             if cmd == "close":
                 break
             try:
@@ -182,11 +182,11 @@ def _worker(
             except Exception as exc:  # reported to the parent, which raises it
                 reply, status = f"{type(exc).__name__}: {exc}", "error"
             if status == "ok" and not reply and STORES_IN_ORDER:
-                row[_REPLY] = _REPLY_BLOCK
+                row[REPLY] = REPLY_BLOCK
             else:
                 conn.send((status, reply))
-                row[_REPLY] = _REPLY_PIPE
-            row[_SERVED] = served
+                row[REPLY] = REPLY_PIPE
+            row[SERVED] = served
     except RuntimeError:  # the parent is gone: nobody to report to
         pass
     finally:
@@ -316,17 +316,17 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         for slot, conn in enumerate(self._conns):
             row = self._control[slot]
             if cmd == "step" and STORES_IN_ORDER:
-                row[_CMD] = _CMD_STEP
+                row[CMD] = CMD_STEP
             else:
-                row[_CMD] = _CMD_PIPE
+                row[CMD] = CMD_PIPE
                 conn.send((cmd, payload))
-            row[_SENT] += 1
+            row[SENT] += 1
 
     def _receive(self, slot: int) -> dict[int, str]:
         """Wait for worker ``slot``'s reply; its error, or its death, raised here."""
         row, proc = self._control[slot], self._procs[slot]
-        await_count(row, _SERVED, int(row[_SENT]), self.spin_s, proc.is_alive, self._prepare)
-        if row[_REPLY] == _REPLY_BLOCK:
+        await_count(row, SERVED, int(row[SENT]), self.spin_s, proc.is_alive, self._prepare)
+        if row[REPLY] == REPLY_BLOCK:
             return {}
         status, reply = self._conns[slot].recv()
         if status == "error":

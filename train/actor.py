@@ -25,16 +25,23 @@ from typing import Any
 
 import numpy as np
 
-from p3at_mj.vector import STORES_IN_ORDER, SharedArrays, await_count
+from p3at_mj.vector import (
+    CMD,
+    CMD_PIPE,
+    CMD_STEP,
+    REPLY,
+    REPLY_BLOCK,
+    REPLY_PIPE,
+    SENT,
+    SERVED,
+    STORES_IN_ORDER,
+    SharedArrays,
+    await_count,
+)
 from train.config import TrainConfig
 
 SPIN_S = 0.005
 """How long a waiting side watches the count before it naps (s); covers a learner's update."""
-
-# Columns of the control row, and their values (as in p3at_mj.vector).
-_SENT, _SERVED, _CMD, _REPLY = range(4)
-_CMD_STEP, _CMD_PIPE = 0, 1
-_REPLY_BLOCK, _REPLY_PIPE = 0, 1
 
 
 def _layout(obs_dim: int) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
@@ -52,15 +59,14 @@ def _serve(conn: Connection, shm_name: str, obs_dim: int, cfg: TrainConfig, pare
     """The actor process: build the env and pool, then answer the trainer's commands."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the trainer's to handle
     from train.evaluate import make_env
-    from train.loop import WorldPool, reset_episode
+    from train.loop import reset_episode, training_pool
 
     shared = SharedArrays(_layout(obs_dim), name=shm_name)
     a = shared.arrays
     row = a["control"]
     env = make_env(cfg, cfg.world, shaping=cfg.apf_shaping)
     nav = env.unwrapped
-    use_pool = cfg.world_pool and cfg.world is None
-    pool = WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed) if use_pool else None
+    pool = training_pool(cfg)
 
     def parent_alive() -> bool:
         return os.getppid() == parent
@@ -68,9 +74,9 @@ def _serve(conn: Connection, shm_name: str, obs_dim: int, cfg: TrainConfig, pare
     received = 0
     try:
         while True:
-            await_count(row, _SENT, received + 1, SPIN_S, parent_alive)
+            await_count(row, SENT, received + 1, SPIN_S, parent_alive)
             received += 1
-            if row[_CMD] == _CMD_STEP:
+            if row[CMD] == CMD_STEP:
                 rate: float | None = float(a["r_ate"][0])
                 rate = None if math.isnan(rate) else rate  # type: ignore[arg-type]
                 cmd, arg = "step", (int(a["action"][0]), rate, False)
@@ -102,11 +108,11 @@ def _serve(conn: Connection, shm_name: str, obs_dim: int, cfg: TrainConfig, pare
             except Exception as exc:  # reported to the trainer, which raises it
                 reply = ("error", f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}")
             if reply is None:
-                row[_REPLY] = _REPLY_BLOCK
+                row[REPLY] = REPLY_BLOCK
             else:
                 conn.send(reply)
-                row[_REPLY] = _REPLY_PIPE
-            row[_SERVED] = received
+                row[REPLY] = REPLY_PIPE
+            row[SERVED] = received
     except RuntimeError:  # the trainer is gone
         pass
     finally:
@@ -144,18 +150,18 @@ class EnvActor:
         if cmd == "step" and not arg[2] and STORES_IN_ORDER:
             self._a["action"][0] = arg[0]
             self._a["r_ate"][0] = math.nan if arg[1] is None else arg[1]
-            self._row[_CMD] = _CMD_STEP
+            self._row[CMD] = CMD_STEP
         else:
-            self._row[_CMD] = _CMD_PIPE
+            self._row[CMD] = CMD_PIPE
             try:
                 self._conn.send((cmd, arg))
             except (BrokenPipeError, ConnectionResetError):
                 raise RuntimeError("the training env process has died") from None
-        self._row[_SENT] += 1
+        self._row[SENT] += 1
 
     def _receive(self) -> Any:
-        await_count(self._row, _SERVED, int(self._row[_SENT]), SPIN_S, self._proc.is_alive)
-        if self._row[_REPLY] == _REPLY_BLOCK:
+        await_count(self._row, SERVED, int(self._row[SENT]), SPIN_S, self._proc.is_alive)
+        if self._row[REPLY] == REPLY_BLOCK:
             return None
         status, reply = self._conn.recv()
         if status == "error":

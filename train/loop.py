@@ -134,6 +134,13 @@ class WorldPool:
         return world
 
 
+def training_pool(cfg: TrainConfig) -> WorldPool | None:
+    """The run's training world pool; None when a given world or suite replaces it."""
+    if not cfg.world_pool or cfg.world is not None:
+        return None
+    return WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed)
+
+
 def validation_worlds(cfg: TrainConfig) -> list[Any]:
     """The fixed validation worlds: seeds ``val_seed .. val_seed + val_worlds - 1``."""
     from p3at_mj.worlds import generate
@@ -383,8 +390,7 @@ def train(
             log.info("resuming %s at step %d, episode %d", out, c.step, c.episode)
         curves = _CsvLog(out / "curves.csv", EPISODE_FIELDS, fresh=ckpt is None)
         val_log = _CsvLog(out / "validation.csv", VALIDATION_FIELDS, fresh=ckpt is None)
-        use_pool = cfg.world_pool and cfg.world is None  # a given world or suite replaces the pool
-        pool = WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed) if use_pool else None
+        pool = training_pool(cfg) if remote is None else None  # an actor holds its own
         horizon = cfg.schedule_steps or cfg.total_steps
         val_worlds = validation_worlds(cfg) if cfg.val_every and cfg.val_worlds else []
         val_env = make_env(cfg, val_worlds) if val_worlds else None

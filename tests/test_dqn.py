@@ -166,3 +166,57 @@ def test_set_learning_rate_scales_the_step(backend: str) -> None:
     none.update()
     assert np.abs(full.q.flat.numpy() - before).max() > 1e-4
     np.testing.assert_allclose(none.q.flat.numpy(), before, atol=1e-8)
+
+
+def _pair(n_step: int, capacity: int = 1000) -> tuple[DQN, DQN]:
+    kw = dict(seed=3, hidden=(16,), n_step=n_step, buffer_size=capacity, batch_size=32)
+    a, b = DQN(6, 4, **kw), DQN(6, 4, **kw)
+    _filled(a, 200)
+    _filled(b, 200)
+    return a, b
+
+
+def _transition(seed: int, done: bool) -> tuple:
+    rng = np.random.default_rng(seed)
+    obs, nxt = rng.standard_normal(6, dtype=np.float32), rng.standard_normal(6, dtype=np.float32)
+    return obs, int(rng.integers(4)), float(rng.standard_normal()), nxt, done, False
+
+
+@pytest.mark.parametrize(("n_step", "capacity"), [(1, 1000), (3, 1000), (3, 200)])
+def test_an_update_ahead_equals_the_update_after_the_add(n_step: int, capacity: int) -> None:
+    # capacity 200: the buffer is full, so the add overwrites the oldest row
+    plain, ahead = _pair(n_step, capacity)
+    held = undone = 0
+    for t in range(60):
+        step = _transition(t, done=t % 17 == 16)  # episode ends now and then
+        plain.buffer.add(*step)
+        want = plain.update()
+        spec = ahead.update_ahead()
+        ahead.buffer.add(*step)
+        if spec is not None and spec.holds(ahead.buffer, step[4]):
+            got, held = spec.loss, held + 1
+        else:
+            if spec is not None:
+                ahead.undo(spec)
+                undone += 1
+            got = ahead.update()
+        assert got == want
+        np.testing.assert_array_equal(ahead._params, plain._params)
+        assert ahead.rng.bit_generator.state == plain.rng.bit_generator.state
+    assert held > 40 and undone > 0  # both paths were taken
+
+
+def test_an_update_ahead_that_would_read_the_row_being_written_is_not_made() -> None:
+    agent = DQN(6, 4, seed=3, hidden=(16,), buffer_size=1000, batch_size=32)
+    _filled(agent, 31)  # after the next add, 32 rows: a batch of 32 often hits the new one
+    refused = 0
+    for t in range(20):
+        before = agent._params.copy(), agent.rng.bit_generator.state, agent.updates
+        spec = agent.update_ahead()
+        if spec is None:  # the batch hit the row the add writes: nothing was changed
+            refused += 1
+            np.testing.assert_array_equal(agent._params, before[0])
+            assert agent.rng.bit_generator.state == before[1] and agent.updates == before[2]
+        agent.buffer.add(*_transition(100 + t, done=False))
+        agent.batch_size = len(agent.buffer) + 1
+    assert refused > 0

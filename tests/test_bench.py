@@ -111,7 +111,8 @@ def test_repeat_skips_finished_jobs(local_run: Path, mini_suite: Path) -> None:
     )
     report, results = bench.bench(opts, runner=no_runner)  # type: ignore[arg-type]
     assert report == local_run / "report.md"
-    assert len(results) == 7 and all(r.ok and r.skipped for r in results)
+    assert len(results) == 4 + len(bench.DEFAULT_BASELINES)
+    assert all(r.ok and r.skipped for r in results)
     assert "skipped (done before)" in report.read_text()
     # The command itself (real backend) runs nothing either.
     assert main(args(mini_suite, local_run, "--backend", "local")) == 0
@@ -207,11 +208,24 @@ def test_plan_jobs_order_and_seeds(mini_suite: Path, tmp_path: Path) -> None:
         "apf",
         "apf-best",
         "dwa",
+        "dwa-best",
     ]
-    assert all(j.config and j.config["total_steps"] == 500 for j in jobs[:-3])
+    assert all(j.config and j.config["total_steps"] == 500 for j in jobs[:-4])
     assert [j.config["seed"] for j in jobs[:3] if j.config] == [0, 1, 2]
+    # every learner follows the benchmark's validation protocol, not its preset's
+    assert all(j.config and j.config["val_every"] == 5000 for j in jobs[:-4])
+    assert all(j.config and j.config["val_worlds"] == 25 for j in jobs[:-4])
     # the planners drive in the first preset's env
-    assert all(j.config == jobs[0].config and j.seed is None for j in jobs[-3:])
+    assert all(j.config == jobs[0].config and j.seed is None for j in jobs[-4:])
+    # a preset file's own validation protocol, and a --FIELD override, win over the benchmark's
+    own = tmp_path / "own.json"
+    own.write_text(json.dumps({"preset": "classic", "val_every": 2000}))
+    _, jobs = bench.plan_jobs([str(own)], 1, 500, [str(mini_suite)], tmp_path, apf=False)
+    assert jobs[0].config and jobs[0].config["val_every"] == 2000
+    _, jobs = bench.plan_jobs(
+        ["classic"], 1, 500, [str(mini_suite)], tmp_path, {"val_worlds": 7}, apf=False
+    )
+    assert jobs[0].config and jobs[0].config["val_worlds"] == 7
     with pytest.raises(InputError, match="--baselines: unknown 'astar'"):
         bench.plan_jobs(["improved"], 1, 500, [str(mini_suite)], tmp_path, baselines=["astar"])
 
@@ -265,7 +279,7 @@ def test_results_are_written_beside_the_report_with_provenance(local_run: Path) 
     assert json.loads((local_run / "report.json").read_text())["meta"]["provenance"] == prov
     with (results / "episodes.csv").open(newline="") as f:
         episodes = list(csv.DictReader(f))
-    assert len(episodes) == 7 * 3  # 4 runs and 3 planners, 3 worlds each
+    assert len(episodes) == (4 + len(bench.DEFAULT_BASELINES)) * 3  # 4 runs, the planners, 3 worlds
     assert {e["job"] for e in episodes} == {p.name for p in (local_run / "runs").iterdir()}
     assert all(e["suite"] == "mini" and e["outcome"] for e in episodes)
     assert not list(results.rglob("*.pt")) and not list(results.rglob("*.mcap"))
@@ -288,14 +302,12 @@ def test_report_rebuilds_from_the_results_alone(local_run: Path, tmp_path: Path)
     assert sum(bool(v["primary"]) for v in verdicts) == 1
     text = (committed / "report.md").read_text()
     assert "Statistics of the difference" in text
-    for planner in ("| apf | mini |", "| apf-best | mini |", "| dwa | mini |"):
-        assert planner in text
+    for planner in bench.DEFAULT_BASELINES:
+        assert f"| {planner} | mini |" in text
     assert set(data["statistics"]["per_suite"]) == {
         "paper-classic",
         "paper-improved",
-        "apf",
-        "apf-best",
-        "dwa",
+        *bench.DEFAULT_BASELINES,
     }
     assert main(["bench", "report", str(tmp_path / "nothing")]) == 2
 

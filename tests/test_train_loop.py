@@ -57,7 +57,11 @@ def test_same_seed_same_curves(tmp_path: Path) -> None:
     assert not a["interrupted"] and a["steps"] == cfg.total_steps
     ra = rows(tmp_path / "a" / "curves.csv")
     assert len(ra) > 5 and ra == rows(tmp_path / "b" / "curves.csv")
-    assert rows(tmp_path / "a" / "validation.csv") == rows(tmp_path / "b" / "validation.csv")
+    val = rows(tmp_path / "a" / "validation.csv")
+    assert val == rows(tmp_path / "b" / "validation.csv")
+    # the curve runs from the untrained policy at step 0 to the end of training
+    assert int(val[0]["step"]) == 0 and int(val[0]["episode"]) == 0
+    assert int(val[-1]["step"]) == cfg.total_steps
     np.testing.assert_array_equal(
         weights(tmp_path / "a" / "last.pt"), weights(tmp_path / "b" / "last.pt")
     )

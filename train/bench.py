@@ -78,16 +78,22 @@ log = logging.getLogger(__name__)
 DEFAULT_PRESETS = ("paper-classic", "paper-improved")
 """The presets compared by default: Table 1 without and with APF shaping."""
 
-DEFAULT_SEEDS = 5
-"""Seeds per preset by default."""
+DEFAULT_SEEDS = 10
+"""Seeds per preset by default: with 3 per arm the seed level of the two-level bootstrap is thin
+(docs/benchmark.md, the A/A check), 10 is the least a verdict is drawn from."""
 
 DEFAULT_TOTAL_STEPS = 200_000
 """Training steps per job by default: ten jobs (two presets x five seeds) plus the APF job took
 12.4 minutes on the 2-core development machine (about 1400 training steps/s per job with two jobs
 at once, 150 s per job with validation and evaluation; see docs/benchmark.md)."""
 
-DEFAULT_SUITES = ("test-easy", "test-medium", "test-hard")
-"""The held-out suites every job is evaluated on by default."""
+DEFAULT_SUITES = ("bench-easy", "bench-medium", "bench-hard")
+"""The frozen suites every job is evaluated on by default (200 worlds each, never tuned on)."""
+
+BENCH_VALIDATION: dict[str, int] = {"val_every": 5_000, "val_worlds": 25}
+"""The learning-speed protocol of a benchmark job (a preset file's or ``--FIELD`` value wins): a
+validation every 5000 steps (40 points over the default budget, plus step 0 and the end) on 25 fixed
+validation worlds."""
 
 DEFAULT_PAPER_WORLD = "paper"
 """The world of Figure 7 and Table 2."""
@@ -99,9 +105,9 @@ presets' 400 decisions cover only 32 m at 0.8 m/s, against a 28.6 m reference)."
 APF_JOB = "apf"
 """Name of the APF planner's job and its label in the report."""
 
-DEFAULT_BASELINES = ("apf", "apf-best", "dwa")
+DEFAULT_BASELINES = ("apf", "apf-best", "dwa", "dwa-best")
 """The planner jobs of a benchmark by default (:data:`p3at_mj_train.baselines.BASELINES`): APF
-at the first preset's control period and at its best one, and DWA."""
+and DWA at the first preset's control period and at their best one."""
 
 BACKENDS = ("local", "ray")
 """Where the jobs run."""
@@ -172,12 +178,14 @@ def resolve_preset(spec: str) -> tuple[str, TrainConfig]:
 
     A JSON file holds :class:`~p3at_mj_train.config.TrainConfig` fields and optionally ``"preset"``,
     the preset they override (default: the ``improved`` defaults); its label is the file's stem.
+    The benchmark's validation protocol (:data:`BENCH_VALIDATION`) replaces the preset's own; a
+    file's fields replace both.
 
     Raises:
         InputError: For an unknown preset or an unreadable or invalid file.
     """
     if spec in PRESETS:
-        return spec, get_preset(spec)
+        return spec, get_preset(spec).replace(**BENCH_VALIDATION)
     path = Path(spec)
     if path.suffix == ".json":
         if not path.is_file():
@@ -189,6 +197,7 @@ def resolve_preset(spec: str) -> tuple[str, TrainConfig]:
         if not isinstance(data, dict):
             raise InputError(f"preset file {spec!r} must hold a JSON object")
         base = get_preset(str(data.pop("preset"))) if "preset" in data else TrainConfig()
+        base = base.replace(**BENCH_VALIDATION)
         return path.stem, TrainConfig.from_dict({**base.to_dict(), **data})
     raise InputError(
         f"unknown preset {spec!r}; choose from {', '.join(PRESETS)} or give a .json config file"

@@ -15,7 +15,9 @@ episodes are fooled by late dips. Two measures that behave:
   is censored at its budget). The same crossing read on the wall-clock column gives seconds.
 - **Area under the curve** (:func:`area_under_curve`): the trapezoidal mean of the raw success
   curve over the steps validated, in [0, 1]: the average success over training, noise averaging
-  out. It is the primary metric of the benchmark (:data:`p3at_mj_train.inference.PRIMARY_METRIC`).
+  out. A run validates its untrained policy at step 0 and its final one at ``total_steps``, so
+  every run of a benchmark covers the same range. It is the primary metric of the benchmark
+  (:data:`p3at_mj_train.inference.PRIMARY_METRIC`).
 
 Across seeds, :func:`summarize_speed` gives the median steps (and seconds) to 80% and 90% with a
 bootstrap interval over seeds (a median handles censored runs: a seed that never got there is

@@ -354,6 +354,8 @@ class Trainer:
         self.setup()
         c, cfg = self.c, self.cfg
         try:
+            if self.val_env is not None and c.step == 0 and c.last_val_step != 0:
+                self.validate()  # the untrained policy: learning curves start at step 0
             if self.val_env is not None and 0 < c.step < cfg.total_steps and c.step >= c.next_val:
                 self.validate()  # due when the previous session stopped (a stop skips it)
             obs, world = self.start_episode()

@@ -5,7 +5,8 @@ Prints, all measured in this one run on one world:
   * env: ``NavEnv.step`` steps/s (ray readout, reward, observation, Python) and its overhead,
   * reset: the median cost of a reset with a fresh procedural world (generation + compile),
   * the default env as a user meets it: ``gym.make("P3AT-Nav-v0")``, random actions, every
-    reset counted, as a fraction of the bare physics rate,
+    reset counted, as a fraction of the bare physics rate, and the median cost of its resets
+    (a fresh world each, prefetched by a helper process, ``p3at_mj/prefetch.py``),
   * vector: steps/s of the batched vector env on 2 processes against the same envs stepped in
     one (the one-core rate), in alternating rounds so that the machine's drifts hit both alike:
     the median of the rounds' ratios, and the ratio of the best rates (timeit's rule: the
@@ -18,7 +19,8 @@ Usage: .venv/bin/python benchmarks/env_speed.py [--steps 5000] [--rounds 5] [--p
     [--no-vector]
 
 ``--base REV`` measures instead ``NavEnv.step`` on one world, the median cost of a reset with a
-fresh procedural world and the default env with its resets in this tree and in revision REV's,
+fresh procedural world built in place, the default env with its resets and the median cost of
+those resets in this tree and in revision REV's,
 each in a fresh process, in alternating rounds.
 
 ``--plot`` also draws the vector env's rates (median of the rounds) as a bar chart.
@@ -125,12 +127,18 @@ else:  # the default env as a user meets it: random actions, every reset counted
     env = gym.make("P3AT-Nav-v0")
     env.reset(seed=0)
     env.action_space.seed(0)
+    costs = []
     t0 = time.perf_counter()
     for i in range(steps):
         _, _, term, trunc, _ = env.step(env.action_space.sample())
         if term or trunc:
+            t1 = time.perf_counter()
             env.reset()
-    print(steps / (time.perf_counter() - t0))
+            costs.append(time.perf_counter() - t1)
+    rate = steps / (time.perf_counter() - t0)
+    env.close()
+    # "user-reset": the median cost of those resets (ms); "user": the steps/s
+    print(1e3 * float(np.median(costs)) if mode == "user-reset" else rate)
 """
 
 
@@ -139,15 +147,24 @@ def against(base_rev: str, steps: int, rounds: int) -> None:
     rates: dict[tuple[str, str], list[float]] = {}
     with exported(base_rev) as base:
         for _ in range(rounds):
-            for mode, n in (("step", steps), ("reset", RESETS), ("user", steps)):
+            for mode, n in (
+                ("step", steps),
+                ("reset", RESETS),
+                ("user", steps),
+                ("user-reset", steps),
+            ):
                 for name, root in ((base_rev, base), ("this tree", HERE)):
                     rates.setdefault((mode, name), []).append(run_in(root, ENV_RUN, mode, n))
-    ours, theirs = rates[("reset", "this tree")], rates[("reset", base_rev)]
-    print(
-        f"{'reset, new world (ms)':<26} {base_rev} {float(np.median(theirs)):6.1f}, this tree "
-        f"{float(np.median(ours)):6.1f} (medians of {rounds} rounds' medians of {RESETS}): "
-        f"{float(np.median(np.divide(theirs, ours))):4.2f}x faster"
-    )
+    for mode, label, count in (
+        ("reset", "reset, new world (ms)", f"{RESETS}"),
+        ("user-reset", "default env's reset (ms)", "a run's"),
+    ):
+        ours, theirs = rates[(mode, "this tree")], rates[(mode, base_rev)]
+        print(
+            f"{label:<26} {base_rev} {float(np.median(theirs)):6.1f}, this tree "
+            f"{float(np.median(ours)):6.1f} (medians of {rounds} rounds' medians of {count}): "
+            f"{float(np.median(np.divide(theirs, ours))):4.2f}x faster"
+        )
     for mode, label in (("step", "NavEnv.step, one world"), ("user", "default env with resets")):
         ours, theirs = rates[(mode, "this tree")], rates[(mode, base_rev)]
         ratio = float(np.median(np.divide(ours, theirs)))
@@ -193,6 +210,12 @@ def main() -> None:
     print(
         f"gym.make('P3AT-Nav-v0'), random actions, resets counted: {user:6.0f} steps/s, "
         f"{user / best_bare:4.2f} of bare physics"
+    )
+    user_reset = float(
+        np.median([run_in(HERE, ENV_RUN, "user-reset", args.steps) for _ in range(3)])
+    )
+    print(
+        f"  its resets (new worlds, prefetched where the tree does): {user_reset:.1f} ms (median)"
     )
 
     if args.no_vector:

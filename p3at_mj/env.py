@@ -19,6 +19,7 @@ from gymnasium import spaces
 from numpy.typing import NDArray
 
 from p3at_mj.errors import InputError
+from p3at_mj.prefetch import WorldPrefetcher, procedural_world
 from p3at_mj.reward import RewardConfig, reward_terms
 from p3at_mj.robot import (
     DifferentialDrive,
@@ -36,7 +37,7 @@ from p3at_mj.scene import (
     ModelCache,
     build_model,
 )
-from p3at_mj.worlds import World, config_for, generate_world
+from p3at_mj.worlds import World, config_for
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj.worlds.seeds import VALIDATION_SEED_BASE
 
@@ -139,6 +140,14 @@ class NavEnv(gym.Env):
       env a cache of its own, for an env whose model is to be changed (domain randomisation); a
       :class:`~p3at_mj.scene.ModelCache` is used as given. ``None`` is a deprecated spelling of
       ``"private"``.
+    * ``prefetch_worlds`` (2): how many procedural worlds a helper process generates and compiles
+      ahead of the resets that will draw them (:mod:`p3at_mj.prefetch`), so that a reset costs
+      about 2 ms instead of 20; the worlds and trajectories are the same as without it. The helper
+      starts at the first procedural reset without a seed (a reset with one draws a world no one
+      could foresee, and one after it is asked for only when the client resets without seeding
+      again); 0 builds every world at its reset (vector envs and training, which prepare worlds
+      their own way, pass 0). Off with ``range_noise`` or ``range_dropout``, which draw from
+      ``np_random`` during the episode.
 
     ## Version History
     * v0: first release (eq. 5 reward, eq. 2 steering, chi-compensated skid-steer drive).
@@ -168,6 +177,7 @@ class NavEnv(gym.Env):
         render_camera: str = TOPDOWN_CAMERA,
         render_size: tuple[int, int] = (480, 480),
         model_cache: ModelCache | Literal["shared", "private"] | None = "shared",
+        prefetch_worlds: int = 2,
     ) -> None:
         if suite_order not in ("cycle", "sample"):
             raise InputError(f"suite_order must be 'cycle' or 'sample', got {suite_order!r}")
@@ -180,6 +190,8 @@ class NavEnv(gym.Env):
                 "range_noise and latency_steps must be >= 0 and range_dropout in [0, 1); got "
                 f"{range_noise}, {latency_steps}, {range_dropout}"
             )
+        if prefetch_worlds < 0:
+            raise InputError(f"prefetch_worlds must be >= 0, got {prefetch_worlds}")
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise InputError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
         if render_camera not in (TOPDOWN_CAMERA, CHASE_CAMERA):
@@ -208,6 +220,8 @@ class NavEnv(gym.Env):
         self._models = _model_cache(model_cache)
         self._held: tuple[str, tuple[Any, ...]] | None = None
         self._prepared: tuple[int, World, tuple[Any, ...]] | None = None
+        self.prefetch_worlds = int(prefetch_worlds)
+        self._prefetcher: WorldPrefetcher | None = None
         self._suite_index = 0
         self._renderer: mujoco.Renderer | None = None
         n_actions = len(self.steering)
@@ -223,9 +237,35 @@ class NavEnv(gym.Env):
 
     # ------------------------------------------------------------------ model
     def _draw_world(self, seed: int) -> World:
-        wid = f"{self.world_config.difficulty}-{seed}"
-        rng = np.random.default_rng(seed)
-        return generate_world(self.world_config, rng, wid, seed, analyse=False)
+        return procedural_world(self.world_config, seed)
+
+    def _peek_seeds(self, count: int) -> list[int]:
+        """The world seeds of the next ``count`` procedural resets.
+
+        Read from a copy of ``np_random``: a procedural reset draws one integer, nothing else does.
+        """
+        peek = np.random.Generator(type(self.np_random.bit_generator)())
+        peek.bit_generator.state = self.np_random.bit_generator.state
+        return [int(peek.integers(TRAINING_SEED_LIMIT)) for _ in range(count)]
+
+    def _procedural(self, world_seed: int) -> tuple[World, tuple[Any, ...] | None]:
+        """The world of a procedural reset: prepared, prefetched, or (None) to be built now."""
+        ahead, self._prepared = self._prepared, None
+        if ahead is not None and ahead[0] == world_seed:
+            return ahead[1], ahead[2]
+        if self._prefetcher is not None:
+            got = self._prefetcher.take(world_seed)
+            if got is not None:
+                return got[0], self._bind(got[1])
+        return self._draw_world(world_seed), None
+
+    def _prefetch_next(self) -> None:
+        """Ask the helper for the worlds of the next resets (see ``prefetch_worlds``)."""
+        if not self.prefetch_worlds or self.range_noise or self.range_dropout:
+            return
+        if self._prefetcher is None:
+            self._prefetcher = WorldPrefetcher(self.world_config)
+        self._prefetcher.want(self._peek_seeds(self.prefetch_worlds))
 
     def _load(
         self, world: World, procedural: bool, prepared: tuple[Any, ...] | None = None
@@ -376,11 +416,9 @@ class NavEnv(gym.Env):
             world = options["world"]
         elif not self.worlds:
             world_seed = int(self.np_random.integers(TRAINING_SEED_LIMIT))
-            ahead, self._prepared = self._prepared, None
-            if ahead is not None and ahead[0] == world_seed:
-                world, prepared = ahead[1], ahead[2]
-            else:
-                world = self._draw_world(world_seed)
+            world, prepared = self._procedural(world_seed)
+            if seed is None:  # a client that reseeds every reset would waste the helper's work
+                self._prefetch_next()  # the helper builds the next worlds while this one drives
             procedural = True
         elif self.suite_order == "sample":
             world = self.worlds[int(self.np_random.integers(len(self.worlds)))]
@@ -464,9 +502,7 @@ class NavEnv(gym.Env):
         """
         if self._prepared is not None or self.worlds or self.range_noise or self.range_dropout:
             return False
-        peek = np.random.Generator(type(self.np_random.bit_generator)())
-        peek.bit_generator.state = self.np_random.bit_generator.state
-        world_seed = int(peek.integers(TRAINING_SEED_LIMIT))
+        (world_seed,) = self._peek_seeds(1)
         world = self._draw_world(world_seed)
         self._prepared = (world_seed, world, self._bind(build_model(world)))
         return True
@@ -484,7 +520,10 @@ class NavEnv(gym.Env):
         return self._renderer.render()
 
     def close(self) -> None:
-        """Release the renderer, and leave the world's data in the cache for other envs."""
+        """Release the renderer and the prefetch helper; the world's data stays for other envs."""
+        if self._prefetcher is not None:
+            self._prefetcher.close()
+            self._prefetcher = None
         if self._held is not None:
             self._models.give_back(*self._held)
             self._held = None
@@ -526,13 +565,15 @@ def make_vector_env(
             over ``workers`` processes, the fastest), ``async`` (Gymnasium's, one process per env)
             or ``sync`` (one process).
         workers: Worker processes of the ``batched`` mode.
-        **kwargs: Arguments of :class:`NavEnv` (and ``max_episode_steps``).
+        **kwargs: Arguments of :class:`NavEnv` (and ``max_episode_steps``); ``prefetch_worlds``
+            is 0 unless given (a helper process per env would crowd the cores the envs use).
 
     Returns:
         The vector env.
     """
     if num_envs < 1:
         raise InputError(f"num_envs must be at least 1, got {num_envs}")
+    kwargs.setdefault("prefetch_worlds", 0)
     if vectorization_mode == "batched":
         from p3at_mj.vector import BatchedNavEnv
 

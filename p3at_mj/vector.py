@@ -140,7 +140,8 @@ class BatchedNavEnv(gym.vector.VectorEnv):
             ``num_envs``); one per core is right.
         spin_s: How long (s) a process waiting for the other side keeps looking before it naps.
             Covers the gap between two steps, a learner's update included; 0 naps at once.
-        **env_kwargs: Arguments of :class:`~p3at_mj.env.NavEnv` (and ``max_episode_steps``).
+        **env_kwargs: Arguments of :class:`~p3at_mj.env.NavEnv` (and ``max_episode_steps``);
+            ``prefetch_worlds`` is 0 unless given.
     """
 
     def __init__(
@@ -151,6 +152,7 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         if spin_s < 0:
             raise InputError(f"spin_s must be >= 0, got {spin_s}")
         workers = min(workers, num_envs)
+        env_kwargs.setdefault("prefetch_worlds", 0)  # idle time prepares the worlds (_preparer)
         self.spin_s = float(spin_s)
         probe = gym.make("P3AT-Nav-v0", **env_kwargs)
         self.single_observation_space = probe.observation_space

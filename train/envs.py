@@ -35,6 +35,7 @@ def env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
         "observe_distance": cfg.observe_distance,
         "observe_previous_action": cfg.observe_previous_action,
         "range_scale": cfg.range_scale,
+        "prefetch_worlds": 0,  # the actor's and the learner's processes fill the cores
     }
 
 

@@ -1,0 +1,153 @@
+"""The world prefetch helper: the same worlds and trajectories, served from another process."""
+
+from __future__ import annotations
+
+import logging
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from p3at_mj import prefetch
+from p3at_mj.env import NavEnv
+from p3at_mj.errors import InputError
+
+
+def wait_until_ready(env: NavEnv) -> None:
+    """Block until the helper holds the world of the next reset (so that it is served)."""
+    pf = env._prefetcher
+    (seed,) = env._peek_seeds(1)
+    if pf is None or seed not in pf._wanted:
+        return  # nothing asked for since a reseed: the next reset builds its world
+    for _ in range(200):
+        if seed in pf._ready:
+            return
+        pf._receive(block=True, timeout=0.1)
+    raise AssertionError(f"the helper never built world {seed}")
+
+
+def drive(env: NavEnv, wait: bool) -> list[np.ndarray]:
+    """Episodes on procedural worlds, with a reseed and a given world among them."""
+    rng = np.random.default_rng(7)
+    seen = []
+    obs, _ = env.reset(seed=3)
+    for episode in range(8):
+        seen.append(np.concatenate([obs, np.asarray(env.model.geom_size).ravel()]))
+        for _ in range(25):
+            obs, _, term, _, _ = env.step(int(rng.integers(5)))
+            seen.append(obs)
+            if term:
+                break
+        if wait:
+            wait_until_ready(env)
+        if episode == 2:
+            obs, _ = env.reset(seed=11)  # not the seed asked for: built here
+        elif episode == 4:
+            obs, _ = env.reset(options={"world": env.world})  # draws no seed
+        else:
+            obs, _ = env.reset()
+        seen.append(np.asarray([float(env.world.seed)]))
+    return seen
+
+
+def test_prefetched_worlds_give_the_same_trajectories() -> None:
+    plain = NavEnv(prefetch_worlds=0)
+    helped = NavEnv(prefetch_worlds=2)
+    try:
+        a, b = drive(plain, wait=False), drive(helped, wait=True)
+        assert helped._prefetcher is not None and helped._prefetcher.served >= 3
+        assert plain._prefetcher is None
+        assert len(a) == len(b)
+        for x, y in zip(a, b, strict=True):
+            np.testing.assert_array_equal(x, y)
+    finally:
+        plain.close()
+        helped.close()
+
+
+def test_close_stops_the_helper() -> None:
+    env = NavEnv()
+    env.reset(seed=0)
+    assert env._prefetcher is None  # a client that reseeds every reset never starts one
+    env.reset()
+    pf = env._prefetcher
+    assert pf is not None and pf._process is not None
+    process = pf._process
+    env.close()
+    assert process.poll() is not None and env._prefetcher is None
+
+
+def test_a_dead_helper_warns_and_the_env_goes_on(caplog: pytest.LogCaptureFixture) -> None:
+    env, plain = NavEnv(), NavEnv(prefetch_worlds=0)
+    try:
+        env.reset(seed=0)
+        plain.reset(seed=0)
+        np.testing.assert_array_equal(env.reset()[0], plain.reset()[0])
+        assert env._prefetcher is not None and env._prefetcher._process is not None
+        env._prefetcher._process.kill()
+        env._prefetcher._process.wait()
+        with caplog.at_level(logging.WARNING, logger="p3at_mj.prefetch"):
+            for _ in range(3):
+                obs, _ = env.reset()
+                np.testing.assert_array_equal(obs, plain.reset()[0])
+        assert env._prefetcher.failed
+        assert "worlds are built at reset from now on" in caplog.text
+        assert len([r for r in caplog.records if r.name == "p3at_mj.prefetch"]) == 1
+    finally:
+        env.close()
+        plain.close()
+
+
+def test_a_helper_that_cannot_start_warns(
+    monkeypatch: pytest.MonkeyPatch, caplog: pytest.LogCaptureFixture
+) -> None:
+    monkeypatch.setattr(prefetch.sys, "executable", "/nonexistent/python")
+    env = NavEnv()
+    with caplog.at_level(logging.WARNING, logger="p3at_mj.prefetch"):
+        env.reset(seed=0)
+        env.reset()
+        env.reset()
+    assert "cannot start" in caplog.text and env._prefetcher is not None
+    assert env._prefetcher.failed
+    env.close()
+
+
+def test_no_helper_without_procedural_worlds_or_with_noise() -> None:
+    for env in (NavEnv(world="test-easy"), NavEnv(range_noise=0.01)):
+        env.reset(seed=0)
+        env.reset()
+        assert env._prefetcher is None
+        env.close()
+    with pytest.raises(InputError, match="prefetch_worlds"):
+        NavEnv(prefetch_worlds=-1)
+
+
+def test_an_unguarded_script_is_not_run_again(tmp_path: Path) -> None:
+    """The helper is a fresh interpreter: a client script without a main guard runs once."""
+    script = tmp_path / "client.py"
+    script.write_text(
+        textwrap.dedent(
+            """
+            import gymnasium as gym
+            import p3at_mj
+            print("client ran", flush=True)
+            env = gym.make("P3AT-Nav-v0")
+            env.reset(seed=0)
+            for _ in range(300):
+                _, _, term, trunc, _ = env.step(env.action_space.sample())
+                if term or trunc:
+                    env.reset()
+            print("served", env.unwrapped._prefetcher.served, flush=True)
+            env.close()
+            """
+        )
+    )
+    done = subprocess.run(
+        [sys.executable, str(script)], capture_output=True, text=True, timeout=120, check=False
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.count("client ran") == 1
+    assert "Traceback" not in done.stderr

@@ -63,23 +63,30 @@ def local_run(mini_suite: Path, tmp_path_factory: pytest.TempPathFactory) -> Pat
 def test_local_report(local_run: Path) -> None:
     headings, figures = structure(local_run)
     assert figures == sorted(FIGURES)
-    for section in ("Figure 5", "Figure 6", "Figure 7", "Table 2", "claims hold"):
+    for section in (
+        "claims hold",
+        "Learning speed",
+        "Figure 5",
+        "Figure 6",
+        "Figure 7",
+        "Table 2",
+        "Suites",
+        "Runs",
+    ):
         assert any(section in h for h in headings), section
+    # one judgement per claim: the verdicts come first, and no other section judges a claim
+    assert "claims hold" in headings[1]
     data = json.loads((local_run / "report.json").read_text())
     assert data["baseline"] == "paper-classic"
     assert set(data["presets"]) == {"paper-classic", "paper-improved"}
     assert data["presets"]["paper-classic"]["seeds"] == [0, 1]
-    assert {c["metric"] for c in data["comparisons"]} == {
-        "avg_loss",
-        "avg_reward",
-        "loss_stable",
-        "reward_stable",
-        "turning_points",
-    }
+    claims = data["statistics"]["verdicts"]["paper-improved"]["claims"]
+    assert {"val_success_auc", "avg_loss", "avg_reward"} <= {c["name"] for c in claims}
     assert data["apf"]["suites"]["mini"]["success_rate"] is not None
     assert data["reference"]["length"] == pytest.approx(28.6, abs=0.2)
     text = (local_run / "report.md").read_text()
-    assert re.search(r"Of 5 claims checked, \d+ hold", text)
+    assert "| **val_success_auc** (primary) |" in text
+    assert not re.search(r"claim (unsettled|holds|does not hold)", text)  # the old judgement
     for name in ("paper-classic-s0", "paper-classic-s1", "paper-improved-s1", "apf"):
         job = local_run / "runs" / name
         assert (job / "done.json").is_file() and (job / "paper.json").is_file()
@@ -159,7 +166,7 @@ def test_ray_backend_same_structure(local_run: Path, mini_suite: Path, tmp_path:
         ours["presets"]["paper-classic"]["avg_reward"]
         == (theirs["presets"]["paper-classic"]["avg_reward"])
     )
-    assert ours["comparisons"] == theirs["comparisons"]
+    assert ours["statistics"]["verdicts"] == theirs["statistics"]["verdicts"]
 
 
 @pytest.mark.parametrize(
@@ -301,7 +308,7 @@ def test_report_rebuilds_from_the_results_alone(local_run: Path, tmp_path: Path)
     assert PRIMARY_METRIC in {v["name"] for v in verdicts}  # the primary claim was judged
     assert sum(bool(v["primary"]) for v in verdicts) == 1
     text = (committed / "report.md").read_text()
-    assert "Statistics of the difference" in text
+    assert "Do the paper's claims hold here?" in text
     for planner in bench.DEFAULT_BASELINES:
         assert f"| {planner} | mini |" in text
     assert set(data["statistics"]["per_suite"]) == {

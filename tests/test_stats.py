@@ -58,17 +58,6 @@ def test_relative_change() -> None:
     assert math.isnan(stats.relative_change(float("nan"), 1.0))
 
 
-def test_relative_change_ci() -> None:
-    rng = np.random.default_rng(0)
-    better = [0.10, 0.11, 0.12, 0.11, 0.10]
-    worse = [0.18, 0.17, 0.19, 0.18, 0.17]
-    lo, hi = stats.relative_change_ci(better, worse, rng)
-    point = stats.relative_change(stats.iqm(better), stats.iqm(worse))
-    assert lo <= point <= hi < 0
-    assert stats.relative_change_ci([1.0], [2.0], rng) == (-0.5, -0.5)
-    assert all(math.isnan(v) for v in stats.relative_change_ci([], [1.0, 2.0], rng))
-
-
 def test_moving_average_skips_nan() -> None:
     x = [np.nan, np.nan, 1.0, 3.0, 5.0]
     ma = stats.moving_average(x, 2)

@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from p3at_mj.cli import main
-from p3at_mj_train.evaluate import Episode, bootstrap_ci, summarize
+from p3at_mj_train.evaluate import Episode, summarize
+from p3at_mj_train.stats import bootstrap_ci
 
 
 @pytest.mark.parametrize(
@@ -117,7 +118,7 @@ def test_summarize_and_bootstrap() -> None:
     assert 0.0 <= lo <= 0.5 <= hi <= 1.0
     assert s["per_world"]["b"]["timeout_rate"]["mean"] == 0.5
     rng = np.random.default_rng(0)
-    assert bootstrap_ci([1.0, 1.0, 1.0], rng) == (1.0, 1.0)
+    assert bootstrap_ci([1.0, 1.0, 1.0], rng, statistic="mean") == (1.0, 1.0)
 
 
 def test_one_config_flag_syntax_for_train_eval_and_bench(tmp_path: Path):

@@ -206,11 +206,11 @@ def _profile_figure(path: Path, profiles: dict[str, dict[str, Any]]) -> None:
 def _suite_table(
     methods: dict[str, list[dict[str, Any]]], suites: Sequence[str], rng: np.random.Generator
 ) -> tuple[dict[str, Any], list[str]]:
-    """Success, SPL and BARN score of every method on every suite, with two-level intervals."""
-    metrics = ("success", "spl", "barn_score")
+    """Success, collision, SPL and BARN score of every method on every suite (two-level CIs)."""
+    metrics = ("success", "collision", "spl", "barn_score")
     rows = [
-        "| method | suite | seeds | success | SPL | BARN score |",
-        "| --- | --- | --- | --- | --- | --- |",
+        "| method | suite | seeds | success | collision | SPL | BARN score |",
+        "| --- | --- | --- | --- | --- | --- | --- |",
     ]
     data: dict[str, Any] = {}
     for label, js in methods.items():
@@ -255,7 +255,7 @@ def statistics_section(
     suites: Sequence[str],
     paper: Mapping[str, float],
     seed: int,
-) -> tuple[dict[str, Any], list[str]]:
+) -> tuple[dict[str, Any], dict[str, list[str]]]:
     """Verdicts, learning speed and profiles; writes the two figures beside the report.
 
     Args:
@@ -270,7 +270,9 @@ def statistics_section(
         seed: Seed of every bootstrap of the section.
 
     Returns:
-        The section's numbers (for ``report.json``) and its markdown lines.
+        The section's numbers (for ``report.json``) and its markdown in three parts the report
+        places: ``claims`` (the verdicts), ``speed`` (learning speed), ``suites`` (every method
+        on every suite, and the performance profiles).
     """
     rng = np.random.default_rng(seed)
     labels = list(jobs)
@@ -282,7 +284,11 @@ def statistics_section(
     profiles = _profiles(methods, suites, rng)
     _profile_figure(out / PROFILE_FIGURE, profiles)
     per_suite, suite_rows = _suite_table(methods, suites, rng)
-    md = _section_lines(labels, speed, suite_rows)
+    md = {
+        "claims": _claims_intro(),
+        "speed": _speed_lines(labels, speed),
+        "suites": _suite_lines(suite_rows),
+    }
     data: dict[str, Any] = {
         "primary": PRIMARY_METRIC,
         "speed": speed,
@@ -291,43 +297,58 @@ def statistics_section(
         "verdicts": {},
     }
     if baseline is None or not jobs.get(baseline):
+        md["claims"] += [
+            "No comparison: a baseline and another preset with finished runs are needed."
+        ]
         return data, md
-    _judge(labels, baseline, jobs, numbers, speed, suites, paper, rng, data, md)
+    _judge(labels, baseline, jobs, numbers, speed, suites, paper, rng, data, md["claims"])
     return data, md
 
 
-def _section_lines(
-    labels: Sequence[str], speed: dict[str, Any], suite_rows: list[str]
-) -> list[str]:
-    """The section's heading, method notes, learning-speed table and per-suite table."""
+def _claims_intro() -> list[str]:
+    """The verdicts' heading and how they are drawn."""
     return [
-        "",
-        "## Statistics of the difference",
+        "## Do the paper's claims hold here?",
         "",
         f"Primary metric, named before the runs: `{PRIMARY_METRIC}`, the area under the validation-"
-        "success curve over environment steps, tested at 5%; every other claim is secondary, with "
-        "Holm's correction over the family. Intervals: 95% two-level bootstrap (seeds and worlds "
-        "resampled; worlds shared by the two presets, paired), 2000 resamples. Path length and "
-        "turning points are compared on the worlds both presets solve; success, SPL and the BARN "
-        "score (success x OT / clip(AT, 2 OT, 8 OT)) over every episode (`train/inference.py`, "
-        "`train/comparable.py`). The claims above test the direction over seeds only; these "
-        "verdicts are the ones to read.",
+        "success curve over environment steps (from the untrained policy at step 0 to the end of "
+        "training), tested at 5%; every other claim is secondary, with Holm's correction over the "
+        "family. Intervals: 95% two-level bootstrap (seeds and worlds resampled; worlds shared by "
+        "the two presets, paired), 2000 resamples; a per-seed metric (loss, reward, AUC) resamples "
+        "seeds. Path length and turning points are compared on the worlds both presets solve; "
+        "success, SPL and the BARN score (success x OT / clip(AT, 2 OT, 8 OT)) over every episode "
+        "(`train/inference.py`, `train/comparable.py`). *holds*: significant in the paper's "
+        "direction; *does not hold*: significant against it; *no difference*: not significant "
+        "(the interval contains 0). The last column says whether the paper's own effect lies "
+        "inside our interval.",
+    ]
+
+
+def _speed_lines(labels: Sequence[str], speed: dict[str, Any]) -> list[str]:
+    """The learning-speed table and figure."""
+    return [
         "",
-        "### Learning speed",
+        "## Learning speed",
         "",
         *_speed_rows(labels, speed),
         "",
         "Steps and seconds to a level: where the isotonic fit of the validation success first "
-        "reaches it; medians over seeds with 95% bootstrap intervals (`train/learning_speed.py`).",
+        "reaches it; medians over seeds with 95% bootstrap intervals (`train/learning_speed.py`). "
+        "These replace the paper's episodes to a stable curve (Figures 5 and 6 below).",
         "",
         f"![learning speed]({SPEED_FIGURE})",
         "",
-        "### Per suite, planners included",
-        "",
+    ]
+
+
+def _suite_lines(suite_rows: list[str]) -> list[str]:
+    """The per-suite table, planners included, and the performance profiles."""
+    return [
         "Means over seeds and worlds with 95% two-level bootstrap intervals (a planner is one "
-        "deterministic run: its interval is over worlds). `apf` and `dwa` drive at the first "
-        "preset's control period, `apf-best` and `dwa-best` at the period each did best at on the "
-        "development suites (`train/baselines.py`).",
+        "deterministic run: its interval is over worlds). Success, collision, SPL and the BARN "
+        "score count every episode. `apf` and `dwa` drive at the first preset's control period, "
+        "`apf-best` and `dwa-best` at the period each did best at on the development suites "
+        "(`train/baselines.py`).",
         "",
         *suite_rows,
         "",

@@ -41,8 +41,8 @@ from p3at_mj_train.inference import (
     bootstrap_p_value,
     difference,
     draw_counts,
-    percentile_interval,
 )
+from p3at_mj_train.stats import percentile_interval
 
 BARN_CLIP = (2.0, 8.0)
 """The clip of the time taken, in multiples of the optimal time (BARN Challenge)."""
@@ -89,6 +89,8 @@ def episode_value(episode: Mapping[str, Any], key: str) -> float:
     success = episode["outcome"] == "success"
     if key == "success":
         return float(success)
+    if key == "collision":
+        return float(episode["outcome"] == "collision")
     if key in ON_SOLVED and not success:
         return math.nan
     value = episode[key]
@@ -102,7 +104,7 @@ def runs_matrix(
 
     Args:
         runs: Per seed, its episode dicts (``metrics.json``'s ``episode_results``).
-        key: The metric (:data:`ALL_EPISODES` or :data:`ON_SOLVED`).
+        key: The metric (:data:`ALL_EPISODES`, ``collision`` or :data:`ON_SOLVED`).
         worlds: The world ids, in column order.
 
     Raises:

@@ -32,6 +32,7 @@ from p3at_mj_train.comparable import barn_score
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.dqn import NumpyPolicy, QNetwork
 from p3at_mj_train.envs import make_env, nav_of
+from p3at_mj_train.stats import bootstrap_ci
 
 log = logging.getLogger(__name__)
 
@@ -171,35 +172,13 @@ def evaluate(
     return results
 
 
-def bootstrap_ci(
-    values: Sequence[float], rng: np.random.Generator, samples: int = 2000
-) -> tuple[float, float]:
-    """95% percentile bootstrap confidence interval of the mean.
-
-    Args:
-        values: The observations.
-        rng: Source of the resampling.
-        samples: Bootstrap resamples.
-
-    Returns:
-        ``(low, high)``; both equal the mean for fewer than two values.
-    """
-    x = np.asarray(values, dtype=np.float64)
-    if len(x) < 2:
-        m = float(x.mean()) if len(x) else float("nan")
-        return m, m
-    means = x[rng.integers(0, len(x), size=(samples, len(x)))].mean(axis=1)
-    lo, hi = np.percentile(means, [2.5, 97.5])
-    return float(lo), float(hi)
-
-
 def _stat(values: Sequence[float], rng: np.random.Generator | None) -> dict[str, Any]:
     out: dict[str, Any] = {
         "mean": float(np.mean(values)) if len(values) else None,
         "n": len(values),
     }
     if rng is not None and len(values):
-        out["ci95"] = list(bootstrap_ci(values, rng))
+        out["ci95"] = list(bootstrap_ci(values, rng, statistic="mean"))
     return out
 
 

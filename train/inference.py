@@ -48,6 +48,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from p3at_mj_train.stats import percentile_interval
+
 SAMPLES = 2000
 """Bootstrap resamples."""
 
@@ -92,15 +94,6 @@ def crossed_means(
     """The mean over drawn (seed, world) cells of ``x`` for every resample."""
     s, w = x.shape
     return np.einsum("bs,sw,bw->b", seed_counts, x, world_counts) / (s * w)
-
-
-def percentile_interval(stats: NDArray[np.float64], confidence: float) -> tuple[float, float]:
-    """The central ``confidence`` interval of bootstrap statistics."""
-    if not 0.0 < confidence < 1.0:
-        raise ValueError(f"confidence must lie in (0, 1), got {confidence}")
-    alpha = 100.0 * (1.0 - confidence) / 2.0
-    lo, hi = np.percentile(stats, [alpha, 100.0 - alpha])
-    return float(lo), float(hi)
 
 
 def bootstrap_p_value(stats: NDArray[np.float64]) -> float:

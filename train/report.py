@@ -28,7 +28,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, NamedTuple
+from typing import Any
 
 import numpy as np
 
@@ -144,10 +144,6 @@ def _score(values: Sequence[float | None], rng: np.random.Generator) -> dict[str
     }
 
 
-def _finite_values(score: dict[str, Any]) -> list[float]:
-    return [float(v) for v in score["per_seed"] if v is not None and math.isfinite(float(v))]
-
-
 def _nanmean(x: np.ndarray) -> float | None:
     x = x[np.isfinite(x)]
     return float(x.mean()) if len(x) else None
@@ -236,132 +232,6 @@ def apf_numbers(job: dict[str, Any] | None, suites: Sequence[str]) -> dict[str, 
         },
         "paper_world": episode,
     }
-
-
-def _verdict(lo: float, hi: float, sign: int) -> str:
-    if not (math.isfinite(lo) and math.isfinite(hi)):
-        return "unchecked"
-    if sign * lo > 0 and sign * hi > 0:
-        return "holds"
-    if sign * lo < 0 and sign * hi < 0:
-        return "does not hold"
-    return "unsettled"
-
-
-class Claim(NamedTuple):
-    """One of the paper's claims, checked for each preset against the baseline.
-
-    Attributes:
-        metric: The key of the preset numbers compared.
-        text: What the paper says, as the end of "``preset`` ... than ``baseline``".
-        sign: The sign of the change the paper reports (-1: lower is the claim).
-        paper_change: The paper's relative change of the metric.
-        tag: Short name.
-    """
-
-    metric: str
-    text: str
-    sign: int
-    paper_change: float
-    tag: str
-
-
-CLAIMS: tuple[Claim, ...] = (
-    Claim("avg_loss", "has a lower average training loss", -1, PAPER["avg_loss"]["change"], "loss"),
-    Claim(
-        "avg_reward", "has a higher average episode reward", 1, PAPER["avg_reward_change"], "reward"
-    ),
-    Claim(
-        "loss_stable",
-        "reaches a stable loss in fewer episodes",
-        -1,
-        PAPER["loss_stable"]["improved"] / PAPER["loss_stable"]["classic"] - 1,
-        "loss stable",
-    ),
-    Claim(
-        "reward_stable",
-        "reaches a stable reward in fewer episodes",
-        -1,
-        PAPER["reward_stable"]["improved"] / PAPER["reward_stable"]["classic"] - 1,
-        "reward stable",
-    ),
-    Claim(
-        "turning_points",
-        "plans a path with fewer turning points in the paper world",
-        -1,
-        PAPER["turning_points"]["proposed"] / PAPER["turning_points"]["Ref. [25]"] - 1,
-        "turning points",
-    ),
-)
-"""Claims checked, in report order."""
-
-CLAIM: dict[str, Claim] = {claim.metric: claim for claim in CLAIMS}
-"""The claims by metric."""
-
-
-def compare(
-    numbers: dict[str, dict[str, Any]], baseline: str, other: str, rng: np.random.Generator
-) -> list[dict[str, Any]]:
-    """Check each of the paper's claims for ``other`` against ``baseline``.
-
-    Returns:
-        One dict per claim: metric, our relative change of the IQMs, its 95% bootstrap interval,
-        the paper's change, the verdict and a sentence.
-    """
-    out = []
-    for metric, text, sign, paper_change, _ in CLAIMS:
-        if metric == "turning_points":
-            a, b = numbers[other]["paper_world"][metric], numbers[baseline]["paper_world"][metric]
-        else:
-            a, b = numbers[other][metric], numbers[baseline][metric]
-        xa, xb = _finite_values(a), _finite_values(b)
-        if xa and xb:
-            change = stats.relative_change(stats.iqm(xa), stats.iqm(xb))
-            lo, hi = stats.relative_change_ci(xa, xb, rng)
-        else:
-            change, lo, hi = float("nan"), float("nan"), float("nan")
-        verdict = _verdict(lo, hi, sign)
-        note = ""
-        if metric.endswith("_stable"):
-            # Never-stable seeds count as their episode count, a lower bound: a win for `other`
-            # needs all its seeds stable, a loss needs all the baseline's.
-            curve = metric.removesuffix("_stable")
-            k_other = numbers[other][f"{curve}_stable_seeds"]
-            k_base = numbers[baseline][f"{curve}_stable_seeds"]
-            n_other, n_base = len(numbers[other]["seeds"]), len(numbers[baseline]["seeds"])
-            note = f"; {k_other}/{n_other} and {k_base}/{n_base} seeds stable"
-            if (verdict == "holds" and k_other < n_other) or (
-                verdict == "does not hold" and k_base < n_base
-            ):
-                verdict = "unsettled"
-        claim = f"{other} {text} than {baseline}"
-        if verdict == "unchecked":
-            why = "no successful paper-world path" if metric == "turning_points" else "no data"
-            sentence = f"The claim that {claim} cannot be checked here ({why})."
-        else:
-            said = {
-                "holds": "holds here",
-                "does not hold": "does not hold here",
-                "unsettled": "is not settled here",
-            }[verdict]
-            sentence = (
-                f"The claim that {claim} (paper: {paper_change:+.1%}) {said}: "
-                f"{change:+.1%} [95% CI {lo:+.1%}, {hi:+.1%}] over {len(xa)} and {len(xb)} "
-                f"seeds{note}."
-            )
-        out.append(
-            {
-                "metric": metric,
-                "preset": other,
-                "baseline": baseline,
-                "change": change if math.isfinite(change) else None,
-                "ci95": [lo, hi] if math.isfinite(lo) else None,
-                "paper_change": paper_change,
-                "verdict": verdict,
-                "sentence": sentence,
-            }
-        )
-    return out
 
 
 def pick_baseline(configs: dict[str, dict[str, Any]], labels: Sequence[str]) -> str | None:
@@ -566,11 +436,6 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
     numbers = {label: preset_numbers(jobs[label], suites, rng) for label in labels}
     apf = apf_numbers(apf_job, suites)
     baseline = pick_baseline(configs, labels)
-    comparisons: list[dict[str, Any]] = []
-    if baseline is not None:
-        for label in labels:
-            if label != baseline and jobs[label] and jobs[baseline]:
-                comparisons += compare(numbers, baseline, label, rng)
 
     world = _draw_figures(out, meta, labels, jobs, numbers, apf, apf_job)
     data = {
@@ -580,7 +445,6 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
         "presets": numbers,
         "apf": apf,
         "reference": _reference(world),
-        "comparisons": comparisons,
         "failed": failed,
         "figures": list(FIGURES),
         "stability_rule": {"window": stats.STABLE_WINDOW, "band": stats.STABLE_BAND},
@@ -594,10 +458,10 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
     )
     (out / "report.json").write_text(json.dumps(data, indent=2, default=_json_default) + "\n")
     inputs = _Inputs(
-        meta, labels, suites, numbers, apf, baseline, comparisons, failed, configs, data
+        meta, labels, suites, numbers, apf, baseline, failed, configs, data, statistics_md
     )
     path = out / "report.md"
-    path.write_text("\n".join([*_markdown(inputs), *statistics_md]) + "\n")
+    path.write_text("\n".join(_markdown(inputs)) + "\n")
     return path
 
 
@@ -767,10 +631,11 @@ class _Inputs:
     numbers: dict[str, Any]
     apf: dict[str, Any] | None
     baseline: str | None
-    comparisons: list[dict[str, Any]]
     failed: list[dict[str, Any]]
     configs: dict[str, dict[str, Any]]
     data: dict[str, Any]
+    statistics: dict[str, list[str]]
+    """The markdown parts of :func:`p3at_mj_train.bench_stats.statistics_section`."""
 
 
 def _markdown(r: _Inputs) -> list[str]:
@@ -778,6 +643,7 @@ def _markdown(r: _Inputs) -> list[str]:
     sections = (
         _intro,
         _claims_section,
+        _speed_section,
         _figure5_section,
         _figure6_section,
         _paths_section,
@@ -817,31 +683,18 @@ def _intro(r: _Inputs) -> list[str]:
 
 
 def _claims_section(r: _Inputs) -> list[str]:
-    """The verdict on each of the paper's claims."""
-    comparisons = r.comparisons
-    md: list[str] = []
-    md += ["## Do the paper's claims hold here?", ""]
-    if comparisons:
-        counts = {
-            v: sum(c["verdict"] == v for c in comparisons)
-            for v in ("holds", "unsettled", "does not hold", "unchecked")
-        }
-        md.append(
-            f"Of {len(comparisons)} claims checked, {counts['holds']} hold, "
-            f"{counts['unsettled']} are not settled by these seeds, {counts['does not hold']} "
-            f"do not hold and {counts['unchecked']} cannot be checked."
-        )
-        md.append("")
-        md += [f"- {c['sentence']}" for c in comparisons]
-    else:
-        md.append("No comparison: a baseline and another preset with finished runs are needed.")
-    md.append("")
-    return md
+    """The verdict on each claim: differences with two-level intervals, Holm-corrected."""
+    return r.statistics["claims"]
+
+
+def _speed_section(r: _Inputs) -> list[str]:
+    """Learning speed: area under the validation curve, steps and seconds to 80% and 90%."""
+    return r.statistics["speed"]
 
 
 def _figure5_section(r: _Inputs) -> list[str]:
     """Figure 5: the training loss, ours beside the paper's."""
-    labels, numbers, baseline, comparisons = r.labels, r.numbers, r.baseline, r.comparisons
+    labels, numbers, baseline = r.labels, r.numbers, r.baseline
     md: list[str] = []
     pl = PAPER["avg_loss"]
     md += [
@@ -870,14 +723,12 @@ def _figure5_section(r: _Inputs) -> list[str]:
         ),
         "",
     ]
-    md += _change_lines(comparisons, "avg_loss", "average loss")
-    md += _change_lines(comparisons, "loss_stable", "episodes to a stable loss")
     return md
 
 
 def _figure6_section(r: _Inputs) -> list[str]:
     """Figure 6: the episode reward, and the stability rule."""
-    labels, numbers, baseline, comparisons = r.labels, r.numbers, r.baseline, r.comparisons
+    labels, numbers, baseline = r.labels, r.numbers, r.baseline
     md: list[str] = []
     md += [
         "## Figure 6: average reward",
@@ -905,9 +756,13 @@ def _figure6_section(r: _Inputs) -> list[str]:
         ),
         "",
     ]
-    md += _change_lines(comparisons, "avg_reward", "average reward")
-    md += _change_lines(comparisons, "reward_stable", "episodes to a stable reward")
     md += [
+        "Figures 5 and 6 as the paper draws them, described, not judged: the verdicts on the "
+        "average loss and reward are in *Do the paper's claims hold here?* (intervals over seeds "
+        "with Holm's correction), and the paper's episodes to convergence are measured there as "
+        "learning speed on validation worlds (the stability rule below is kept for comparison "
+        "with the paper's figures; on noisy curves it reads a late dip as instability).",
+        "",
         f"Stability rule: each seed's curve is smoothed with a trailing moving average of "
         f"{stats.STABLE_WINDOW} episodes; it is stable from the first episode after which the "
         f"smoothed curve stays within {stats.STABLE_BAND:.0%} of its range (max - min) of its "
@@ -923,7 +778,7 @@ def _figure6_section(r: _Inputs) -> list[str]:
 def _paths_section(r: _Inputs) -> list[str]:
     """Figure 7 and Table 2: paths, lengths and turning points in the paper world."""
     meta, labels, numbers, apf = r.meta, r.labels, r.numbers, r.apf
-    baseline, comparisons = r.baseline, r.comparisons
+    baseline = r.baseline
     md: list[str] = []
     ref = r.data["reference"]
     md += [
@@ -989,33 +844,19 @@ def _paths_section(r: _Inputs) -> list[str]:
         rows,
     )
     md.append("")
-    md += _change_lines(comparisons, "turning_points", "turning points")
     return md
 
 
 def _suites_section(r: _Inputs) -> list[str]:
-    """One table per test suite."""
-    labels, suites, numbers, apf = r.labels, r.suites, r.numbers, r.apf
-    md: list[str] = []
-    md += ["### Test suites", "", "![success per suite](suites.png)", ""]
-    for key in suites:
-        header = ["method"] + [label for _, label, _ in SUITE_METRICS]
-        rows = [
-            [lb]
-            + [_score_cell(numbers[lb]["suites"][key][m], kind) for m, _, kind in SUITE_METRICS]
-            for lb in labels
-        ]
-        if apf:
-            rows.append(
-                ["APF"] + [_fmt(apf["suites"][key][m], kind) for m, _, kind in SUITE_METRICS]
-            )
-        md += [
-            f"`{key}` (rates and SPL over all episodes; length, turns and time over successes):",
-            "",
-            *_table(header, rows),
-            "",
-        ]
-    return md
+    """Every method on every suite, planners included, and the SPL performance profiles."""
+    return [
+        "## Suites",
+        "",
+        "![success per suite](suites.png)",
+        "",
+        *r.statistics["suites"],
+        "",
+    ]
 
 
 def _runs_section(r: _Inputs) -> list[str]:
@@ -1051,28 +892,6 @@ def _runs_section(r: _Inputs) -> list[str]:
         "",
     ]
     return md
-
-
-def _change_lines(comparisons: list[dict[str, Any]], metric: str, what: str) -> list[str]:
-    """One line per comparison of ``metric``: our change, its interval, the paper's, the verdict."""
-    paper_change = CLAIM[metric].paper_change
-    lines = []
-    for c in comparisons:
-        if c["metric"] != metric:
-            continue
-        if c["change"] is None:
-            lines.append(
-                f"Relative change in {what}, {c['preset']} vs {c['baseline']}: - "
-                f"(paper {paper_change:+.2%})."
-            )
-        else:
-            lo, hi = c["ci95"]
-            lines.append(
-                f"Relative change in {what}, {c['preset']} vs {c['baseline']}: "
-                f"**{c['change']:+.2%}** [{lo:+.1%}, {hi:+.1%}] (paper {paper_change:+.2%}); "
-                f"claim {c['verdict']}."
-            )
-    return [*lines, ""] if lines else []
 
 
 __all__ = ["BOOTSTRAP_SEED", "FIGURES", "PAPER", "load_job", "write_report"]

@@ -101,6 +101,17 @@ def bootstrap_ci(
         return point, point
     resampled = x[rng.integers(0, len(x), size=(samples, len(x)))]
     stats = _iqm_rows(resampled) if statistic == "iqm" else resampled.mean(axis=1)
+    return percentile_interval(stats, confidence)
+
+
+def percentile_interval(stats: NDArray[np.float64], confidence: float) -> tuple[float, float]:
+    """The central ``confidence`` interval of bootstrap statistics (every bootstrap here uses it).
+
+    Raises:
+        ValueError: For a confidence outside (0, 1).
+    """
+    if not 0.0 < confidence < 1.0:
+        raise ValueError(f"confidence must lie in (0, 1), got {confidence}")
     alpha = 100.0 * (1.0 - confidence) / 2.0
     lo, hi = np.percentile(stats, [alpha, 100.0 - alpha])
     return float(lo), float(hi)
@@ -123,51 +134,6 @@ def relative_change(value: float, baseline: float) -> float:
     if not (math.isfinite(value) and math.isfinite(baseline)) or baseline == 0.0:
         return float("nan")
     return (value - baseline) / abs(baseline)
-
-
-def relative_change_ci(
-    values: ArrayLike,
-    baselines: ArrayLike,
-    rng: np.random.Generator,
-    statistic: str = "iqm",
-    samples: int = 2000,
-    confidence: float = 0.95,
-) -> tuple[float, float]:
-    """Bootstrap confidence interval of the relative change of one group of runs against another.
-
-    The two groups (e.g. the seeds of the improved and of the classic method) are resampled
-    independently; each resample gives ``relative_change(stat(values*), stat(baselines*))``.
-
-    Args:
-        values: Scores of the new method, one per seed.
-        baselines: Scores of the reference method, one per seed.
-        rng: Source of the resampling.
-        statistic: ``iqm`` or ``mean``.
-        samples: Bootstrap resamples.
-        confidence: Coverage of the interval.
-
-    Returns:
-        ``(low, high)``; NaN for an empty group; the point value twice when both groups have a
-        single run.
-    """
-    x, y = _finite(values), _finite(baselines)
-    if not len(x) or not len(y):
-        return float("nan"), float("nan")
-    stat = iqm if statistic == "iqm" else (lambda a: float(np.mean(a)))
-    if len(x) < 2 and len(y) < 2:
-        point = relative_change(stat(x), stat(y))
-        return point, point
-    rows = _iqm_rows if statistic == "iqm" else (lambda a: a.mean(axis=-1))
-    sx = rows(x[rng.integers(0, len(x), size=(samples, len(x)))])
-    sy = rows(y[rng.integers(0, len(y), size=(samples, len(y)))])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        change = (sx - sy) / np.abs(sy)
-    change = change[np.isfinite(change)]
-    if not len(change):
-        return float("nan"), float("nan")
-    alpha = 100.0 * (1.0 - confidence) / 2.0
-    lo, hi = np.percentile(change, [alpha, 100.0 - alpha])
-    return float(lo), float(hi)
 
 
 def moving_average(values: ArrayLike, window: int) -> NDArray[np.float64]:
@@ -287,7 +253,7 @@ __all__ = [
     "curve_band",
     "iqm",
     "moving_average",
+    "percentile_interval",
     "relative_change",
-    "relative_change_ci",
     "stable_episode",
 ]

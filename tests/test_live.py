@@ -178,27 +178,41 @@ def test_training_shows_on_the_live_view_and_records_only_its_own_episodes(tmp_p
     assert not server.active
 
 
-def test_live_view_gets_steps_at_its_rate_and_every_path_chunk(monkeypatch, tmp_path: Path):
-    """Per-step topics at most ``max_rate_hz`` (wall clock) to the viewer; the file gets all."""
+def test_live_view_gets_steps_at_its_rate_with_the_whole_path(monkeypatch, tmp_path: Path):
+    """Per-step topics at most ``max_rate_hz`` (wall clock) to the viewer, each with the path
+    driven since the last, so the drawn path has no gaps; the file gets every step."""
+    from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
+
     clock = [100.0]
     monkeypatch.setattr("p3at_mj.recording.live.time.monotonic", lambda: clock[0])
     server = LiveServer(port=0, max_rate_hz=10.0)
-    sent: list[str] = []
-    monkeypatch.setattr(server, "send", lambda batch, t_ns: sent.extend(t for t, _ in batch))
+    sent: list[tuple[str, bytes]] = []
+    monkeypatch.setattr(server, "send", lambda batch, t_ns: sent.extend(batch))
     server._subscriptions = 1  # as a subscribed client makes it
     rec = Recorder(tmp_path / "rate.mcap", live=server, path_every=10)
     rec.begin_episode(make_world(), 0)
     sent.clear()
+
+    def count(topic: str) -> int:
+        return sum(t == topic for t, _ in sent)
+
     for i in range(40):  # frozen clock: only the first step is due
         rec.log_step(pose_at(i), ranges_at(i), {"reward": 1.0})
-    assert sent.count("/lidar") == 1 and sent.count("/step") == 1
-    assert sent.count("/path") == 4  # every chunk, so the drawn path has no gaps
+    assert count("/lidar") == 1 and count("/step") == 1 and count("/path") == 1
     clock[0] += 0.05  # half a period: not yet
     rec.log_step(pose_at(40), ranges_at(40), {})
-    assert sent.count("/lidar") == 1
+    assert count("/lidar") == 1
     clock[0] += 0.05
     rec.log_step(pose_at(41), ranges_at(41), {})
-    assert sent.count("/lidar") == 2 and sent.count("/tf") == 2 and sent.count("/rays") == 2
+    assert count("/lidar") == 2 and count("/tf") == 2 and count("/path") == 2
+    assert count("/rays") == 0  # off by default
+    # the two path pieces the viewer got join up and cover every step driven
+    pieces = [SceneUpdate.FromString(d).entities[0] for t, d in sent if t == "/path"]
+    points = [[(p.x, p.y) for p in e.lines[0].points] for e in pieces]
+    assert len({e.id for e in pieces}) == 2
+    assert points[0][-1] == points[1][0]
+    drawn = points[0] + points[1][1:]  # from the start pose, then every step's
+    assert drawn[1:] == [tuple(pose_at(i)[:2]) for i in range(42)]
     rec.close()
     summary = read_summary(tmp_path / "rate.mcap")
     lidar = next(c for c in summary.channels if c.topic == "/lidar")

@@ -108,8 +108,15 @@ def record(path: Path, **kwargs) -> tuple[Recorder, list]:
 @pytest.fixture
 def run(tmp_path: Path):
     path = tmp_path / "run.mcap"
-    rec, summaries = record(path)
+    rec, summaries = record(path, log_rays=True)
     return path, rec, summaries
+
+
+def test_rays_are_off_by_default(tmp_path: Path):
+    path = tmp_path / "plain.mcap"
+    record(path)
+    topics = {c.topic for c in read_summary(path).channels}
+    assert "/rays" not in topics and {"/tf", "/lidar", "/step", "/path"} <= topics
 
 
 class JsonDecoderFactory(McapDecoderFactory):
@@ -239,7 +246,7 @@ def test_every_ray_matches_its_scan(tmp_path: Path):
     """Each /rays update: the scan's end points, red (0 m) to yellow (half range) to green."""
     path = tmp_path / "rays.mcap"
     scans = [np.array([0.0, 0.5, 1.0, 2.0, 3.0, 3.9, 4.0, 7.5, 0.25]), ranges_at(3)]
-    with Recorder(path, max_range=4.0) as rec:
+    with Recorder(path, max_range=4.0, log_rays=True) as rec:
         rec.begin_episode(make_world(), 0)
         for i, scan in enumerate(scans):
             rec.log_step(pose_at(i), scan, {})
@@ -656,7 +663,7 @@ def test_ctrl_c_during_write_is_raised_after_it(tmp_path: Path):
     original = spy_on_step_writes(rec, hook)
     with pytest.raises(KeyboardInterrupt):
         rec.log_step(pose_at(0), ranges_at(0), {})
-    assert len(calls) == 4  # the whole step was written first
+    assert len(calls) == 3  # the whole step (/tf, /lidar, /step) was written first
     rec._file.channels.update(original)
     rec.close()
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
@@ -734,3 +741,24 @@ def test_scene_walls_are_the_simulated_walls() -> None:
     # the same thickness; the side walls are drawn without the corners the end walls cover
     np.testing.assert_allclose([d[0] for d in drawn], [s[0] for s in simulated], atol=1e-6)
     assert drawn[0][0] == pytest.approx(world.config.wall_thickness)
+
+
+@pytest.mark.parametrize("t_ns", [0, 999, 10**9, 3 * 10**9 + 7, 2**40 + 12345])
+def test_scan_bytes_decode_to_the_message_the_protobuf_api_builds(
+    tmp_path: Path, t_ns: int
+) -> None:
+    """/lidar is serialised by hand (a timestamp, fields serialised once, packed ranges)."""
+    from foxglove_schemas_protobuf.LaserScan_pb2 import LaserScan
+
+    scan = np.array([0.0, 0.5, 1.0, 2.0, 3.0, 3.9, 4.0, 7.5, 0.25])
+    with Recorder(tmp_path / "scan.mcap") as rec:
+        rec.begin_episode(make_world(), 0)
+        batch = rec._step_messages(rec._episode, 1.0, 2.0, 0.3, scan, t_ns)
+        (got,) = [data for topic, data in batch if topic == "/lidar"]
+        # in the lidar's own frame (its offset from base_link is on /tf)
+        expected = LaserScan(frame_id="lidar", start_angle=-math.pi / 2, end_angle=math.pi / 2)
+        expected.pose.orientation.w = 1.0
+        expected.timestamp.seconds, expected.timestamp.nanos = divmod(t_ns, 10**9)
+        expected.ranges.extend(scan.tolist())
+        decoded = LaserScan.FromString(got)
+        assert decoded == expected, (decoded, expected)

@@ -11,9 +11,9 @@ are otherwise only sent when they change.
 
 A viewer draws a few dozen frames a second, while an evaluation runs thousands of steps a
 second: the per-step messages (``/tf``, ``/lidar``, ``/rays``, ``/step``) go to the live view at
-most ``max_rate_hz`` times a (wall-clock) second, the latest step each time. Everything else
-(the scene, the driven path chunks, episode lines, training scalars) is sent in full, so the
-drawn path has no gaps; the MCAP file always gets every step.
+most ``max_rate_hz`` times a (wall-clock) second, the latest step each time, with the path
+driven since the last one sent (so the drawn path has no gaps). Everything else (the scene,
+episode lines, training scalars) is sent in full; the MCAP file always gets every step.
 """
 
 from __future__ import annotations

@@ -41,6 +41,28 @@ def set_time(stamp: Any, t_ns: int) -> None:
     stamp.seconds, stamp.nanos = divmod(t_ns, 1_000_000_000)
 
 
+def varint(value: int) -> bytes:
+    """A non-negative integer as a protobuf base-128 varint."""
+    out = bytearray()
+    while value > 0x7F:
+        out.append((value & 0x7F) | 0x80)
+        value >>= 7
+    out.append(value)
+    return bytes(out)
+
+
+def timestamp_field(t_ns: int) -> bytes:
+    """Field 1, a ``google.protobuf.Timestamp`` of ``t_ns``, as serialised bytes.
+
+    The first field of every Foxglove message with a timestamp; prefixed to a message's other
+    fields serialised once, it makes the per-step messages without setting protobuf attributes
+    (both fields are written even when zero, which parsers accept).
+    """
+    secs, nanos = divmod(t_ns, 1_000_000_000)
+    stamp = b"\x08" + varint(secs) + b"\x10" + varint(nanos)
+    return b"\x0a" + varint(len(stamp)) + stamp
+
+
 def set_color(color: Any, rgba: Sequence[float]) -> None:
     """Set a protobuf ``Color``."""
     color.r, color.g, color.b, color.a = rgba

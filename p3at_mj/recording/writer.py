@@ -84,7 +84,14 @@ from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 
 from p3at_mj import __version__
 from p3at_mj.errors import InputError
-from p3at_mj.recording.scene import DRIVEN_COLOR, build_scene, set_color, set_time
+from p3at_mj.recording.scene import (
+    DRIVEN_COLOR,
+    build_scene,
+    set_color,
+    set_time,
+    timestamp_field,
+    varint,
+)
 from p3at_mj.recording.schemas import (
     BASE_FRAME,
     FORMAT_VERSION,
@@ -285,6 +292,8 @@ class _Episode:
     reward_sum: float = 0.0
     chunk_start: int = 0
     chunks: int = 0
+    live_start: int = 0
+    live_chunks: int = 0
 
 
 class Recorder:
@@ -313,7 +322,9 @@ class Recorder:
         flush_every_s: Write the chunk in progress out after this many wall-clock seconds, so
             that a killed process leaves its log up to then (``None``: only when full).
         path_every: Steps per ``/path`` chunk.
-        log_rays: Whether to write ``/rays`` each step.
+        log_rays: Whether to write ``/rays`` each step: the rays as lines from the lidar to
+            their hits. Off by default: it costs about a third of the recorder's time per step,
+            and the shipped layouts colour the ``/lidar`` scan by range instead.
         chunk_size: Uncompressed MCAP chunk size (bytes); zstd-compressed (:data:`ZSTD_LEVEL`).
         robot: The robot: its frames (``base_link`` at axle height, the lidar above it) and the
             box drawn for it; the model in ``assets/p3at.xml`` when omitted.
@@ -336,7 +347,7 @@ class Recorder:
         max_bytes: int | None = None,
         flush_every_s: float | None = 2.0,
         path_every: int = 10,
-        log_rays: bool = True,
+        log_rays: bool = False,
         chunk_size: int = 1 << 20,
         robot: RobotSpec | None = None,
         live: LiveServer | None = None,
@@ -499,7 +510,7 @@ class Recorder:
 
         With no file recording the episode and no live client subscribed, only the clock and the
         episode's path advance: no message is built. A live client gets the step's messages at
-        most the server's ``max_rate_hz`` times a second, and every ``/path`` chunk.
+        most the server's ``max_rate_hz`` times a second, each with the path driven since the last.
 
         Args:
             pose: ``(x, y, yaw)`` of ``base_link`` after the step (m, m, rad).
@@ -531,21 +542,24 @@ class Recorder:
         reward = info.get("reward")
         if isinstance(reward, (int, float, np.number)) and not isinstance(reward, bool):
             ep.reward_sum += float(reward)
-        live = self._live_for(ep)
-        live_step = live and self.live.step_due()  # type: ignore[union-attr]
-        path_due = ep.steps % self.path_every == 0
-        if not (ep.to_file or live_step or (live and path_due)):
+        live_step = self._live_for(ep) and self.live.step_due()  # type: ignore[union-attr]
+        if not (ep.to_file or live_step):
             return
         batch = self._step_messages(ep, x, y, yaw, ranges, t_ns)
         payload = {"episode": ep.index, "step": ep.steps, "t": t_ns * 1e-9, "x": x, "y": y}
         payload["yaw"] = yaw
         payload.update(info)
         batch.append((TOPIC_STEP, dumps(payload)))
-        if path_due:
-            batch.append((TOPIC_PATH, self._path_chunk(ep, t_ns)))
-        self._write(batch, t_ns, ep.to_file, live=live_step)
-        if path_due and live and not live_step:  # the live view's path has no gaps
-            self._write(batch[-1:], t_ns, to_file=False)
+        if ep.to_file:
+            if ep.steps % self.path_every == 0:
+                self._write(
+                    [*batch, (TOPIC_PATH, self._path_chunk(ep, t_ns))], t_ns, True, live=False
+                )
+            else:
+                self._write(batch, t_ns, True, live=False)
+        if live_step:  # with the path driven since the last step the viewer got: no gaps
+            batch.append((TOPIC_PATH, self._live_path_chunk(ep, t_ns)))
+            self._write(batch, t_ns, to_file=False)
 
     def end_episode(
         self,
@@ -704,7 +718,7 @@ class Recorder:
         scan.pose.orientation.w = 1.0
         scan.start_angle = float(self.ray_angles[0])
         scan.end_angle = float(self.ray_angles[-1])
-        self._scan = scan
+        self._scan_fields = scan.SerializeToString() + b"\x32" + varint(8 * len(self.ray_angles))
         rays = SceneUpdate()
         entity = rays.entities.add(id="rays", frame_id=LIDAR_FRAME, frame_locked=True)
         line = entity.lines.add(type=LinePrimitive.LINE_LIST, thickness=0.02)
@@ -828,14 +842,12 @@ class Recorder:
         tf.rotation.z, tf.rotation.w = math.sin(0.5 * yaw), math.cos(0.5 * yaw)
         batch = [(TOPIC_TF, tf.SerializeToString())]
 
-        rl = ranges.tolist() if isinstance(ranges, np.ndarray) else [float(r) for r in ranges]
-        scan = self._scan
-        scan.timestamp.seconds, scan.timestamp.nanos = secs, nanos
-        del scan.ranges[:]
-        scan.ranges.extend(rl)
-        batch.append((TOPIC_LIDAR, scan.SerializeToString()))
+        # the scan's constant fields serialised once; the ranges a packed double field (6)
+        packed = np.asarray(ranges, dtype="<f8").tobytes()
+        batch.append((TOPIC_LIDAR, timestamp_field(t_ns) + self._scan_fields + packed))
 
         if self.log_rays:
+            rl = np.asarray(ranges, dtype=np.float64).tolist()
             self._rays_entity.timestamp.seconds = secs
             self._rays_entity.timestamp.nanos = nanos
             half = 0.5 * self.max_range
@@ -896,6 +908,15 @@ class Recorder:
         update = self._line_update(f"path/{ep.index}/{ep.chunks:05d}", ep.xs[lo:], ep.ys[lo:], t_ns)
         ep.chunk_start = len(ep.xs) - 1
         ep.chunks += 1
+        return update.SerializeToString()
+
+    def _live_path_chunk(self, ep: _Episode, t_ns: int) -> bytes:
+        """The path since the last one a live viewer got, as an entity of the live view's own."""
+        lo = ep.live_start
+        eid = f"path/{ep.index}/live{ep.live_chunks:05d}"
+        update = self._line_update(eid, ep.xs[lo:], ep.ys[lo:], t_ns)
+        ep.live_start = len(ep.xs) - 1
+        ep.live_chunks += 1
         return update.SerializeToString()
 
     def _full_path(self, ep: _Episode, t_ns: int) -> bytes:

@@ -29,7 +29,7 @@ import platform
 import signal
 import time
 import traceback
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from multiprocessing.connection import Connection
 from multiprocessing.shared_memory import SharedMemory
 from typing import Any
@@ -200,12 +200,32 @@ class Peer:
 
     def close(self) -> None:
         """Ask the serving process to stop, wait for it (5 s, then terminate), close the pipe."""
+        close_peers([self])
+
+    def _ask_to_close(self) -> None:
         with contextlib.suppress(RuntimeError, OSError):
             self.send("close")
-        self.proc.join(timeout=5)
+
+    def _finish_close(self, timeout: float) -> None:
+        self.proc.join(timeout=timeout)
         if self.proc.is_alive():
             self.proc.terminate()
+            self.proc.join(timeout=1.0)
         self.conn.close()
+
+
+def close_peers(peers: Sequence[Peer], timeout: float = 5.0) -> None:
+    """Stop several serving processes: ask them all at once, then wait for them together.
+
+    Args:
+        peers: The commanding sides.
+        timeout: Seconds the processes get in all before the ones still running are terminated.
+    """
+    for peer in peers:
+        peer._ask_to_close()
+    deadline = time.monotonic() + timeout
+    for peer in peers:
+        peer._finish_close(max(0.0, deadline - time.monotonic()))
 
 
 def serve(

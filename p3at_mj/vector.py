@@ -28,7 +28,16 @@ from gymnasium import spaces
 from numpy.typing import NDArray
 
 from p3at_mj.errors import InputError
-from p3at_mj.ipc import CONTROL_COLUMNS, SPIN_S, STORES_IN_ORDER, Layout, Peer, SharedArrays, serve
+from p3at_mj.ipc import (
+    CONTROL_COLUMNS,
+    SPIN_S,
+    STORES_IN_ORDER,
+    Layout,
+    Peer,
+    SharedArrays,
+    close_peers,
+    serve,
+)
 
 if TYPE_CHECKING:  # p3at_mj.env imports this module when it makes a vector env
     from p3at_mj.env import NavEnv
@@ -290,8 +299,7 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         if self._closed_flag:
             return
         self._closed_flag = True
-        for peer in self._peers:
-            peer.close()
+        close_peers(self._peers)  # together: each may take up to its timeout
         for env in self._local_envs:
             env.close()
         self._shared.close(unlink=True)

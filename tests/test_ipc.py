@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import signal
+import time
 from multiprocessing.connection import Connection
 from typing import Any
 
@@ -100,3 +101,25 @@ def test_await_count_does_idle_work_first() -> None:
     row[:] = 0
     with pytest.raises(RuntimeError, match="died"):
         ipc.await_count(row, ipc.SERVED, 1, 0.0, lambda: False)
+
+
+def test_close_peers_asks_every_process_before_waiting_and_shares_the_timeout() -> None:
+    from p3at_mj.ipc import close_peers
+
+    events: list[tuple[str, int, float]] = []
+
+    class Slow:
+        def __init__(self, k: int) -> None:
+            self.k = k
+
+        def _ask_to_close(self) -> None:
+            events.append(("ask", self.k, 0.0))
+
+        def _finish_close(self, timeout: float) -> None:
+            events.append(("wait", self.k, timeout))
+            time.sleep(0.2)  # a process that takes its time to stop
+
+    close_peers([Slow(0), Slow(1), Slow(2)], timeout=0.3)  # type: ignore[list-item]
+    assert [e[:2] for e in events[:3]] == [("ask", 0), ("ask", 1), ("ask", 2)]
+    waits = [t for kind, _, t in events if kind == "wait"]
+    assert len(waits) == 3 and waits[0] <= 0.3 and waits[1] <= 0.11 and waits[2] == 0.0

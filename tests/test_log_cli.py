@@ -151,3 +151,15 @@ def test_truncated_file(log_file: Path, tmp_path: Path, capsys, caplog):
     assert main(["log", "episodes", str(cut)]) == 0
     rows = capsys.readouterr().out.splitlines()[2:]
     assert len(rows) == len(recovered.episodes) > 0
+
+
+def test_a_reader_bug_is_not_reported_as_a_truncated_file(log_file, monkeypatch):
+    """Only reading a record may fail for a cut file; an error in handling one propagates."""
+    from p3at_mj.recording import reader
+
+    def broken(self, record):
+        raise ZeroDivisionError("a bug in the reader")
+
+    monkeypatch.setattr(reader._Scan, "message", broken)
+    with pytest.raises(ZeroDivisionError, match="a bug in the reader"):
+        read_summary(log_file)

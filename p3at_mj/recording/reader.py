@@ -223,18 +223,23 @@ class _Scan:
 
     def walk(self, path: Path, stream: IO[bytes]) -> str | None:
         """Read every record; return what stopped the scan early (``None``: the footer)."""
-        try:
-            for record in StreamReader(stream, record_size_limit=1 << 32).records:
-                self.record(record)
-                self.read_bytes = stream.tell()
-        except InvalidMagic as exc:
-            stream.seek(0)
-            raise FileFormatError(path, "magic", stream.read(8), "not an MCAP file") from exc
-        except Exception as exc:  # any decoding failure of the third-party format
-            if not self.header:
-                raise FileFormatError(path, "header", str(exc), "corrupt MCAP file") from exc
-            return f"{type(exc).__name__}: {exc}".strip(": ")
-        return None
+        records = iter(StreamReader(stream, record_size_limit=1 << 32).records)
+        while True:
+            # Only reading the next record may fail on a cut or damaged file; a failure in
+            # handling one is this module's own error and propagates.
+            try:
+                record = next(records)
+            except StopIteration:
+                return None
+            except InvalidMagic as exc:
+                stream.seek(0)
+                raise FileFormatError(path, "magic", stream.read(8), "not an MCAP file") from exc
+            except Exception as exc:  # any decoding failure of the third-party format
+                if not self.header:
+                    raise FileFormatError(path, "header", str(exc), "corrupt MCAP file") from exc
+                return f"{type(exc).__name__}: {exc}".strip(": ")
+            self.record(record)
+            self.read_bytes = stream.tell()
 
 
 def read_summary(path: str | Path, *, allow_truncated: bool = True) -> LogSummary:

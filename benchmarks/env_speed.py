@@ -6,7 +6,8 @@ Prints, all measured in this one run on one world:
   * reset: the median cost of a reset with a fresh procedural world (generation + compile),
   * the default env as a user meets it: ``gym.make("P3AT-Nav-v0")``, random actions, every
     reset counted, as a fraction of the bare physics rate, and the median cost of its resets
-    (a fresh world each, prefetched by a helper process, ``p3at_mj/prefetch.py``),
+    (a fresh world each, prefetched by a helper process, ``p3at_mj/prefetch.py``), and of
+    resets after 150-step episodes (time enough for the helper to have the next world ready),
   * vector: steps/s of the batched vector env on 2 processes against the same envs stepped in
     one (the one-core rate), in alternating rounds so that the machine's drifts hit both alike:
     the median of the rounds' ratios, and the ratio of the best rates (timeit's rule: the
@@ -123,6 +124,19 @@ elif mode == "reset":  # ms of a reset with a fresh procedural world, median (st
         env.reset(seed=100 + i)
         costs.append(time.perf_counter() - t0)
     print(1e3 * float(np.median(costs)))
+elif mode == "long-reset":  # median ms of a reset after 150-step episodes (a helper keeps up)
+    env = gym.make("P3AT-Nav-v0")
+    env.reset(seed=0)
+    env.action_space.seed(0)
+    costs = []
+    for i in range(steps):
+        env.step(env.action_space.sample())
+        if (i + 1) % 150 == 0:  # a fixed length, as a policy that drives on would give
+            t1 = time.perf_counter()
+            env.reset()
+            costs.append(time.perf_counter() - t1)
+    env.close()
+    print(1e3 * float(np.median(costs[1:])))
 else:  # the default env as a user meets it: random actions, every reset counted
     env = gym.make("P3AT-Nav-v0")
     env.reset(seed=0)
@@ -152,12 +166,14 @@ def against(base_rev: str, steps: int, rounds: int) -> None:
                 ("reset", RESETS),
                 ("user", steps),
                 ("user-reset", steps),
+                ("long-reset", steps),
             ):
                 for name, root in ((base_rev, base), ("this tree", HERE)):
                     rates.setdefault((mode, name), []).append(run_in(root, ENV_RUN, mode, n))
     for mode, label, count in (
         ("reset", "reset, new world (ms)", f"{RESETS}"),
         ("user-reset", "default env's reset (ms)", "a run's"),
+        ("long-reset", "after 150 steps (ms)", "a run's"),
     ):
         ours, theirs = rates[(mode, "this tree")], rates[(mode, base_rev)]
         print(
@@ -217,6 +233,10 @@ def main() -> None:
     print(
         f"  its resets (new worlds, prefetched where the tree does): {user_reset:.1f} ms (median)"
     )
+    long_reset = float(
+        np.median([run_in(HERE, ENV_RUN, "long-reset", args.steps) for _ in range(3)])
+    )
+    print(f"  resets after 150-step episodes (the helper has time): {long_reset:.1f} ms (median)")
 
     if args.no_vector:
         return

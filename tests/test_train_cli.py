@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import logging
 import subprocess
 import sys
 from pathlib import Path
@@ -121,7 +122,9 @@ def test_summarize_and_bootstrap() -> None:
     assert bootstrap_ci([1.0, 1.0, 1.0], rng, statistic="mean") == (1.0, 1.0)
 
 
-def test_one_config_flag_syntax_for_train_eval_and_bench(tmp_path: Path):
+def test_one_config_flag_syntax_for_train_eval_and_bench(
+    tmp_path: Path, caplog: pytest.LogCaptureFixture
+):
     from p3at_mj.cli import build_parser
     from p3at_mj_train.cli import config_overrides
 
@@ -130,9 +133,11 @@ def test_one_config_flag_syntax_for_train_eval_and_bench(tmp_path: Path):
     for command in (["train"], ["eval", "apf", "--suite", "test-easy"], ["bench"]):
         args = build_parser(command).parse_args([*command, *flags])
         assert config_overrides(args) == want
-    # the deprecated name of a renamed field still works
-    args = build_parser(["train"]).parse_args(["train", "--goal-distance-obs", "false"])
+    # the deprecated name of a renamed field still works, and says the new one
+    with caplog.at_level(logging.WARNING):
+        args = build_parser(["train"]).parse_args(["train", "--goal-distance-obs", "false"])
     assert config_overrides(args) == {"observe_distance": False}
+    assert "--goal-distance-obs is deprecated: say --observe-distance" in caplog.text
     # bench keeps --set as a deprecated spelling of the same
     args = build_parser(["bench"]).parse_args(["bench", "--set", "gamma=0.9"])
     assert args.overrides == ["gamma=0.9"]

@@ -109,7 +109,24 @@ def add_config_flags(
         )
     for old, new in RENAMED_FIELDS.items():  # deprecated spellings, left out of --help
         if new not in skip:
-            group.add_argument(f"--{old.replace('_', '-')}", dest=f"cfg_{new}", help=SUPPRESS)
+            group.add_argument(
+                f"--{old.replace('_', '-')}", dest=f"cfg_{new}", action=_Renamed, help=SUPPRESS
+            )
+
+
+class _Renamed(argparse.Action):
+    """A deprecated spelling of a configuration flag: takes its value and says the new name."""
+
+    def __call__(
+        self,
+        parser: argparse.ArgumentParser,
+        namespace: argparse.Namespace,
+        values: Any,
+        option_string: str | None = None,
+    ) -> None:
+        today = "--" + self.dest.removeprefix("cfg_").replace("_", "-")
+        log.warning("%s is deprecated: say %s", option_string, today)
+        setattr(namespace, self.dest, values)
 
 
 def config_texts(args: argparse.Namespace) -> dict[str, str]:

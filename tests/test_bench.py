@@ -301,6 +301,9 @@ def test_report_rebuilds_from_the_results_alone(local_run: Path, tmp_path: Path)
     assert main(["bench", "report", str(committed)]) == 0
     for name in ("report.md", "report.json"):
         assert (committed / name).read_text() == (local_run / name).read_text(), name
+    elsewhere = tmp_path / "elsewhere"  # --to: not taken for an abbreviation of a bench flag
+    assert main(["bench", "report", str(committed), "--to", str(elsewhere)]) == 0
+    assert (elsewhere / "report.md").read_text() == (local_run / "report.md").read_text()
     assert structure(committed)[1] == sorted(FIGURES)
     data = json.loads((committed / "report.json").read_text())
     verdicts = data["statistics"]["verdicts"]["paper-improved"]["claims"]
@@ -362,3 +365,14 @@ def test_the_paper_world_is_labelled_out_of_distribution(local_run: Path) -> Non
     assert distance > 24.0  # the paper world; the presets trained on easy worlds (at most 9 m)
     assert text.count("**Out of distribution:**") == 2  # under Figure 7 and Table 2
     assert "paper-classic (at most 9 m)" in text
+
+
+@pytest.mark.parametrize("name", ["bench", "bench-ours"])
+def test_committed_reports_rebuild_from_their_committed_results(name: str, tmp_path: Path) -> None:
+    """The reports in docs/ are what ``p3at bench report`` makes of the results beside them."""
+    committed = Path(__file__).resolve().parents[1] / "docs" / name
+    if not (committed / "results").is_dir():
+        pytest.skip(f"docs/{name} holds no results/ (a report from before they were committed)")
+    assert main(["bench", "report", str(committed), "--to", str(tmp_path)]) == 0
+    for part in ("report.md", "report.json"):
+        assert (tmp_path / part).read_text() == (committed / part).read_text(), part

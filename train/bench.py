@@ -855,6 +855,9 @@ def register(subparsers: Any, name: str, help_text: str) -> None:
             "Figures 5-7 and Table 2 beside ours). Finished jobs are not run again; a failed "
             "job is reported and the command exits 1 after the others."
         ),
+        # no abbreviations: the report subcommand's --to would be taken for --total-steps or
+        # --torch-threads before the subcommand sees it
+        allow_abbrev=False,
     )
     p.add_argument(
         "--presets",

@@ -256,7 +256,7 @@ class NavEnv(gym.Env):
         if self._prefetcher is not None:
             got = self._prefetcher.take(world_seed)
             if got is not None:
-                return got[0], self._bind(got[1])
+                return got  # (world, its model bound by _bind in the prefetcher's reader)
         return self._draw_world(world_seed), None
 
     def _prefetch_next(self) -> None:
@@ -264,7 +264,7 @@ class NavEnv(gym.Env):
         if not self.prefetch_worlds or self.range_noise or self.range_dropout:
             return
         if self._prefetcher is None:
-            self._prefetcher = WorldPrefetcher(self.world_config)
+            self._prefetcher = WorldPrefetcher(self.world_config, prepare=self._bind)
         self._prefetcher.want(self._peek_seeds(self.prefetch_worlds))
 
     def _load(

@@ -7,7 +7,8 @@ procedural reset draws exactly one integer from ``np_random`` (the world's seed)
 in the episode does, so the seeds of the next ``k`` worlds are the next ``k`` integers of a copy of
 the generator. :class:`WorldPrefetcher` hands them to a helper process, which generates and
 compiles each and sends back the world and its model (pickled as MuJoCo's binary model format);
-a reset then only unpickles a model and makes its data.
+a reader thread unpickles each model and makes its data while the client steps, so a reset only
+swaps in what is ready.
 
 Nothing changes what a seed gives: the helper runs the same generator and compiler, and a reset
 whose seed was not asked for (after ``reset(seed=...)``) or not ready, and not being built right
@@ -29,10 +30,10 @@ import pickle
 import socket
 import subprocess
 import sys
-import time
+import threading
 import traceback
 import weakref
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from multiprocessing.connection import Connection
 from pathlib import Path
 from typing import Any
@@ -94,8 +95,8 @@ def _serve(conn: Connection) -> None:
         conn.send(("error", traceback.format_exc()))
 
 
-def _stop(process: subprocess.Popen[bytes], conn: Connection) -> None:
-    """Stop a helper: ask, then wait a little, then kill."""
+def _stop(process: subprocess.Popen[bytes], conn: Connection, reader: threading.Thread) -> None:
+    """Stop a helper: ask, then wait a little, then kill; the reader ends with the socket."""
     with contextlib.suppress(OSError, ValueError):
         conn.send(None)
     try:
@@ -103,22 +104,37 @@ def _stop(process: subprocess.Popen[bytes], conn: Connection) -> None:
     except subprocess.TimeoutExpired:
         process.kill()
         process.wait(timeout=1.0)
+    if reader.is_alive() and reader is not threading.current_thread():
+        reader.join(timeout=1.0)  # the helper's exit closes its end: the reader's recv ends
     conn.close()
 
 
 class WorldPrefetcher:
     """A helper process that builds the procedural worlds of given seeds ahead of time.
 
+    A reader thread receives what the helper sends, unpickles each wanted world's model and runs
+    ``prepare`` on it (the env makes its data and views there), while the client steps: MuJoCo
+    releases the GIL in ``mj_step``, so this runs beside the physics and a reset only picks up
+    what is ready.
+
     Args:
         config: The generator's configuration (difficulty and overrides), as the env's.
+        prepare: Called on each received model in the reader thread; its result is what
+            :meth:`take` returns beside the world (default: the model itself). It must touch
+            nothing but the model it is given.
     """
 
-    def __init__(self, config: WorldConfig) -> None:
+    def __init__(
+        self, config: WorldConfig, prepare: Callable[[mujoco.MjModel], Any] | None = None
+    ) -> None:
         self.config = config
+        self._prepare = prepare or (lambda model: model)
         self._conn: Connection | None = None
         self._process: Any = None
+        self._reader: threading.Thread | None = None
         self._finalizer: weakref.finalize | None = None
-        self._ready: dict[int, bytes] = {}
+        self._lock = threading.Condition()
+        self._ready: dict[int, tuple[World, Any]] = {}
         self._wanted: list[int] = []
         self._building: int | None = None
         self.failed = False
@@ -144,9 +160,14 @@ class WorldPrefetcher:
             return
         finally:
             theirs.close()
-        self._conn, self._process = Connection(ours.detach()), process
-        self._finalizer = weakref.finalize(self, _stop, process, self._conn)
+        conn = Connection(ours.detach())
+        self._conn, self._process = conn, process
+        self._reader = threading.Thread(
+            target=self._read, args=(conn,), name="p3at world prefetch reader", daemon=True
+        )
+        self._finalizer = weakref.finalize(self, _stop, process, conn, self._reader)
         self._send(self.config)
+        self._reader.start()
 
     def want(self, seeds: Sequence[int]) -> None:
         """Ask for the worlds of ``seeds``, in order; ready worlds of other seeds are dropped."""
@@ -156,79 +177,103 @@ class WorldPrefetcher:
             self._start()
             if self._conn is None:
                 return
-        self._wanted = [int(s) for s in seeds]
-        keep = set(self._wanted)
-        self._ready = {s: v for s, v in self._ready.items() if s in keep}
+        with self._lock:
+            self._wanted = [int(s) for s in seeds]
+            keep = set(self._wanted)
+            self._ready = {s: v for s, v in self._ready.items() if s in keep}
         self._send(self._wanted)
 
-    def take(self, seed: int) -> tuple[World, mujoco.MjModel] | None:
-        """The world of ``seed`` if the helper has it, or is building it now (then it waits).
+    def take(self, seed: int) -> tuple[World, Any] | None:
+        """The world of ``seed`` if it is ready, or being built or received now (then it waits).
 
         Returns:
-            ``(world, model)``, or None: the caller builds the world itself.
+            ``(world, prepare(model))``, or None: the caller builds the world itself.
         """
         if self._conn is None or self.failed:
             return None
-        self._receive(block=False)
-        if seed not in self._ready and self._building == seed:
-            deadline = time.monotonic() + WAIT_LIMIT_S
-            while seed not in self._ready and self._building == seed and not self.failed:
-                remaining = deadline - time.monotonic()
-                if remaining <= 0 or not self._receive(block=True, timeout=remaining):
-                    break
-        got = self._ready.pop(seed, None)
-        if got is None:
-            return None
-        self.served += 1
-        world, model = pickle.loads(got)
-        return world, model
+        with self._lock:
+            self._lock.wait_for(
+                lambda: seed in self._ready or self._building != seed or self.failed,
+                timeout=WAIT_LIMIT_S,
+            )
+            got = self._ready.pop(seed, None)
+        if got is not None:
+            self.served += 1
+        return got
+
+    def wait_ready(self, seed: int, timeout: float) -> bool:
+        """Block until the world of ``seed`` is ready (for tests and benchmarks).
+
+        Returns:
+            Whether it is.
+        """
+        with self._lock:
+            return self._lock.wait_for(lambda: seed in self._ready or self.failed, timeout)
 
     def _send(self, message: Any) -> None:
-        assert self._conn is not None
+        conn = self._conn
+        if conn is None:
+            return
         try:
-            self._conn.send(message)
+            conn.send(message)
         except (OSError, ValueError) as exc:
             self._fail(f"the world prefetch helper cannot be reached: {exc}")
 
-    def _receive(self, block: bool, timeout: float = 0.0) -> bool:
-        """Read the helper's messages: all waiting ones, or (``block``) at least one.
-
-        Returns:
-            Whether a message was read.
-        """
-        assert self._conn is not None
-        got = False
+    def _read(self, conn: Connection) -> None:
+        """The reader thread: take the helper's messages until it stops or fails."""
         try:
-            while self._conn.poll(timeout if block and not got else 0):
-                message = self._conn.recv()
-                got = True
+            while True:
+                message = conn.recv()
                 if message[0] == "building":
-                    self._building = message[1]
+                    with self._lock:
+                        self._building = message[1]
+                        self._lock.notify_all()
                 elif message[0] == "built":
                     _, seed, payload = message
-                    self._building = None
-                    if seed in self._wanted:
-                        self._ready[seed] = payload
+                    with self._lock:
+                        wanted = seed in self._wanted
+                    # unpickled and prepared outside the lock, beside the client's stepping
+                    ready = None
+                    if wanted:
+                        world, model = pickle.loads(payload)
+                        ready = (world, self._prepare(model))
+                    with self._lock:
+                        if ready is not None and seed in self._wanted:
+                            self._ready[seed] = ready
+                        self._building = None
+                        self._lock.notify_all()
                 else:
                     self._fail(f"the world prefetch helper failed:\n{message[1]}")
-                    break
-        except (EOFError, OSError):
-            self._fail("the world prefetch helper exited")
-        return got
+                    return
+        except (EOFError, OSError, ValueError):
+            if self._conn is conn:  # not closed on purpose
+                self._fail("the world prefetch helper exited")
+        except Exception as exc:  # a world that cannot be received or prepared
+            self._fail(f"a prefetched world could not be prepared: {type(exc).__name__}: {exc}")
 
     def _fail(self, why: str) -> None:
-        if not self.failed:
+        with self._lock:
+            first = not self.failed
+            self.failed = True
+            self._ready.clear()
+            self._lock.notify_all()
+        if first:
             log.warning("%s; worlds are built at reset from now on", why)
-        self.failed = True
-        self._ready.clear()
-        self.close()
+            if threading.current_thread() is not self._reader:
+                self.close()
+            else:  # the reader cannot join itself: stop the helper, leave the rest to close()
+                conn, self._conn = self._conn, None
+                if conn is not None:
+                    with contextlib.suppress(OSError, ValueError):
+                        conn.send(None)
 
     def close(self) -> None:
-        """Stop the helper (a later :meth:`want` does not start another after a failure)."""
+        """Stop the helper and its reader (a later :meth:`want` starts anew, unless it failed)."""
+        self._conn = None
         if self._finalizer is not None:
             self._finalizer()
             self._finalizer = None
-        self._conn, self._process, self._building = None, None, None
+        self._process, self._building, self._reader = None, None, None
 
 
 if __name__ == "__main__":

@@ -22,11 +22,7 @@ def wait_until_ready(env: NavEnv) -> None:
     (seed,) = env._peek_seeds(1)
     if pf is None or seed not in pf._wanted:
         return  # nothing asked for since a reseed: the next reset builds its world
-    for _ in range(200):
-        if seed in pf._ready:
-            return
-        pf._receive(block=True, timeout=0.1)
-    raise AssertionError(f"the helper never built world {seed}")
+    assert pf.wait_ready(seed, timeout=30.0), f"the helper never built world {seed}"
 
 
 def drive(env: NavEnv, wait: bool) -> list[np.ndarray]:

@@ -95,8 +95,14 @@ def _serve(conn: Connection) -> None:
         conn.send(("error", traceback.format_exc()))
 
 
-def _stop(process: subprocess.Popen[bytes], conn: Connection, reader: threading.Thread) -> None:
+def _stop(
+    process: subprocess.Popen[bytes],
+    conn: Connection,
+    reader: threading.Thread,
+    closing: threading.Event,
+) -> None:
     """Stop a helper: ask, then wait a little, then kill; the reader ends with the socket."""
+    closing.set()  # the reader then takes the end of the socket for what it is
     with contextlib.suppress(OSError, ValueError):
         conn.send(None)
     try:
@@ -132,6 +138,7 @@ class WorldPrefetcher:
         self._conn: Connection | None = None
         self._process: Any = None
         self._reader: threading.Thread | None = None
+        self._closing = threading.Event()
         self._finalizer: weakref.finalize | None = None
         self._lock = threading.Condition()
         self._ready: dict[int, tuple[World, Any]] = {}
@@ -161,11 +168,14 @@ class WorldPrefetcher:
         finally:
             theirs.close()
         conn = Connection(ours.detach())
-        self._conn, self._process = conn, process
+        self._conn, self._process, self._closing = conn, process, threading.Event()
         self._reader = threading.Thread(
-            target=self._read, args=(conn,), name="p3at world prefetch reader", daemon=True
+            target=self._read,
+            args=(conn, self._closing),
+            name="p3at world prefetch reader",
+            daemon=True,
         )
-        self._finalizer = weakref.finalize(self, _stop, process, conn, self._reader)
+        self._finalizer = weakref.finalize(self, _stop, process, conn, self._reader, self._closing)
         self._send(self.config)
         self._reader.start()
 
@@ -219,7 +229,7 @@ class WorldPrefetcher:
         except (OSError, ValueError) as exc:
             self._fail(f"the world prefetch helper cannot be reached: {exc}")
 
-    def _read(self, conn: Connection) -> None:
+    def _read(self, conn: Connection, closing: threading.Event) -> None:
         """The reader thread: take the helper's messages until it stops or fails."""
         try:
             while True:
@@ -246,7 +256,7 @@ class WorldPrefetcher:
                     self._fail(f"the world prefetch helper failed:\n{message[1]}")
                     return
         except (EOFError, OSError, ValueError):
-            if self._conn is conn:  # not closed on purpose
+            if not closing.is_set():  # not stopped on purpose (close, collection, exit)
                 self._fail("the world prefetch helper exited")
         except Exception as exc:  # a world that cannot be received or prepared
             self._fail(f"a prefetched world could not be prepared: {type(exc).__name__}: {exc}")

@@ -122,7 +122,8 @@ def test_no_helper_without_procedural_worlds_or_with_noise() -> None:
 
 
 def test_an_unguarded_script_is_not_run_again(tmp_path: Path) -> None:
-    """The helper is a fresh interpreter: a client script without a main guard runs once."""
+    """The helper is a fresh interpreter: a client script without a main guard runs once; an
+    env left open is cleaned up at exit without a warning."""
     script = tmp_path / "client.py"
     script.write_text(
         textwrap.dedent(
@@ -137,7 +138,7 @@ def test_an_unguarded_script_is_not_run_again(tmp_path: Path) -> None:
                 if term or trunc:
                     env.reset()
             print("served", env.unwrapped._prefetcher.served, flush=True)
-            env.close()
+            # not closed: the helper is stopped at exit, without a word
             """
         )
     )
@@ -146,4 +147,4 @@ def test_an_unguarded_script_is_not_run_again(tmp_path: Path) -> None:
     )
     assert done.returncode == 0, done.stderr
     assert done.stdout.count("client ran") == 1
-    assert "Traceback" not in done.stderr
+    assert "Traceback" not in done.stderr and "prefetch" not in done.stderr, done.stderr

@@ -83,9 +83,8 @@ DEFAULT_SEEDS = 10
 (docs/benchmark.md, the A/A check), 10 is the least a verdict is drawn from."""
 
 DEFAULT_TOTAL_STEPS = 200_000
-"""Training steps per job by default: ten jobs (two presets x five seeds) plus the APF job took
-12.4 minutes on the 2-core development machine (about 1400 training steps/s per job with two jobs
-at once, 150 s per job with validation and evaluation; see docs/benchmark.md)."""
+"""Training steps per job by default: the default 20 jobs (two presets x ten seeds) and the four
+planner jobs took 44 minutes on the 2-core development machine (docs/benchmark.md, Budget)."""
 
 DEFAULT_SUITES = ("bench-easy", "bench-medium", "bench-hard")
 """The frozen suites every job is evaluated on by default (200 worlds each, never tuned on)."""
@@ -635,10 +634,12 @@ class BenchOptions:
     progress: bool = True
 
 
-SIM_SECONDS_PER_S = 140.0
-"""Simulated seconds per wall-clock second of one training job with two jobs on the 2-core
-development machine (1400 steps/s at a 0.1 s control period, 700 at 0.2 s; docs/benchmark.md),
-for the estimate printed before a benchmark starts."""
+SIM_SECONDS_PER_S = 260.0
+"""Simulated seconds (training steps and validation and evaluation episodes at half their step
+limit, times the control period) per wall-clock second of one job with two jobs on the 2-core
+development machine, for the estimate printed before a benchmark starts. Fitted to the committed
+runs: a `paper-*` job (52,000 simulated s by this count) took about 200 s, a `classic` /
+`improved` job (81,000 s) about 310 s."""
 
 
 def job_wall_s(job: Job) -> float | None:
@@ -870,8 +871,8 @@ def register(subparsers: Any, name: str, help_text: str) -> None:
         "--total-steps",
         type=int,
         default=DEFAULT_TOTAL_STEPS,
-        help=f"training steps per job (default {DEFAULT_TOTAL_STEPS}: about 12 min for the "
-        "default 10 jobs on 2 cores)",
+        help=f"training steps per job (default {DEFAULT_TOTAL_STEPS}: about 40 min for the "
+        "default 20 jobs and 4 planners on 2 cores)",
     )
     p.add_argument(
         "--suite",

@@ -371,8 +371,7 @@ def test_the_paper_world_is_labelled_out_of_distribution(local_run: Path) -> Non
 def test_committed_reports_rebuild_from_their_committed_results(name: str, tmp_path: Path) -> None:
     """The reports in docs/ are what ``p3at bench report`` makes of the results beside them."""
     committed = Path(__file__).resolve().parents[1] / "docs" / name
-    if not (committed / "results").is_dir():
-        pytest.skip(f"docs/{name} holds no results/ (a report from before they were committed)")
+    assert (committed / "results" / "meta.json").is_file()
     assert main(["bench", "report", str(committed), "--to", str(tmp_path)]) == 0
     for part in ("report.md", "report.json"):
         assert (tmp_path / part).read_text() == (committed / part).read_text(), part

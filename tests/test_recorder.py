@@ -762,3 +762,20 @@ def test_scan_bytes_decode_to_the_message_the_protobuf_api_builds(
         expected.ranges.extend(scan.tolist())
         decoded = LaserScan.FromString(got)
         assert decoded == expected, (decoded, expected)
+
+
+@pytest.mark.parametrize("yaw", [0.0, 0.7, -2.5, math.pi])
+def test_tf_bytes_decode_to_the_message_the_protobuf_api_builds(tmp_path: Path, yaw: float) -> None:
+    """The step's world -> base_link transform is serialised by hand around prepared fields."""
+    from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
+
+    with Recorder(tmp_path / "tf.mcap") as rec:
+        rec.begin_episode(make_world(), 0)
+        batch = rec._step_messages(rec._episode, 1.25, -3.5, yaw, np.ones(9), 3 * 10**9 + 7)
+        (got,) = [data for topic, data in batch if topic == "/tf"]
+        expected = FrameTransform(parent_frame_id="world", child_frame_id="base_link")
+        expected.timestamp.seconds, expected.timestamp.nanos = 3, 7
+        expected.translation.x, expected.translation.y = 1.25, -3.5
+        expected.translation.z = rec.robot.wheel_radius
+        expected.rotation.z, expected.rotation.w = math.sin(0.5 * yaw), math.cos(0.5 * yaw)
+        assert FrameTransform.FromString(got) == expected

@@ -67,6 +67,7 @@ import json
 import logging
 import math
 import signal
+import struct
 import threading
 import time
 from collections.abc import Iterable, Mapping, Sequence
@@ -202,6 +203,10 @@ def part_path(path: str | Path, index: int) -> Path:
 def default_robot() -> RobotSpec:
     """The robot of ``assets/p3at.xml``, for a recorder not made from an env."""
     return RobotSpec.from_model(load_robot_model())
+
+
+_TF_POSE = struct.Struct("<BBBdBdBdBBBdBd")
+"""A ``FrameTransform``'s translation (x, y, z) and rotation (z, w) fields, tags and lengths."""
 
 
 class _McapFile:
@@ -709,6 +714,9 @@ class Recorder:
         self._tf_base = FrameTransform(parent_frame_id=WORLD_FRAME, child_frame_id=BASE_FRAME)
         self._tf_base.translation.z = robot.wheel_radius  # base_link sits at axle height
         self._tf_base.rotation.w = 1.0
+        frames = FrameTransform(parent_frame_id=WORLD_FRAME, child_frame_id=BASE_FRAME)
+        self._tf_fields = frames.SerializeToString()
+        self._base_z = float(robot.wheel_radius)
         self._tf_lidar = FrameTransform(parent_frame_id=BASE_FRAME, child_frame_id=LIDAR_FRAME)
         offset = self._tf_lidar.translation
         offset.x, offset.y = robot.lidar_offset
@@ -835,18 +843,20 @@ class Recorder:
         t_ns: int,
     ) -> Batch:
         """``/tf``, ``/lidar`` and ``/rays`` of one step, filled into the prebuilt messages."""
-        secs, nanos = divmod(t_ns, 1_000_000_000)
-        tf = self._tf_base
-        tf.timestamp.seconds, tf.timestamp.nanos = secs, nanos
-        tf.translation.x, tf.translation.y = x, y
-        tf.rotation.z, tf.rotation.w = math.sin(0.5 * yaw), math.cos(0.5 * yaw)
-        batch = [(TOPIC_TF, tf.SerializeToString())]
-
-        # the scan's constant fields serialised once; the ranges a packed double field (6)
+        # Serialised by hand around fields serialised once: the timestamp, then for /tf the
+        # translation (field 4: x, y, z) and rotation (field 5: z, w) as fixed doubles, for
+        # /lidar the ranges as a packed double field (6). Tested against the protobuf API.
+        stamp = timestamp_field(t_ns)
+        pose = _TF_POSE.pack(
+            0x22, 27, 0x09, x, 0x11, y, 0x19, self._base_z,
+            0x2A, 18, 0x19, math.sin(0.5 * yaw), 0x21, math.cos(0.5 * yaw),
+        )  # fmt: skip
+        batch = [(TOPIC_TF, stamp + self._tf_fields + pose)]
         packed = np.asarray(ranges, dtype="<f8").tobytes()
-        batch.append((TOPIC_LIDAR, timestamp_field(t_ns) + self._scan_fields + packed))
+        batch.append((TOPIC_LIDAR, stamp + self._scan_fields + packed))
 
         if self.log_rays:
+            secs, nanos = divmod(t_ns, 1_000_000_000)
             rl = np.asarray(ranges, dtype=np.float64).tolist()
             self._rays_entity.timestamp.seconds = secs
             self._rays_entity.timestamp.nanos = nanos

@@ -779,3 +779,28 @@ def test_tf_bytes_decode_to_the_message_the_protobuf_api_builds(tmp_path: Path, 
         expected.translation.z = rec.robot.wheel_radius
         expected.rotation.z, expected.rotation.w = math.sin(0.5 * yaw), math.cos(0.5 * yaw)
         assert FrameTransform.FromString(got) == expected
+
+
+def test_a_new_file_mid_episode_starts_from_the_robot_s_latest_pose(tmp_path: Path):
+    """After a rotation within an episode the new part starts from the robot's pose at the step
+    that opened it (the step's own /tf and /step follow at that time), not the episode's start."""
+    from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
+    from foxglove_schemas_protobuf.Log_pb2 import Log
+
+    rec, _ = record(tmp_path / "rot.mcap", max_bytes=6000, chunk_size=4096)
+    continued = 0
+    for part in rec.paths[1:]:
+        first_line = Log.FromString(raw_messages(part, "/episode")[0].data).message
+        if not first_line.startswith("continue"):
+            continue  # the part began with a new episode, at its own start pose
+        step = json.loads(raw_messages(part, "/step")[0].data)
+        assert step["step"] > 1  # mid-episode
+        tf = FrameTransform.FromString(
+            next(m.data for m in raw_messages(part, "/tf") if b"base_link" in m.data[:40])
+        )
+        assert tf.child_frame_id == "base_link"
+        assert (tf.translation.x, tf.translation.y) == (step["x"], step["y"])
+        assert tf.rotation.z == pytest.approx(math.sin(0.5 * step["yaw"]), abs=1e-12)
+        assert tf.rotation.w == pytest.approx(math.cos(0.5 * step["yaw"]), abs=1e-12)
+        continued += 1
+    assert continued >= 1

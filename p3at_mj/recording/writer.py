@@ -299,6 +299,7 @@ class _Episode:
     chunks: int = 0
     live_start: int = 0
     live_chunks: int = 0
+    yaw: float = 0.0
 
 
 class Recorder:
@@ -492,7 +493,7 @@ class Recorder:
         if self._pose_ns is not None and self._t_ns <= self._pose_ns:
             self._t_ns = self._pose_ns + self._dt_ns
         t_ns = self._pose_ns = self._t_ns
-        ep = _Episode(int(episode), world, t_ns, xs=[x], ys=[y], to_file=to_file)
+        ep = _Episode(int(episode), world, t_ns, xs=[x], ys=[y], to_file=to_file, yaw=yaw)
         self._episode = ep
         live = self._live_for(ep)
         self._send_world(world, t_ns, to_file=to_file, live=live)
@@ -542,6 +543,7 @@ class Recorder:
         x, y, yaw = float(pose[0]), float(pose[1]), float(pose[2])
         ep.xs.append(x)
         ep.ys.append(y)
+        ep.yaw = yaw
         ep.steps += 1
         info = step_info or {}
         reward = info.get("reward")
@@ -711,12 +713,9 @@ class Recorder:
 
     def _build_templates(self) -> None:
         robot = self.robot
-        self._tf_base = FrameTransform(parent_frame_id=WORLD_FRAME, child_frame_id=BASE_FRAME)
-        self._tf_base.translation.z = robot.wheel_radius  # base_link sits at axle height
-        self._tf_base.rotation.w = 1.0
         frames = FrameTransform(parent_frame_id=WORLD_FRAME, child_frame_id=BASE_FRAME)
         self._tf_fields = frames.SerializeToString()
-        self._base_z = float(robot.wheel_radius)
+        self._base_z = float(robot.wheel_radius)  # base_link sits at axle height
         self._tf_lidar = FrameTransform(parent_frame_id=BASE_FRAME, child_frame_id=LIDAR_FRAME)
         offset = self._tf_lidar.translation
         offset.x, offset.y = robot.lidar_offset
@@ -788,7 +787,7 @@ class Recorder:
         )
         self._send_world(ep.world, t_ns, to_file=True, live=False)
         batch = [(TOPIC_EPISODE, self._log_line(line, t_ns, Log.INFO))]
-        batch += self._pose_messages(ep.xs[-1], ep.ys[-1], None, t_ns)
+        batch += self._pose_messages(ep.xs[-1], ep.ys[-1], ep.yaw, t_ns)
         ep.chunk_start = len(ep.xs) - 1
         self._write(batch, t_ns, to_file=True, rotate=False, live=False)
 
@@ -821,17 +820,25 @@ class Recorder:
         finally:
             self._leave()
 
-    def _pose_messages(self, x: float, y: float, yaw: float | None, t_ns: int) -> Batch:
-        tf = self._tf_base
-        set_time(tf.timestamp, t_ns)
-        tf.translation.x, tf.translation.y = x, y
-        if yaw is not None:
-            tf.rotation.z, tf.rotation.w = math.sin(0.5 * yaw), math.cos(0.5 * yaw)
+    def _pose_messages(self, x: float, y: float, yaw: float, t_ns: int) -> Batch:
+        """``world -> base_link`` and ``base_link -> lidar`` (an episode's start or a new file)."""
         set_time(self._tf_lidar.timestamp, t_ns)
         return [
-            (TOPIC_TF, tf.SerializeToString()),
+            (TOPIC_TF, self._base_tf(timestamp_field(t_ns), x, y, yaw)),
             (TOPIC_TF, self._tf_lidar.SerializeToString()),
         ]
+
+    def _base_tf(self, stamp: bytes, x: float, y: float, yaw: float) -> bytes:
+        """The serialised ``world -> base_link`` transform, built without protobuf objects.
+
+        The timestamp, the frame names serialised once, then the translation (field 4: x, y, z)
+        and rotation (field 5: z, w) as fixed doubles. Tested against the protobuf API.
+        """
+        pose = _TF_POSE.pack(
+            0x22, 27, 0x09, x, 0x11, y, 0x19, self._base_z,
+            0x2A, 18, 0x19, math.sin(0.5 * yaw), 0x21, math.cos(0.5 * yaw),
+        )  # fmt: skip
+        return stamp + self._tf_fields + pose
 
     def _step_messages(
         self,
@@ -843,15 +850,10 @@ class Recorder:
         t_ns: int,
     ) -> Batch:
         """``/tf``, ``/lidar`` and ``/rays`` of one step, filled into the prebuilt messages."""
-        # Serialised by hand around fields serialised once: the timestamp, then for /tf the
-        # translation (field 4: x, y, z) and rotation (field 5: z, w) as fixed doubles, for
-        # /lidar the ranges as a packed double field (6). Tested against the protobuf API.
+        # Serialised by hand around fields serialised once (one timestamp for both); /lidar's
+        # ranges a packed double field (6). Tested against the protobuf API.
         stamp = timestamp_field(t_ns)
-        pose = _TF_POSE.pack(
-            0x22, 27, 0x09, x, 0x11, y, 0x19, self._base_z,
-            0x2A, 18, 0x19, math.sin(0.5 * yaw), 0x21, math.cos(0.5 * yaw),
-        )  # fmt: skip
-        batch = [(TOPIC_TF, stamp + self._tf_fields + pose)]
+        batch = [(TOPIC_TF, self._base_tf(stamp, x, y, yaw))]
         packed = np.asarray(ranges, dtype="<f8").tobytes()
         batch.append((TOPIC_LIDAR, stamp + self._scan_fields + packed))
 

@@ -50,14 +50,6 @@ def test_bootstrap_ci_edge_cases() -> None:
     assert a == stats.bootstrap_ci([1, 2, 3, 9], np.random.default_rng(3))  # seeded
 
 
-def test_relative_change() -> None:
-    assert stats.relative_change(0.112, 0.178) == pytest.approx(-0.3708, abs=1e-4)
-    assert stats.relative_change(113.0, 100.0) == pytest.approx(0.13)
-    assert stats.relative_change(-5.0, -10.0) == pytest.approx(0.5)  # less negative: up
-    assert math.isnan(stats.relative_change(1.0, 0.0))
-    assert math.isnan(stats.relative_change(float("nan"), 1.0))
-
-
 def test_moving_average_skips_nan() -> None:
     x = [np.nan, np.nan, 1.0, 3.0, 5.0]
     ma = stats.moving_average(x, 2)

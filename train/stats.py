@@ -19,7 +19,6 @@ reproducible.
 
 from __future__ import annotations
 
-import math
 import warnings
 from collections.abc import Callable, Sequence
 
@@ -115,25 +114,6 @@ def percentile_interval(stats: NDArray[np.float64], confidence: float) -> tuple[
     alpha = 100.0 * (1.0 - confidence) / 2.0
     lo, hi = np.percentile(stats, [alpha, 100.0 - alpha])
     return float(lo), float(hi)
-
-
-def relative_change(value: float, baseline: float) -> float:
-    """Relative change of ``value`` against ``baseline``: ``(value - baseline) / |baseline|``.
-
-    Dividing by the magnitude keeps the sign meaningful for a negative baseline (a reward that
-    rises from -10 to -5 is a +50% change).
-
-    Args:
-        value: The new value (e.g. the improved method's).
-        baseline: The reference value (e.g. the classic method's).
-
-    Returns:
-        The change as a fraction (-0.3687 for the paper's loss reduction); NaN when the baseline is
-        zero or either value is not finite.
-    """
-    if not (math.isfinite(value) and math.isfinite(baseline)) or baseline == 0.0:
-        return float("nan")
-    return (value - baseline) / abs(baseline)
 
 
 def moving_average(values: ArrayLike, window: int) -> NDArray[np.float64]:
@@ -254,6 +234,5 @@ __all__ = [
     "iqm",
     "moving_average",
     "percentile_interval",
-    "relative_change",
     "stable_episode",
 ]

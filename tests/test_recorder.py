@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import os
@@ -25,6 +26,7 @@ from p3at_mj.recording import Recorder, part_path, prism_triangles, read_summary
 from p3at_mj.recording import writer as writer_module
 from p3at_mj.recording.scene import build_scene
 from p3at_mj.recording.schemas import dumps
+from p3at_mj.recording.writer import STEP_BATCH
 from p3at_mj.robot import RobotSpec
 from p3at_mj.scene import build_model
 from p3at_mj.trajectory import path_length, turning_points
@@ -539,7 +541,7 @@ def test_sigint_leaves_valid_files(tmp_path: Path, mode: str, max_bytes: int):
         assert proc.returncode == 0 and "exited" in out, err
     else:
         assert proc.returncode != 0 and "KeyboardInterrupt" in err
-    files = sorted(tmp_path.glob("sig*.mcap"))
+    files = sorted(tmp_path.glob("sig*.mcap"), key=lambda p: (p.name != "sig.mcap", p.name))
     assert files and (len(files) > 1) == bool(max_bytes)
     outcomes = []
     for p in files:
@@ -637,12 +639,13 @@ def test_close_from_handler_during_write_is_deferred(tmp_path: Path):
             assert not rec.closed  # deferred until the batch is written
 
     spy_on_step_writes(rec, hook)
-    rec.log_step(pose_at(0), ranges_at(0), {})
+    for i in range(STEP_BATCH):  # the last step writes the batch
+        rec.log_step(pose_at(i), ranges_at(i), {})
     assert rec.closed
     rec.log_step(pose_at(1), ranges_at(1), {})  # dropped
     s = read_summary(path)
     assert s.complete
-    assert next(c.count for c in s.channels if c.topic == "/step") == 1
+    assert next(c.count for c in s.channels if c.topic == "/step") == STEP_BATCH
     assert [e.outcome for e in s.episodes] == ["interrupted"]
 
 
@@ -662,13 +665,15 @@ def test_ctrl_c_during_write_is_raised_after_it(tmp_path: Path):
 
     original = spy_on_step_writes(rec, hook)
     with pytest.raises(KeyboardInterrupt):
-        rec.log_step(pose_at(0), ranges_at(0), {})
-    assert len(calls) == 3  # the whole step (/tf, /lidar, /step) was written first
+        for i in range(STEP_BATCH):  # the last step writes the batch
+            rec.log_step(pose_at(i), ranges_at(i), {})
+    assert len(calls) == 3 * STEP_BATCH  # the whole batch (/tf, /lidar, /step) was written first
     rec._file.channels.update(original)
     rec.close()
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
     s = read_summary(path)
-    assert s.complete and next(c.count for c in s.channels if c.topic == "/lidar") == 1
+    lidar = next(c.count for c in s.channels if c.topic == "/lidar")
+    assert s.complete and lidar == STEP_BATCH
 
 
 def test_for_env_takes_the_robot_frames_from_the_model(tmp_path: Path):
@@ -753,7 +758,7 @@ def test_scan_bytes_decode_to_the_message_the_protobuf_api_builds(
     scan = np.array([0.0, 0.5, 1.0, 2.0, 3.0, 3.9, 4.0, 7.5, 0.25])
     with Recorder(tmp_path / "scan.mcap") as rec:
         rec.begin_episode(make_world(), 0)
-        batch = rec._step_messages(rec._episode, 1.0, 2.0, 0.3, scan, t_ns)
+        batch = rec._step_messages(1.0, 2.0, 0.3, scan, t_ns)
         (got,) = [data for topic, data in batch if topic == "/lidar"]
         # in the lidar's own frame (its offset from base_link is on /tf)
         expected = LaserScan(frame_id="lidar", start_angle=-math.pi / 2, end_angle=math.pi / 2)
@@ -771,7 +776,7 @@ def test_tf_bytes_decode_to_the_message_the_protobuf_api_builds(tmp_path: Path, 
 
     with Recorder(tmp_path / "tf.mcap") as rec:
         rec.begin_episode(make_world(), 0)
-        batch = rec._step_messages(rec._episode, 1.25, -3.5, yaw, np.ones(9), 3 * 10**9 + 7)
+        batch = rec._step_messages(1.25, -3.5, yaw, np.ones(9), 3 * 10**9 + 7)
         (got,) = [data for topic, data in batch if topic == "/tf"]
         expected = FrameTransform(parent_frame_id="world", child_frame_id="base_link")
         expected.timestamp.seconds, expected.timestamp.nanos = 3, 7
@@ -782,22 +787,30 @@ def test_tf_bytes_decode_to_the_message_the_protobuf_api_builds(tmp_path: Path, 
 
 
 def test_a_new_file_mid_episode_starts_from_the_robot_s_latest_pose(tmp_path: Path):
-    """After a rotation within an episode the new part starts from the robot's pose at the step
-    that opened it (the step's own /tf and /step follow at that time), not the episode's start."""
+    """After a rotation within an episode the new part starts from the robot's pose at the last
+    step the previous part holds (at that step's time; the next steps follow), not the
+    episode's start."""
     from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
     from foxglove_schemas_protobuf.Log_pb2 import Log
 
-    rec, _ = record(tmp_path / "rot.mcap", max_bytes=6000, chunk_size=4096)
+    with Recorder(tmp_path / "rot.mcap", max_bytes=6000, chunk_size=4096) as rec:
+        rec.begin_episode(make_world(), 0)
+        for i in range(8 * STEP_BATCH):  # parts begin between batches of steps
+            rec.log_step((1 + 0.01 * i, 1.0, 0.002 * i), ranges_at(i), info_at(i))
+        rec.end_episode("timeout", 8 * STEP_BATCH, 0.0)
     continued = 0
-    for part in rec.paths[1:]:
+    for before, part in itertools.pairwise(rec.paths):
         first_line = Log.FromString(raw_messages(part, "/episode")[0].data).message
         if not first_line.startswith("continue"):
             continue  # the part began with a new episode, at its own start pose
-        step = json.loads(raw_messages(part, "/step")[0].data)
+        last = raw_messages(before, "/step")[-1]
+        step = json.loads(last.data)
         assert step["step"] > 1  # mid-episode
-        tf = FrameTransform.FromString(
-            next(m.data for m in raw_messages(part, "/tf") if b"base_link" in m.data[:40])
-        )
+        steps = raw_messages(part, "/step")  # none in a part that holds only the episode's end
+        assert not steps or json.loads(steps[0].data)["step"] == step["step"] + 1
+        first_tf = next(m for m in raw_messages(part, "/tf") if b"base_link" in m.data[:40])
+        assert first_tf.log_time == last.log_time
+        tf = FrameTransform.FromString(first_tf.data)
         assert tf.child_frame_id == "base_link"
         assert (tf.translation.x, tf.translation.y) == (step["x"], step["y"])
         assert tf.rotation.z == pytest.approx(math.sin(0.5 * step["yaw"]), abs=1e-12)

@@ -8,6 +8,7 @@ for.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from typing import Any
@@ -41,8 +42,13 @@ def set_time(stamp: Any, t_ns: int) -> None:
     stamp.seconds, stamp.nanos = divmod(t_ns, 1_000_000_000)
 
 
+@functools.lru_cache(maxsize=4096)
 def varint(value: int) -> bytes:
-    """A non-negative integer as a protobuf base-128 varint."""
+    """A non-negative integer as a protobuf base-128 varint.
+
+    Memoised: the per-step timestamps repeat a few values (the nanoseconds of a fixed control
+    period, the current second), and the encoding loop is most of a timestamp's cost.
+    """
     out = bytearray()
     while value > 0x7F:
         out.append((value & 0x7F) | 0x80)

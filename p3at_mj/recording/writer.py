@@ -130,6 +130,17 @@ ZSTD_LEVEL = 1
 Batch = list[tuple[str, bytes]]
 """Messages of one log time: ``(topic, serialized message)``."""
 
+STEP_BATCH = 32
+"""Steps a file's per-step messages wait before they are serialised and written together.
+
+Building and writing a step's ``/tf``, ``/lidar`` and ``/step`` between two physics steps costs
+about twice what the same work costs in a run of steps (the physics has pushed the recorder's
+code and data out of the caches in between; ``benchmarks/recorder_overhead.py``). So
+:meth:`Recorder.log_step` keeps the step (its ``/step`` JSON encoded at once, the rest as
+numbers) and writes a batch when it is full, when anything else is written to the file, and at
+least every ``flush_every_s / 2`` seconds: the file's messages and their order are the same.
+"""
+
 
 class _SigintGuard:
     """Defers Ctrl-C while a recorder is inside the MCAP writer.
@@ -394,6 +405,8 @@ class Recorder:
         self._close_pending = False
         self._warned_closed = False
         self._calls = 0
+        self._steps: list[tuple[int, float, float, float, np.ndarray, bytes, bytes | None]] = []
+        self._steps_since = 0.0
         self._cos = np.cos(self.ray_angles).tolist()
         self._sin = np.sin(self.ray_angles).tolist()
         self._build_templates()
@@ -552,19 +565,25 @@ class Recorder:
         live_step = self._live_for(ep) and self.live.step_due()  # type: ignore[union-attr]
         if not (ep.to_file or live_step):
             return
-        batch = self._step_messages(ep, x, y, yaw, ranges, t_ns)
-        payload = {"episode": ep.index, "step": ep.steps, "t": t_ns * 1e-9, "x": x, "y": y}
-        payload["yaw"] = yaw
-        payload.update(info)
-        batch.append((TOPIC_STEP, dumps(payload)))
+        t_s, n = t_ns * 1e-9, ep.steps
+        payload = {"episode": ep.index, "step": n, "t": t_s, "x": x, "y": y, "yaw": yaw, **info}
+        step = dumps(payload)  # now: the caller may change what ``info`` holds afterwards
         if ep.to_file:
-            if ep.steps % self.path_every == 0:
-                self._write(
-                    [*batch, (TOPIC_PATH, self._path_chunk(ep, t_ns))], t_ns, True, live=False
-                )
-            else:
-                self._write(batch, t_ns, True, live=False)
+            path = self._path_chunk(ep, t_ns) if n % self.path_every == 0 else None
+            ranges_copy = np.array(ranges, dtype="<f8")
+            self._steps.append((t_ns, x, y, yaw, ranges_copy, step, path))
+            if len(self._steps) == 1:
+                self._steps_since = time.monotonic()
+            elif len(self._steps) >= STEP_BATCH or (
+                self.flush_every_s is not None
+                and time.monotonic() - self._steps_since >= 0.5 * self.flush_every_s
+            ):
+                self._write_steps()
+                if (self.rotate_every_s or self.max_bytes) and not self._closed:  # latest pose
+                    self._maybe_rotate()
         if live_step:  # with the path driven since the last step the viewer got: no gaps
+            batch = self._step_messages(x, y, yaw, ranges, t_ns)
+            batch.append((TOPIC_STEP, step))
             batch.append((TOPIC_PATH, self._live_path_chunk(ep, t_ns)))
             self._write(batch, t_ns, to_file=False)
 
@@ -628,7 +647,8 @@ class Recorder:
         )
         self._episode = None
         batch.append((TOPIC_EPISODE, self._end_line(summary, t_ns)))
-        self._write(batch, t_ns, ep.to_file, live=self._live_for(ep))
+        # the end goes with the episode's steps: the next begin_episode checks for a new part
+        self._write(batch, t_ns, ep.to_file, rotate=False, live=self._live_for(ep))
         return summary
 
     def log_train(self, scalars: Mapping[str, Any], t: float | None = None) -> None:
@@ -682,6 +702,7 @@ class Recorder:
     def _close_sinks(self) -> None:
         try:
             if self._file is not None:
+                self._write_steps()  # none wait after end_episode; this is for its errors
                 self._busy = True
                 _GUARD.busy += 1
                 try:
@@ -842,7 +863,6 @@ class Recorder:
 
     def _step_messages(
         self,
-        ep: _Episode,
         x: float,
         y: float,
         yaw: float,
@@ -959,24 +979,46 @@ class Recorder:
     def _write(
         self, batch: Batch, t_ns: int, to_file: bool, rotate: bool = True, live: bool = True
     ) -> None:
-        """Write a batch to the file (when ``to_file``) and to subscribed live clients."""
+        """Write a batch to the file (when ``to_file``) and to subscribed live clients.
+
+        The file first gets the steps waiting in :data:`STEP_BATCH`, so that it keeps log order.
+        """
         f = self._file
         if to_file and f is not None:
             self._calls += 1
+            self._write_steps()
             if rotate and (self._calls & 31) == 0 and (self.rotate_every_s or self.max_bytes):
                 self._maybe_rotate()
             if self._closed:  # closed by a signal handler while the batch was being built
                 return
-            self._enter()
-            try:
-                self._file.write(batch, t_ns)  # type: ignore[union-attr]
-            finally:
-                self._leave()
+            if batch:
+                self._enter()
+                try:
+                    self._file.write(batch, t_ns)  # type: ignore[union-attr]
+                finally:
+                    self._leave()
         server = self.live
         if live and server is not None and server.active and not self._closed:
             if server.rejoined and self._episode is not None:
                 self._send_world(self._episode.world, t_ns, to_file=False, live=True)
             server.send(batch, t_ns)
+
+    def _write_steps(self) -> None:
+        """Serialise and write the steps :meth:`log_step` kept (see :data:`STEP_BATCH`)."""
+        steps, self._steps = self._steps, []
+        f = self._file
+        if f is None or not steps:
+            return
+        self._enter()
+        try:
+            for t_ns, x, y, yaw, ranges, step, path in steps:
+                batch = self._step_messages(x, y, yaw, ranges, t_ns)
+                batch.append((TOPIC_STEP, step))
+                if path is not None:
+                    batch.append((TOPIC_PATH, path))
+                f.write(batch, t_ns)
+        finally:
+            self._leave()
 
     def _enter(self) -> None:
         self._busy = True

@@ -15,8 +15,9 @@ from p3at_mj.cli import main
 from p3at_mj.errors import InputError
 from p3at_mj.worlds import generate, save_suite
 from p3at_mj_train import bench
+from p3at_mj_train.config import get_preset
 from p3at_mj_train.inference import PRIMARY_METRIC, VERDICTS
-from p3at_mj_train.report import FIGURES
+from p3at_mj_train.report import FIGURES, pick_ablation
 
 TINY = [
     "--total-steps",
@@ -375,3 +376,16 @@ def test_committed_reports_rebuild_from_their_committed_results(name: str, tmp_p
     assert main(["bench", "report", str(committed), "--to", str(tmp_path)]) == 0
     for part in ("report.md", "report.json"):
         assert (tmp_path / part).read_text() == (committed / part).read_text(), part
+
+
+def test_the_ablation_is_the_shaped_presets_that_vary_only_shaping() -> None:
+    names = ["classic", "improved", "improved-rate-0.6", "paper-improved", "improved-literal"]
+    configs = {name: get_preset(name).to_dict() for name in names}
+    reference, variants = pick_ablation(configs, names)
+    assert reference == "improved"  # the first shaped preset; classic has no shaping
+    # paper-improved also changes the network and the control period: not a shaping ablation
+    assert variants == {
+        "improved-rate-0.6": "apf_rate_start 0.3 -> 0.6",
+        "improved-literal": "apf_mode follow -> literal",
+    }
+    assert pick_ablation({n: configs[n] for n in names[:2]}, names[:2]) is None

@@ -24,11 +24,13 @@ from p3at_mj_train import stats
 from p3at_mj_train.comparable import episode_differences, runs_matrix
 from p3at_mj_train.figures import COLOURS, figure
 from p3at_mj_train.inference import (
+    ALPHA,
     NOT_TESTED,
     PRIMARY_METRIC,
     Claim,
     Difference,
     difference,
+    holm,
     mean_ci,
     performance_profile,
     probability_of_improvement,
@@ -255,6 +257,7 @@ def statistics_section(
     suites: Sequence[str],
     paper: Mapping[str, float],
     seed: int,
+    ablation: tuple[str, dict[str, str]] | None = None,
 ) -> tuple[dict[str, Any], dict[str, list[str]]]:
     """Verdicts, learning speed and profiles; writes the two figures beside the report.
 
@@ -268,11 +271,13 @@ def statistics_section(
         suites: Suite keys.
         paper: The paper's relative effects (:func:`claims_for`).
         seed: Seed of every bootstrap of the section.
+        ablation: ``(reference, {variant: what it changes})``: shaping variants compared with
+            the shaped preset they vary (:func:`_ablation`), or None.
 
     Returns:
         The section's numbers (for ``report.json``) and its markdown in three parts the report
-        places: ``claims`` (the verdicts), ``speed`` (learning speed), ``suites`` (every method
-        on every suite, and the performance profiles).
+        places: ``claims`` (the verdicts, then the ablations), ``speed`` (learning speed),
+        ``suites`` (every method on every suite, and the performance profiles).
     """
     rng = np.random.default_rng(seed)
     labels = list(jobs)
@@ -302,7 +307,81 @@ def statistics_section(
         ]
         return data, md
     _judge(labels, baseline, jobs, numbers, speed, suites, paper, rng, data, md["claims"])
+    if ablation is not None and jobs.get(ablation[0]):
+        _ablation(ablation, jobs, numbers, speed, suites, rng, data, md["claims"])
     return data, md
+
+
+def _ablation(
+    ablation: tuple[str, dict[str, str]],
+    jobs: dict[str, list[dict[str, Any]]],
+    numbers: dict[str, dict[str, Any]],
+    speed: dict[str, Any],
+    suites: Sequence[str],
+    rng: np.random.Generator,
+    data: dict[str, Any],
+    md: list[str],
+) -> None:
+    """Each shaping variant against the preset it varies: what the changed field does.
+
+    One family: the variants' primary-metric differences, Holm-corrected together; SPL on each
+    suite is shown with its interval, not judged.
+    """
+    reference, variants = ablation
+    ref = {"speed": speed[reference], "numbers": numbers[reference], "jobs": jobs[reference]}
+    diffs: dict[str, dict[str, Difference]] = {}
+    for label in variants:
+        if jobs.get(label):
+            own = {"speed": speed[label], "numbers": numbers[label], "jobs": jobs[label]}
+            diffs[label] = _differences(own, ref, suites, rng)[0]
+    primary = {k: d[PRIMARY_METRIC] for k, d in diffs.items()}
+    tested = {k: d.p_value for k, d in primary.items() if d is not NOT_TESTED}
+    adjusted = holm(tested)
+    rows, table = {}, []
+    for label, d in diffs.items():
+        auc = d[PRIMARY_METRIC]
+        p_adj = adjusted.get(label, math.nan)
+        verdict = (
+            "not tested"
+            if math.isnan(p_adj)
+            else "no difference"
+            if p_adj >= ALPHA
+            else ("learns faster" if auc.point > 0 else "learns slower")
+        )
+        spl = {k.split(":")[0]: d[k].interval for k in d if k.endswith(":spl")}
+        rows[label] = {
+            "changes": variants[label],
+            "auc": _interval(auc.interval) | {"p": auc.p_value, "p_holm": p_adj},
+            "verdict": verdict,
+            "spl": {k: _interval(v) for k, v in spl.items()},
+        }
+        cells = [f"{v.point:+.3f} [{v.low:+.3f}, {v.high:+.3f}]" for v in spl.values()]
+        table.append(
+            f"| {label} | {variants[label]} | {auc.point:+.3f} [{auc.low:+.3f}, {auc.high:+.3f}] "
+            f"| {auc.p_value:.3f} | {p_adj:.3f} | {verdict} | " + " | ".join(cells) + " |"
+        )
+    data["ablation"] = {"reference": reference, "variants": rows}
+    shown = [s for s in suites if any(f"{s}:spl" in d for d in diffs.values())]
+    md.extend(
+        [
+            "",
+            f"## Ablations: each shaping variant against {reference}",
+            "",
+            f"What one shaping field does: each variant minus {reference}, in the primary metric "
+            f"(`{PRIMARY_METRIC}`; the variants' tests Holm-corrected together, at 5%) and in SPL "
+            "on each suite (two-level interval, paired by world; not judged).",
+            "",
+            "| variant | changes | AUC difference [95%] | p | p (Holm) | verdict | "
+            + " | ".join(f"SPL on {s} [95%]" for s in shown)
+            + " |",
+            "| --- | --- | --- | --- | --- | --- | " + " | ".join("---" for _ in shown) + " |",
+            *table,
+        ]
+    )
+
+
+def _interval(i: Any) -> dict[str, float]:
+    return {"point": i.point, "low": i.low, "high": i.high}
 
 
 def _claims_intro() -> list[str]:

@@ -38,7 +38,7 @@ from p3at_mj.worlds.io import load_worlds
 from p3at_mj_train import stats
 from p3at_mj_train.baselines import BASELINES
 from p3at_mj_train.bench_stats import PROFILE_FIGURE, SPEED_FIGURE, statistics_section
-from p3at_mj_train.config import TrainConfig, preset_diff
+from p3at_mj_train.config import SHAPING_FIELDS, TrainConfig, preset_diff
 from p3at_mj_train.figures import COLOURS, figure
 
 log = logging.getLogger(__name__)
@@ -241,6 +241,39 @@ def pick_baseline(configs: dict[str, dict[str, Any]], labels: Sequence[str]) -> 
         if cfg is not None and float(cfg.get("apf_rate_start", 0.0)) == 0.0:
             return label
     return labels[0] if labels else None
+
+
+def _changes(diff: dict[str, tuple[Any, Any]]) -> str:
+    """``"field a -> b, ..."`` of a :func:`~p3at_mj_train.config.preset_diff`."""
+    return ", ".join(f"{k} {a} -> {b}" for k, (a, b) in diff.items())
+
+
+def pick_ablation(
+    configs: dict[str, dict[str, Any]], labels: Sequence[str]
+) -> tuple[str, dict[str, str]] | None:
+    """The shaping ablation a benchmark holds, if any.
+
+    The reference is the first preset with APF shaping; its variants are the later shaped
+    presets that differ from it in shaping fields alone
+    (:data:`p3at_mj_train.config.SHAPING_FIELDS`).
+
+    Returns:
+        ``(reference, {variant: "field a -> b, ..."})``, or None when there is no variant.
+    """
+    shaped = [
+        lb for lb in labels if configs.get(lb) and float(configs[lb].get("apf_rate_start", 0.0))
+    ]
+    if len(shaped) < 2:
+        return None
+    ref = TrainConfig.from_dict(configs[shaped[0]])
+    variants = {}
+    for label in shaped[1:]:
+        diff = preset_diff(ref, TrainConfig.from_dict(configs[label]))
+        ignored = ("seed", "total_steps", "schedule_steps")
+        changed = {k: v for k, v in diff.items() if k not in ignored}
+        if changed and set(changed) <= SHAPING_FIELDS:
+            variants[label] = _changes(changed)
+    return (shaped[0], variants) if variants else None
 
 
 # --- figures --------------------------------------------------------------------------------------
@@ -453,8 +486,9 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
         name: load_job(runs / name) for name in BASELINES if (runs / name / "done.json").is_file()
     }
     paper = {"avg_loss": PAPER["avg_loss"]["change"], "avg_reward": PAPER["avg_reward_change"]}
+    ablation = pick_ablation(configs, labels)
     data["statistics"], statistics_md = statistics_section(
-        out, runs, jobs, planners, numbers, baseline, suites, paper, BOOTSTRAP_SEED
+        out, runs, jobs, planners, numbers, baseline, suites, paper, BOOTSTRAP_SEED, ablation
     )
     (out / "report.json").write_text(json.dumps(data, indent=2, default=_json_default) + "\n")
     inputs = _Inputs(
@@ -676,7 +710,7 @@ def _intro(r: _Inputs) -> list[str]:
         for label in labels:
             if label != baseline and configs.get(label):
                 diff = preset_diff(base_cfg, TrainConfig.from_dict(configs[label]))
-                shown = ", ".join(f"{k} {a} -> {b}" for k, (a, b) in diff.items()) or "nothing"
+                shown = _changes(diff) or "nothing"
                 md.append(f"{label} differs from {baseline} in: {shown}.")
         md.append("")
     return md

@@ -107,7 +107,7 @@ TRAIN_SCHEMA: dict[str, Any] = {
         "shaped_reward": {"type": "number", "description": "episode return the learner saw"},
         "epsilon": {"type": "number"},
         "r_ate": {"type": "number"},
-        "loss": {"type": "number", "description": "last TD loss (null before learning)"},
+        "loss": {"type": "number", "description": "mean TD loss of the episode's updates"},
         "success_rate_100": {"type": "number", "description": "success over 100 episodes"},
         "success": {"type": "integer", "description": "1 when the episode reached the goal"},
         "wall_s": {"type": "number"},

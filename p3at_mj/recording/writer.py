@@ -313,6 +313,10 @@ class _Episode:
     yaw: float = 0.0
 
 
+_Chunk = tuple[_Episode, int, int, int]
+"""A ``/path`` piece to build: the episode, its points ``lo:hi`` and the piece's number."""
+
+
 class Recorder:
     """Writes an evaluation or training run to MCAP and/or a live viewer (module docstring).
 
@@ -405,7 +409,7 @@ class Recorder:
         self._close_pending = False
         self._warned_closed = False
         self._calls = 0
-        self._steps: list[tuple[int, float, float, float, np.ndarray, bytes, bytes | None]] = []
+        self._steps: list[tuple[int, float, float, float, np.ndarray, bytes, _Chunk | None]] = []
         self._steps_since = 0.0
         self._cos = np.cos(self.ray_angles).tolist()
         self._sin = np.sin(self.ray_angles).tolist()
@@ -569,7 +573,7 @@ class Recorder:
         payload = {"episode": ep.index, "step": n, "t": t_s, "x": x, "y": y, "yaw": yaw, **info}
         step = dumps(payload)  # now: the caller may change what ``info`` holds afterwards
         if ep.to_file:
-            path = self._path_chunk(ep, t_ns) if n % self.path_every == 0 else None
+            path = self._take_chunk(ep) if n % self.path_every == 0 else None
             ranges_copy = np.array(ranges, dtype="<f8")
             self._steps.append((t_ns, x, y, yaw, ranges_copy, step, path))
             if len(self._steps) == 1:
@@ -935,12 +939,18 @@ class Recorder:
             p.x, p.y, p.z = px, py, 0.02
         return update
 
-    def _path_chunk(self, ep: _Episode, t_ns: int) -> bytes:
-        lo = ep.chunk_start
-        update = self._line_update(f"path/{ep.index}/{ep.chunks:05d}", ep.xs[lo:], ep.ys[lo:], t_ns)
+    @staticmethod
+    def _take_chunk(ep: _Episode) -> _Chunk:
+        """The file's next ``/path`` piece: the points since the last piece, to the latest."""
+        chunk = (ep, ep.chunk_start, len(ep.xs), ep.chunks)
         ep.chunk_start = len(ep.xs) - 1
         ep.chunks += 1
-        return update.SerializeToString()
+        return chunk
+
+    def _chunk_bytes(self, chunk: _Chunk, t_ns: int) -> bytes:
+        ep, lo, hi, k = chunk
+        eid = f"path/{ep.index}/{k:05d}"
+        return self._line_update(eid, ep.xs[lo:hi], ep.ys[lo:hi], t_ns).SerializeToString()
 
     def _live_path_chunk(self, ep: _Episode, t_ns: int) -> bytes:
         """The path since the last one a live viewer got, as an entity of the live view's own."""
@@ -1015,7 +1025,7 @@ class Recorder:
                 batch = self._step_messages(x, y, yaw, ranges, t_ns)
                 batch.append((TOPIC_STEP, step))
                 if path is not None:
-                    batch.append((TOPIC_PATH, path))
+                    batch.append((TOPIC_PATH, self._chunk_bytes(path, t_ns)))
                 f.write(batch, t_ns)
         finally:
             self._leave()

@@ -368,7 +368,7 @@ def test_the_paper_world_is_labelled_out_of_distribution(local_run: Path) -> Non
     assert "paper-classic (at most 9 m)" in text
 
 
-@pytest.mark.parametrize("name", ["bench", "bench-ours"])
+@pytest.mark.parametrize("name", ["bench", "bench-ours", "bench-ablation"])
 def test_committed_reports_rebuild_from_their_committed_results(name: str, tmp_path: Path) -> None:
     """The reports in docs/ are what ``p3at bench report`` makes of the results beside them."""
     committed = Path(__file__).resolve().parents[1] / "docs" / name
@@ -389,3 +389,18 @@ def test_the_ablation_is_the_shaped_presets_that_vary_only_shaping() -> None:
         "improved-literal": "apf_mode follow -> literal",
     }
     assert pick_ablation({n: configs[n] for n in names[:2]}, names[:2]) is None
+
+
+def test_the_committed_ablation_report_has_its_table() -> None:
+    report = Path(__file__).resolve().parents[1] / "docs" / "bench-ablation" / "report.md"
+    section = report.read_text().split("## Ablations: each shaping variant against improved", 1)[1]
+    table = section.split("\n## ", 1)[0].splitlines()
+    rows = [line for line in table if line.startswith("| improved-")]
+    assert [r.split(" | ")[0][2:] for r in rows] == [
+        "improved-rate-0.6",
+        "improved-rate-0.1",
+        "improved-decay-0.6",
+        "improved-decay-0.1",
+        "improved-literal",
+        "improved-potential",
+    ]

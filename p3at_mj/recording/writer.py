@@ -52,8 +52,10 @@ ignored (with one warning), so a trainer may close the recorder from its SIGINT 
 the current step finish.
 
 A process killed without a chance to close (SIGKILL, power loss) leaves its current file without
-a summary, but not empty: the chunk in progress is written out every ``flush_every_s``
-wall-clock seconds, so the file holds everything up to then, and ``p3at log info`` reads it. To
+a summary, but not empty: steps reach the MCAP writer in batches (:data:`STEP_BATCH` steps,
+or ``flush_every_s / 2`` seconds) and the chunk in progress is written out every
+``flush_every_s`` wall-clock seconds, so the file holds everything up to then, and
+``p3at log info`` reads it. To
 get files that are each complete, ``rotate_every_s`` (wall-clock seconds) and ``max_bytes``
 start a new file, ``run.mcap`` then ``run-0001.mcap``, ``run-0002.mcap``, ... Each finished file
 stands alone: it repeats the metadata, the scene and the attachment of the world in use.

@@ -10,6 +10,7 @@ import signal
 import subprocess
 import sys
 import textwrap
+import time
 from pathlib import Path
 
 import numpy as np
@@ -817,3 +818,18 @@ def test_a_new_file_mid_episode_starts_from_the_robot_s_latest_pose(tmp_path: Pa
         assert tf.rotation.w == pytest.approx(math.cos(0.5 * step["yaw"]), abs=1e-12)
         continued += 1
     assert continued >= 1
+
+
+def test_kept_steps_reach_the_file_within_half_the_flush_time(tmp_path: Path):
+    """A slow loop (fewer than STEP_BATCH steps a flush) still gets its steps on disk in time."""
+    path = tmp_path / "slow.mcap"
+    rec = Recorder(path, flush_every_s=0.2)
+    rec.begin_episode(make_world(), 0)
+    for i in range(4):  # 0.12 s apart: each second step finds the first kept 0.1 s or more
+        rec.log_step(pose_at(i), ranges_at(i), info_at(i))
+        time.sleep(0.12)
+    s = read_summary(path)  # not closed: read as a killed run's file
+    assert s.truncated
+    assert next(c.count for c in s.channels if c.topic == "/step") >= 2
+    rec.close()
+    assert next(c.count for c in read_summary(path).channels if c.topic == "/step") == 4

@@ -585,7 +585,7 @@ class Recorder:
                 and time.monotonic() - self._steps_since >= 0.5 * self.flush_every_s
             ):
                 self._write_steps()
-                if (self.rotate_every_s or self.max_bytes) and not self._closed:  # latest pose
+                if self.rotate_every_s or self.max_bytes:  # a new part from the latest pose
                     self._maybe_rotate()
         if live_step:  # with the path driven since the last step the viewer got: no gaps
             batch = self._step_messages(x, y, yaw, ranges, t_ns)
@@ -708,11 +708,14 @@ class Recorder:
     def _close_sinks(self) -> None:
         try:
             if self._file is not None:
-                self._write_steps()  # none wait after end_episode; this is for its errors
                 self._busy = True
                 _GUARD.busy += 1
                 try:
-                    self._file.close()
+                    try:
+                        if self._steps:  # none wait after end_episode; this is for its errors
+                            self._emit_steps()
+                    finally:
+                        self._file.close()
                 finally:
                     self._busy = False
                     _GUARD.busy -= 1
@@ -790,7 +793,7 @@ class Recorder:
 
     def _maybe_rotate(self) -> None:
         f = self._file
-        if f is None:
+        if f is None or self._closed:  # closed by a signal handler during the last write
             return
         due = self.rotate_every_s is not None and (
             time.monotonic() - f.opened >= self.rotate_every_s
@@ -1003,12 +1006,11 @@ class Recorder:
                 self._maybe_rotate()
             if self._closed:  # closed by a signal handler while the batch was being built
                 return
-            if batch:
-                self._enter()
-                try:
-                    self._file.write(batch, t_ns)  # type: ignore[union-attr]
-                finally:
-                    self._leave()
+            self._enter()
+            try:
+                self._file.write(batch, t_ns)  # type: ignore[union-attr]
+            finally:
+                self._leave()
         server = self.live
         if live and server is not None and server.active and not self._closed:
             if server.rejoined and self._episode is not None:
@@ -1017,20 +1019,25 @@ class Recorder:
 
     def _write_steps(self) -> None:
         """Serialise and write the steps :meth:`log_step` kept (see :data:`STEP_BATCH`)."""
-        steps, self._steps = self._steps, []
-        f = self._file
-        if f is None or not steps:
+        if self._file is None or not self._steps:
             return
         self._enter()
         try:
-            for t_ns, x, y, yaw, ranges, step, path in steps:
-                batch = self._step_messages(x, y, yaw, ranges, t_ns)
-                batch.append((TOPIC_STEP, step))
-                if path is not None:
-                    batch.append((TOPIC_PATH, self._chunk_bytes(path, t_ns)))
-                f.write(batch, t_ns)
+            self._emit_steps()
         finally:
             self._leave()
+
+    def _emit_steps(self) -> None:
+        """The kept steps' messages into the file (the caller holds the write guard)."""
+        steps, self._steps = self._steps, []
+        f = self._file
+        assert f is not None
+        for t_ns, x, y, yaw, ranges, step, path in steps:
+            batch = self._step_messages(x, y, yaw, ranges, t_ns)
+            batch.append((TOPIC_STEP, step))
+            if path is not None:
+                batch.append((TOPIC_PATH, self._chunk_bytes(path, t_ns)))
+            f.write(batch, t_ns)
 
     def _enter(self) -> None:
         self._busy = True

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
@@ -341,19 +342,18 @@ def _ablation(
     for label, d in diffs.items():
         auc = d[PRIMARY_METRIC]
         p_adj = adjusted.get(label, math.nan)
-        verdict = (
-            "not tested"
-            if math.isnan(p_adj)
-            else "no difference"
-            if p_adj >= ALPHA
-            else ("learns faster" if auc.point > 0 else "learns slower")
-        )
+        if math.isnan(p_adj):
+            verdict = "not tested"
+        elif p_adj >= ALPHA:
+            verdict = "no difference"
+        else:
+            verdict = "learns faster" if auc.point > 0 else "learns slower"
         spl = {k.split(":")[0]: d[k].interval for k in d if k.endswith(":spl")}
         rows[label] = {
             "changes": variants[label],
-            "auc": _interval(auc.interval) | {"p": auc.p_value, "p_holm": p_adj},
+            "auc": asdict(auc.interval) | {"p": auc.p_value, "p_holm": p_adj},
             "verdict": verdict,
-            "spl": {k: _interval(v) for k, v in spl.items()},
+            "spl": {k: asdict(v) for k, v in spl.items()},
         }
         cells = [f"{v.point:+.3f} [{v.low:+.3f}, {v.high:+.3f}]" for v in spl.values()]
         table.append(
@@ -378,10 +378,6 @@ def _ablation(
             *table,
         ]
     )
-
-
-def _interval(i: Any) -> dict[str, float]:
-    return {"point": i.point, "low": i.low, "high": i.high}
 
 
 def _claims_intro() -> list[str]:

@@ -95,7 +95,8 @@ class ApfPlanner:
         rho = np.maximum(np.asarray(ranges, dtype=np.float64), 1e-3)
         near = rho < c.rho0
         if near.any():
-            mag = c.k_rep * (1.0 / rho[near] - 1.0 / c.rho0) / rho[near] ** 2
+            hits = rho[near]
+            mag = c.k_rep * (1.0 / hits - 1.0 / c.rho0) / hits**2
             fx -= float(np.dot(mag, self._cos[near]))
             fy -= float(np.dot(mag, self._sin[near]))
         return np.array([fx, fy])
@@ -122,12 +123,13 @@ class ApfPlanner:
         fx, fy = self.force(ranges, beta)
         return math.atan2(fy, fx)
 
-    def predicted_step(
-        self, ranges: NDArray[np.float64], beta: float, step_length: float
-    ) -> NDArray[np.float64]:
-        """The next position P0 the APF would reach, in the robot frame (m)."""
-        h = self.heading(ranges, beta)
-        return np.array([step_length * math.cos(h), step_length * math.sin(h)])
+    @staticmethod
+    def step_toward(heading: float, step_length: float) -> NDArray[np.float64]:
+        """The point ``step_length`` (m) along ``heading`` (rad), in the robot frame (m).
+
+        With the field's :meth:`heading`, the next position P0 of eq. 6.
+        """
+        return np.array([step_length * math.cos(heading), step_length * math.sin(heading)])
 
     def act(self, env: gym.Env) -> int:
         """Pick the discrete action of a :class:`~p3at_mj.env.NavEnv` that best follows the field.
@@ -140,9 +142,17 @@ class ApfPlanner:
             field's heading.
         """
         nav = cast("NavEnv", env.unwrapped)
-        want = self.heading(nav.ranges, nav.goal_bearing)
+        return self.action_toward(nav, self.heading(nav.ranges, nav.goal_bearing))
+
+    def action_toward(self, nav: NavEnv, heading: float) -> int:
+        """The action whose yaw rate, held for ``lookahead`` seconds, comes closest to ``heading``.
+
+        Args:
+            nav: The env whose actions are chosen from.
+            heading: The wanted heading change (rad, left positive).
+        """
         turns = nav.action_yaw_rates * self.config.lookahead
-        return int(np.argmin(np.abs(turns - want)))
+        return int(np.argmin(np.abs(turns - heading)))
 
 
 class ApfShaping(gym.Wrapper):
@@ -197,10 +207,10 @@ class ApfShaping(gym.Wrapper):
         """Step the env and shape its reward by eq. 6."""
         nav = cast("NavEnv", self.env.unwrapped)
         full_step = nav.speed * nav.dt
-        step_length = float(nav.action_speeds[self.planner.act(self.env)]) * nav.dt
+        heading = self.planner.heading(nav.ranges, nav.goal_bearing)  # where the field points
+        step_length = float(nav.action_speeds[self.planner.action_toward(nav, heading)]) * nav.dt
         x, y, yaw = nav.pose
-        beta = nav.goal_bearing
-        p0_local = self.planner.predicted_step(nav.ranges, beta, step_length)
+        p0_local = self.planner.step_toward(heading, step_length)
         c, s = math.cos(yaw), math.sin(yaw)
         p0 = (x + c * p0_local[0] - s * p0_local[1], y + s * p0_local[0] + c * p0_local[1])
         phi = 0.0

@@ -365,9 +365,8 @@ class NavEnv(gym.Env):
         return np.asarray(self._path, dtype=np.float64)
 
     def _read_ranges(self) -> NDArray[np.float64]:
-        r = np.array(self._rays, dtype=np.float64)
-        r[r < 0] = self.max_range  # rangefinders read -1 when nothing is within the cutoff
-        return r
+        rays = self._rays  # rangefinders read -1 when nothing is within the cutoff
+        return np.where(rays < 0, self.max_range, rays)
 
     def _observe(self, distance: float, beta: float) -> NDArray[np.float32]:
         ranges = self.ranges
@@ -379,8 +378,7 @@ class NavEnv(gym.Env):
                 ranges[self.np_random.random(ranges.shape) < self.range_dropout] = self.max_range
             ranges = np.clip(ranges, 0.0, self.max_range)
         obs = self._obs
-        np.multiply(ranges, 1.0 / self.range_scale, out=obs[:9], casting="unsafe")
-        np.minimum(obs[:9], 1.0, out=obs[:9])
+        obs[:9] = np.minimum(ranges * (1.0 / self.range_scale), 1.0)
         obs[9] = beta / math.pi
         i = 10
         if self.observe_distance:

@@ -26,6 +26,7 @@ Every step exactly one term is non-zero and the reward is the sum of the terms.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 TERM_NAMES: tuple[str, ...] = ("collision", "goal", "near", "closer", "still", "away")
@@ -116,5 +117,13 @@ def reward_terms(
     Returns:
         Term name -> value; the reward is the sum of the values.
     """
-    case = classify(cfg, collided, distance, previous_distance)
-    return {name: (float(getattr(cfg, name)) if name == case else 0.0) for name in TERM_NAMES}
+    return dict(_term_sets(cfg)[classify(cfg, collided, distance, previous_distance)])
+
+
+@functools.lru_cache(maxsize=16)
+def _term_sets(cfg: RewardConfig) -> dict[str, dict[str, float]]:
+    """For each case, the terms :func:`reward_terms` returns (copied for each step)."""
+    return {
+        case: {name: (float(getattr(cfg, name)) if name == case else 0.0) for name in TERM_NAMES}
+        for case in TERM_NAMES
+    }

@@ -25,7 +25,7 @@ import numpy as np
 import shapely
 
 from p3at_mj.errors import InputError
-from p3at_mj.worlds.geometry import is_convex, shapely_footprint
+from p3at_mj.worlds.geometry import is_convex, shapely_footprint, signed_area, world_outline
 from p3at_mj.worlds.grid import connected, occupancy, reference_path
 from p3at_mj.worlds.metrics import compute_metrics
 from p3at_mj.worlds.spec import DIFFICULTIES, Obstacle, World, WorldConfig
@@ -235,45 +235,62 @@ class _Placer:
 
     A placed shape whose bounding box lies farther than the gap from a candidate's cannot be
     closer than the gap to it, so only the shapes whose boxes come near are measured exactly:
-    the verdicts are those of measuring every shape.
+    the verdicts are those of measuring every shape. A candidate's verdict is the conjunction of
+    its pieces' rules, so the rules that need only a bounding box run first, for all pieces, and
+    the shapely shapes are made only for candidates that pass them.
     """
 
     def __init__(self, config: WorldConfig, arena: tuple[float, float, float, float]) -> None:
         self.config = config
         self.arena = arena
-        self.arena_box = shapely.box(*arena)
         self.shapes: list[shapely.Geometry] = []
-        self.bounds = np.empty((0, 4))
-        self.points: list[shapely.Point] = []
+        # per placed shape (x0, y0, -x1, -y1): a candidate box's distance from each placed box
+        # along the axes is then one subtraction, (x0 - cx1, y0 - cy1, cx0 - x1, cy0 - y1)
+        self.keys = np.empty((0, 4))
+        self.points = np.empty(0, dtype=object)
 
     def protect(self, x: float, y: float) -> None:
-        self.points.append(shapely.Point(x, y))
+        self.points = np.append(self.points, shapely.Point(x, y))
 
     def fits(self, pieces: list[Obstacle], may_touch_arena: bool = False) -> bool:
         cfg = self.config
         gap = cfg.corridor_width
         xmin, ymin, xmax, ymax = self.arena
-        shapes = [shapely_footprint(p) for p in pieces]
-        bounds = shapely.bounds(shapes)
-        for shape, (bx0, by0, bx1, by1) in zip(shapes, bounds.tolist(), strict=True):
+        shapes: list[shapely.Geometry | np.ndarray] = []
+        rows = []
+        for piece in pieces:
+            if piece.kind == "cylinder":  # its bounds are those of the buffered polygon
+                shape = shapely_footprint(piece)
+                rows.append(shapely.bounds(shape).tolist())
+                shapes.append(shape)
+            else:  # a polygon's bounds are its outline's extremes, to the bit
+                outline = world_outline(piece)
+                xs, ys = outline.T.tolist()
+                rows.append([min(xs), min(ys), max(xs), max(ys)])
+                shapes.append(outline)
+        for bx0, by0, bx1, by1 in rows:
             if bx0 < xmin - 1e-9 or by0 < ymin - 1e-9 or bx1 > xmax + 1e-9 or by1 > ymax + 1e-9:
                 return False
             for edge in (bx0 - xmin, by0 - ymin, xmax - bx1, ymax - by1):
                 if edge < gap and not (may_touch_arena and edge <= 4e-3):
                     return False
-            if self.points and float(shapely.distance(shape, self.points).min()) < cfg.clearance:
+        made = [
+            s if isinstance(s, shapely.Geometry) else shapely_footprint(p, s)
+            for p, s in zip(pieces, shapes, strict=True)
+        ]
+        for shape, (bx0, by0, bx1, by1) in zip(made, rows, strict=True):
+            if len(self.points) and shapely.distance(shape, self.points).min() < cfg.clearance:
                 return False
-            placed = self.bounds
-            apart = np.maximum.reduce(
-                [placed[:, 0] - bx1, bx0 - placed[:, 2], placed[:, 1] - by1, by0 - placed[:, 3]]
-            )
+            apart = (self.keys - np.array([bx1, by1, -bx0, -by0])).max(axis=1)
             near = np.flatnonzero(apart < gap + 1e-6)
             if len(near):
                 d = shapely.distance(shape, [self.shapes[i] for i in near.tolist()])
                 if np.any((d > 1e-9) & (d < gap)):
                     return False
-        self.shapes.extend(shapes)
-        self.bounds = np.concatenate([self.bounds, bounds])
+        self.shapes.extend(made)
+        keys = np.asarray(rows, dtype=np.float64)
+        keys[:, 2:] *= -1.0
+        self.keys = np.concatenate([self.keys, keys])
         return True
 
 
@@ -379,8 +396,9 @@ def _polygon(
             (_r(rad * math.cos(a)), _r(rad * math.sin(a)))
             for rad, a in zip(radii, angles, strict=True)
         )
-        poly = shapely.Polygon(verts)
-        if not poly.is_valid or poly.area < 0.05 * r * r:
+        # the angles rise by at least 0.4 spacing around one turn and the radii are positive,
+        # so the polygon is simple (star-shaped about the origin) and counter-clockwise
+        if signed_area(verts) < 0.05 * r * r:
             continue
         if is_convex(verts) != concave:
             return verts

@@ -124,11 +124,19 @@ def world_outline(obstacle: Obstacle, segments: int = CYLINDER_SEGMENTS) -> NDAr
     return local @ rot.T + np.array([obstacle.x, obstacle.y])
 
 
-def shapely_footprint(obstacle: Obstacle) -> shapely.Polygon:
-    """The obstacle's footprint as a shapely polygon (cylinders exact as a buffered point)."""
+def shapely_footprint(
+    obstacle: Obstacle, outline: NDArray[np.float64] | None = None
+) -> shapely.Polygon:
+    """The obstacle's footprint as a shapely polygon (cylinders exact as a buffered point).
+
+    Args:
+        obstacle: The obstacle.
+        outline: Its :func:`world_outline`, when the caller has it already (not for cylinders).
+    """
     if obstacle.kind == "cylinder":
-        return shapely.Point(obstacle.x, obstacle.y).buffer(obstacle.size[0], quad_segs=16)
-    return shapely.Polygon(world_outline(obstacle))
+        centre = shapely.points(obstacle.x, obstacle.y)
+        return shapely.buffer(centre, obstacle.size[0], quad_segs=16)
+    return shapely.polygons(world_outline(obstacle) if outline is None else outline)
 
 
 def prism(

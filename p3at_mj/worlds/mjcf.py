@@ -77,18 +77,19 @@ def world_spec(world: World, mesh_dir: str | Path | None = None) -> mujoco.MjSpe
     wall_default.geom.type = mujoco.mjtGeom.mjGEOM_BOX
     wall_default.geom.rgba = [0.6, 0.6, 0.65, 1.0]
 
-    tex = spec.add_texture(
+    # 128 pixels a metre (texuniform, one repeat a metre): every compiled world carries the image,
+    # and a 300-pixel one made up 270 of a model's 330 KB, which a prefetched world is sent as
+    spec.add_texture(
         name="grid",
         type=mujoco.mjtTexture.mjTEXTURE_2D,
         builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
         rgb1=[0.2, 0.3, 0.4],
         rgb2=[0.1, 0.2, 0.3],
-        width=300,
-        height=300,
+        width=128,
+        height=128,
         mark=mujoco.mjtMark.mjMARK_EDGE,
         markrgb=[0.2, 0.3, 0.4],
     )
-    del tex
     mat = spec.add_material(name="grid", texrepeat=[1.0, 1.0], texuniform=True, reflectance=0.1)
     mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "grid"
 

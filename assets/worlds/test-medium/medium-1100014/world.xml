@@ -11,7 +11,7 @@
   </default>
 
   <asset>
-    <texture type="2d" colorspace="auto" name="grid" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3" markrgb="0.2 0.3 0.4" width="300" height="300"/>
+    <texture type="2d" colorspace="auto" name="grid" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3" markrgb="0.2 0.3 0.4" width="128" height="128"/>
     <material name="grid" texture="grid" texuniform="true" reflectance="0.1"/>
     <mesh name="obstacle_4" content_type="model/stl" file="obstacle_4.stl"/>
     <mesh name="obstacle_19_0" content_type="model/stl" file="obstacle_19_0.stl"/>

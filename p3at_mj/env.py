@@ -140,9 +140,12 @@ class NavEnv(gym.Env):
       env a cache of its own, for an env whose model is to be changed (domain randomisation); a
       :class:`~p3at_mj.scene.ModelCache` is used as given. ``None`` is a deprecated spelling of
       ``"private"``.
-    * ``prefetch_worlds`` (2): how many procedural worlds a helper process generates and compiles
+    * ``prefetch_worlds`` (8): how many procedural worlds a helper process generates and compiles
       ahead of the resets that will draw them (:mod:`p3at_mj.prefetch`), so that a reset costs
-      about 2 ms instead of 20; the worlds and trajectories are the same as without it. The helper
+      under 1 ms instead of 20 (median under random actions); the worlds and trajectories are the
+      same as without it. Short episodes draw worlds about as fast as the helper builds them, so
+      it is kept busy several worlds ahead rather than idle after two; each waiting world holds
+      its model and data (about 0.2 MB). The helper
       starts at the first procedural reset without a seed (a reset with one draws a world no one
       could foresee, and one after it is asked for only when the client resets without seeding
       again); 0 builds every world at its reset (vector envs and training, which prepare worlds
@@ -177,7 +180,7 @@ class NavEnv(gym.Env):
         render_camera: str = TOPDOWN_CAMERA,
         render_size: tuple[int, int] = (480, 480),
         model_cache: ModelCache | Literal["shared", "private"] | None = "shared",
-        prefetch_worlds: int = 2,
+        prefetch_worlds: int = 8,
     ) -> None:
         if suite_order not in ("cycle", "sample"):
             raise InputError(f"suite_order must be 'cycle' or 'sample', got {suite_order!r}")

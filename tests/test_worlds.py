@@ -343,3 +343,47 @@ def test_world_module_names_do_not_shadow_each_other():
     with pytest.warns(DeprecationWarning, match="DIFFICULTY_PRESETS"):
         assert worlds.PRESETS is worlds.DIFFICULTY_PRESETS
     assert set(worlds.DIFFICULTY_PRESETS) == set(DIFFICULTIES)
+
+
+def test_the_cylinder_shortcut_never_contradicts_measuring() -> None:
+    """The placer's verdict on a cylinder from its centre and radius alone is measuring's.
+
+    Half the candidates are made to sit within millimetres of a rule's threshold (the gap to the
+    nearest placed piece, or the clearance of the start), where the shortcut must give no verdict
+    rather than a wrong one.
+    """
+    from p3at_mj.worlds.generator import _Placer
+
+    rng = np.random.default_rng(7)
+    decided = undecided = 0
+    for seed in range(3):
+        world = generate("hard", seed, analyse=False)
+        cfg = world.config
+        placer = _Placer(cfg, world.arena)
+        placer.protect(*world.start[:2])
+        placer.protect(*world.goal)
+        for obstacle in world.obstacles:  # the placer's state as the generator left it
+            assert placer.fits([obstacle], may_touch_arena=obstacle.role == "wall")
+        start = shapely.Point(world.start[:2])
+        for k in range(400):
+            x = float(rng.uniform(world.arena[0], world.arena[2]))
+            y = float(rng.uniform(world.arena[1], world.arena[3]))
+            r = float(rng.uniform(0.15, 1.0))
+            if k % 2:  # near a threshold: the nearest piece at the gap, or the start at clearance
+                centre = shapely.Point(x, y)
+                if k % 4 == 1:
+                    nearest = float(shapely.distance(centre, placer.shapes).min())
+                    target = nearest - cfg.corridor_width
+                else:
+                    target = float(shapely.distance(centre, start)) - cfg.clearance
+                r = target + float(rng.uniform(-0.004, 0.004))
+                if not 0.05 < r < 1.5:
+                    continue
+            cylinder = Obstacle(kind="cylinder", x=x, y=y, yaw=0.0, height=0.6, size=(r,))
+            verdict = placer._cylinder_verdict(cylinder)
+            if verdict is None:
+                undecided += 1
+                continue
+            decided += 1
+            assert verdict == (placer.measure([cylinder]) is not None), cylinder
+    assert decided > 500 and undecided > 10

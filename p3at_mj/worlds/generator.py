@@ -230,6 +230,10 @@ def _length(path: list[tuple[float, float]]) -> float:
     return sum(math.dist(a, b) for a, b in itertools.pairwise(path))
 
 
+_INSCRIBED = math.cos(math.pi / 32)
+"""Inradius over radius of a regular polygon of 64 sides, with room to spare (32 sides)."""
+
+
 class _Placer:
     """Accepts pieces that keep the gap rules against everything placed so far.
 
@@ -253,6 +257,30 @@ class _Placer:
         self.points = np.append(self.points, shapely.Point(x, y))
 
     def fits(self, pieces: list[Obstacle], may_touch_arena: bool = False) -> bool:
+        """Whether the pieces keep the rules; if they do, they are placed."""
+        verdict = None
+        if len(pieces) == 1 and pieces[0].kind == "cylinder" and not may_touch_arena:
+            verdict = self._cylinder_verdict(pieces[0])
+            if verdict is False:
+                return False
+        if verdict is None:
+            measured = self.measure(pieces, may_touch_arena)
+            if measured is None:
+                return False
+            shapes, rows = measured
+        else:
+            shapes = [shapely_footprint(pieces[0])]
+            rows = [shapely.bounds(shapes[0]).tolist()]
+        self.shapes.extend(shapes)
+        keys = np.asarray(rows, dtype=np.float64)
+        keys[:, 2:] *= -1.0
+        self.keys = np.concatenate([self.keys, keys])
+        return True
+
+    def measure(
+        self, pieces: list[Obstacle], may_touch_arena: bool = False
+    ) -> tuple[list[shapely.Geometry], list[list[float]]] | None:
+        """The rules measured exactly: the pieces' shapes and bounds if they keep them, or None."""
         cfg = self.config
         gap = cfg.corridor_width
         xmin, ymin, xmax, ymax = self.arena
@@ -270,28 +298,60 @@ class _Placer:
                 shapes.append(outline)
         for bx0, by0, bx1, by1 in rows:
             if bx0 < xmin - 1e-9 or by0 < ymin - 1e-9 or bx1 > xmax + 1e-9 or by1 > ymax + 1e-9:
-                return False
+                return None
             for edge in (bx0 - xmin, by0 - ymin, xmax - bx1, ymax - by1):
                 if edge < gap and not (may_touch_arena and edge <= 4e-3):
-                    return False
+                    return None
         made = [
             s if isinstance(s, shapely.Geometry) else shapely_footprint(p, s)
             for p, s in zip(pieces, shapes, strict=True)
         ]
         for shape, (bx0, by0, bx1, by1) in zip(made, rows, strict=True):
             if len(self.points) and shapely.distance(shape, self.points).min() < cfg.clearance:
-                return False
+                return None
             apart = (self.keys - np.array([bx1, by1, -bx0, -by0])).max(axis=1)
             near = np.flatnonzero(apart < gap + 1e-6)
             if len(near):
                 d = shapely.distance(shape, [self.shapes[i] for i in near.tolist()])
                 if np.any((d > 1e-9) & (d < gap)):
-                    return False
-        self.shapes.extend(made)
-        keys = np.asarray(rows, dtype=np.float64)
-        keys[:, 2:] *= -1.0
-        self.keys = np.concatenate([self.keys, keys])
-        return True
+                    return None
+        return made, rows
+
+    def _cylinder_verdict(self, piece: Obstacle) -> bool | None:
+        """A clutter cylinder's verdict from its centre and radius, or None when too close to call.
+
+        Its footprint is shapely's 64-gon, whose vertices lie on the circle of radius ``r``, so
+        it holds the circle of radius ``r_in = r cos(pi / 32)`` (a margin for any 32 or more
+        segments): its distance from a shape or point lies within ``[dc - r, dc - r_in]`` of the
+        centre's ``dc``, and its bounds within ``r - r_in`` of the circle's. A rule these ranges
+        decide (with ``1e-9`` to spare for rounding) needs no 64-gon; one they leave open sends
+        the candidate to :meth:`measure`, so the verdict is always that of measuring.
+        """
+        cfg = self.config
+        gap, eps = cfg.corridor_width, 1e-9
+        x, y, (r,) = piece.x, piece.y, piece.size
+        slack = r * (1.0 - _INSCRIBED)
+        decided = True
+        xmin, ymin, xmax, ymax = self.arena
+        for edge in (x - r - xmin, y - r - ymin, xmax - x - r, ymax - y - r):
+            if edge + slack < gap - eps:  # every edge rule (and the outside rule) fails
+                return False
+            decided &= edge >= gap + eps
+        for point in self.points:
+            dc = math.hypot(x - point.x, y - point.y)
+            if dc - r + slack < cfg.clearance - eps:
+                return False
+            decided &= dc - r >= cfg.clearance + eps
+        bx0, by0, bx1, by1 = x - r, y - r, x + r, y + r
+        apart = (self.keys - np.array([bx1, by1, -bx0, -by0])).max(axis=1)
+        near = np.flatnonzero(apart < gap + 1e-6 + eps)  # a superset of the exact box's near
+        if len(near):
+            dc = shapely.distance(shapely.points(x, y), [self.shapes[i] for i in near.tolist()])
+            low, high = dc - r, np.maximum(dc - r + slack, 0.0)
+            if np.any((low > 1e-9 + eps) & (high < gap - eps)):
+                return False
+            decided &= bool(np.all((low >= gap + eps) | (high <= 1e-9 - eps)))
+        return True if decided else None
 
 
 def _draw(config: WorldConfig, rng: np.random.Generator, world_id: str, seed: int) -> World | None:

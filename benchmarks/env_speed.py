@@ -5,8 +5,9 @@ Prints, all measured in this one run on one world:
   * env: ``NavEnv.step`` steps/s (ray readout, reward, observation, Python) and its overhead,
   * reset: the median cost of a reset with a fresh procedural world (generation + compile),
   * the default env as a user meets it: ``gym.make("P3AT-Nav-v0")``, random actions, every
-    reset counted, as a fraction of the bare physics rate, and the median cost of its resets
-    (a fresh world each, prefetched by a helper process, ``p3at_mj/prefetch.py``), and of
+    reset counted, as a fraction of the bare physics rate; the median and the mean cost of its
+    resets (a fresh world each, prefetched by a helper process, ``p3at_mj/prefetch.py``) and
+    the share of them that waited more than 5 ms for their world; and the median cost of
     resets after 150-step episodes (time enough for the helper to have the next world ready),
   * vector: steps/s of the batched vector env on 2 processes against the same envs stepped in
     one (the one-core rate), in alternating rounds so that the machine's drifts hit both alike:
@@ -20,9 +21,9 @@ Usage: .venv/bin/python benchmarks/env_speed.py [--steps 5000] [--rounds 5] [--p
     [--no-vector]
 
 ``--base REV`` measures instead ``NavEnv.step`` on one world, the median cost of a reset with a
-fresh procedural world built in place, the default env with its resets and the median cost of
-those resets in this tree and in revision REV's,
-each in a fresh process, in alternating rounds.
+fresh procedural world built in place, and the default env with its resets (steps/s, the median
+and mean cost of those resets, the share over 5 ms) in this tree and in revision REV's, each in a
+fresh process, in alternating rounds.
 
 ``--plot`` also draws the vector env's rates (median of the rounds) as a bar chart.
 """
@@ -36,7 +37,7 @@ import time
 
 import mujoco
 import numpy as np
-from revision import HERE, exported, run_in
+from revision import HERE, exported, numbers_in, run_in
 
 from p3at_mj.env import NavEnv, make_vector_env
 from p3at_mj.worlds import generate
@@ -137,7 +138,7 @@ elif mode == "long-reset":  # median ms of a reset after 150-step episodes (a he
             costs.append(time.perf_counter() - t1)
     env.close()
     print(1e3 * float(np.median(costs[1:])))
-else:  # the default env as a user meets it: random actions, every reset counted
+else:  # "user": the default env as a user meets it: random actions, every reset counted
     env = gym.make("P3AT-Nav-v0")
     env.reset(seed=0)
     env.action_space.seed(0)
@@ -151,9 +152,13 @@ else:  # the default env as a user meets it: random actions, every reset counted
             costs.append(time.perf_counter() - t1)
     rate = steps / (time.perf_counter() - t0)
     env.close()
-    # "user-reset": the median cost of those resets (ms); "user": the steps/s
-    print(1e3 * float(np.median(costs)) if mode == "user-reset" else rate)
+    ms = 1e3 * np.asarray(costs)
+    # steps/s; its resets' median and mean (ms); the share of them that waited over 5 ms
+    print(rate, float(np.median(ms)), float(np.mean(ms)), float(np.mean(ms > 5.0)))
 """
+
+USER_FIGURES = ("user", "user-reset", "user-reset-mean", "user-waited")
+"""What the "user" mode prints, in order."""
 
 
 def against(base_rev: str, steps: int, rounds: int) -> None:
@@ -161,26 +166,30 @@ def against(base_rev: str, steps: int, rounds: int) -> None:
     rates: dict[tuple[str, str], list[float]] = {}
     with exported(base_rev) as base:
         for _ in range(rounds):
-            for mode, n in (
-                ("step", steps),
-                ("reset", RESETS),
-                ("user", steps),
-                ("user-reset", steps),
-                ("long-reset", steps),
-            ):
+            runs = (("step", steps), ("reset", RESETS), ("user", steps), ("long-reset", steps))
+            for mode, n in runs:
                 for name, root in ((base_rev, base), ("this tree", HERE)):
-                    rates.setdefault((mode, name), []).append(run_in(root, ENV_RUN, mode, n))
+                    figures = numbers_in(root, ENV_RUN, mode, n)
+                    names = USER_FIGURES if mode == "user" else (mode,)
+                    for figure, value in zip(names, figures, strict=True):
+                        rates.setdefault((figure, name), []).append(value)
     for mode, label, count in (
-        ("reset", "reset, new world (ms)", f"{RESETS}"),
-        ("user-reset", "default env's reset (ms)", "a run's"),
-        ("long-reset", "after 150 steps (ms)", "a run's"),
+        ("reset", "reset, new world (ms)", f"medians of {RESETS}"),
+        ("user-reset", "default env's reset (ms)", "medians of a run's"),
+        ("user-reset-mean", "  its mean (ms)", "means of a run's"),
+        ("long-reset", "after 150 steps (ms)", "medians of a run's"),
     ):
         ours, theirs = rates[(mode, "this tree")], rates[(mode, base_rev)]
         print(
             f"{label:<26} {base_rev} {float(np.median(theirs)):6.1f}, this tree "
-            f"{float(np.median(ours)):6.1f} (medians of {rounds} rounds' medians of {count}): "
+            f"{float(np.median(ours)):6.1f} (medians of {rounds} rounds' {count}): "
             f"{float(np.median(np.divide(theirs, ours))):4.2f}x faster"
         )
+    ours, theirs = rates[("user-waited", "this tree")], rates[("user-waited", base_rev)]
+    print(
+        f"{'  resets over 5 ms':<26} {base_rev} {float(np.median(theirs)):6.0%}, this tree "
+        f"{float(np.median(ours)):6.0%} (medians of {rounds} rounds)"
+    )
     for mode, label in (("step", "NavEnv.step, one world"), ("user", "default env with resets")):
         ours, theirs = rates[(mode, "this tree")], rates[(mode, base_rev)]
         ratio = float(np.median(np.divide(ours, theirs)))
@@ -222,16 +231,16 @@ def main() -> None:
         env.reset(seed=100 + i)
         costs.append(time.perf_counter() - t0)
     print(f"reset with a new procedural world: {1e3 * float(np.median(costs)):.1f} ms (median)")
-    user = max(run_in(HERE, ENV_RUN, "user", args.steps) for _ in range(3))
+    runs = [numbers_in(HERE, ENV_RUN, "user", args.steps) for _ in range(3)]
+    user = max(run[0] for run in runs)
     print(
         f"gym.make('P3AT-Nav-v0'), random actions, resets counted: {user:6.0f} steps/s, "
-        f"{user / best_bare:4.2f} of bare physics"
+        f"{user / best_bare:4.2f} of bare physics (best of 3 runs)"
     )
-    user_reset = float(
-        np.median([run_in(HERE, ENV_RUN, "user-reset", args.steps) for _ in range(3)])
-    )
+    median, mean, waited = (float(np.median([run[k] for run in runs])) for k in (1, 2, 3))
     print(
-        f"  its resets (new worlds, prefetched where the tree does): {user_reset:.1f} ms (median)"
+        f"  its resets (new worlds, prefetched): median {median:.1f} ms, mean {mean:.1f} ms, "
+        f"{waited:.0%} over 5 ms (medians of 3 runs)"
     )
     long_reset = float(
         np.median([run_in(HERE, ENV_RUN, "long-reset", args.steps) for _ in range(3)])

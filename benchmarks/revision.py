@@ -31,7 +31,12 @@ def exported(rev: str) -> Iterator[Path]:
 
 
 def run_in(root: Path, code: str, *args: object) -> float:
-    """Run ``code`` with ``args`` in a fresh process of the tree at ``root``; its last number.
+    """Run ``code`` with ``args`` in a fresh process of the tree at ``root``; its last number."""
+    return numbers_in(root, code, *args)[-1]
+
+
+def numbers_in(root: Path, code: str, *args: object) -> list[float]:
+    """Run ``code`` with ``args`` in a fresh process of the tree at ``root``; the numbers it prints.
 
     A tree whose ``train/`` installs as ``p3at_mj_train`` gets that name through a link to its own
     ``train/``, so that the tree's training code runs rather than this venv's installed one.
@@ -50,4 +55,4 @@ def run_in(root: Path, code: str, *args: object) -> float:
             capture_output=True,
             text=True,
         ).stdout
-    return float(out.split()[-1])
+    return [float(word) for word in out.split()]

@@ -21,6 +21,7 @@ from gymnasium.wrappers import TimeLimit
 
 from p3at_mj.apf import ApfMode, ApfShaping
 from p3at_mj.env import NavEnv
+from p3at_mj.scene import ModelCache
 from p3at_mj.worlds import World, generate
 from p3at_mj.worlds.seeds import pool_seed
 from p3at_mj_train.config import TrainConfig
@@ -39,7 +40,9 @@ def env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
     }
 
 
-def make_env(cfg: TrainConfig, world: Any = None, shaping: bool = False) -> gym.Env:
+def make_env(
+    cfg: TrainConfig, world: Any = None, shaping: bool = False, models: ModelCache | None = None
+) -> gym.Env:
     """Build the env of a configuration: ``NavEnv`` in a ``TimeLimit``, optionally APF-shaped.
 
     The env checker and order-enforcing wrappers of ``gymnasium.make`` are left out (they cost a
@@ -49,6 +52,8 @@ def make_env(cfg: TrainConfig, world: Any = None, shaping: bool = False) -> gym.
         cfg: The configuration (control period, speed, observation, episode length).
         world: ``NavEnv``'s ``world`` argument (None for procedural worlds).
         shaping: Wrap in :class:`p3at_mj.apf.ApfShaping` with ``r_ate = cfg.apf_rate_start``.
+        models: Where the env keeps compiled worlds (``NavEnv``'s ``model_cache``); the
+            process's shared cache when None.
 
     Returns:
         The env.
@@ -56,7 +61,8 @@ def make_env(cfg: TrainConfig, world: Any = None, shaping: bool = False) -> gym.
     kwargs = env_kwargs(cfg)
     if world is not None and not isinstance(world, list):
         kwargs["suite_order"] = "sample"  # the world then follows from the reset seed alone
-    env: gym.Env = TimeLimit(NavEnv(world=world, **kwargs), max_episode_steps=cfg.max_episode_steps)
+    nav = NavEnv(world=world, model_cache=models or "shared", **kwargs)
+    env: gym.Env = TimeLimit(nav, max_episode_steps=cfg.max_episode_steps)
     if shaping:
         mode = cast(ApfMode, cfg.apf_mode)  # TrainConfig checks it is one of the three
         env = ApfShaping(env, r_ate=cfg.apf_rate_start, mode=mode, gamma=cfg.gamma)
@@ -73,9 +79,20 @@ def set_r_ate(env: gym.Env, r_ate: float) -> None:
     cast(ApfShaping, env).r_ate = r_ate
 
 
+POOL_MODELS = 1000
+"""Most compiled pool worlds a training env keeps (about 0.6 MB each with its data)."""
+
+
 def training_env(cfg: TrainConfig) -> gym.Env:
-    """The env a run trains in: its world (or procedural ones), shaped when the preset shapes."""
-    return make_env(cfg, cfg.world, shaping=cfg.apf_shaping)
+    """The env a run trains in: its world (or procedural ones), shaped when the preset shapes.
+
+    With a world pool the env keeps the compiled model of every pool world it has met (up to
+    :data:`POOL_MODELS`), so that a world met again costs a reset, not a compilation: a 300k-step
+    run meets its 1000 worlds nearly four times each.
+    """
+    pooled = cfg.world_pool > 0 and cfg.world is None  # as training_pool decides
+    models = ModelCache(min(cfg.world_pool, POOL_MODELS)) if pooled else None
+    return make_env(cfg, cfg.world, shaping=cfg.apf_shaping, models=models)
 
 
 def episode_seed(seed: int, episode: int) -> int:

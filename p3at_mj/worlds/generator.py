@@ -334,7 +334,7 @@ class _Placer:
         decided = True
         xmin, ymin, xmax, ymax = self.arena
         for edge in (x - r - xmin, y - r - ymin, xmax - x - r, ymax - y - r):
-            if edge + slack < gap - eps:  # every edge rule (and the outside rule) fails
+            if edge + slack < gap - eps:  # fails for any bounds within the slack of the circle's
                 return False
             decided &= edge >= gap + eps
         for point in self.points:

@@ -128,6 +128,21 @@ def test_driving_into_a_wall_is_a_collision():
     assert x < 3.0 - 0.2  # stopped in front of the wall
 
 
+def test_an_obstacle_below_the_rays_ends_the_episode_by_contact():
+    """A box lower than the lidar's rays (0.33 m) is felt by the chassis contact sensor alone."""
+    low = Obstacle(kind="box", x=3.0, y=0.0, yaw=0.0, height=0.2, size=(0.2, 2.0), role="wall")
+    e = NavEnv(world=open_world(goal=(8.0, 0.0), obstacles=[low]))
+    e.reset(seed=0)
+    for _ in range(100):
+        _, r, term, _, info = e.step(0)
+        if term:
+            break
+    assert info["collision"] and r == -100
+    assert e.ranges.min() > 4.0  # the rays saw nothing: the contact ended it
+    x, _, _ = e.pose
+    assert 2.5 < x < 3.0 - 0.2  # the bumper at the box's face
+
+
 def test_left_actions_turn_left(env):
     env.reset(seed=2)
     _, _, yaw0 = env.pose

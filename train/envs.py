@@ -80,7 +80,7 @@ def set_r_ate(env: gym.Env, r_ate: float) -> None:
 
 
 POOL_MODELS = 1000
-"""Most compiled pool worlds a training env keeps (about 0.6 MB each with its data)."""
+"""Most compiled pool worlds a training env keeps (about 0.3 MB of memory each with its data)."""
 
 
 def training_env(cfg: TrainConfig) -> gym.Env:

@@ -145,7 +145,7 @@ class NavEnv(gym.Env):
       under 1 ms instead of 20 (median under random actions); the worlds and trajectories are the
       same as without it. Short episodes draw worlds about as fast as the helper builds them, so
       it is kept busy several worlds ahead rather than idle after two; each waiting world holds
-      its model and data (about 0.2 MB). The helper
+      its model and data (about 0.3 MB). The helper
       starts at the first procedural reset without a seed (a reset with one draws a world no one
       could foresee, and one after it is asked for only when the client resets without seeding
       again); 0 builds every world at its reset (vector envs and training, which prepare worlds

@@ -146,12 +146,16 @@ class ModelCache:
 
     Args:
         capacity: Most models kept; the least recently used one goes first.
+        spares: Keep the states envs give back (about 0.5 MB each). False keeps the models alone,
+            for one env over many worlds: a world met again then costs a new data (0.5 ms)
+            instead of a compilation (3 ms).
     """
 
-    def __init__(self, capacity: int = 64) -> None:
+    def __init__(self, capacity: int = 64, spares: bool = True) -> None:
         if capacity < 1:
             raise ValueError(f"capacity must be >= 1, got {capacity}")
         self.capacity = capacity
+        self.keep_spares = spares
         self._models: OrderedDict[str, mujoco.MjModel] = OrderedDict()
         self._spares: dict[str, list[Any]] = {}
         self._keys: OrderedDict[int, tuple[World, str]] = OrderedDict()
@@ -192,7 +196,7 @@ class ModelCache:
 
     def give_back(self, key: str, state: Any) -> None:
         """Leave a state taken with :meth:`take` for the next env to drive ``key``'s world."""
-        if key in self._models:
+        if self.keep_spares and key in self._models:
             self._spares.setdefault(key, []).append(state)
 
 

@@ -86,3 +86,20 @@ def test_a_failed_setup_stops_the_actor_and_releases_the_log(monkeypatch, tmp_pa
         t.setup()
     assert not multiprocessing.active_children()  # the actor process is gone
     assert t.file_log not in logging.getLogger().handlers
+
+
+def test_a_pool_world_met_again_is_not_compiled_again(monkeypatch) -> None:
+    """The training env keeps every pool world's model, more than the shared cache's 64."""
+    from p3at_mj import scene
+    from p3at_mj_train.envs import training_env, training_pool
+
+    builds: list[str] = []
+    build = scene.build_model
+    monkeypatch.setattr(scene, "build_model", lambda world: builds.append(world.id) or build(world))
+    cfg = TrainConfig(world_pool=70)
+    env, pool = training_env(cfg), training_pool(cfg)
+    assert pool is not None and pool.size > scene.SHARED_MODELS.capacity
+    for _ in range(2):
+        for index in range(pool.size):
+            env.reset(seed=index, options={"world": pool.world(index)})
+    assert len(builds) == len(set(builds)) == pool.size

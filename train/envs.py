@@ -61,7 +61,7 @@ def make_env(
     kwargs = env_kwargs(cfg)
     if world is not None and not isinstance(world, list):
         kwargs["suite_order"] = "sample"  # the world then follows from the reset seed alone
-    nav = NavEnv(world=world, model_cache=models or "shared", **kwargs)
+    nav = NavEnv(world=world, model_cache=models if models is not None else "shared", **kwargs)
     env: gym.Env = TimeLimit(nav, max_episode_steps=cfg.max_episode_steps)
     if shaping:
         mode = cast(ApfMode, cfg.apf_mode)  # TrainConfig checks it is one of the three
@@ -80,18 +80,19 @@ def set_r_ate(env: gym.Env, r_ate: float) -> None:
 
 
 POOL_MODELS = 1000
-"""Most compiled pool worlds a training env keeps (about 0.3 MB of memory each with its data)."""
+"""Most compiled pool worlds a training env keeps (about 0.3 MB of memory each, world included)."""
 
 
 def training_env(cfg: TrainConfig) -> gym.Env:
     """The env a run trains in: its world (or procedural ones), shaped when the preset shapes.
 
     With a world pool the env keeps the compiled model of every pool world it has met (up to
-    :data:`POOL_MODELS`), so that a world met again costs a reset, not a compilation: a 300k-step
-    run meets its 1000 worlds nearly four times each.
+    :data:`POOL_MODELS`; the models alone, not their data), so that a world met again costs a new
+    data and a reset (0.5 ms), not a compilation (3 ms): a 300k-step run meets its 1000 worlds
+    nearly four times each.
     """
     pooled = cfg.world_pool > 0 and cfg.world is None  # as training_pool decides
-    models = ModelCache(min(cfg.world_pool, POOL_MODELS)) if pooled else None
+    models = ModelCache(min(cfg.world_pool, POOL_MODELS), spares=False) if pooled else None
     return make_env(cfg, cfg.world, shaping=cfg.apf_shaping, models=models)
 
 

@@ -114,14 +114,20 @@ def test_success_follows_the_goal_distance_not_the_goal_reward():
     assert e.steps < 200
 
 
-def test_driving_into_a_wall_is_a_collision():
-    wall = Obstacle(kind="box", x=3.0, y=0.0, yaw=0.0, height=0.6, size=(0.2, 2.0), role="wall")
+def drive_at_a_wall(height: float) -> tuple[NavEnv, float, dict]:
+    """Drive straight at a 0.4 m thick wall 3 m ahead until the episode ends (100 steps at most)."""
+    wall = Obstacle(kind="box", x=3.0, y=0.0, yaw=0.0, height=height, size=(0.2, 2.0), role="wall")
     e = NavEnv(world=open_world(goal=(8.0, 0.0), obstacles=[wall]))
     e.reset(seed=0)
     for _ in range(100):
         _, r, term, _, info = e.step(0)
         if term:
             break
+    return e, r, info
+
+
+def test_driving_into_a_wall_is_a_collision():
+    e, r, info = drive_at_a_wall(height=0.6)
     assert info["collision"] and not info["is_success"]
     assert r == -100
     x, _, _ = e.pose
@@ -129,18 +135,12 @@ def test_driving_into_a_wall_is_a_collision():
 
 
 def test_an_obstacle_below_the_rays_ends_the_episode_by_contact():
-    """A box lower than the lidar's rays (0.33 m) is felt by the chassis contact sensor alone."""
-    low = Obstacle(kind="box", x=3.0, y=0.0, yaw=0.0, height=0.2, size=(0.2, 2.0), role="wall")
-    e = NavEnv(world=open_world(goal=(8.0, 0.0), obstacles=[low]))
-    e.reset(seed=0)
-    for _ in range(100):
-        _, r, term, _, info = e.step(0)
-        if term:
-            break
+    """A wall lower than the lidar's rays (0.33 m) is felt by the chassis contact sensor alone."""
+    e, r, info = drive_at_a_wall(height=0.2)
     assert info["collision"] and r == -100
     assert e.ranges.min() > 4.0  # the rays saw nothing: the contact ended it
     x, _, _ = e.pose
-    assert 2.5 < x < 3.0 - 0.2  # the bumper at the box's face
+    assert 2.5 < x < 3.0 - 0.2  # the bumper at the wall's face
 
 
 def test_left_actions_turn_left(env):

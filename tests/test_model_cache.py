@@ -76,6 +76,17 @@ def test_an_env_with_its_own_cache_shares_nothing(worlds):
     assert not np.array_equal(a.model.geom_friction, b.model.geom_friction)
 
 
+def test_a_cache_without_spares_keeps_models_but_not_data(worlds):
+    cache = ModelCache(spares=False)
+    env = NavEnv(world=worlds, model_cache=cache)
+    first_model, first_data = env.model, env.data
+    env.reset(options={"world": worlds[1]})
+    env.reset(options={"world": worlds[0]})  # back: the same model, a new data
+    assert len(cache) == 2
+    assert env.model is first_model and env.data is not first_data
+    assert np.array_equal(rollout(env, worlds[0]), rollout(NavEnv(world=worlds[0]), worlds[0]))
+
+
 def test_the_cache_keeps_at_most_its_capacity(worlds):
     cache = ModelCache(capacity=1)
     env = NavEnv(world=worlds, model_cache=cache)

@@ -91,8 +91,7 @@ def training_env(cfg: TrainConfig) -> gym.Env:
     data and a reset (0.5 ms), not a compilation (3 ms): a 300k-step run meets its 1000 worlds
     nearly four times each.
     """
-    pooled = cfg.world_pool > 0 and cfg.world is None  # as training_pool decides
-    models = ModelCache(min(cfg.world_pool, POOL_MODELS), spares=False) if pooled else None
+    models = ModelCache(min(cfg.world_pool, POOL_MODELS), spares=False) if pooled(cfg) else None
     return make_env(cfg, cfg.world, shaping=cfg.apf_shaping, models=models)
 
 
@@ -132,11 +131,14 @@ class WorldPool:
         return world
 
 
+def pooled(cfg: TrainConfig) -> bool:
+    """Whether a run trains on a world pool (not on a given world or suite)."""
+    return cfg.world_pool > 0 and cfg.world is None
+
+
 def training_pool(cfg: TrainConfig) -> WorldPool | None:
     """The run's training world pool; None when a given world or suite replaces it."""
-    if not cfg.world_pool or cfg.world is not None:
-        return None
-    return WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed)
+    return WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed) if pooled(cfg) else None
 
 
 def recorded(cfg: TrainConfig, episode: int) -> bool:

@@ -270,6 +270,23 @@ class NavEnv(gym.Env):
             self._prefetcher = WorldPrefetcher(self.world_config, prepare=self._bind)
         self._prefetcher.want(self._peek_seeds(self.prefetch_worlds))
 
+    def _model_key(self, world: World) -> str:
+        """``world``'s key in the model cache (models are bound per control period)."""
+        return self._models.key(world, f"{self._requested_period!r}")
+
+    def add_model(self, world: World, model: mujoco.MjModel) -> None:
+        """Keep a model of ``world`` compiled elsewhere, for a reset with ``options["world"]``.
+
+        The reset then binds ``model`` instead of compiling the world (the model must be
+        :func:`p3at_mj.scene.build_model` of ``world``, as a helper process that built the world
+        ahead makes it). A model the cache already holds for the world is kept instead.
+
+        Args:
+            world: The world.
+            model: Its compiled model.
+        """
+        self._models.put(self._model_key(world), model)
+
     def _load(
         self, world: World, procedural: bool, prepared: tuple[Any, ...] | None = None
     ) -> None:
@@ -287,7 +304,7 @@ class NavEnv(gym.Env):
         elif procedural:
             bound = self._bind(build_model(world))
         else:
-            key = self._models.key(world, f"{self._requested_period!r}")
+            key = self._model_key(world)
             bound = self._models.take(key, world, self._bind)
             self._held = (key, bound)
         self.world = world

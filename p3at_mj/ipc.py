@@ -13,6 +13,15 @@ core between looks, then sleeps in short naps until it changes (:func:`await_cou
 with arguments and replies the block cannot hold (errors, whole info dicts) go through a pipe,
 announced by the same counts.
 
+A commanding side may instead sleep while it waits (``Peer(wake=...)``, a semaphore the serving
+side posts once per reply): its core is then free, for a process at idle priority that has work
+(the training pool's world helper, :class:`p3at_mj.prefetch.WorldPrefetcher` in the background),
+and the post takes the core back from that process at once. A yield, by contrast, hands the core
+over for the rest of the other process's time slice, which comes back as latency; and a core left
+free by a sleeper that nothing else wants costs a wake-up from idle, a few tens of microseconds
+more than a watcher's look. The training actor's learner waits this way (its waits of 100-200 us
+a step are the idle time its helper builds worlds in); the vector env's waits do not.
+
 Where the hardware may reorder stores (anything but x86, :data:`STORES_IN_ORDER`), the counts
 alone would not guarantee that the results written before them are visible, so there every
 command and reply also goes through the pipe, whose system calls order memory.
@@ -118,6 +127,24 @@ def await_count(
         nap = min(2 * nap, MAX_NAP_S)
 
 
+def wakeup() -> Any:
+    """A semaphore for ``Peer(wake=...)`` and :func:`serve`'s ``wake`` (pass it to both)."""
+    return context().Semaphore(0)
+
+
+def await_wake(wake: Any, alive: Callable[[], bool], idle: Callable[[], bool] | None) -> None:
+    """Sleep until ``wake`` is posted (once per reply), after the ``idle`` work.
+
+    Raises:
+        RuntimeError: ``alive()`` turned false while waiting.
+    """
+    while idle is not None and idle():
+        pass
+    while not wake.acquire(timeout=0.05):
+        if not alive():
+            raise RuntimeError("the process on the other side of the handover has died")
+
+
 def context() -> Any:
     """The multiprocessing context of every handover: fork where the platform has it, else spawn."""
     return mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
@@ -140,6 +167,8 @@ class Peer:
         spin_s: How long :meth:`receive` watches the count before it naps.
         in_order: Whether plain commands and replies may travel in the block
             (:data:`STORES_IN_ORDER`); False sends everything through the pipe.
+        wake: Sleep for replies instead of watching the count: a semaphore from :func:`wakeup`
+            that the serving process's :func:`serve` posts (it must get the same one).
     """
 
     def __init__(
@@ -150,8 +179,10 @@ class Peer:
         name: str,
         spin_s: float = SPIN_S,
         in_order: bool = STORES_IN_ORDER,
+        wake: Any = None,
     ) -> None:
         self.row, self.name, self.spin_s, self.in_order = row, name, spin_s, in_order
+        self.wake = wake
         ctx = context()
         self.conn, child = ctx.Pipe()
         self.proc = ctx.Process(target=_child, args=(target, child, args), daemon=True)
@@ -190,7 +221,11 @@ class Peer:
             RuntimeError: The serving side raised (its error and traceback in the message), or
                 its process died.
         """
-        await_count(self.row, SERVED, int(self.row[SENT]), self.spin_s, self.proc.is_alive, idle)
+        if self.wake is not None:
+            await_wake(self.wake, self.proc.is_alive, idle)
+        else:
+            sent = int(self.row[SENT])
+            await_count(self.row, SERVED, sent, self.spin_s, self.proc.is_alive, idle)
         if self.row[REPLY] == REPLY_BLOCK:
             return None
         status, reply = self.conn.recv()
@@ -235,6 +270,7 @@ def serve(
     spin_s: float = SPIN_S,
     idle: Callable[[], bool] | None = None,
     in_order: bool = STORES_IN_ORDER,
+    wake: Any = None,
 ) -> None:
     """The serving side's loop: answer the commanding process until it says ``close`` or dies.
 
@@ -249,6 +285,7 @@ def serve(
         spin_s: How long to watch the count before napping.
         idle: Work to do while no command is waiting (one piece a call; False: none left).
         in_order: As :class:`Peer`'s; both sides must agree.
+        wake: The commanding side's ``Peer(wake=...)`` semaphore, posted after each reply.
     """
     parent = os.getppid()
     served = 0
@@ -270,5 +307,7 @@ def serve(
                 conn.send((status, reply))
                 row[REPLY] = REPLY_PIPE
             row[SERVED] = served
+            if wake is not None:
+                wake.release()
     except RuntimeError:  # the commanding process is gone: nobody to report to
         pass

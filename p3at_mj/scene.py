@@ -185,14 +185,27 @@ class ModelCache:
         model = self._models.get(key)
         if model is None:
             model = build_model(world)
-            self._models[key] = model
-            while len(self._models) > self.capacity:
-                old, _ = self._models.popitem(last=False)
-                self._spares.pop(old, None)
+            self.put(key, model)
         else:
             self._models.move_to_end(key)
         spares = self._spares.get(key)
         return spares.pop() if spares else bind(model)
+
+    def put(self, key: str, model: mujoco.MjModel) -> None:
+        """Keep ``model``, compiled elsewhere (in a helper process, say), as ``key``'s model.
+
+        Args:
+            key: From :meth:`key`, of the world the model was compiled from with
+                :func:`build_model`.
+            model: The compiled model.
+        """
+        if key in self._models:
+            self._models.move_to_end(key)
+            return
+        self._models[key] = model
+        while len(self._models) > self.capacity:
+            old, _ = self._models.popitem(last=False)
+            self._spares.pop(old, None)
 
     def give_back(self, key: str, state: Any) -> None:
         """Leave a state taken with :meth:`take` for the next env to drive ``key``'s world."""

@@ -19,7 +19,7 @@ LAYOUT = {
 }
 
 
-def _server(conn: Connection, name: str, in_order: bool) -> None:
+def _server(conn: Connection, name: str, in_order: bool, wake: Any = None) -> None:
     shared = ipc.SharedArrays(LAYOUT, name=name)
     x = shared.arrays["x"]
 
@@ -29,22 +29,29 @@ def _server(conn: Connection, name: str, in_order: bool) -> None:
             return None if in_order else x.tolist()
         if cmd == "add":
             return float(x.sum()) + payload
+        if cmd == "slow":
+            time.sleep(payload)
+            return "slept"
         raise ValueError(f"no command {cmd!r}")
 
     try:
-        ipc.serve(conn, shared.arrays["control"], handle, spin_s=0.001, in_order=in_order)
+        ipc.serve(
+            conn, shared.arrays["control"], handle, spin_s=0.001, in_order=in_order, wake=wake
+        )
     finally:
         shared.close()
         conn.close()
 
 
-@pytest.fixture(params=[True, False], ids=["in-order", "pipe-only"])
+@pytest.fixture(
+    params=[(True, False), (False, False), (True, True)], ids=["in-order", "pipe-only", "wake"]
+)
 def peer(request: pytest.FixtureRequest):
     shared = ipc.SharedArrays(LAYOUT)
-    in_order = request.param
-    p = ipc.Peer(
-        shared.arrays["control"], _server, (shared.shm.name, in_order), "the toy", 0.001, in_order
-    )
+    in_order, sleeps = request.param
+    wake = ipc.wakeup() if sleeps else None
+    args = (shared.shm.name, in_order, wake)
+    p = ipc.Peer(shared.arrays["control"], _server, args, "the toy", 0.001, in_order, wake=wake)
     yield p, shared.arrays["x"], in_order
     p.close()
     shared.close(unlink=True)
@@ -123,3 +130,17 @@ def test_close_peers_asks_every_process_before_waiting_and_shares_the_timeout() 
     assert [e[:2] for e in events[:3]] == [("ask", 0), ("ask", 1), ("ask", 2)]
     waits = [t for kind, _, t in events if kind == "wait"]
     assert len(waits) == 3 and waits[0] <= 0.3 and waits[1] <= 0.11 and waits[2] == 0.0
+
+
+@pytest.mark.timeout(60)
+def test_a_sleeping_commander_gets_every_reply_in_turn(peer) -> None:
+    """Many commands in a row, some answered late: each reply is the one to its own command."""
+    p, x, _ = peer
+    for i in range(200):
+        x[:] = [float(i), 0.0, 0.0]
+        if i % 50 == 0:  # longer than a sleeping side's wait between looks at the server's life
+            p.send("slow", 0.12)
+            assert p.receive() == "slept"
+        p.send("add", 0.5)
+        assert p.receive() == i + 0.5
+    assert p.row[ipc.SENT] == p.row[ipc.SERVED] == 204

@@ -6,9 +6,15 @@ gradient update that will follow the step (``DQN.update_ahead``), and then colle
 actor process; they are built from the same configuration and reset with the same seeds as in the
 one-process loop, so the run is the same bit for bit (``tests/test_train_loop.py``).
 
-The handover is :mod:`p3at_mj.ipc`'s, as for the vector env: counts in a shared block that the
-waiting side watches, so that neither side sleeps in a pipe read. A step's action and, on most
-steps, its result travel in the block too. Resets, episode ends, recorded steps and errors carry
+The handover is :mod:`p3at_mj.ipc`'s, as for the vector env: counts in a shared block, so that
+neither side reads a pipe for a plain step. The actor watches its count for the next command; the
+trainer sleeps on a semaphore the actor posts with each reply (``Peer(wake=...)``), which leaves
+its core free while the env steps. That time goes to the pool's world helper, a process at idle
+priority that generates and compiles the worlds the next episodes will meet first
+(:class:`~p3at_mj_train.envs.WorldPool` with ``prefetch``), so that the actor's resets only bind
+them. While the actor waits for the next action, it computes what the APF shaping needs of the
+state the step will start from (:meth:`p3at_mj.apf.ApfShaping.prepare`). A step's action and, on
+most steps, its result travel in the block. Resets, episode ends, recorded steps and errors carry
 whole info dicts and go through the pipe, pickled; so does everything on CPUs that may reorder
 stores.
 """
@@ -21,7 +27,8 @@ from typing import Any
 
 import numpy as np
 
-from p3at_mj.ipc import CONTROL_COLUMNS, STORES_IN_ORDER, Layout, Peer, SharedArrays, serve
+from p3at_mj.apf import ApfShaping
+from p3at_mj.ipc import CONTROL_COLUMNS, STORES_IN_ORDER, Layout, Peer, SharedArrays, serve, wakeup
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import nav_of, reset_episode, set_r_ate, training_env, training_pool
 
@@ -37,13 +44,15 @@ def _layout(obs_dim: int) -> Layout:
     }
 
 
-def _serve(conn: Connection, shm_name: str, obs_dim: int, cfg: TrainConfig, in_order: bool) -> None:
+def _serve(
+    conn: Connection, shm_name: str, obs_dim: int, cfg: TrainConfig, in_order: bool, wake: Any
+) -> None:
     """The actor process: build the env and pool, then answer the trainer's commands."""
     shared = SharedArrays(_layout(obs_dim), name=shm_name)
     a = shared.arrays
     env = training_env(cfg)
     nav = nav_of(env)
-    pool = training_pool(cfg)
+    pool = training_pool(cfg, prefetch=True)  # its helper takes what the two processes leave idle
 
     def handle(cmd: str, arg: Any) -> Any:
         if cmd == "reset":
@@ -69,9 +78,12 @@ def _serve(conn: Connection, shm_name: str, obs_dim: int, cfg: TrainConfig, in_o
         a["env_reward"][0] = info["apf"]["env_reward"] if "apf" in info else reward
         return None
 
+    prepare = env.prepare if isinstance(env, ApfShaping) else None
     try:
-        serve(conn, a["control"], handle, in_order=in_order)
+        serve(conn, a["control"], handle, idle=prepare, in_order=in_order, wake=wake)
     finally:
+        if pool is not None:
+            pool.close()
         env.close()
         shared.close()
         conn.close()
@@ -90,8 +102,11 @@ class EnvActor:
         self._a = self._shared.arrays
         self._shaping = cfg.apf_shaping
         in_order = STORES_IN_ORDER  # read here: a test switches the protocol by patching it
-        args = (self._shared.shm.name, obs_dim, cfg, in_order)
-        self._peer = Peer(self._a["control"], _serve, args, "the training env", in_order=in_order)
+        wake = wakeup()
+        args = (self._shared.shm.name, obs_dim, cfg, in_order, wake)
+        self._peer = Peer(
+            self._a["control"], _serve, args, "the training env", in_order=in_order, wake=wake
+        )
         self._proc = self._peer.proc
         self._pending = False
         self._closed = False

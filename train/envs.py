@@ -13,6 +13,7 @@ validation range, and evaluation uses the test suites.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from typing import Any, cast
 
 import gymnasium as gym
@@ -21,8 +22,9 @@ from gymnasium.wrappers import TimeLimit
 
 from p3at_mj.apf import ApfMode, ApfShaping
 from p3at_mj.env import NavEnv
+from p3at_mj.prefetch import WorldPrefetcher
 from p3at_mj.scene import ModelCache
-from p3at_mj.worlds import World, generate
+from p3at_mj.worlds import World, config_for, generate
 from p3at_mj.worlds.seeds import pool_seed
 from p3at_mj_train.config import TrainConfig
 
@@ -110,17 +112,27 @@ class WorldPool:
     World ``i`` has seed :func:`~p3at_mj.worlds.seeds.pool_seed` ``(seed, i)``: always a training
     seed, never a validation or test one.
 
+    With ``prefetch``, a helper process at idle priority (:class:`p3at_mj.prefetch.WorldPrefetcher`
+    in the ``background``) generates and compiles ahead the worlds that the next episodes will
+    meet for the first time (:meth:`ahead`), in CPU time that the processes beside it leave idle;
+    :meth:`take` hands out its model with the world. A world it has not finished is generated
+    here, as without it. The worlds are the same either way (the same generator and seed).
+
     Args:
         size: Number of distinct worlds.
         difficulty: Generator preset.
         seed: The run seed.
+        prefetch: How many episodes ahead the helper looks (0: no helper).
     """
 
-    def __init__(self, size: int, difficulty: str, seed: int) -> None:
+    def __init__(self, size: int, difficulty: str, seed: int, prefetch: int = 0) -> None:
         self.size = size
         self.difficulty = difficulty
         self.seed = seed
+        self.prefetch = prefetch
         self._worlds: dict[int, World] = {}
+        self._helper: WorldPrefetcher | None = None
+        self._wanted: list[int] = []
 
     def world(self, index: int, analyse: bool = False) -> World:
         """World ``index`` of the pool (generated on first use; analysed when ``analyse``)."""
@@ -130,15 +142,55 @@ class WorldPool:
             world = self._worlds[index] = generate(self.difficulty, seed, analyse=analyse)
         return world
 
+    def take(self, index: int, analyse: bool = False) -> tuple[World, Any]:
+        """World ``index`` and, where the helper compiled it, its model (else None)."""
+        if self._helper is not None and index not in self._worlds and not analyse:
+            got = self._helper.take(pool_seed(self.seed, index))
+            if got is not None:
+                self._worlds[index] = got[0]
+                return got
+        return self.world(index, analyse), None
+
+    def ahead(self, indices: Iterable[int]) -> None:
+        """Have the helper build, in order, those of the worlds ``indices`` not generated yet."""
+        if not self.prefetch:
+            return
+        wanted = [pool_seed(self.seed, i) for i in dict.fromkeys(indices) if i not in self._worlds]
+        if wanted == self._wanted:
+            return
+        if self._helper is None:
+            self._helper = WorldPrefetcher(config_for(self.difficulty), background=True)
+        self._wanted = wanted
+        self._helper.want(wanted)
+
+    def close(self) -> None:
+        """Stop the helper, if any."""
+        if self._helper is not None:
+            self._helper.close()
+            self._helper = None
+
 
 def pooled(cfg: TrainConfig) -> bool:
     """Whether a run trains on a world pool (not on a given world or suite)."""
     return cfg.world_pool > 0 and cfg.world is None
 
 
-def training_pool(cfg: TrainConfig) -> WorldPool | None:
-    """The run's training world pool; None when a given world or suite replaces it."""
-    return WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed) if pooled(cfg) else None
+POOL_PREFETCH = 8
+"""How many episodes ahead a prefetching pool's helper builds the worlds they will meet first."""
+
+
+def training_pool(cfg: TrainConfig, prefetch: bool = False) -> WorldPool | None:
+    """The run's training world pool; None when a given world or suite replaces it.
+
+    Args:
+        cfg: The configuration.
+        prefetch: Build the worlds of the next :data:`POOL_PREFETCH` episodes ahead, in a helper
+            at idle priority (see :class:`WorldPool`).
+    """
+    if not pooled(cfg):
+        return None
+    ahead = POOL_PREFETCH if prefetch else 0
+    return WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed, prefetch=ahead)
 
 
 def recorded(cfg: TrainConfig, episode: int) -> bool:
@@ -155,13 +207,18 @@ def reset_episode(
 ) -> tuple[Any, dict[str, Any]]:
     """Reset ``env`` for training episode ``episode``: its seed, and its pool world if any.
 
-    The pool world is analysed (reference path) when ``analyse``; by default when recorded.
+    The pool world is analysed (reference path) when ``analyse``; by default when recorded. A
+    prefetching pool is then asked for the worlds of the episodes that follow.
     """
     seed = episode_seed(cfg.seed, episode)
     if pool is None:
         return env.reset(seed=seed)
     analysed = recorded(cfg, episode) if analyse is None else analyse
-    world = pool.world(seed % pool.size, analyse=analysed)
+    world, model = pool.take(seed % pool.size, analyse=analysed)
+    if model is not None:
+        nav_of(env).add_model(world, model)
+    following = range(episode + 1, episode + 1 + pool.prefetch)
+    pool.ahead(episode_seed(cfg.seed, e) % pool.size for e in following)
     return env.reset(seed=seed, options={"world": world})
 
 

@@ -137,6 +137,7 @@ def test_a_sleeping_commander_gets_every_reply_in_turn(peer) -> None:
     """Many commands in a row, some answered late: each reply is the one to its own command."""
     p, x, _ = peer
     for i in range(200):
+        p.sleep = i % 3 != 0  # switched between commands: sleeping where it can, else watching
         x[:] = [float(i), 0.0, 0.0]
         if i % 50 == 0:  # longer than a sleeping side's wait between looks at the server's life
             p.send("slow", 0.12)
@@ -144,3 +145,5 @@ def test_a_sleeping_commander_gets_every_reply_in_turn(peer) -> None:
         p.send("add", 0.5)
         assert p.receive() == i + 0.5
     assert p.row[ipc.SENT] == p.row[ipc.SERVED] == 204
+    if p.wake is not None:
+        assert p.wake.get_value() == 0  # a post for each reply slept for, and only for those

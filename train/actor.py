@@ -7,13 +7,14 @@ actor process; they are built from the same configuration and reset with the sam
 one-process loop, so the run is the same bit for bit (``tests/test_train_loop.py``).
 
 The handover is :mod:`p3at_mj.ipc`'s, as for the vector env: counts in a shared block, so that
-neither side reads a pipe for a plain step. The actor watches its count for the next command; the
-trainer sleeps on a semaphore the actor posts with each reply (``Peer(wake=...)``), which leaves
-its core free while the env steps. That time goes to the pool's world helper, a process at idle
-priority that generates and compiles the worlds the next episodes will meet first
-(:class:`~p3at_mj_train.envs.WorldPool` with ``prefetch``), so that the actor's resets only bind
-them. While the actor waits for the next action, it computes what the APF shaping needs of the
-state the step will start from (:meth:`p3at_mj.apf.ApfShaping.prepare`). A step's action and, on
+neither side reads a pipe for a plain step. The actor watches its count for the next command. The
+trainer, while the pool's world helper has worlds to build (the actor says so at each reset), sleeps
+on a semaphore the actor posts with each reply (``Peer(wake=...)``), which leaves its core free
+while the env steps; otherwise it watches too, which answers sooner. The helper, a process at idle
+priority, generates and compiles the worlds the next episodes will meet first
+(:class:`~p3at_mj_train.envs.WorldPool` with ``prefetch``) in that time, so that the actor's resets
+only bind them. While the actor waits for the next action, it computes what the APF shaping needs of
+the state the step will start from (:meth:`p3at_mj.apf.ApfShaping.prepare`). A step's action and, on
 most steps, its result travel in the block. Resets, episode ends, recorded steps and errors carry
 whole info dicts and go through the pipe, pickled; so does everything on CPUs that may reorder
 stores.
@@ -41,6 +42,7 @@ def _layout(obs_dim: int) -> Layout:
         "obs": ((obs_dim,), np.dtype(np.float32)),
         "reward": ((1,), np.dtype(np.float64)),
         "env_reward": ((1,), np.dtype(np.float64)),
+        "helper_busy": ((1,), np.dtype(np.int64)),
     }
 
 
@@ -58,6 +60,7 @@ def _serve(
         if cmd == "reset":
             episode, recorded = arg
             obs, info = reset_episode(env, cfg, pool, episode, recorded)
+            a["helper_busy"][0] = pool is not None and pool.helper_busy()
             if recorded:
                 info["world"] = nav.world
             return obs, info
@@ -118,8 +121,12 @@ class EnvActor:
             episode: The episode number.
             recorded: Also return the world, as ``info["world"]``.
         """
+        self._peer.sleep = True  # a reset may build its world: milliseconds
         self._peer.send("reset", (episode, recorded))
-        return self._peer.receive()
+        reply = self._peer.receive()
+        # the episode's steps: sleep while the pool's helper can use the time, else watch
+        self._peer.sleep = bool(self._a["helper_busy"][0])
+        return reply
 
     def step_async(self, action: int, r_ate: float | None, recorded: bool) -> None:
         """Start a step; ``r_ate`` sets the APF weight first (None: shaping off).

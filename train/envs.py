@@ -163,6 +163,14 @@ class WorldPool:
         self._wanted = wanted
         self._helper.want(wanted)
 
+    def helper_busy(self) -> bool:
+        """Whether the episodes :meth:`ahead` named meet worlds for the first time.
+
+        The helper then builds them, or has built them: it keeps ahead only with the idle time
+        it gets, so the time stays its as long as such worlds lie ahead.
+        """
+        return bool(self._wanted)
+
     def close(self) -> None:
         """Stop the helper, if any."""
         if self._helper is not None:

@@ -31,7 +31,14 @@ import numpy as np
 from p3at_mj.apf import ApfShaping
 from p3at_mj.ipc import CONTROL_COLUMNS, STORES_IN_ORDER, Layout, Peer, SharedArrays, serve, wakeup
 from p3at_mj_train.config import TrainConfig
-from p3at_mj_train.envs import nav_of, reset_episode, set_r_ate, training_env, training_pool
+from p3at_mj_train.envs import (
+    nav_of,
+    prefetch_from,
+    reset_episode,
+    set_r_ate,
+    training_env,
+    training_pool,
+)
 
 
 def _layout(obs_dim: int) -> Layout:
@@ -47,7 +54,13 @@ def _layout(obs_dim: int) -> Layout:
 
 
 def _serve(
-    conn: Connection, shm_name: str, obs_dim: int, cfg: TrainConfig, in_order: bool, wake: Any
+    conn: Connection,
+    shm_name: str,
+    obs_dim: int,
+    cfg: TrainConfig,
+    in_order: bool,
+    wake: Any,
+    first_episode: int,
 ) -> None:
     """The actor process: build the env and pool, then answer the trainer's commands."""
     shared = SharedArrays(_layout(obs_dim), name=shm_name)
@@ -55,6 +68,8 @@ def _serve(
     env = training_env(cfg)
     nav = nav_of(env)
     pool = training_pool(cfg, prefetch=True)  # its helper takes what the two processes leave idle
+    if pool is not None:  # it starts on the first episodes' worlds while the learner sets up
+        prefetch_from(pool, cfg, first_episode)
 
     def handle(cmd: str, arg: Any) -> Any:
         if cmd == "reset":
@@ -98,15 +113,17 @@ class EnvActor:
     Args:
         cfg: The training configuration (env, shaping and world pool settings are used).
         obs_dim: Size of the env's observation.
+        first_episode: The episode the run starts (or resumes) at: the pool's helper starts on
+            the worlds of the episodes from there.
     """
 
-    def __init__(self, cfg: TrainConfig, obs_dim: int) -> None:
+    def __init__(self, cfg: TrainConfig, obs_dim: int, first_episode: int = 0) -> None:
         self._shared = SharedArrays(_layout(obs_dim))
         self._a = self._shared.arrays
         self._shaping = cfg.apf_shaping
         in_order = STORES_IN_ORDER  # read here: a test switches the protocol by patching it
         wake = wakeup()
-        args = (self._shared.shm.name, obs_dim, cfg, in_order, wake)
+        args = (self._shared.shm.name, obs_dim, cfg, in_order, wake, first_episode)
         self._peer = Peer(
             self._a["control"], _serve, args, "the training env", in_order=in_order, wake=wake
         )

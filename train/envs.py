@@ -183,8 +183,12 @@ def pooled(cfg: TrainConfig) -> bool:
     return cfg.world_pool > 0 and cfg.world is None
 
 
-POOL_PREFETCH = 8
-"""How many episodes ahead a prefetching pool's helper builds the worlds they will meet first."""
+POOL_PREFETCH = 32
+"""How many episodes ahead a prefetching pool's helper builds the worlds they will meet first.
+
+Deep enough for the helper to use long idle spells (a validation, the learner's setup) to get
+ahead; each world waiting costs about 0.3 MB.
+"""
 
 
 def training_pool(cfg: TrainConfig, prefetch: bool = False) -> WorldPool | None:
@@ -225,9 +229,17 @@ def reset_episode(
     world, model = pool.take(seed % pool.size, analyse=analysed)
     if model is not None:
         nav_of(env).add_model(world, model)
-    following = range(episode + 1, episode + 1 + pool.prefetch)
-    pool.ahead(episode_seed(cfg.seed, e) % pool.size for e in following)
+    prefetch_from(pool, cfg, episode + 1)
     return env.reset(seed=seed, options={"world": world})
+
+
+def prefetch_from(pool: WorldPool, cfg: TrainConfig, episode: int) -> None:
+    """Have a prefetching pool's helper build the worlds the next episodes will meet first.
+
+    The episodes are ``episode`` and the ones after it, as many as the pool looks ahead.
+    """
+    following = range(episode, episode + pool.prefetch)
+    pool.ahead(episode_seed(cfg.seed, e) % pool.size for e in following)
 
 
 def validation_worlds(cfg: TrainConfig) -> list[World]:

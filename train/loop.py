@@ -297,7 +297,8 @@ class Trainer:
         self.env = training_env(cfg)
         self.nav = nav_of(self.env)  # with an actor, this env is only read (spaces, frames, dt)
         self.obs_dim = int(np.prod(self.nav.observation_space.shape))
-        self.remote = EnvActor(cfg, self.obs_dim) if self.use_actor else None
+        first = ckpt.counters.episode if ckpt is not None and ckpt.counters is not None else 0
+        self.remote = EnvActor(cfg, self.obs_dim, first) if self.use_actor else None
         self.n_actions = int(self.nav.action_space.n)
         self.agent = DQN.from_config(cfg, self.obs_dim, self.n_actions)
         self.c = Counters(

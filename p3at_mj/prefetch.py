@@ -225,6 +225,13 @@ class WorldPrefetcher:
             self.served += 1
         return got
 
+    def pending(self) -> int:
+        """How many of the wanted worlds are not ready yet: the helper's work left."""
+        if self._conn is None or self.failed:
+            return 0
+        with self._lock:
+            return sum(1 for s in self._wanted if s not in self._ready)
+
     def wait_ready(self, seed: int, timeout: float) -> bool:
         """Block until the world of ``seed`` is ready (for tests and benchmarks).
 

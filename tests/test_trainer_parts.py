@@ -124,6 +124,7 @@ def test_a_prefetching_pool_hands_out_the_worlds_and_models_it_would_build(monke
         pool.ahead([9, 7, 9])
         helper = pool._helper
         assert helper is not None and helper.background
+        assert pool.helper_busy()  # a new interpreter: nothing built yet
         assert helper._wanted == [pool_seed(cfg.seed, 9), pool_seed(cfg.seed, 7)]
         assert helper.wait_ready(pool_seed(cfg.seed, 9), timeout=60.0)
         world, model = pool.take(9)
@@ -131,7 +132,7 @@ def test_a_prefetching_pool_hands_out_the_worlds_and_models_it_would_build(monke
         assert pool.take(9) == (world, None)  # generated now: not asked for again
         assert pool.take(7, analyse=True)[1] is None  # analysed worlds are generated here
         pool.ahead([9, 7])
-        assert helper._wanted == []
+        assert helper._wanted == [] and not pool.helper_busy()
 
         def drive(env) -> list[np.ndarray]:
             rng = np.random.default_rng(0)

@@ -164,12 +164,8 @@ class WorldPool:
         self._helper.want(wanted)
 
     def helper_busy(self) -> bool:
-        """Whether the episodes :meth:`ahead` named meet worlds for the first time.
-
-        The helper then builds them, or has built them: it keeps ahead only with the idle time
-        it gets, so the time stays its as long as such worlds lie ahead.
-        """
-        return bool(self._wanted)
+        """Whether the helper has worlds left to build for the episodes :meth:`ahead` named."""
+        return self._helper is not None and self._helper.pending() > 0
 
     def close(self) -> None:
         """Stop the helper, if any."""

@@ -104,12 +104,14 @@ def await_count(
     spin_s: float,
     alive: Callable[[], bool],
     idle: Callable[[], bool] | None = None,
+    wake: Any = None,
 ) -> None:
     """Return once ``row[column] >= target``.
 
     Meanwhile calls ``idle`` (work for a waiting process, one piece a call) for as long as it
     returns True; then looks for ``spin_s`` seconds, yielding the core between looks (a process
-    with other work gets it), then naps up to :data:`MAX_NAP_S` between looks.
+    with other work gets it), then naps up to :data:`MAX_NAP_S` between looks. With ``wake`` (a
+    semaphore from :func:`wakeup`, posted once per reply slept for) it sleeps on that instead.
 
     Raises:
         RuntimeError: ``alive()`` turned false while waiting.
@@ -117,6 +119,11 @@ def await_count(
     while row[column] < target and idle is not None and idle():
         pass
     if row[column] >= target:
+        return
+    if wake is not None:
+        while row[column] < target:
+            if not wake.acquire(timeout=0.05) and not alive():
+                raise RuntimeError("the process on the other side of the handover has died")
         return
     deadline = time.perf_counter() + spin_s
     while row[column] < target and time.perf_counter() < deadline:
@@ -132,28 +139,6 @@ def await_count(
 def wakeup() -> Any:
     """A semaphore for ``Peer(wake=...)`` and :func:`serve`'s ``wake`` (pass it to both)."""
     return context().Semaphore(0)
-
-
-def await_wake(
-    row: NDArray[np.int64],
-    column: int,
-    target: int,
-    wake: Any,
-    alive: Callable[[], bool],
-    idle: Callable[[], bool] | None = None,
-) -> None:
-    """Return once ``row[column] >= target``, sleeping on ``wake`` after the ``idle`` work.
-
-    ``wake`` is posted once per reply slept for.
-
-    Raises:
-        RuntimeError: ``alive()`` turned false while waiting.
-    """
-    while row[column] < target and idle is not None and idle():
-        pass
-    while row[column] < target:
-        if not wake.acquire(timeout=0.05) and not alive():
-            raise RuntimeError("the process on the other side of the handover has died")
 
 
 def context() -> Any:
@@ -236,11 +221,9 @@ class Peer:
             RuntimeError: The serving side raised (its error and traceback in the message), or
                 its process died.
         """
+        wake = self.wake if self.row[SLEEPS] else None
         sent = int(self.row[SENT])
-        if self.row[SLEEPS]:
-            await_wake(self.row, SERVED, sent, self.wake, self.proc.is_alive, idle)
-        else:
-            await_count(self.row, SERVED, sent, self.spin_s, self.proc.is_alive, idle)
+        await_count(self.row, SERVED, sent, self.spin_s, self.proc.is_alive, idle, wake)
         if self.row[REPLY] == REPLY_BLOCK:
             return None
         status, reply = self.conn.recv()

@@ -33,7 +33,6 @@ from p3at_mj.ipc import CONTROL_COLUMNS, STORES_IN_ORDER, Layout, Peer, SharedAr
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import (
     nav_of,
-    prefetch_from,
     reset_episode,
     set_r_ate,
     training_env,
@@ -69,7 +68,7 @@ def _serve(
     nav = nav_of(env)
     pool = training_pool(cfg, prefetch=True)  # its helper takes what the two processes leave idle
     if pool is not None:  # it starts on the first episodes' worlds while the learner sets up
-        prefetch_from(pool, cfg, first_episode)
+        pool.prefetch_from(first_episode)
 
     def handle(cmd: str, arg: Any) -> Any:
         if cmd == "reset":

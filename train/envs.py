@@ -13,6 +13,7 @@ validation range, and evaluation uses the test suites.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable
 from typing import Any, cast
 
@@ -97,8 +98,12 @@ def training_env(cfg: TrainConfig) -> gym.Env:
     return make_env(cfg, cfg.world, shaping=cfg.apf_shaping, models=models)
 
 
+@functools.lru_cache(maxsize=256)
 def episode_seed(seed: int, episode: int) -> int:
-    """The reset seed of a training episode, a pure function of the run seed and its index."""
+    """The reset seed of a training episode, a pure function of the run seed and its index.
+
+    Memoised: a prefetching pool asks for the next episodes' seeds at every reset (8.5 us each).
+    """
     return int(np.random.SeedSequence([seed, episode]).generate_state(1)[0])
 
 
@@ -142,6 +147,10 @@ class WorldPool:
             world = self._worlds[index] = generate(self.difficulty, seed, analyse=analyse)
         return world
 
+    def episode_index(self, episode: int) -> int:
+        """The pool world training episode ``episode`` drives (from its reset seed)."""
+        return episode_seed(self.seed, episode) % self.size
+
     def take(self, index: int, analyse: bool = False) -> tuple[World, Any]:
         """World ``index`` and, where the helper compiled it, its model (else None)."""
         if self._helper is not None and index not in self._worlds and not analyse:
@@ -162,6 +171,14 @@ class WorldPool:
             self._helper = WorldPrefetcher(config_for(self.difficulty), background=True)
         self._wanted = wanted
         self._helper.want(wanted)
+
+    def prefetch_from(self, episode: int) -> None:
+        """Have the helper build the worlds that the next episodes will meet first.
+
+        The episodes are ``episode`` and the ones after it, as many as the pool looks ahead.
+        """
+        if self.prefetch:
+            self.ahead(self.episode_index(e) for e in range(episode, episode + self.prefetch))
 
     def helper_busy(self) -> bool:
         """Whether the helper has worlds left to build for the episodes :meth:`ahead` named."""
@@ -222,20 +239,11 @@ def reset_episode(
     if pool is None:
         return env.reset(seed=seed)
     analysed = recorded(cfg, episode) if analyse is None else analyse
-    world, model = pool.take(seed % pool.size, analyse=analysed)
+    world, model = pool.take(pool.episode_index(episode), analyse=analysed)
     if model is not None:
         nav_of(env).add_model(world, model)
-    prefetch_from(pool, cfg, episode + 1)
+    pool.prefetch_from(episode + 1)
     return env.reset(seed=seed, options={"world": world})
-
-
-def prefetch_from(pool: WorldPool, cfg: TrainConfig, episode: int) -> None:
-    """Have a prefetching pool's helper build the worlds the next episodes will meet first.
-
-    The episodes are ``episode`` and the ones after it, as many as the pool looks ahead.
-    """
-    following = range(episode, episode + pool.prefetch)
-    pool.ahead(episode_seed(cfg.seed, e) % pool.size for e in following)
 
 
 def validation_worlds(cfg: TrainConfig) -> list[World]:

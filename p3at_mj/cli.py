@@ -1,8 +1,9 @@
 """The one ``p3at`` command: ``worlds``, ``train``, ``eval``, ``bench`` and ``log``.
 
-Each subcommand lives in its own module, which exposes ``register(subparsers)``; the module is
-imported only when needed so that ``p3at --help`` stays fast and the library never imports torch
-unless a learning subcommand runs.
+Each subcommand lives in its own module, which exposes ``register(subparsers, name, help_text)``;
+the module is imported only when needed so that ``p3at --help`` stays fast and the library never
+imports torch unless a learning subcommand runs. ``python -m p3at_mj`` runs the same command.
+Every parser's help goes through :func:`plain_text`.
 """
 
 from __future__ import annotations
@@ -10,8 +11,10 @@ from __future__ import annotations
 import argparse
 import importlib
 import logging
+import re
 import sys
 from collections.abc import Sequence
+from typing import Any
 
 from p3at_mj import __version__
 from p3at_mj.errors import P3atError
@@ -25,9 +28,60 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "worlds": ("p3at_mj.worlds.cli", "generate, show and check obstacle worlds"),
     "log": ("p3at_mj.log_cli", "summarise MCAP logs"),
     "train": ("p3at_mj_train.cli", "train a DQN (classic or improved) headless"),
-    "eval": ("p3at_mj_train.cli", "evaluate a trained policy or the APF planner on a world suite"),
+    "eval": ("p3at_mj_train.cli", "evaluate a trained policy or a planner (APF, DWA) on a suite"),
     "bench": ("p3at_mj_train.bench", "compare presets over seeds and write a report"),
 }
+
+
+_ROLE = re.compile(r":[a-z]+(?::[a-z]+)?:`(?P<body>[^`]+)`")
+_TARGET = re.compile(r"(?P<text>.+?)\s*<[^<>]+>")
+_LITERAL = re.compile(r"``(?P<body>[^`]+)``")
+_INTERPRETED = re.compile(r"`(?P<body>[^`]+)`")
+
+
+def _role_text(match: re.Match[str]) -> str:
+    """What a reader sees of a role: its text before ``<target>``, the last part after ``~``."""
+    body = match["body"]
+    titled = _TARGET.fullmatch(body)
+    if titled:
+        return titled["text"]
+    return body.removeprefix("~").rsplit(".", 1)[-1] if body.startswith("~") else body
+
+
+def plain_text(text: str) -> str:
+    """A help text without its reStructuredText markup.
+
+    Help texts are written in the docstrings' markup (the configuration fields' help is their
+    docstring); a terminal shows them plain: ``:class:`~a.B``` -> ``B``, ``:func:`f``` -> ``f``,
+    a role's ``text <target>`` -> ``text``, double and single back-quotes dropped.
+
+    Args:
+        text: The text with markup.
+
+    Returns:
+        The text a person reads.
+    """
+    text = _ROLE.sub(_role_text, text)
+    text = _LITERAL.sub(r"\g<body>", text)
+    return _INTERPRETED.sub(r"\g<body>", text)
+
+
+class PlainHelpFormatter(argparse.HelpFormatter):
+    """Formats every description and option help through :func:`plain_text`."""
+
+    def _format_text(self, text: str) -> str:
+        return super()._format_text(plain_text(text))
+
+    def _expand_help(self, action: argparse.Action) -> str:
+        return plain_text(super()._expand_help(action))
+
+
+class HelpParser(argparse.ArgumentParser):
+    """The parser of ``p3at`` and of each subcommand: its help is plain text."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        kwargs.setdefault("formatter_class", PlainHelpFormatter)
+        super().__init__(*args, **kwargs)
 
 
 def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
@@ -40,7 +94,7 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     Returns:
         The parser.
     """
-    parser = argparse.ArgumentParser(
+    parser = HelpParser(
         prog="p3at",
         description="p3at-mj: deep-RL path planning for a Pioneer 3-AT in MuJoCo.",
     )

@@ -6,7 +6,6 @@ Registered as ``P3AT-Nav-v0``; see :class:`NavEnv` for its spaces, rewards and a
 from __future__ import annotations
 
 import math
-import warnings
 from collections import deque
 from collections.abc import Sequence
 from pathlib import Path
@@ -138,8 +137,7 @@ class NavEnv(gym.Env):
       compiled worlds live; envs of one process that drive the same world share its model, and a
       data an env leaves behind when it moves on is reused by the next. ``"private"`` gives this
       env a cache of its own, for an env whose model is to be changed (domain randomisation); a
-      :class:`~p3at_mj.scene.ModelCache` is used as given. ``None`` is a deprecated spelling of
-      ``"private"``.
+      :class:`~p3at_mj.scene.ModelCache` is used as given.
     * ``prefetch_worlds`` (8): how many procedural worlds a helper process generates and compiles
       ahead of the resets that will draw them (:mod:`p3at_mj.prefetch`), so that a reset costs
       under 1 ms instead of 20 (median under random actions); the worlds and trajectories are the
@@ -179,7 +177,7 @@ class NavEnv(gym.Env):
         render_mode: str | None = None,
         render_camera: str = TOPDOWN_CAMERA,
         render_size: tuple[int, int] = (480, 480),
-        model_cache: ModelCache | Literal["shared", "private"] | None = "shared",
+        model_cache: ModelCache | Literal["shared", "private"] = "shared",
         prefetch_worlds: int = 8,
     ) -> None:
         if suite_order not in ("cycle", "sample"):
@@ -550,17 +548,10 @@ class NavEnv(gym.Env):
             self._renderer = None
 
 
-def _model_cache(choice: ModelCache | str | None) -> ModelCache:
+def _model_cache(choice: ModelCache | str) -> ModelCache:
     """The cache an env's ``model_cache`` argument names."""
     if isinstance(choice, ModelCache):
         return choice
-    if choice is None:
-        warnings.warn(
-            'NavEnv(model_cache=None) is deprecated: say model_cache="private"',
-            DeprecationWarning,
-            stacklevel=3,
-        )
-        choice = "private"
     if choice == "shared":
         return SHARED_MODELS
     if choice == "private":

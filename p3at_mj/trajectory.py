@@ -1,7 +1,5 @@
 """Trajectory metrics: length, turning points, SPL and smoothness of a driven path.
 
-(Formerly ``p3at_mj.paths``, which still re-exports them.)
-
 All functions take a driven path as an ``(N, 2)`` array of ``(x, y)`` positions in metres.
 
 Turning points follow the paper's Table 2 in spirit: a turning point is a place where the heading of

@@ -50,7 +50,7 @@ def test_a_handed_on_data_drives_exactly_like_a_fresh_one(worlds):
     old = used.data
     used.reset(options={"world": worlds[1]})
     heir = NavEnv(world=worlds, model_cache=cache)
-    fresh = NavEnv(world=worlds, model_cache=None)
+    fresh = NavEnv(world=worlds, model_cache="private")
     assert heir.data is old
     assert np.array_equal(rollout(heir, worlds[0]), rollout(fresh, worlds[0]))
 
@@ -70,7 +70,7 @@ def test_worlds_are_told_apart_by_content_not_id(worlds):
 
 def test_an_env_with_its_own_cache_shares_nothing(worlds):
     a = NavEnv(world=worlds[0])
-    b = NavEnv(world=worlds[0], model_cache=None)
+    b = NavEnv(world=worlds[0], model_cache="private")
     assert a.model is not b.model
     b.model.geom_friction[:] *= 0.5  # randomising b's physics leaves a's alone
     assert not np.array_equal(a.model.geom_friction, b.model.geom_friction)
@@ -138,7 +138,7 @@ def test_model_cache_is_named_shared_or_private(worlds):
     mine, yours = (NavEnv(world=worlds[0], model_cache="private") for _ in range(2))
     assert mine._models is not yours._models and SHARED_MODELS not in (mine._models, yours._models)
     assert NavEnv(world=worlds[0])._models is SHARED_MODELS
-    with pytest.warns(DeprecationWarning, match="private"):
-        assert NavEnv(world=worlds[0], model_cache=None)._models is not SHARED_MODELS
+    with pytest.raises(InputError, match="model_cache"):
+        NavEnv(world=worlds[0], model_cache=None)
     with pytest.raises(InputError, match="model_cache"):
         NavEnv(world=worlds[0], model_cache="global")

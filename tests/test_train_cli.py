@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import logging
 import subprocess
 import sys
 from pathlib import Path
@@ -122,24 +121,24 @@ def test_summarize_and_bootstrap() -> None:
     assert bootstrap_ci([1.0, 1.0, 1.0], rng, statistic="mean") == (1.0, 1.0)
 
 
-def test_one_config_flag_syntax_for_train_eval_and_bench(
-    tmp_path: Path, caplog: pytest.LogCaptureFixture
-):
+def test_one_config_flag_syntax_for_train_eval_and_bench(tmp_path: Path) -> None:
     from p3at_mj.cli import build_parser
     from p3at_mj_train.cli import config_overrides
 
     flags = ["--gamma", "0.9", "--hidden", "32,32", "--observe-distance", "false"]
     want = {"gamma": 0.9, "hidden": (32, 32), "observe_distance": False}
-    for command in (["train"], ["eval", "apf", "--suite", "test-easy"], ["bench"]):
+    for command in (["train"], ["bench"]):
         args = build_parser(command).parse_args([*command, *flags])
         assert config_overrides(args) == want
-    # the deprecated name of a renamed field still works, and says the new one
-    with caplog.at_level(logging.WARNING):
-        args = build_parser(["train"]).parse_args(["train", "--goal-distance-obs", "false"])
-    assert config_overrides(args) == {"observe_distance": False}
-    assert "--goal-distance-obs is deprecated: say --observe-distance" in caplog.text
+    # eval takes the env's fields alone, for a planner
+    command = ["eval", "apf", "--suite", "test-easy"]
+    args = build_parser(command).parse_args([*command, "--speed", "0.5", "--range-scale", "4"])
+    assert config_overrides(args) == {"speed": 0.5, "range_scale": 4.0}
+    # a former field name is no flag
+    with pytest.raises(SystemExit):
+        build_parser(["train"]).parse_args(["train", "--goal-distance-obs", "false"])
     # bench keeps --set as a deprecated spelling of the same
     args = build_parser(["bench"]).parse_args(["bench", "--set", "gamma=0.9"])
     assert args.overrides == ["gamma=0.9"]
     # a checkpoint is evaluated in its own env: configuration flags are refused, in one line
-    assert main(["eval", str(tmp_path), "--suite", "test-easy", "--gamma", "0.5"]) == 2
+    assert main(["eval", str(tmp_path), "--suite", "test-easy", "--speed", "0.5"]) == 2

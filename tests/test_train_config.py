@@ -96,15 +96,11 @@ def test_dict_round_trip() -> None:
         TrainConfig.from_dict({"bogus": 1})
 
 
-def test_renamed_fields_keep_their_old_names_as_deprecated_aliases() -> None:
+def test_only_todays_field_names_are_read() -> None:
     cfg = TrainConfig(observe_distance=False, observe_previous_action=False)
-    old = {**cfg.to_dict(), "goal_distance_obs": False, "previous_action_obs": False}
-    del old["observe_distance"], old["observe_previous_action"]
-    with pytest.warns(FutureWarning) as record:
-        assert TrainConfig.from_dict(old) == cfg
-    said = " ".join(str(w.message) for w in record)
-    assert "goal_distance_obs" in said and "previous_action_obs" in said
-    with pytest.warns(FutureWarning, match="previous_action_obs"):
-        assert TrainConfig().replace(previous_action_obs=False).observe_previous_action is False
+    assert TrainConfig.from_dict(cfg.to_dict()) == cfg
+    for old in ("goal_distance_obs", "previous_action_obs"):
+        with pytest.raises(InputError, match=old):
+            TrainConfig.from_dict({**cfg.to_dict(), old: False})
     with pytest.raises(InputError, match="unknown"):
         TrainConfig.from_dict({"no_such_field": 1})

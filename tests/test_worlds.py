@@ -15,7 +15,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from p3at_mj.errors import FileFormatError, InputError
-from p3at_mj.paths import path_length
+from p3at_mj.trajectory import path_length
 from p3at_mj.worlds import (
     DIFFICULTIES,
     Obstacle,
@@ -340,8 +340,7 @@ def test_world_module_names_do_not_shadow_each_other():
 
     assert worlds.generate is generator.generate and callable(worlds.generate)
     assert importlib.import_module("p3at_mj.worlds.generator") is generator
-    with pytest.warns(DeprecationWarning, match="DIFFICULTY_PRESETS"):
-        assert worlds.PRESETS is worlds.DIFFICULTY_PRESETS
+    assert not hasattr(worlds, "PRESETS")  # the training presets are p3at_mj_train's
     assert set(worlds.DIFFICULTY_PRESETS) == set(DIFFICULTIES)
 
 

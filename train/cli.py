@@ -9,24 +9,21 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import logging
 import typing
-from argparse import SUPPRESS
+from collections.abc import Collection
 from typing import Any
 
 from p3at_mj.errors import InputError
 from p3at_mj.recording.live import add_live_arguments, live_from_args
 from p3at_mj_train.config import (
     DEFAULT_PRESET,
+    ENV_FIELDS,
     PRESETS,
-    RENAMED_FIELDS,
     TrainConfig,
     field_help,
     get_preset,
     parse_value,
 )
-
-log = logging.getLogger(__name__)
 
 INTERRUPTED_EXIT = 130
 """Exit status of a run stopped by Ctrl-C / SIGTERM after writing its checkpoint."""
@@ -78,7 +75,10 @@ def _register_train(subparsers: Any, name: str, help_text: str) -> None:
 
 
 def add_config_flags(
-    parser: argparse.ArgumentParser, title: str, skip: frozenset[str] = frozenset()
+    parser: argparse.ArgumentParser,
+    title: str,
+    skip: frozenset[str] = frozenset(),
+    only: Collection[str] | None = None,
 ) -> None:
     """Give ``parser`` a ``--field-name VALUE`` flag per :class:`TrainConfig` field.
 
@@ -89,13 +89,15 @@ def add_config_flags(
         parser: The subcommand's parser.
         title: Heading of the flags in ``--help``.
         skip: Fields the subcommand sets otherwise (``bench``'s own ``--seeds``, ...).
+        only: The fields that apply to the subcommand (all when None), so that its ``--help``
+            lists no flag it would not use.
     """
     group = parser.add_argument_group(title)
     docs = field_help()
     default = TrainConfig()
     hints = typing.get_type_hints(TrainConfig)
     for f in dataclasses.fields(TrainConfig):
-        if f.name in skip:
+        if f.name in skip or (only is not None and f.name not in only):
             continue
         value = getattr(default, f.name)
         shown = ",".join(map(str, value)) if isinstance(value, tuple) else value
@@ -107,26 +109,6 @@ def add_config_flags(
             metavar=metavar,
             help=f"{docs.get(f.name, '')} [improved: {shown}]".replace("%", "%%"),
         )
-    for old, new in RENAMED_FIELDS.items():  # deprecated spellings, left out of --help
-        if new not in skip:
-            group.add_argument(
-                f"--{old.replace('_', '-')}", dest=f"cfg_{new}", action=_Renamed, help=SUPPRESS
-            )
-
-
-class _Renamed(argparse.Action):
-    """A deprecated spelling of a configuration flag: takes its value and says the new name."""
-
-    def __call__(
-        self,
-        parser: argparse.ArgumentParser,
-        namespace: argparse.Namespace,
-        values: Any,
-        option_string: str | None = None,
-    ) -> None:
-        today = "--" + self.dest.removeprefix("cfg_").replace("_", "-")
-        log.warning("%s is deprecated: say %s", option_string, today)
-        setattr(namespace, self.dest, values)
 
 
 def config_texts(args: argparse.Namespace) -> dict[str, str]:
@@ -221,9 +203,7 @@ def _register_eval(subparsers: Any, name: str, help_text: str) -> None:
         help=f"with a planner: drive in this preset's env (control period, speed, episode length; "
         f"default {DEFAULT_PRESET})",
     )
-    add_config_flags(
-        p, "with apf: the env's configuration (over --preset)", skip=frozenset({"seed"})
-    )
+    add_config_flags(p, "with a planner: the env's configuration (over --preset)", only=ENV_FIELDS)
     add_live_arguments(p, "the evaluation")
     p.set_defaults(func=_eval_handler)
 

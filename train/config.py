@@ -66,7 +66,7 @@ class TrainConfig:
     """Difficulty of the random training worlds (easy, medium, hard)."""
     world_pool: int = 1000
     """Distinct training worlds, generated lazily and drawn per episode (0: a fresh world
-    every episode; generating one costs ~40 ms, about 100 steps)."""
+    every episode)."""
     control_period: float = 0.2
     """Seconds between two decisions of the agent."""
     speed: float = 0.8
@@ -91,7 +91,8 @@ class TrainConfig:
     apf_decay_fraction: float = 0.3
     """Fraction of total_steps over which r_ate decays linearly from start to end."""
     apf_mode: str = "follow"
-    """Eq. 6 shaping term: follow (reward staying on the APF's way) or literal (|P0 - P1|)."""
+    """Eq. 6 shaping term: follow (reward staying on the APF's way), literal (|P0 - P1|, eq. 6
+    as printed) or potential (potential-based shaping, Ng et al. 1999)."""
 
     # --- DQN -------------------------------------------------------------------------------
     learning_rate: float = 3e-4
@@ -134,8 +135,8 @@ class TrainConfig:
     val_every: int = 20_000
     """Environment steps between greedy validations (0 for none)."""
     val_worlds: int = 50
-    """Number of fixed validation worlds. With 20, an early checkpoint that happened to score
-    100% could not be beaten later and became best.pt (80% on test-medium); 50 pick better."""
+    """Number of fixed validation worlds; the best validation score picks best.pt, so too few
+    let an early lucky checkpoint stand (docs/training.md)."""
     val_seed: int = VALIDATION_SEED_BASE
     """Seed of the first validation world: in [500000, 1000000), above the training pool's
     seeds and below the test suites' (>= 1000000)."""
@@ -214,7 +215,7 @@ class TrainConfig:
             InputError: On an unknown field or a bad value.
         """
         names = {f.name for f in dataclasses.fields(cls)}
-        values = current_names(data)
+        values = dict(data)
         unknown = sorted(set(values) - names)
         if unknown:
             raise InputError(f"unknown training configuration field(s): {', '.join(unknown)}")
@@ -223,22 +224,21 @@ class TrainConfig:
         return cls(**values)
 
     def replace(self, **changes: Any) -> TrainConfig:
-        """A copy with some fields changed (validated again; deprecated names are accepted)."""
-        return dataclasses.replace(self, **current_names(changes))
+        """A copy with some fields changed (validated again)."""
+        return dataclasses.replace(self, **changes)
 
 
 RENAMED_FIELDS: dict[str, str] = {
     "goal_distance_obs": "observe_distance",
     "previous_action_obs": "observe_previous_action",
 }
-"""Deprecated field name -> its name now (the env's argument names). Old ``config.json`` files,
-checkpoints, ``--set`` items and command-line flags with the old names still work, with a
-:class:`FutureWarning` (shown by default: these names are in users' files and scripts, not
-only in code)."""
+"""Former field name -> its name now, for ``p3at bench --set`` alone: that deprecated flag still
+reads the former names (with a :class:`FutureWarning`) and goes with them. Configuration files,
+checkpoints and every other flag take today's names only."""
 
 
 def current_names(values: dict[str, Any]) -> dict[str, Any]:
-    """``values`` with deprecated field names (:data:`RENAMED_FIELDS`) replaced by today's."""
+    """``values`` with former field names (:data:`RENAMED_FIELDS`) replaced by today's."""
     out: dict[str, Any] = {}
     for key, value in values.items():
         if key in RENAMED_FIELDS:
@@ -311,6 +311,17 @@ SHAPING_FIELDS: frozenset[str] = frozenset(
     {"apf_rate_start", "apf_rate_end", "apf_decay_fraction", "apf_mode"}
 )
 """The fields in which a classic preset may differ from its improved counterpart."""
+
+ENV_FIELDS: tuple[str, ...] = (
+    "control_period",
+    "speed",
+    "max_episode_steps",
+    "observe_distance",
+    "observe_previous_action",
+    "range_scale",
+)
+"""The fields that make the env a policy drives in on a suite (the world and shaping aside): the
+ones ``p3at eval`` takes for a planner."""
 
 
 def get_preset(name: str) -> TrainConfig:
@@ -429,6 +440,7 @@ def config_json(config: TrainConfig) -> str:
 
 __all__ = [
     "DEFAULT_PRESET",
+    "ENV_FIELDS",
     "PRESETS",
     "SHAPING_FIELDS",
     "TrainConfig",

@@ -9,8 +9,6 @@ See ``docs/worlds.md``. The usual entry points::
 
 from __future__ import annotations
 
-import warnings
-
 from p3at_mj.worlds.generator import DIFFICULTY_PRESETS, config_for, generate, generate_world
 from p3at_mj.worlds.grid import Grid, astar, occupancy, reference_path
 from p3at_mj.worlds.io import (
@@ -80,13 +78,3 @@ __all__ = [
     "world_spec",
     "write_world_xml",
 ]
-
-
-def __getattr__(name: str) -> object:
-    """Deprecated names: ``PRESETS`` is now ``DIFFICULTY_PRESETS`` (not the training presets)."""
-    if name == "PRESETS":
-        warnings.warn(
-            "p3at_mj.worlds.PRESETS is now DIFFICULTY_PRESETS", DeprecationWarning, stacklevel=2
-        )
-        return DIFFICULTY_PRESETS
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

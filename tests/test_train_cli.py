@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from p3at_mj import __version__
 from p3at_mj.cli import main
 from p3at_mj_train.evaluate import Episode, summarize
 from p3at_mj_train.stats import bootstrap_ci
@@ -95,6 +96,7 @@ def test_eval_apf_writes_metrics(tmp_path: Path) -> None:
     assert len(agg["success_rate"]["ci95"]) == 2
     assert len(metrics["per_world"]) == 2
     assert mcap.is_file()
+    assert metrics["provenance"]["versions"]["p3at-mj"] == __version__
 
 
 def _ep(world: str, outcome: str, length: float = 10.0) -> Episode:

@@ -14,6 +14,7 @@ import shutil
 import subprocess
 import sys
 import sysconfig
+import tomllib
 import zipfile
 from pathlib import Path
 
@@ -77,6 +78,11 @@ def test_the_wheel_holds_the_assets_and_no_bare_train_package(wheel: Path) -> No
     assert "p3at_mj/assets/p3at.xml" in names and "p3at_mj/assets/scene.xml" in names
     assert "p3at_mj/assets/worlds/test-medium/suite.json" in names
     assert "p3at_mj_train/loop.py" in names
+    info = f"{wheel.name.split('-py3')[0]}.dist-info"
+    licence = zipfile.ZipFile(wheel).read(f"{info}/licenses/LICENSE").decode()
+    assert licence == (ROOT / "LICENSE").read_text() and "Apache License" in licence
+    metadata = zipfile.ZipFile(wheel).read(f"{info}/METADATA").decode()
+    assert "License-Expression: Apache-2.0" in metadata.splitlines()
     # every package of the source tree is in the wheel
     packages = {str(p.parent.relative_to(ROOT)) for p in (ROOT / "p3at_mj").rglob("__init__.py")}
     assert all(f"{p}/__init__.py" in names for p in packages), packages
@@ -110,3 +116,7 @@ def test_installed_wheel_runs_from_another_folder(venv: Path, tmp_path: Path) ->
     )
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
     assert summary["steps"] >= 200 and (tmp_path / "run" / "last.pt").is_file()
+    version = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
+    assert summary["versions"]["p3at-mj"] == version
+    for command in ([p3at], [python, "-m", "p3at_mj"]):
+        assert run([*command, "--version"], tmp_path, env).strip() == f"p3at-mj {version}"

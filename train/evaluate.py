@@ -32,6 +32,7 @@ from p3at_mj_train.comparable import barn_score
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.dqn import NumpyPolicy, QNetwork
 from p3at_mj_train.envs import make_env, nav_of
+from p3at_mj_train.provenance import provenance
 from p3at_mj_train.stats import bootstrap_ci
 
 log = logging.getLogger(__name__)
@@ -327,6 +328,7 @@ def run_eval(
         "episodes": n,
         "seed": seed,
         "config": cfg.to_dict(),
+        "provenance": provenance(),
         **summarize(results, seed),
         "episode_results": [e.to_dict() for e in results],
     }

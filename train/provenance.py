@@ -1,7 +1,7 @@
 """Where a result came from: code version, package versions, hardware.
 
-Training runs record it in ``summary.json``; benchmark reports in ``report.json`` and their
-``results/meta.json``.
+Training runs record it in ``summary.json``, evaluations in ``metrics.json``, benchmark reports
+in ``report.json`` and their ``results/meta.json``.
 """
 
 from __future__ import annotations
@@ -13,8 +13,10 @@ from importlib import metadata as importlib_metadata
 from pathlib import Path
 from typing import Any
 
-PACKAGES = ("p3at-mj", "torch", "numpy", "mujoco", "gymnasium")
-"""The packages whose versions are recorded."""
+from p3at_mj import __version__
+
+PACKAGES = ("torch", "numpy", "mujoco", "gymnasium")
+"""The packages whose versions are recorded beside Python's and p3at-mj's."""
 
 
 def git_commit() -> str | None:
@@ -35,8 +37,8 @@ def git_commit() -> str | None:
 
 
 def versions() -> dict[str, str]:
-    """Python's and :data:`PACKAGES`' versions (``unknown`` for one not installed)."""
-    out = {"python": platform.python_version()}
+    """Python's, p3at-mj's and :data:`PACKAGES`' versions (``unknown`` for one not installed)."""
+    out = {"python": platform.python_version(), "p3at-mj": __version__}
     for pkg in PACKAGES:
         try:
             out[pkg] = importlib_metadata.version(pkg)

@@ -27,8 +27,10 @@ from p3at_mj.worlds import (
     is_validation_seed,
     load_suite,
     load_world,
+    load_worlds,
     occupancy,
     reference_path,
+    resolve_suite,
     save_suite,
     save_world,
     training_seed,
@@ -386,3 +388,19 @@ def test_the_cylinder_shortcut_never_contradicts_measuring() -> None:
             decided += 1
             assert verdict == (placer.measure([cylinder]) is not None), cylinder
     assert decided > 500 and undecided > 10
+
+
+def test_one_resolver_for_a_suite_name_or_path(tmp_path, monkeypatch) -> None:
+    from p3at_mj import WORLDS_DIR
+    from p3at_mj.env import NavEnv
+
+    assert resolve_suite("test-easy") == WORLDS_DIR / "test-easy"
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "test-easy").mkdir()
+    assert resolve_suite("test-easy").resolve() == tmp_path / "test-easy"  # a path wins
+    world = WORLDS_DIR / "paper" / "paper" / "world.json"
+    assert resolve_suite(world) == world
+    assert load_worlds(world) == load_suite("paper")
+    for lookup in (resolve_suite, load_suite, load_worlds, lambda s: NavEnv(world=s)):
+        with pytest.raises(InputError, match=r"'no-such-suite'.*shipped suite.*test-easy"):
+            lookup("no-such-suite")

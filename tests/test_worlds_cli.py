@@ -59,3 +59,21 @@ def test_bad_arguments_exit_2(tmp_path) -> None:
     assert main([*base, "--count", "0"]) == 2
     assert main(["worlds", "check", str(tmp_path / "nothing")]) == 2
     assert main(["worlds", "show", str(tmp_path)]) == 2
+
+
+def test_a_shipped_suite_is_named_as_everywhere_else(capsys) -> None:
+    from p3at_mj import WORLDS_DIR
+
+    before = sorted(p.name for p in (WORLDS_DIR / "bench-easy").rglob("*"))
+    assert main(["worlds", "show", "bench-easy"]) == 0
+    assert "easy-3000000" in capsys.readouterr().out
+    assert sorted(p.name for p in (WORLDS_DIR / "bench-easy").rglob("*")) == before  # no previews
+    assert main(["worlds", "check", "paper"]) == 0
+    assert "paper" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("command", ["show", "check"])
+def test_a_missing_suite_is_one_line_naming_it_and_the_shipped_ones(command, capsys) -> None:
+    assert main(["worlds", command, "no-such-suite"]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert "'no-such-suite'" in line and "test-easy" in line and "paper" in line

@@ -12,6 +12,7 @@ import mujoco
 import shapely
 from tqdm import tqdm
 
+from p3at_mj import WORLDS_DIR
 from p3at_mj.errors import CheckFailedError, FileFormatError, InputError, P3atError
 from p3at_mj.trajectory import path_length
 from p3at_mj.worlds.frozen import is_frozen, verify_manifest
@@ -25,6 +26,7 @@ from p3at_mj.worlds.io import (
     XML_FILE,
     load_world,
     read_suite_index,
+    resolve_suite,
     save_world,
     world_json,
     write_suite_index,
@@ -37,6 +39,8 @@ from p3at_mj.worlds.spec import DIFFICULTIES, World
 log = logging.getLogger(__name__)
 
 DEFAULT_OUT = Path("logs/worlds")
+
+_PATH_HELP = "a world folder, a world.json, a suite folder or a shipped suite's name (test-easy)"
 
 _SHORT = {
     "closest_obstacle_distance": "closest",
@@ -73,13 +77,15 @@ def register(subparsers: argparse._SubParsersAction, name: str, help_text: str) 
     gen.add_argument("--no-preview", action="store_true", help="skip preview.png")
     gen.set_defaults(func=cmd_generate)
 
-    show = sub.add_parser("show", help="print a table of metrics; draws missing previews")
-    show.add_argument("path", type=Path, help="a world folder, a world.json or a suite folder")
+    show = sub.add_parser(
+        "show", help="print a table of metrics; draws missing previews (not in shipped suites)"
+    )
+    show.add_argument("path", help=_PATH_HELP)
     show.add_argument("--sort", default=None, help="sort by this metric")
     show.set_defaults(func=cmd_show)
 
     check = sub.add_parser("check", help="validate files, solvability and the MJCF")
-    check.add_argument("path", type=Path, help="a world folder, a world.json or a suite folder")
+    check.add_argument("path", help=_PATH_HELP)
     check.add_argument(
         "--regenerate",
         action="store_true",
@@ -118,7 +124,7 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
 
 def _targets(path: Path) -> tuple[list[Path], bool]:
-    """World folders named by a path, and whether it is a suite."""
+    """World folders a resolved path names, and whether it is a suite."""
     if path.is_file() and path.name == WORLD_FILE:
         return [path.parent], False
     if (path / WORLD_FILE).is_file():
@@ -126,20 +132,23 @@ def _targets(path: Path) -> tuple[list[Path], bool]:
     if (path / SUITE_FILE).is_file():
         index = read_suite_index(path)
         return [path / entry["id"] for entry in index["worlds"]], True
-    if not path.exists():
-        raise InputError(f"{path}: no such file or folder")
     raise InputError(f"{path}: neither a world (no {WORLD_FILE}) nor a suite (no {SUITE_FILE})")
 
 
 def cmd_show(args: argparse.Namespace) -> int:
-    """Print a world's or a suite's metrics; draw ``preview.png`` where it is missing."""
-    folders, _ = _targets(args.path)
+    """Print a world's or a suite's metrics; draw ``preview.png`` where it is missing.
+
+    The shipped suites are left as they are (the frozen ones ship no previews).
+    """
+    path = resolve_suite(args.path)
+    folders, _ = _targets(path)
+    draw = not path.resolve().is_relative_to(WORLDS_DIR.resolve())
     if args.sort is not None and args.sort not in (*METRIC_NAMES, "reference_length"):
         raise InputError(f"--sort {args.sort!r}: expected one of {', '.join(METRIC_NAMES)}")
     worlds = []
     for folder in folders:
         world = load_world(folder)
-        if not (folder / PREVIEW_FILE).is_file():
+        if draw and not (folder / PREVIEW_FILE).is_file():
             save_preview(world, folder / PREVIEW_FILE)
             log.info("drew %s", folder / PREVIEW_FILE)
         worlds.append(world)
@@ -256,13 +265,14 @@ def cmd_check(args: argparse.Namespace) -> int:
     A frozen suite (one with ``manifest.json``) is first checked against its manifest: every
     world's hash, none missing, none extra (:func:`p3at_mj.worlds.frozen.verify_manifest`).
     """
-    frozen = args.path.is_dir() and is_frozen(args.path)
+    path = resolve_suite(args.path)
+    frozen = path.is_dir() and is_frozen(path)
     try:
         if frozen:
-            verify_manifest(args.path, regenerate=args.regenerate)
+            verify_manifest(path, regenerate=args.regenerate)
         elif args.regenerate:
-            raise InputError(f"--regenerate: {args.path} is not a frozen suite (no manifest.json)")
-        folders, is_suite = _targets(args.path)
+            raise InputError(f"--regenerate: {path} is not a frozen suite (no manifest.json)")
+        folders, is_suite = _targets(path)
     except FileFormatError as exc:
         raise CheckFailedError(str(exc)) from None
     for folder in folders:
@@ -276,10 +286,10 @@ def cmd_check(args: argparse.Namespace) -> int:
             raise CheckFailedError(f"{folder}: {exc}") from None
         log.debug("ok %s", folder)
     if is_suite:
-        index = read_suite_index(args.path)
+        index = read_suite_index(path)
         ids = [entry["id"] for entry in index["worlds"]]
         if len(set(ids)) != len(ids):
-            raise CheckFailedError(f"{args.path / SUITE_FILE}: duplicate world ids")
+            raise CheckFailedError(f"{path / SUITE_FILE}: duplicate world ids")
     what = " (manifest verified)" if frozen else ""
-    print(f"ok: {len(folders)} world{'s' if len(folders) != 1 else ''} in {args.path}{what}")
+    print(f"ok: {len(folders)} world{'s' if len(folders) != 1 else ''} in {path}{what}")
     return 0

@@ -176,15 +176,19 @@ def read_suite_index(directory: str | Path) -> dict[str, Any]:
     return data
 
 
-def locate(source: str | Path) -> Path:
-    """The path of a world or suite given by path or by the name of a shipped suite.
+def resolve_suite(source: str | Path) -> Path:
+    """The suite or world a path or the name of a shipped suite names.
+
+    The one lookup of a suite name or path: ``NavEnv(world=...)``, ``p3at eval --suite``,
+    ``p3at worlds show`` / ``check`` and the benchmark all come through it. An existing path wins
+    over a shipped suite of the same name.
 
     Args:
-        source: A ``world.json``, a world folder, a suite folder, or a shipped suite name
+        source: A suite folder, a world folder, a ``world.json``, or the name of a shipped suite
             (``test-medium``, ``paper``).
 
     Returns:
-        The existing path.
+        The existing path: ``source`` itself, or the shipped suite's folder.
 
     Raises:
         InputError: Neither an existing path nor a shipped suite (the message lists those).
@@ -192,30 +196,17 @@ def locate(source: str | Path) -> Path:
     path = Path(source)
     if path.exists():
         return path
-    if _shipped(source).exists():
-        return _shipped(source)
-    shipped = sorted(p.name for p in WORLDS_DIR.iterdir() if p.is_dir())
+    shipped = WORLDS_DIR / str(source)
+    if str(source) and (shipped / SUITE_FILE).is_file():
+        return shipped
+    names = sorted(p.name for p in WORLDS_DIR.iterdir() if (p / SUITE_FILE).is_file())
     raise InputError(
-        f"no suite at {str(source)!r}: neither a path nor a shipped suite ({', '.join(shipped)})"
+        f"no suite at {str(source)!r}: neither a path nor a shipped suite ({', '.join(names)})"
     )
 
 
-def resolve_suite(name_or_path: str | Path) -> Path:
-    """The folder of a suite given by path or by the name of a shipped suite (``test-medium``).
-
-    Raises:
-        FileFormatError: Neither a folder with ``suite.json`` nor a shipped suite.
-    """
-    p = Path(name_or_path)
-    for folder in (p, _shipped(name_or_path)):
-        if (folder / SUITE_FILE).is_file():
-            return folder
-    raise FileFormatError(p / SUITE_FILE, "<file>", None, "no such suite (folder or shipped name)")
-
-
-def _shipped(name: str | Path) -> Path:
-    """Where a shipped suite of that name would lie."""
-    return WORLDS_DIR / str(name)
+locate = resolve_suite
+"""The former name of :func:`resolve_suite`, still imported by the benchmark's code."""
 
 
 def load_worlds(source: World | Sequence[World] | str | Path | None) -> list[World]:
@@ -235,7 +226,7 @@ def load_worlds(source: World | Sequence[World] | str | Path | None) -> list[Wor
     if isinstance(source, World):
         return [source]
     if isinstance(source, str | Path):
-        path = locate(source)
+        path = resolve_suite(source)
         if path.is_dir() and (path / SUITE_FILE).exists():
             return list(load_suite(path))
         return [load_world(path)]
@@ -255,7 +246,9 @@ def load_suite(name_or_path: str | Path) -> list[World]:
         The worlds.
 
     Raises:
-        FileFormatError: A file is broken, or a world's id or seed disagrees with ``suite.json``.
+        InputError: Neither a path nor a shipped suite.
+        FileFormatError: A file is broken (``suite.json`` missing included), or a world's id or
+            seed disagrees with ``suite.json``.
     """
     folder = resolve_suite(name_or_path)
     index = read_suite_index(folder)

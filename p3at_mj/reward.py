@@ -29,6 +29,8 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 
+from p3at_mj.errors import InputError
+
 TERM_NAMES: tuple[str, ...] = ("collision", "goal", "near", "closer", "still", "away")
 """The reward terms, in the order eq. 5's cases are tested."""
 
@@ -67,11 +69,11 @@ class RewardConfig:
     def __post_init__(self) -> None:
         for name in ("d_o", "d_g", "d_n"):
             if getattr(self, name) <= 0:
-                raise ValueError(f"RewardConfig.{name} must be positive, got {getattr(self, name)}")
+                raise InputError(f"RewardConfig.{name} must be positive, got {getattr(self, name)}")
         if self.d_n < self.d_g:
-            raise ValueError(f"RewardConfig.d_n ({self.d_n}) must be at least d_g ({self.d_g})")
+            raise InputError(f"RewardConfig.d_n ({self.d_n}) must be at least d_g ({self.d_g})")
         if self.still_tolerance < 0:
-            raise ValueError(
+            raise InputError(
                 f"RewardConfig.still_tolerance must be >= 0, got {self.still_tolerance}"
             )
 

@@ -41,6 +41,7 @@ from numpy.typing import NDArray
 
 import p3at_mj
 from p3at_mj import skid
+from p3at_mj.errors import InputError
 
 BASE_LINK = "base_link"
 """The chassis body; it carries the free joint :data:`ROOT_JOINT`."""
@@ -486,13 +487,24 @@ class DifferentialDrive:
 
         Returns:
             Four wheel speeds (rad/s) in actuator order (fl, fr, rl, rr), ready for ``data.ctrl``.
+
+        Raises:
+            InputError: The skid-steer model finds no wheel speeds within the limit that hold
+                this turn (a speed or steering angle beyond what the robot can drive).
         """
         if self.max_speed is not None:
             v = min(max(v, -self.max_speed), self.max_speed)
         if self.max_yaw_rate is not None:
             omega = min(max(omega, -self.max_yaw_rate), self.max_yaw_rate)
         if self.model is not None:
-            return skid.wheel_commands(self.model, v, omega, limit=self.max_wheel_speed)
+            try:
+                return skid.wheel_commands(self.model, v, omega, limit=self.max_wheel_speed)
+            except ValueError as exc:
+                raise InputError(
+                    f"the robot cannot drive {v:.3g} m/s at {math.degrees(omega):.3g} deg/s "
+                    f"with its wheels at most {self.max_wheel_speed:.4g} rad/s ({exc}): lower the "
+                    "speed or the steering angle"
+                ) from None
         half = 0.5 * self.chi * self.spec.track * omega
         left = (v - half) / self.spec.wheel_radius
         right = (v + half) / self.spec.wheel_radius

@@ -1,5 +1,6 @@
 import pytest
 
+from p3at_mj.errors import InputError
 from p3at_mj.reward import TERM_NAMES, RewardConfig, classify, reward_terms
 
 CFG = RewardConfig()
@@ -45,10 +46,10 @@ def test_literal_near_pays_even_when_moving_away():
 
 @pytest.mark.parametrize("field", ["d_o", "d_g", "d_n"])
 def test_bad_thresholds_raise(field):
-    with pytest.raises(ValueError, match=field):
+    with pytest.raises(InputError, match=field):
         RewardConfig(**{field: 0.0})
 
 
 def test_d_n_below_d_g_raises():
-    with pytest.raises(ValueError, match="d_n"):
+    with pytest.raises(InputError, match="d_n"):
         RewardConfig(d_g=1.0, d_n=0.5)

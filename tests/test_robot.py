@@ -11,6 +11,7 @@ import pytest
 
 import p3at_mj
 from p3at_mj import robot, skid
+from p3at_mj.errors import InputError
 from p3at_mj.robot import (
     CHI,
     DifferentialDrive,
@@ -218,6 +219,14 @@ def test_real_robot_limits(spec):
     assert drive.twist(drive.wheel_speeds(2.0, 0.0))[0] == pytest.approx(0.7)
     assert drive.twist(drive.wheel_speeds(0.0, 10.0))[1] == pytest.approx(math.radians(140))
     assert drive.twist(drive.wheel_speeds(-2.0, 0.0))[0] == pytest.approx(-0.7)
+
+
+def test_a_turn_the_wheels_cannot_hold_is_an_input_error(spec):
+    drive = DifferentialDrive(spec)
+    fast = spec.max_wheel_speed * spec.wheel_radius
+    omega = steering_to_omega(fast, math.radians(60), spec.wheelbase)
+    with pytest.raises(InputError, match="cannot drive"):
+        drive.wheel_speeds(fast, omega)
 
 
 def test_drive_rejects_bad_limits(spec):

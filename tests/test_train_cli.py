@@ -26,6 +26,8 @@ from p3at_mj_train.stats import bootstrap_ci
         ["eval", "no/such/run", "--suite", "test-easy"],
         ["eval", "apf", "--suite", "no/such/suite"],
         ["eval", "apf", "--suite", "test-easy", "--episodes", "0"],
+        ["eval", "apf", "--suite", "test-easy", "--speed", "3"],
+        ["train", "--difficulty", "extreme"],
     ],
 )
 def test_bad_input_exits_2_with_one_line(

@@ -104,3 +104,10 @@ def test_only_todays_field_names_are_read() -> None:
             TrainConfig.from_dict({**cfg.to_dict(), old: False})
     with pytest.raises(InputError, match="unknown"):
         TrainConfig.from_dict({"no_such_field": 1})
+
+
+def test_a_bad_value_is_named_with_its_field() -> None:
+    with pytest.raises(InputError, match=r"difficulty must be easy\|medium\|hard, got 'extreme'"):
+        TrainConfig(difficulty="extreme")
+    with pytest.raises(InputError, match=r"gamma must lie in \[0, 1\], got 1.5"):
+        TrainConfig(gamma=1.5)

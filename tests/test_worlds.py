@@ -15,6 +15,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from p3at_mj.errors import FileFormatError, InputError
+from p3at_mj.reward import RewardConfig
+from p3at_mj.robot import RobotSpec, load_robot_model
 from p3at_mj.trajectory import path_length
 from p3at_mj.worlds import (
     DIFFICULTIES,
@@ -42,6 +44,9 @@ from p3at_mj.worlds.metrics import METRIC_NAMES, ray_lengths, segments
 
 SETTINGS = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
+ROBOT = RobotSpec.from_model(load_robot_model())
+"""The robot's dimensions, read from its model."""
+
 
 @pytest.mark.parametrize("difficulty", DIFFICULTIES)
 def test_same_seed_same_bytes(difficulty: str) -> None:
@@ -63,8 +68,8 @@ def _check_world(world: World) -> None:
         assert arena.contains(shape), obstacle
         assert shape.distance(start) >= cfg.clearance - 1e-6
         assert shape.distance(goal) >= cfg.clearance - 1e-6
-    # clearance covers the collision distance d_o = 0.3 m plus the robot's half-width
-    assert cfg.clearance >= 0.3 + 0.2485
+    # clearance covers the collision distance d_o plus the robot's half-width
+    assert cfg.clearance >= RewardConfig().d_o + ROBOT.half_width
     # narrow passages: pieces either touch or leave at least corridor_width
     shapes = [shapely_footprint(o) for o in world.obstacles]
     for i in range(len(shapes)):
@@ -93,7 +98,7 @@ def test_hard_worlds_are_far_apart_and_have_corridors() -> None:
     worlds = [generate("hard", s) for s in range(6)]
     for w in worlds:
         assert math.dist(w.start[:2], w.goal) >= 8.0
-        assert w.config.corridor_width >= 0.497 + 0.3
+        assert w.config.corridor_width >= ROBOT.body_width + 0.3
     assert any(o.role == "wall" for w in worlds for o in w.obstacles)
 
 

@@ -146,49 +146,55 @@ class TrainConfig:
     """Record every Nth training episode in full in the MCAP log (0: scalars only)."""
 
     def __post_init__(self) -> None:
-        checks: list[tuple[bool, str]] = [
-            (self.total_steps >= 0, "total_steps must be >= 0"),
-            (self.schedule_steps >= 0, "schedule_steps must be >= 0"),
-            (self.seed >= 0, "seed must be >= 0"),
-            (self.torch_threads >= 1, "torch_threads must be >= 1"),
-            (self.control_period > 0, "control_period must be > 0"),
-            (self.speed > 0, "speed must be > 0"),
-            (self.max_episode_steps >= 1, "max_episode_steps must be >= 1"),
-            (self.reward_scale > 0, "reward_scale must be > 0"),
-            (self.range_scale > 0, "range_scale must be > 0"),
-            (0.0 <= self.apf_rate_start <= 1.0, "apf_rate_start must lie in [0, 1]"),
-            (0.0 <= self.apf_rate_end <= 1.0, "apf_rate_end must lie in [0, 1]"),
-            (0.0 <= self.apf_decay_fraction <= 1.0, "apf_decay_fraction must lie in [0, 1]"),
+        checks: list[tuple[bool, str, str]] = [
+            (self.total_steps >= 0, "total_steps", "must be >= 0"),
+            (self.schedule_steps >= 0, "schedule_steps", "must be >= 0"),
+            (self.seed >= 0, "seed", "must be >= 0"),
+            (self.torch_threads >= 1, "torch_threads", "must be >= 1"),
+            (self.control_period > 0, "control_period", "must be > 0"),
+            (self.speed > 0, "speed", "must be > 0"),
+            (self.max_episode_steps >= 1, "max_episode_steps", "must be >= 1"),
+            (self.reward_scale > 0, "reward_scale", "must be > 0"),
+            (self.range_scale > 0, "range_scale", "must be > 0"),
+            (0.0 <= self.apf_rate_start <= 1.0, "apf_rate_start", "must lie in [0, 1]"),
+            (0.0 <= self.apf_rate_end <= 1.0, "apf_rate_end", "must lie in [0, 1]"),
+            (0.0 <= self.apf_decay_fraction <= 1.0, "apf_decay_fraction", "must lie in [0, 1]"),
             (
                 self.apf_mode in ("follow", "literal", "potential"),
-                "apf_mode must be follow, literal or potential",
+                "apf_mode",
+                "must be follow, literal or potential",
             ),
-            (self.learning_rate > 0, "learning_rate must be > 0"),
-            (0.0 < self.lr_final_fraction <= 1.0, "lr_final_fraction must lie in (0, 1]"),
-            (0.0 <= self.gamma <= 1.0, "gamma must lie in [0, 1]"),
-            (self.buffer_size >= 1, "buffer_size must be >= 1"),
-            (self.batch_size >= 1, "batch_size must be >= 1"),
-            (len(self.hidden) >= 1 and min(self.hidden) >= 1, "hidden needs widths >= 1"),
-            (self.learning_starts >= 0, "learning_starts must be >= 0"),
-            (self.train_frequency >= 1, "train_frequency must be >= 1"),
-            (self.target_update_every >= 1, "target_update_every must be >= 1"),
-            (0.0 <= self.epsilon_end <= 1.0, "epsilon_end must lie in [0, 1]"),
-            (0.0 <= self.epsilon_start <= 1.0, "epsilon_start must lie in [0, 1]"),
-            (0.0 <= self.exploration_fraction <= 1.0, "exploration_fraction must lie in [0, 1]"),
-            (self.n_step >= 1, "n_step must be >= 1"),
-            (self.loss in ("huber", "mse"), "loss must be huber or mse"),
-            (self.max_grad_norm >= 0, "max_grad_norm must be >= 0"),
-            (self.val_every >= 0, "val_every must be >= 0"),
-            (self.val_worlds >= 0, "val_worlds must be >= 0"),
-            (self.world_pool >= 0, "world_pool must be >= 0"),
-            (is_validation_seed(self.val_seed), f"val_seed must lie in [{_VAL_RANGE})"),
-            (self.checkpoint_every >= 0, "checkpoint_every must be >= 0"),
-            (self.record_every >= 0, "record_every must be >= 0"),
-            (self.difficulty in ("easy", "medium", "hard"), "difficulty must be easy|medium|hard"),
+            (self.learning_rate > 0, "learning_rate", "must be > 0"),
+            (0.0 < self.lr_final_fraction <= 1.0, "lr_final_fraction", "must lie in (0, 1]"),
+            (0.0 <= self.gamma <= 1.0, "gamma", "must lie in [0, 1]"),
+            (self.buffer_size >= 1, "buffer_size", "must be >= 1"),
+            (self.batch_size >= 1, "batch_size", "must be >= 1"),
+            (len(self.hidden) >= 1 and min(self.hidden) >= 1, "hidden", "needs widths >= 1"),
+            (self.learning_starts >= 0, "learning_starts", "must be >= 0"),
+            (self.train_frequency >= 1, "train_frequency", "must be >= 1"),
+            (self.target_update_every >= 1, "target_update_every", "must be >= 1"),
+            (0.0 <= self.epsilon_end <= 1.0, "epsilon_end", "must lie in [0, 1]"),
+            (0.0 <= self.epsilon_start <= 1.0, "epsilon_start", "must lie in [0, 1]"),
+            (0.0 <= self.exploration_fraction <= 1.0, "exploration_fraction", "must lie in [0, 1]"),
+            (self.n_step >= 1, "n_step", "must be >= 1"),
+            (self.loss in ("huber", "mse"), "loss", "must be huber or mse"),
+            (self.max_grad_norm >= 0, "max_grad_norm", "must be >= 0"),
+            (self.val_every >= 0, "val_every", "must be >= 0"),
+            (self.val_worlds >= 0, "val_worlds", "must be >= 0"),
+            (self.world_pool >= 0, "world_pool", "must be >= 0"),
+            (is_validation_seed(self.val_seed), "val_seed", f"must lie in [{_VAL_RANGE})"),
+            (self.checkpoint_every >= 0, "checkpoint_every", "must be >= 0"),
+            (self.record_every >= 0, "record_every", "must be >= 0"),
+            (
+                self.difficulty in ("easy", "medium", "hard"),
+                "difficulty",
+                "must be easy|medium|hard",
+            ),
         ]
-        for ok, message in checks:
+        for ok, name, rule in checks:
             if not ok:
-                raise InputError(f"bad training configuration: {message}")
+                value = getattr(self, name)
+                raise InputError(f"bad training configuration: {name} {rule}, got {value!r}")
         if self.val_worlds and not is_validation_seed(self.val_seed + self.val_worlds - 1):
             raise InputError(f"bad training configuration: validation seeds reach {TEST_SEED_BASE}")
 

@@ -91,7 +91,7 @@ HOME_KEY = "home"
 """The keyframe with the robot at rest on the floor at the origin."""
 
 CHI = 1.50
-"""Constant effective track-width factor of ``DifferentialDrive(spec, chi=CHI)``.
+"""Constant effective track-width factor of ``DifferentialDrive(robot, chi=CHI)``.
 
 yaw rate = (v_r - v_l) / (chi * track) with v the commanded rim speeds. The default drive does not
 use it: it inverts the skid-steer model (:mod:`p3at_mj.skid`, see :data:`SLIP_SCALE`), because the
@@ -161,7 +161,7 @@ class RobotSpec:
 
     @classmethod
     def from_model(cls, model: mujoco.MjModel, prefix: str = "") -> RobotSpec:
-        """Read the spec from a compiled model holding the robot.
+        """Read the robot's dimensions from a compiled model holding it.
 
         Works for ``assets/p3at.xml`` alone, ``assets/scene.xml`` and worlds the robot was
         attached to (pass the attach ``prefix`` if one was used).
@@ -426,22 +426,22 @@ class DifferentialDrive:
     default the drive inverts the steady-turn model of :mod:`p3at_mj.skid` (Coulomb contacts
     regularised over :data:`SLIP_SCALE`, the chassis' inertia and load transfer, the servos'
     gain): it sends the wheel speeds whose steady turn has the commanded forward speed and yaw
-    rate. With ``chi`` given (or a spec without contacts) it commands
+    rate. With ``chi`` given (or a robot without contacts) it commands
     ``v_r - v_l = chi * track * omega`` instead. Commands beyond ``max_speed`` /
     ``max_yaw_rate`` are clipped first; wheel speeds beyond ``max_wheel_speed`` are then scaled
-    down, so the turn radius ``v / omega`` is kept. The model's solve costs milliseconds for each
+    down, so the turn radius ``v / omega`` is kept. The model is solved iteratively once for each
     new ``(v, omega)`` (then memoised): right for a fixed action set such as the env's; a
-    controller that sends a new twist every step may prefer the constant ``chi``.
+    controller that sends a new twist every step may prefer the constant ``chi``'s formula.
 
     The model's actuators allow 1.2 m/s rim speed (enough for the paper's 0.8 m/s plus turning).
-    ``DifferentialDrive(spec, max_speed=0.7, max_yaw_rate=math.radians(140))`` models the real
+    ``DifferentialDrive(robot, max_speed=0.7, max_yaw_rate=math.radians(140))`` models the real
     robot's limits (0.7 m/s, 140 deg/s).
 
     Args:
-        spec: The robot's dimensions.
+        robot: The robot's dimensions.
         chi: A constant effective track-width factor (1 disables the compensation); None: the
-            model's feed-forward where ``spec.contacts`` is set, else ``spec.chi``.
-        max_wheel_speed: Wheel speed limit (rad/s); the actuator limit ``spec.max_wheel_speed``
+            model's feed-forward where ``robot.contacts`` is set, else ``robot.chi``.
+        max_wheel_speed: Wheel speed limit (rad/s); the actuator limit ``robot.max_wheel_speed``
             by default. Must not exceed it.
         max_speed: Clip ``|v|`` to this (m/s); no clip by default.
         max_yaw_rate: Clip ``|omega|`` to this (rad/s); no clip by default.
@@ -452,20 +452,20 @@ class DifferentialDrive:
 
     def __init__(
         self,
-        spec: RobotSpec,
+        robot: RobotSpec,
         chi: float | None = None,
         max_wheel_speed: float | None = None,
         max_speed: float | None = None,
         max_yaw_rate: float | None = None,
     ) -> None:
-        self.spec = spec
-        self.model = spec.contacts if chi is None else None
+        self.robot = robot
+        self.model = robot.contacts if chi is None else None
         """The skid-steer model the drive inverts, or None for the constant ``chi``."""
-        self.chi = float(spec.chi if chi is None else chi)
-        limit = spec.max_wheel_speed if max_wheel_speed is None else float(max_wheel_speed)
-        if limit <= 0 or limit > spec.max_wheel_speed * (1 + 1e-9):
+        self.chi = float(robot.chi if chi is None else chi)
+        limit = robot.max_wheel_speed if max_wheel_speed is None else float(max_wheel_speed)
+        if limit <= 0 or limit > robot.max_wheel_speed * (1 + 1e-9):
             raise ValueError(
-                f"max_wheel_speed must be in (0, {spec.max_wheel_speed:.4g}] rad/s, got {limit}"
+                f"max_wheel_speed must be in (0, {robot.max_wheel_speed:.4g}] rad/s, got {limit}"
             )
         for name, value in (
             ("chi", self.chi),
@@ -505,9 +505,9 @@ class DifferentialDrive:
                     f"with its wheels at most {self.max_wheel_speed:.4g} rad/s ({exc}): lower the "
                     "speed or the steering angle"
                 ) from None
-        half = 0.5 * self.chi * self.spec.track * omega
-        left = (v - half) / self.spec.wheel_radius
-        right = (v + half) / self.spec.wheel_radius
+        half = 0.5 * self.chi * self.robot.track * omega
+        left = (v - half) / self.robot.wheel_radius
+        right = (v + half) / self.robot.wheel_radius
         peak = max(abs(left), abs(right))
         if peak > self.max_wheel_speed:
             scale = self.max_wheel_speed / peak
@@ -527,9 +527,9 @@ class DifferentialDrive:
         w = np.asarray(wheel_speeds, dtype=np.float64)
         if self.model is not None:
             if np.ptp(w[0::2]) == 0 and np.ptp(w[1::2]) == 0 and w[0] == w[1]:
-                return float(w[0] * self.spec.wheel_radius), 0.0
+                return float(w[0] * self.robot.wheel_radius), 0.0
             turn = skid.servo_turn(self.model, w)
             return turn.u, turn.omega
-        left = 0.5 * (w[0] + w[2]) * self.spec.wheel_radius
-        right = 0.5 * (w[1] + w[3]) * self.spec.wheel_radius
-        return 0.5 * (left + right), (right - left) / (self.chi * self.spec.track)
+        left = 0.5 * (w[0] + w[2]) * self.robot.wheel_radius
+        right = 0.5 * (w[1] + w[3]) * self.robot.wheel_radius
+        return 0.5 * (left + right), (right - left) / (self.chi * self.robot.track)

@@ -62,14 +62,10 @@ def test_bad_arguments_exit_2(tmp_path) -> None:
 
 
 def test_a_shipped_suite_is_named_as_everywhere_else(capsys) -> None:
-    from p3at_mj import WORLDS_DIR
-
-    before = sorted(p.name for p in (WORLDS_DIR / "bench-easy").rglob("*"))
-    assert main(["worlds", "show", "bench-easy"]) == 0
-    assert "easy-3000000" in capsys.readouterr().out
-    assert sorted(p.name for p in (WORLDS_DIR / "bench-easy").rglob("*")) == before  # no previews
-    assert main(["worlds", "check", "paper"]) == 0
+    assert main(["worlds", "show", "paper", "--sort", "tortuosity"]) == 0
     assert "paper" in capsys.readouterr().out
+    assert main(["worlds", "check", "paper"]) == 0
+    assert "ok: 1 world in" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize("command", ["show", "check"])

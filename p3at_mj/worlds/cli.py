@@ -12,7 +12,6 @@ import mujoco
 import shapely
 from tqdm import tqdm
 
-from p3at_mj import WORLDS_DIR
 from p3at_mj.errors import CheckFailedError, FileFormatError, InputError, P3atError
 from p3at_mj.trajectory import path_length
 from p3at_mj.worlds.frozen import is_frozen, verify_manifest
@@ -77,9 +76,7 @@ def register(subparsers: argparse._SubParsersAction, name: str, help_text: str) 
     gen.add_argument("--no-preview", action="store_true", help="skip preview.png")
     gen.set_defaults(func=cmd_generate)
 
-    show = sub.add_parser(
-        "show", help="print a table of metrics; draws missing previews (not in shipped suites)"
-    )
+    show = sub.add_parser("show", help="print a table of metrics; draws missing previews")
     show.add_argument("path", help=_PATH_HELP)
     show.add_argument("--sort", default=None, help="sort by this metric")
     show.set_defaults(func=cmd_show)
@@ -136,19 +133,14 @@ def _targets(path: Path) -> tuple[list[Path], bool]:
 
 
 def cmd_show(args: argparse.Namespace) -> int:
-    """Print a world's or a suite's metrics; draw ``preview.png`` where it is missing.
-
-    The shipped suites are left as they are (the frozen ones ship no previews).
-    """
-    path = resolve_suite(args.path)
-    folders, _ = _targets(path)
-    draw = not path.resolve().is_relative_to(WORLDS_DIR.resolve())
+    """Print a world's or a suite's metrics; draw ``preview.png`` where it is missing."""
+    folders, _ = _targets(resolve_suite(args.path))
     if args.sort is not None and args.sort not in (*METRIC_NAMES, "reference_length"):
         raise InputError(f"--sort {args.sort!r}: expected one of {', '.join(METRIC_NAMES)}")
     worlds = []
     for folder in folders:
         world = load_world(folder)
-        if draw and not (folder / PREVIEW_FILE).is_file():
+        if not (folder / PREVIEW_FILE).is_file():
             save_preview(world, folder / PREVIEW_FILE)
             log.info("drew %s", folder / PREVIEW_FILE)
         worlds.append(world)

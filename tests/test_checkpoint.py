@@ -55,3 +55,14 @@ def test_both_kinds_round_trip(tmp_path: Path) -> None:
     with pytest.raises(FileFormatError, match="not a resumable run"):
         Checkpoint.load_resumable(tmp_path / "best.pt")
     assert not (tmp_path / "best.pt.tmp").exists()  # written atomically
+
+
+def test_a_checkpoint_with_a_former_field_name_is_refused_naming_file_and_field(
+    tmp_path: Path,
+) -> None:
+    config = {**CFG.to_dict(), "goal_distance_obs": True}
+    del config["observe_distance"]
+    old = tmp_path / "best.pt"
+    torch.save({"version": 2, "config": config, "obs_dim": 11, "n_actions": 5}, old)
+    with pytest.raises(FileFormatError, match=r"best\.pt: field 'config'.*goal_distance_obs"):
+        load_checkpoint(old)

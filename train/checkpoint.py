@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from p3at_mj.errors import FileFormatError
+from p3at_mj.errors import FileFormatError, InputError
 from p3at_mj.files import atomic_write
 from p3at_mj_train.config import TrainConfig
 
@@ -171,8 +171,8 @@ def load_checkpoint(path: Path) -> dict[str, Any]:
     cannot run code when it is loaded.
 
     Raises:
-        FileFormatError: When the file is missing, unreadable, holds other objects, or is not a
-            checkpoint.
+        FileFormatError: When the file is missing, unreadable, holds other objects, is not a
+            checkpoint, or its configuration is not one of today's (unknown fields, bad values).
     """
     if not path.is_file():
         raise FileFormatError(path, "checkpoint", str(path), "no such checkpoint file")
@@ -187,4 +187,8 @@ def load_checkpoint(path: Path) -> dict[str, Any]:
         raise FileFormatError(path, "checkpoint", path.name, f"cannot be read ({reason})") from None
     if not isinstance(ckpt, dict) or "config" not in ckpt or "obs_dim" not in ckpt:
         raise FileFormatError(path, "checkpoint", path.name, "not a p3at training checkpoint")
+    try:
+        TrainConfig.from_dict(ckpt["config"])
+    except InputError as exc:  # a field of another version, or a bad value
+        raise FileFormatError(path, "config", path.name, str(exc)) from None
     return ckpt

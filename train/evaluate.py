@@ -1,11 +1,12 @@
-"""Greedy evaluation of a trained policy (or the APF baseline) on a world suite.
+"""Greedy evaluation of a trained policy (or a planner baseline) on a world suite.
 
 ``p3at eval RUN_OR_CHECKPOINT --suite DIR --episodes K`` loads a run's ``best.pt`` (or the given
 checkpoint), drives ``K`` episodes round-robin over the suite's worlds with the greedy policy and
 writes ``metrics.json``: success, collision and timeout rates, path length, turning points, SPL
 against each world's A* reference length and time to goal, per world and aggregated with 95%
-bootstrap confidence intervals. ``p3at eval apf --suite DIR`` runs the APF planner through the same
-code. The training loop's validation uses :func:`run_episode` too.
+bootstrap confidence intervals, and where it came from (:mod:`p3at_mj_train.provenance`).
+``p3at eval apf --suite DIR`` (or ``dwa``, ``apf-best``, ``dwa-best``) runs a planner through the
+same code. The training loop's validation uses :func:`run_episode` too.
 """
 
 from __future__ import annotations

@@ -52,6 +52,12 @@ def is_baseline(target: str) -> bool:
     return target in BASELINES
 
 
+def _check(name: str) -> None:
+    """Callers pass a name :func:`is_baseline` accepted; anything else is a programming error."""
+    if name not in BASELINES:
+        raise ValueError(f"unknown baseline {name!r}; expected one of {', '.join(BASELINES)}")
+
+
 def baseline_config(name: str, cfg: TrainConfig) -> TrainConfig:
     """The configuration a baseline drives in: ``cfg``, at the planner's best period for ``-best``.
 
@@ -66,8 +72,7 @@ def baseline_config(name: str, cfg: TrainConfig) -> TrainConfig:
     Raises:
         ValueError: Not a baseline name.
     """
-    if name not in BASELINES:
-        raise ValueError(f"unknown baseline {name!r}; expected one of {', '.join(BASELINES)}")
+    _check(name)
     if not name.endswith("-best"):
         return cfg
     period = BEST_CONTROL_PERIOD[name.removesuffix("-best")]
@@ -81,8 +86,7 @@ def baseline_policy(name: str, env: gym.Env) -> Any:
     Raises:
         ValueError: Not a baseline name.
     """
-    if name not in BASELINES:
-        raise ValueError(f"unknown baseline {name!r}; expected one of {', '.join(BASELINES)}")
+    _check(name)
     planner: Any
     if name.startswith("apf"):
         from p3at_mj.apf import ApfPlanner

@@ -60,8 +60,8 @@ class TrainConfig:
 
     # --- environment -----------------------------------------------------------------------
     world: str | None = None
-    """Training world or suite directory (then world_pool is not used); empty for random
-    worlds of the given difficulty, drawn from the world pool."""
+    """Training world or suite: a path or a shipped suite's name (then world_pool is not used);
+    none for random worlds of the given difficulty, drawn from the world pool."""
     difficulty: str = "medium"
     """Difficulty of the random training worlds (easy, medium, hard)."""
     world_pool: int = 1000

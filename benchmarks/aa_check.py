@@ -2,9 +2,9 @@
 
 Trains ``--preset`` on seeds ``0 .. K-1`` ("A") and on ``100 .. 100+K-1`` ("B") with the same
 budget, evaluates every run on ``--suite`` (one episode per world), and runs the verdicts of
-:mod:`p3at_mj_train.inference` on the per-episode results: success as the primary claim, the other
-episode metrics Holm-corrected. Both arms are the same method, so every verdict should be "no
-difference"; the unadjusted p-values show what the correction guards against.
+:mod:`p3at_mj_train.bench.statistics.inference` on the per-episode results: success as the
+primary claim, the other episode metrics Holm-corrected. Both arms are the same method, so every
+verdict should be "no difference"; the unadjusted p-values show what the correction guards against.
 
 Usage: ``python benchmarks/aa_check.py [--preset classic] [--seeds 3] [--steps 20000]
 [--suite bench-easy] [--jobs 2] [--out logs/aa]``
@@ -48,8 +48,8 @@ def main() -> None:
     parser.add_argument("--out", default="logs/aa")
     args = parser.parse_args()
 
-    from p3at_mj_train.comparable import episode_differences
-    from p3at_mj_train.inference import Claim, probability_of_improvement, verdicts
+    from p3at_mj_train.bench.statistics.comparable import episode_differences
+    from p3at_mj_train.bench.statistics.inference import Claim, probability_of_improvement, verdicts
 
     seeds_a = list(range(args.seeds))
     seeds_b = [B_SEED_OFFSET + s for s in seeds_a]

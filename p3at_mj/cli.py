@@ -26,7 +26,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "log": ("p3at_mj.log_cli", "summarise MCAP logs"),
     "train": ("p3at_mj_train.cli", "train a DQN (classic or improved) headless"),
     "eval": ("p3at_mj_train.cli", "evaluate a trained policy or the APF planner on a world suite"),
-    "bench": ("p3at_mj_train.bench", "compare presets over seeds and write a report"),
+    "bench": ("p3at_mj_train.bench.cli", "compare presets over seeds and write a report"),
 }
 
 

@@ -14,10 +14,14 @@ import pytest
 from p3at_mj.cli import main
 from p3at_mj.errors import InputError
 from p3at_mj.worlds import generate, save_suite
-from p3at_mj_train import bench
+from p3at_mj_train.bench.benchmark import BenchOptions, bench
+from p3at_mj_train.bench.estimate import estimate_seconds
+from p3at_mj_train.bench.jobs import DEFAULT_BASELINES, plan_jobs
+from p3at_mj_train.bench.report import FIGURES
+from p3at_mj_train.bench.report.scores import pick_ablation
+from p3at_mj_train.bench.stages import resumable, run_job
+from p3at_mj_train.bench.statistics.inference import PRIMARY_METRIC, VERDICTS
 from p3at_mj_train.config import get_preset
-from p3at_mj_train.inference import PRIMARY_METRIC, VERDICTS
-from p3at_mj_train.report import FIGURES, pick_ablation
 
 TINY = [
     "--total-steps",
@@ -108,7 +112,7 @@ def test_repeat_skips_finished_jobs(local_run: Path, mini_suite: Path) -> None:
         assert list(jobs) == [], "a finished job was run again"  # type: ignore[call-overload]
         return iter(())
 
-    opts = bench.BenchOptions(
+    opts = BenchOptions(
         presets=["paper-classic", "paper-improved"],
         seeds=2,
         total_steps=300,
@@ -117,9 +121,9 @@ def test_repeat_skips_finished_jobs(local_run: Path, mini_suite: Path) -> None:
         overrides=[TINY[i + 1] for i in range(len(TINY)) if TINY[i] == "--set"],
         progress=False,
     )
-    report, results = bench.bench(opts, runner=no_runner)  # type: ignore[arg-type]
+    report, results = bench(opts, runner=no_runner)  # type: ignore[arg-type]
     assert report == local_run / "report.md"
-    assert len(results) == 4 + len(bench.DEFAULT_BASELINES)
+    assert len(results) == 4 + len(DEFAULT_BASELINES)
     assert all(r.ok and r.skipped for r in results)
     assert "skipped (done before)" in report.read_text()
     # The command itself (real backend) runs nothing either.
@@ -175,7 +179,9 @@ def test_ray_backend_same_structure(local_run: Path, mini_suite: Path, tmp_path:
     [
         (["--presets", "paper-classic,nope"], "unknown preset 'nope'"),
         (["--seeds", "0"], "--seeds must be at least 1"),
-        (["--suite", "/no/such/suite"], "no suite at"),
+        (["--suite", "/no/such/suite"], "--suite: no suite at '/no/such/suite'"),
+        (["--paper-world", "/no/such/world"], "--paper-world: no suite at '/no/such/world'"),
+        (["--baselines", "apf,astar"], "--baselines: unknown 'astar'"),
         (["--backend", "slurm"], "--backend must be one of local, ray"),
         (["--set", "learning_rate=-1"], "learning_rate must be > 0"),
         (["--set", "colour=red"], "unknown configuration field"),
@@ -193,6 +199,54 @@ def test_input_errors(
     assert not (tmp_path / "b" / "runs").exists()
 
 
+@pytest.mark.parametrize(
+    ("meta", "message"),
+    [
+        ({"presets": ["a"], "seeds": 1, "suites": ["s"], "paper_world": "paper"}, "'jobs' = None"),
+        (
+            {"presets": ["a"], "seeds": "ten", "suites": ["s"], "paper_world": "p", "jobs": []},
+            "field 'seeds' = 'ten': expected a count",
+        ),
+        (
+            {"presets": "a", "seeds": 1, "suites": ["s"], "paper_world": "p", "jobs": []},
+            "field 'presets' = 'a': expected a list of preset names",
+        ),
+        (
+            {"presets": ["a"], "seeds": 1, "suites": ["s"], "paper_world": "p", "jobs": [{}]},
+            "field 'jobs' = [{}]: expected a list of job results",
+        ),
+        ([1, 2], "expected a JSON object"),
+    ],
+)
+def test_a_broken_meta_file_is_one_line_naming_its_field(
+    meta: object, message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (tmp_path / "results").mkdir()
+    (tmp_path / "results" / "meta.json").write_text(json.dumps(meta))
+    assert main(["bench", "report", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0] and "meta.json" in err[0], err
+    assert not (tmp_path / "report.md").exists()
+
+
+def test_help_texts_are_plain_and_the_report_help_is_its_own(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    with pytest.raises(SystemExit):
+        main(["bench", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    baselines = text.split("--baselines BASELINES", 2)[2].split("--no-apf", 1)[0]
+    for planner in DEFAULT_BASELINES:
+        assert len(re.findall(rf"\b{planner}(?![\w-])", baselines)) == 2, baselines  # list, default
+    own = text.split("options:", 1)[1].split("configuration of every preset", 1)[0]
+    assert not re.search(r"``|:(class|func|mod|data):", own), own
+    with pytest.raises(SystemExit):
+        main(["bench", "report", "--help"])
+    report = capsys.readouterr().out
+    assert "--to" in report and "dir" in report
+    assert "--presets" not in report and "--total-steps" not in report
+
+
 def test_ray_not_installed(
     monkeypatch: pytest.MonkeyPatch, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -202,9 +256,7 @@ def test_ray_not_installed(
 
 
 def test_plan_jobs_order_and_seeds(mini_suite: Path, tmp_path: Path) -> None:
-    labels, jobs = bench.plan_jobs(
-        ["paper-classic", "improved"], 3, 500, [str(mini_suite)], tmp_path
-    )
+    labels, jobs = plan_jobs(["paper-classic", "improved"], 3, 500, [str(mini_suite)], tmp_path)
     assert labels == ["paper-classic", "improved"]
     assert [j.name for j in jobs] == [
         "paper-classic-s0",
@@ -228,14 +280,14 @@ def test_plan_jobs_order_and_seeds(mini_suite: Path, tmp_path: Path) -> None:
     # a preset file's own validation protocol, and a --FIELD override, win over the benchmark's
     own = tmp_path / "own.json"
     own.write_text(json.dumps({"preset": "classic", "val_every": 2000}))
-    _, jobs = bench.plan_jobs([str(own)], 1, 500, [str(mini_suite)], tmp_path, apf=False)
+    _, jobs = plan_jobs([str(own)], 1, 500, [str(mini_suite)], tmp_path, apf=False)
     assert jobs[0].config and jobs[0].config["val_every"] == 2000
-    _, jobs = bench.plan_jobs(
+    _, jobs = plan_jobs(
         ["classic"], 1, 500, [str(mini_suite)], tmp_path, {"val_worlds": 7}, apf=False
     )
     assert jobs[0].config and jobs[0].config["val_worlds"] == 7
     with pytest.raises(InputError, match="--baselines: unknown 'astar'"):
-        bench.plan_jobs(["improved"], 1, 500, [str(mini_suite)], tmp_path, baselines=["astar"])
+        plan_jobs(["improved"], 1, 500, [str(mini_suite)], tmp_path, baselines=["astar"])
 
 
 def test_an_interrupted_job_continues_from_its_checkpoint(mini_suite: Path, tmp_path: Path) -> None:
@@ -244,7 +296,7 @@ def test_an_interrupted_job_continues_from_its_checkpoint(mini_suite: Path, tmp_
 
     overrides = {"max_episode_steps": 60, "val_worlds": 2, "world_pool": 3, "difficulty": "easy"}
     overrides |= {"learning_starts": 100, "record_every": 0}
-    _, jobs = bench.plan_jobs(["paper-classic"], 1, 300, [str(mini_suite)], tmp_path, overrides)
+    _, jobs = plan_jobs(["paper-classic"], 1, 300, [str(mini_suite)], tmp_path, overrides)
     job = jobs[0]
     directory = Path(job.directory)
     directory.mkdir(parents=True)
@@ -252,9 +304,9 @@ def test_an_interrupted_job_continues_from_its_checkpoint(mini_suite: Path, tmp_
     cfg = TrainConfig.from_dict(job.config)
     first = train(cfg, directory / "run", stop_after_steps=150, progress=False)
     assert first["interrupted"] and first["steps"] < 300
-    assert bench.resumable(job)
+    assert resumable(job)
 
-    result = bench.run_job(job)
+    result = run_job(job)
     assert result.ok and not result.skipped
     assert "continuing the unfinished training" in (directory / "job.log").read_text()
     summary = json.loads((directory / "run" / "summary.json").read_text())
@@ -273,7 +325,7 @@ def test_an_interrupted_job_continues_from_its_checkpoint(mini_suite: Path, tmp_
     assert rows(directory / "run") == rows(tmp_path / "straight")
     # another job in the same folder (a changed budget) is not resumed but started afresh
     other = dataclasses.replace(job, config={**job.config, "total_steps": 400})
-    assert not bench.resumable(other)
+    assert not resumable(other)
 
 
 def test_results_are_written_beside_the_report_with_provenance(local_run: Path) -> None:
@@ -287,7 +339,7 @@ def test_results_are_written_beside_the_report_with_provenance(local_run: Path) 
     assert json.loads((local_run / "report.json").read_text())["meta"]["provenance"] == prov
     with (results / "episodes.csv").open(newline="") as f:
         episodes = list(csv.DictReader(f))
-    assert len(episodes) == (4 + len(bench.DEFAULT_BASELINES)) * 3  # 4 runs, the planners, 3 worlds
+    assert len(episodes) == (4 + len(DEFAULT_BASELINES)) * 3  # 4 runs, the planners, 3 worlds
     assert {e["job"] for e in episodes} == {p.name for p in (local_run / "runs").iterdir()}
     assert all(e["suite"] == "mini" and e["outcome"] for e in episodes)
     assert not list(results.rglob("*.pt")) and not list(results.rglob("*.mcap"))
@@ -313,12 +365,12 @@ def test_report_rebuilds_from_the_results_alone(local_run: Path, tmp_path: Path)
     assert sum(bool(v["primary"]) for v in verdicts) == 1
     text = (committed / "report.md").read_text()
     assert "Do the paper's claims hold here?" in text
-    for planner in bench.DEFAULT_BASELINES:
+    for planner in DEFAULT_BASELINES:
         assert f"| {planner} | mini |" in text
     assert set(data["statistics"]["per_suite"]) == {
         "paper-classic",
         "paper-improved",
-        *bench.DEFAULT_BASELINES,
+        *DEFAULT_BASELINES,
     }
     assert main(["bench", "report", str(tmp_path / "nothing")]) == 2
 
@@ -327,15 +379,15 @@ def test_the_estimate_is_logged_before_jobs_run(
     local_run: Path, mini_suite: Path, tmp_path: Path, caplog: pytest.LogCaptureFixture
 ) -> None:
     overrides = {"max_episode_steps": 60, "val_worlds": 2, "world_pool": 3}
-    _, jobs = bench.plan_jobs(["paper-classic"], 2, 300, [str(mini_suite)], tmp_path, overrides)
-    fresh = bench.estimate_seconds(jobs, [], 2)
-    longer = bench.plan_jobs(["paper-classic"], 2, 3000, [str(mini_suite)], tmp_path, overrides)[1]
-    assert 0 < fresh < bench.estimate_seconds(longer, [], 2)
-    assert bench.estimate_seconds(jobs, [], 1) > fresh  # one at a time takes longer
+    _, jobs = plan_jobs(["paper-classic"], 2, 300, [str(mini_suite)], tmp_path, overrides)
+    fresh = estimate_seconds(jobs, [], 2)
+    longer = plan_jobs(["paper-classic"], 2, 3000, [str(mini_suite)], tmp_path, overrides)[1]
+    assert 0 < fresh < estimate_seconds(longer, [], 2)
+    assert estimate_seconds(jobs, [], 1) > fresh  # one at a time takes longer
     # jobs of a preset already finished here are estimated from their measured time
-    _, done = bench.plan_jobs(["paper-classic"], 2, 300, [str(mini_suite)], local_run / "runs")
+    _, done = plan_jobs(["paper-classic"], 2, 300, [str(mini_suite)], local_run / "runs")
     walls = [json.loads((Path(j.directory) / "done.json").read_text())["wall_s"] for j in done[:2]]
-    assert bench.estimate_seconds(jobs[:1], done[:2], 1) == pytest.approx(float(np.median(walls)))
+    assert estimate_seconds(jobs[:1], done[:2], 1) == pytest.approx(float(np.median(walls)))
 
     seen: list[bool] = []
 
@@ -343,7 +395,7 @@ def test_the_estimate_is_logged_before_jobs_run(
         seen.append("estimated time: about" in caplog.text)
         return iter(())
 
-    opts = bench.BenchOptions(
+    opts = BenchOptions(
         presets=["paper-classic"],
         seeds=1,
         total_steps=300,
@@ -354,7 +406,7 @@ def test_the_estimate_is_logged_before_jobs_run(
         progress=False,
     )
     with caplog.at_level("INFO", logger="p3at_mj_train.bench"):
-        bench.bench(opts, runner=runner)  # type: ignore[arg-type]
+        bench(opts, runner=runner)  # type: ignore[arg-type]
     assert seen == [True]  # the runner ran, and the estimate was logged before it
 
 

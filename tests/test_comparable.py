@@ -1,4 +1,4 @@
-"""Metrics over comparable episodes: the BARN score, paired path metrics on worlds both solve."""
+"""Metrics over comparable episodes: all episodes, and paired path metrics on worlds both solve."""
 
 from __future__ import annotations
 
@@ -7,26 +7,13 @@ import math
 import numpy as np
 import pytest
 
-from p3at_mj_train.comparable import (
-    barn_score,
+from p3at_mj_train.barn import barn_score
+from p3at_mj_train.bench.statistics.comparable import (
     compare_episodes,
     episode_value,
     paired_on_solved,
     runs_matrix,
 )
-
-
-def test_barn_score_and_its_clip() -> None:
-    # reference 8 m at 0.8 m/s: OT = 10 s
-    assert barn_score(True, 10.0, 8.0, 0.8) == pytest.approx(0.5)  # faster than 2 OT: clipped
-    assert barn_score(True, 20.0, 8.0, 0.8) == pytest.approx(0.5)
-    assert barn_score(True, 40.0, 8.0, 0.8) == pytest.approx(0.25)
-    assert barn_score(True, 500.0, 8.0, 0.8) == pytest.approx(0.125)  # slower than 8 OT
-    assert barn_score(False, None, 8.0, 0.8) == 0.0
-    with pytest.raises(ValueError, match="time"):
-        barn_score(True, None, 8.0, 0.8)
-    with pytest.raises(ValueError, match="positive"):
-        barn_score(True, 1.0, 8.0, 0.0)
 
 
 def episode(world: str, ok: bool, length: float = 10.0, turns: int = 3) -> dict:

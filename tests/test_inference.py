@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from p3at_mj_train.inference import (
+from p3at_mj_train.bench.statistics.inference import (
     Claim,
     Difference,
     crossed_means,

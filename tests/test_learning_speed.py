@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from p3at_mj.errors import FileFormatError
-from p3at_mj_train.learning_speed import (
+from p3at_mj_train.bench.statistics.learning_speed import (
     ValidationCurve,
     area_under_curve,
     crossing,

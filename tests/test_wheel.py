@@ -80,6 +80,8 @@ def test_the_wheel_holds_the_assets_and_no_bare_train_package(wheel: Path) -> No
     # every package of the source tree is in the wheel
     packages = {str(p.parent.relative_to(ROOT)) for p in (ROOT / "p3at_mj").rglob("__init__.py")}
     assert all(f"{p}/__init__.py" in names for p in packages), packages
+    learning = {p.parent.relative_to(ROOT / "train") for p in (ROOT / "train").rglob("__init__.py")}
+    assert all(str("p3at_mj_train" / p / "__init__.py") in names for p in learning), learning
 
 
 def test_installed_wheel_runs_from_another_folder(venv: Path, tmp_path: Path) -> None:

@@ -1,5 +1,20 @@
 """Learning code, the only package of the project that imports torch.
 
-``dqn`` (one DQN), ``config`` (its configuration and presets), ``loop`` (the training loop),
-``evaluate`` (evaluation on a suite) and ``cli`` (the ``p3at train`` and ``p3at eval`` commands).
+The folder ``train/`` is installed as the package ``p3at_mj_train``. Training and evaluation:
+
+- ``config``: :class:`~p3at_mj_train.config.TrainConfig`, its field docstrings and the presets;
+- ``envs``: the envs and world pools of a configuration;
+- ``dqn``: one DQN (network, replay buffer, update) for both the classic and improved methods;
+- ``loop``: the training loop (:class:`~p3at_mj_train.loop.Trainer`);
+- ``actor``: the training env in a second process;
+- ``checkpoint``: what ``last.pt`` and ``best.pt`` hold;
+- ``evaluate``: a policy on a suite, to ``metrics.json``;
+- ``baselines``: the APF and DWA planners that evaluation and the benchmark drive;
+- ``barn``: the BARN score of an episode;
+- ``stats``: scores over runs (interquartile mean, bootstrap interval);
+- ``provenance``: where a result came from (code, package versions, hardware);
+- ``cli``: the ``p3at train`` and ``p3at eval`` commands and the configuration flags.
+
+The benchmark (``p3at bench``) is the subpackage ``bench`` (:mod:`p3at_mj_train.bench`): jobs,
+runners, statistics, report, figures and its command line.
 """

@@ -26,9 +26,9 @@ from p3at_mj import trajectory
 from p3at_mj.errors import InputError
 from p3at_mj.recording import Recorder
 from p3at_mj.worlds.io import load_worlds
+from p3at_mj_train.barn import barn_score
 from p3at_mj_train.baselines import baseline_config, baseline_policy, is_baseline
 from p3at_mj_train.checkpoint import Checkpoint, load_checkpoint
-from p3at_mj_train.comparable import barn_score
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.dqn import NumpyPolicy, QNetwork
 from p3at_mj_train.envs import make_env, nav_of
@@ -58,7 +58,7 @@ class Episode:
             (:func:`p3at_mj.trajectory.turning_points`).
         spl: Success weighted by path length.
         time_to_goal: Simulated seconds to the goal; None unless successful.
-        barn_score: The BARN score (:func:`~p3at_mj_train.comparable.barn_score`) against the top
+        barn_score: The BARN score (:func:`~p3at_mj_train.barn.barn_score`) against the top
             speed of the action set; 0 unless successful.
     """
 

@@ -1,10 +1,10 @@
 """The benchmark report's statistics of the difference: verdicts, learning speed, profiles.
 
-:func:`statistics_section` is called by :func:`p3at_mj_train.report.write_report` with the
+:func:`statistics_section` is called by :func:`p3at_mj_train.bench.report.write_report` with the
 jobs it loaded. For every preset against the baseline it judges a fixed list of claims
-(:func:`claims_for`) with :mod:`p3at_mj_train.inference`: the primary metric
-(:data:`~p3at_mj_train.inference.PRIMARY_METRIC`, the area under the validation-success curve)
-at 5%, the others Holm-corrected; each claim's difference has a
+(:func:`claims_for`) with :mod:`p3at_mj_train.bench.statistics.inference`: the primary metric
+(:data:`~p3at_mj_train.bench.statistics.inference.PRIMARY_METRIC`, the area under the
+validation-success curve) at 5%, the others Holm-corrected; each claim's difference has a
 two-level bootstrap interval and says whether the paper's effect size lies inside it. It also
 writes the learning-speed figure (:data:`SPEED_FIGURE`: validation success and SPL against
 environment steps and against wall-clock seconds, mean and 95% band over seeds) and the
@@ -21,10 +21,10 @@ from typing import Any
 
 import numpy as np
 
-from p3at_mj_train import stats
-from p3at_mj_train.comparable import episode_differences, runs_matrix
-from p3at_mj_train.figures import COLOURS, figure
-from p3at_mj_train.inference import (
+from p3at_mj_train.bench.figures import COLOURS, figure
+from p3at_mj_train.bench.statistics.comparable import episode_differences, runs_matrix
+from p3at_mj_train.bench.statistics.curves import curve_band
+from p3at_mj_train.bench.statistics.inference import (
     ALPHA,
     NOT_TESTED,
     PRIMARY_METRIC,
@@ -38,7 +38,12 @@ from p3at_mj_train.inference import (
     verdict_table,
     verdicts,
 )
-from p3at_mj_train.learning_speed import ValidationCurve, on_grid, read_validation, summarize_speed
+from p3at_mj_train.bench.statistics.learning_speed import (
+    ValidationCurve,
+    on_grid,
+    read_validation,
+    summarize_speed,
+)
 
 SPEED_FIGURE = "learning_speed.png"
 """Validation success and SPL against steps and seconds."""
@@ -170,7 +175,7 @@ def _speed_figure(
                 continue
             end = min(float(getattr(c, x)[-1]) for c in runs)
             grid = np.linspace(0.0, end, 100)
-            mean, lo, hi = stats.curve_band(on_grid(runs, attr, x, grid), rng)
+            mean, lo, hi = curve_band(on_grid(runs, attr, x, grid), rng)
             colour = COLOURS[i % len(COLOURS)]
             ax.plot(grid, mean, color=colour, lw=1.5, label=f"{label} ({len(runs)} seeds)")
             ax.fill_between(grid, lo, hi, color=colour, alpha=0.2, lw=0)
@@ -265,9 +270,9 @@ def statistics_section(
     Args:
         out: The report's folder.
         runs: The job directories.
-        jobs: Label -> :func:`p3at_mj_train.report.load_job` of each finished seed.
+        jobs: Label -> :func:`p3at_mj_train.bench.report.load_job` of each finished seed.
         planners: Planner name -> its finished job, loaded likewise.
-        numbers: Label -> :func:`p3at_mj_train.report.preset_numbers`.
+        numbers: Label -> :func:`p3at_mj_train.bench.report.preset_numbers`.
         baseline: The baseline preset (None: no comparisons).
         suites: Suite keys.
         paper: The paper's relative effects (:func:`claims_for`).
@@ -381,7 +386,12 @@ def _ablation(
 
 
 def _claims_intro() -> list[str]:
-    """The verdicts' heading and how they are drawn."""
+    """The verdicts' heading and how they are drawn.
+
+    The text names the statistics modules by their paths before they moved under
+    ``train/bench/statistics/``: the committed reports (docs/bench*) hold it, and each rebuilds
+    from its results byte for byte; a new wording goes in with those reports rebuilt.
+    """
     return [
         "## Do the paper's claims hold here?",
         "",
@@ -400,7 +410,7 @@ def _claims_intro() -> list[str]:
 
 
 def _speed_lines(labels: Sequence[str], speed: dict[str, Any]) -> list[str]:
-    """The learning-speed table and figure."""
+    """The learning-speed table and figure (its module's old path: see :func:`_claims_intro`)."""
     return [
         "",
         "## Learning speed",

@@ -17,7 +17,7 @@ episodes are fooled by late dips. Two measures that behave:
   curve over the steps validated, in [0, 1]: the average success over training, noise averaging
   out. A run validates its untrained policy at step 0 and its final one at ``total_steps``, so
   every run of a benchmark covers the same range. It is the primary metric of the benchmark
-  (:data:`p3at_mj_train.inference.PRIMARY_METRIC`).
+  (:data:`p3at_mj_train.bench.statistics.inference.PRIMARY_METRIC`).
 
 Across seeds, :func:`summarize_speed` gives the median steps (and seconds) to 80% and 90% with a
 bootstrap interval over seeds (a median handles censored runs: a seed that never got there is
@@ -178,7 +178,7 @@ def summarize_speed(
         ``{"auc": {"per_seed", "mean", "ci95"}, "spl_auc": {...}, "to_80": {"steps": {"per_seed",
         "median", "ci95"}, "seconds": {...}, "reached": fraction of seeds}, "to_90": ...}``.
     """
-    from p3at_mj_train.inference import mean_ci
+    from p3at_mj_train.bench.statistics.inference import mean_ci
 
     out: dict[str, Any] = {}
     for key, attr in (("auc", "success"), ("spl_auc", "spl")):
@@ -208,7 +208,8 @@ def on_grid(
 
     ``x`` is ``steps`` or ``wall_s``; beyond a curve's last point its last value is held (for
     wall-clock grids the runs finish at different times). The result feeds
-    :func:`p3at_mj_train.stats.curve_band` for plots with an interval across seeds.
+    :func:`p3at_mj_train.bench.statistics.curves.curve_band` for plots with an interval across
+    seeds.
     """
     g = np.asarray(grid, dtype=np.float64)
     return [np.interp(g, getattr(c, x), getattr(c, attr)) for c in curves]

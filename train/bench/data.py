@@ -16,16 +16,19 @@ from __future__ import annotations
 import csv
 import json
 import shutil
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 from p3at_mj.errors import FileFormatError, InputError
+from p3at_mj_train.bench.report import write_report
 
 RESULTS_DIR = "results"
 """The folder of the committed data inside a benchmark directory."""
 
 META_FILE = "meta.json"
-"""What the benchmark ran (``p3at_mj_train.bench.bench``'s ``meta``), inside :data:`RESULTS_DIR`."""
+"""What the benchmark ran (:func:`p3at_mj_train.bench.benchmark.bench`'s ``meta``), inside
+:data:`RESULTS_DIR`."""
 
 EPISODES_FILE = "episodes.csv"
 """Every evaluated episode of every job, inside :data:`RESULTS_DIR`."""
@@ -57,6 +60,27 @@ EPISODE_FIELDS = (
     "barn_score",
 )
 """Columns of :data:`EPISODES_FILE`."""
+
+
+def _strings(value: Any) -> bool:
+    return isinstance(value, list) and all(isinstance(v, str) for v in value)
+
+
+def _job_results(value: Any) -> bool:
+    return isinstance(value, list) and all(
+        isinstance(v, dict) and isinstance(v.get("name"), str) and isinstance(v.get("ok"), bool)
+        for v in value
+    )
+
+
+META_FIELDS: tuple[tuple[str, Callable[[Any], bool], str], ...] = (
+    ("presets", _strings, "a list of preset names"),
+    ("seeds", lambda v: isinstance(v, int) and not isinstance(v, bool) and v >= 0, "a count"),
+    ("suites", _strings, "a list of suite names"),
+    ("paper_world", lambda v: isinstance(v, str), "a suite or world"),
+    ("jobs", _job_results, "a list of job results, each with a name and ok"),
+)
+"""The fields of ``meta.json`` a report needs: name, the check of its value, what it must be."""
 
 
 def export_results(out: Path, meta: dict[str, Any]) -> Path:
@@ -112,9 +136,13 @@ def read_meta(directory: Path) -> dict[str, Any]:
         meta = json.loads(path.read_text(encoding="utf-8"))
     except json.JSONDecodeError as exc:
         raise FileFormatError(path, "<json>", None, f"invalid JSON: {exc.msg}") from None
-    for key in ("presets", "seeds", "suites", "paper_world", "jobs"):
-        if not isinstance(meta, dict) or key not in meta:
+    if not isinstance(meta, dict):
+        raise FileFormatError(path, "<json>", type(meta).__name__, "expected a JSON object")
+    for key, check, expected in META_FIELDS:
+        if key not in meta:
             raise FileFormatError(path, key, None, "missing")
+        if not check(meta[key]):
+            raise FileFormatError(path, key, meta[key], f"expected {expected}")
     return meta
 
 
@@ -128,8 +156,6 @@ def rebuild(directory: Path, out: Path | None = None) -> Path:
     Returns:
         The report file.
     """
-    from p3at_mj_train.report import write_report
-
     meta = read_meta(directory)
     target = out or directory
     return write_report(target, meta, runs=directory / RESULTS_DIR)

@@ -5,24 +5,15 @@ turning points; averaging path length over each method's own successes compares 
 different worlds. Here:
 
 - **Over all episodes**: success, SPL (Anderson et al. 2018, "On Evaluation of Embodied Navigation
-  Agents"; 0 for a failure) and the **BARN score** (:func:`barn_score`) are defined for every
-  episode, so they are compared as ``(seeds, worlds)`` matrices with the two-level bootstrap of
-  :mod:`p3at_mj_train.inference`.
+  Agents"; 0 for a failure) and the **BARN score** (:func:`p3at_mj_train.barn.barn_score`) are
+  defined for every episode, so they are compared as ``(seeds, worlds)`` matrices with the
+  two-level bootstrap of :mod:`p3at_mj_train.bench.statistics.inference`.
 - **On worlds both methods solve** (:func:`paired_on_solved`): path length, turning points and time
   to goal. A world's value for a method is the mean over its seeds that reached the goal there; a
   world counts when both methods reached it with at least one seed; the statistic is the mean of
   the per-world differences over those worlds. The bootstrap resamples each method's seeds and
-  the worlds as :func:`p3at_mj_train.inference.difference` does, recomputing which worlds are
-  comparable in every resample.
-
-The BARN score follows the BARN Challenge (Xiao et al. 2022, "Autonomous Ground Navigation in
-Highly Constrained Spaces: Lessons Learned From the BARN Challenge at ICRA 2022", IEEE RAM) on the
-BARN worlds of Perille et al. 2020 ("Benchmarking Metric Ground Navigation", SSRR):
-``success * OT / clip(AT, 2 OT, 8 OT)`` with ``OT = reference length / top speed`` the optimal
-time and ``AT`` the time taken. The clip bounds the score to ``[1/8, 1/2]`` for a success: driving
-faster than twice the optimal time earns nothing more, and a success slower than eight times it
-still earns 1/8. Here the reference length is the world's A* reference path and the top speed the
-forward speed of the straight-ahead action (the fastest the action set drives).
+  the worlds as :func:`p3at_mj_train.bench.statistics.inference.difference` does, recomputing
+  which worlds are comparable in every resample.
 """
 
 from __future__ import annotations
@@ -34,7 +25,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from p3at_mj_train.inference import (
+from p3at_mj_train.bench.statistics.inference import (
     ALPHA,
     SAMPLES,
     Difference,
@@ -44,44 +35,11 @@ from p3at_mj_train.inference import (
 )
 from p3at_mj_train.stats import percentile_interval
 
-BARN_CLIP = (2.0, 8.0)
-"""The clip of the time taken, in multiples of the optimal time (BARN Challenge)."""
-
 ALL_EPISODES = ("success", "spl", "barn_score")
 """Metrics defined for every episode."""
 
 ON_SOLVED = ("path_length", "turning_points", "time_to_goal")
 """Metrics compared on the worlds both methods solve."""
-
-
-def barn_score(
-    success: bool, time_taken: float | None, reference_length: float, top_speed: float
-) -> float:
-    """The BARN score of one episode: ``success * OT / clip(AT, 2 OT, 8 OT)``.
-
-    Args:
-        success: Whether the goal was reached.
-        time_taken: Seconds to the goal (ignored for a failure).
-        reference_length: Length of the world's reference path (m).
-        top_speed: The robot's top forward speed (m/s).
-
-    Returns:
-        0 for a failure, otherwise in ``[1/8, 1/2]``.
-
-    Raises:
-        ValueError: A non-positive top speed or reference length, or a success without a time.
-    """
-    if top_speed <= 0 or reference_length <= 0:
-        raise ValueError(
-            f"top_speed and reference_length must be positive: {top_speed}, {reference_length}"
-        )
-    if not success:
-        return 0.0
-    if time_taken is None or not math.isfinite(time_taken):
-        raise ValueError("a successful episode needs its time to the goal")
-    ot = reference_length / top_speed
-    low, high = BARN_CLIP
-    return ot / min(max(time_taken, low * ot), high * ot)
 
 
 def episode_value(episode: Mapping[str, Any], key: str) -> float:

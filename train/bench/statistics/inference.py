@@ -58,8 +58,8 @@ ALPHA = 0.05
 
 PRIMARY_METRIC = "val_success_auc"
 """The primary metric, named in advance: the area under the validation-success curve over
-environment steps (:mod:`p3at_mj_train.learning_speed`), the paper's central claim being
-learning speed. Every other claim is secondary and Holm-corrected."""
+environment steps (:mod:`p3at_mj_train.bench.statistics.learning_speed`), the paper's central
+claim being learning speed. Every other claim is secondary and Holm-corrected."""
 
 VERDICTS = ("holds", "does not hold", "no difference", "not tested")
 """What a verdict can say."""

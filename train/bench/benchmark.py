@@ -1,0 +1,238 @@
+"""A whole benchmark: plan its jobs, run the pending ones, export the results, write the report.
+
+:func:`bench` is what ``p3at bench`` does (:mod:`p3at_mj_train.bench.cli` turns the command line
+into :class:`BenchOptions`). Re-running it skips finished jobs
+(:func:`~p3at_mj_train.bench.jobs.job_done`) and refuses a finished job that ran with another
+configuration; a failing job is logged with its error and log file and listed in the report.
+Once all jobs have ended, :func:`~p3at_mj_train.bench.data.export_results` copies what the report
+reads to ``OUT/results/`` and :func:`~p3at_mj_train.bench.report.write_report` writes
+``OUT/report.md``, ``OUT/report.json`` and the figures.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from tqdm import tqdm
+from tqdm.contrib.logging import logging_redirect_tqdm
+
+from p3at_mj.errors import InputError
+from p3at_mj_train.bench.data import export_results
+from p3at_mj_train.bench.estimate import estimate_seconds, job_wall_s
+from p3at_mj_train.bench.jobs import (
+    DEFAULT_BASELINES,
+    DEFAULT_PAPER_WORLD,
+    DEFAULT_PRESETS,
+    DEFAULT_SEEDS,
+    DEFAULT_SUITES,
+    DEFAULT_TOTAL_STEPS,
+    Job,
+    JobResult,
+    check_finished_match,
+    job_done,
+    parse_overrides,
+    plan_jobs,
+    suite_key,
+)
+from p3at_mj_train.bench.report import write_report
+from p3at_mj_train.bench.runners import import_ray, run_local, run_ray
+from p3at_mj_train.provenance import provenance
+
+log = logging.getLogger(__name__)
+
+Runner = Callable[[Sequence[Job]], Iterator[JobResult]]
+"""Runs the pending jobs, yielding each result as it ends (:mod:`p3at_mj_train.bench.runners`)."""
+
+BACKENDS = ("local", "ray")
+"""Where the jobs run."""
+
+
+@dataclass
+class BenchOptions:
+    """Everything ``p3at bench`` was asked for.
+
+    Attributes:
+        presets: Preset names or JSON config files.
+        seeds: Seeds per preset.
+        total_steps: Training steps per job.
+        suites: Suites to evaluate on.
+        out: The benchmark directory.
+        backend: ``local`` or ``ray``.
+        address: Ray cluster address.
+        jobs: Jobs at once (local processes, or CPUs of a local Ray instance).
+        overrides: ``FIELD=VALUE`` configuration overrides for every preset.
+        paper_world: The world of Figure 7.
+        apf: Include the planners.
+        baselines: The planners, one job each.
+        progress: Show the progress bar.
+    """
+
+    presets: list[str] = field(default_factory=lambda: list(DEFAULT_PRESETS))
+    seeds: int = DEFAULT_SEEDS
+    total_steps: int = DEFAULT_TOTAL_STEPS
+    suites: list[str] = field(default_factory=lambda: list(DEFAULT_SUITES))
+    out: str = "logs/bench"
+    backend: str = "local"
+    address: str | None = None
+    jobs: int = 2
+    overrides: list[str] = field(default_factory=list)
+    paper_world: str = DEFAULT_PAPER_WORLD
+    apf: bool = True
+    baselines: list[str] = field(default_factory=lambda: list(DEFAULT_BASELINES))
+    progress: bool = True
+
+
+def bench(
+    opts: BenchOptions,
+    runner: Runner | None = None,
+) -> tuple[Path, list[JobResult]]:
+    """Run a benchmark and write its report.
+
+    Args:
+        opts: The options.
+        runner: Runs the pending jobs (default: the backend of ``opts``); tests pass their own.
+
+    Returns:
+        The report file and every job's result (finished earlier ones marked ``skipped``).
+
+    Raises:
+        InputError: On bad options (before any job starts).
+    """
+    _check_options(opts)
+    out = Path(opts.out)
+    labels, jobs = plan_jobs(
+        opts.presets,
+        opts.seeds,
+        opts.total_steps,
+        opts.suites,
+        out / "runs",
+        parse_overrides(opts.overrides),
+        opts.paper_world,
+        opts.apf,
+        opts.baselines,
+    )
+    finished = [j for j in jobs if job_done(j)]
+    for job in finished:
+        check_finished_match(job)
+    pending = [j for j in jobs if not job_done(j)]
+    log.info(
+        "bench %s: %d jobs, %d finished before, %d to run on %s (%d at once); "
+        "estimated time: about %.0f min",
+        out,
+        len(jobs),
+        len(finished),
+        len(pending),
+        opts.backend,
+        opts.jobs,
+        estimate_seconds(pending, finished, opts.jobs) / 60.0,
+    )
+    results = {
+        j.name: JobResult(j.name, True, log=str(Path(j.directory) / "job.log"), skipped=True)
+        for j in finished
+    }
+    t0 = time.perf_counter()
+    results |= _run_pending(pending, runner or _backend(opts), opts.progress)
+    failures = [r for r in results.values() if not r.ok]
+    ordered = [results[j.name] for j in jobs if j.name in results]
+    prov = provenance(time.perf_counter() - t0)
+    # the work behind the numbers, also of jobs finished in earlier invocations
+    prov["jobs_wall_s"] = round(sum(job_wall_s(j) or 0.0 for j in jobs), 1)
+    meta = {
+        "command": "p3at bench " + " ".join(_command_line(opts)),
+        "backend": opts.backend,
+        "presets": labels,
+        "seeds": opts.seeds,
+        "total_steps": opts.total_steps,
+        "suites": [suite_key(s) for s in opts.suites],
+        "suite_sources": list(opts.suites),
+        "paper_world": opts.paper_world,
+        "overrides": list(opts.overrides),
+        "wall_s": round(time.perf_counter() - t0, 1),
+        "jobs": [r.to_dict() for r in ordered],
+        "provenance": prov,
+    }
+    results_dir = export_results(out, meta)
+    report = write_report(out, meta, runs=results_dir)
+    if failures:
+        log.error("%d of %d jobs failed; see %s", len(failures), len(jobs), report)
+    log.info("report: %s", report)
+    return report, ordered
+
+
+def _check_options(opts: BenchOptions) -> None:
+    """Refuse bad options before any job starts.
+
+    Raises:
+        InputError: An unknown backend, no jobs at once, an address without Ray, Ray missing.
+    """
+    if opts.backend not in BACKENDS:
+        raise InputError(f"--backend must be one of {', '.join(BACKENDS)}, got {opts.backend!r}")
+    if opts.jobs < 1:
+        raise InputError(f"--jobs must be at least 1, got {opts.jobs}")
+    if opts.address and opts.backend != "ray":
+        raise InputError("--address needs --backend ray")
+    if opts.backend == "ray":
+        import_ray()
+
+
+def _backend(opts: BenchOptions) -> Runner:
+    """The runner of the chosen backend: local processes or Ray tasks, ``opts.jobs`` at once."""
+    if opts.backend == "ray":
+        return lambda jobs: run_ray(jobs, opts.jobs, opts.address)
+    return lambda jobs: run_local(jobs, opts.jobs)
+
+
+def _run_pending(
+    pending: Sequence[Job],
+    runner: Runner,
+    progress: bool,
+) -> dict[str, JobResult]:
+    """Run the pending jobs, logging each result as it comes; name -> result."""
+    results: dict[str, JobResult] = {}
+    with (
+        logging_redirect_tqdm(),
+        tqdm(total=len(pending), unit="job", disable=not progress or not pending) as bar,
+    ):
+        for result in runner(pending):
+            results[result.name] = result
+            if result.ok:
+                log.info("job %s done in %.0f s", result.name, result.wall_s)
+            else:
+                log.error("job %s failed: %s (log: %s)", result.name, result.error, result.log)
+            bar.update(1)
+    return results
+
+
+def _command_line(opts: BenchOptions) -> list[str]:
+    args = [
+        f"--presets {','.join(opts.presets)}",
+        f"--seeds {opts.seeds}",
+        f"--total-steps {opts.total_steps}",
+        f"--suite {','.join(opts.suites)}",
+        f"--backend {opts.backend}",
+    ]
+    if opts.address:
+        args.append(f"--address {opts.address}")
+    for item in opts.overrides:
+        key, _, value = item.partition("=")
+        args.append(f"--{key.strip().replace('_', '-')} {value}")
+    if opts.paper_world != DEFAULT_PAPER_WORLD:
+        args.append(f"--paper-world {opts.paper_world}")
+    if not opts.apf:
+        args.append("--no-apf")
+    elif list(opts.baselines) != list(DEFAULT_BASELINES):
+        args.append(f"--baselines {','.join(opts.baselines)}")
+    args.append(f"--out {opts.out}")
+    return args
+
+
+__all__ = [
+    "BACKENDS",
+    "BenchOptions",
+    "Runner",
+    "bench",
+]

@@ -1,0 +1,160 @@
+"""``p3at bench`` and ``p3at bench report``: the benchmark's command line.
+
+::
+
+    p3at bench --presets paper-classic,paper-improved --seeds 5 --backend local --out logs/bench
+    p3at bench report docs/bench --to /tmp/report
+
+The first trains every preset over its seeds, evaluates them beside the planners and writes the
+report (:func:`p3at_mj_train.bench.benchmark.bench`); the second writes the report of a benchmark
+again from its committed results, without training (:func:`p3at_mj_train.bench.data.rebuild`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from p3at_mj_train.baselines import BASELINES
+from p3at_mj_train.bench.benchmark import BenchOptions, bench
+from p3at_mj_train.bench.data import rebuild
+from p3at_mj_train.cli import add_config_flags, config_texts
+from p3at_mj_train.config import PRESETS
+
+log = logging.getLogger(__name__)
+
+DEFAULTS = BenchOptions()
+"""What ``p3at bench`` runs without options."""
+
+
+def default_jobs() -> int:
+    """Processes at once by default: the cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def register(subparsers: Any, name: str, help_text: str) -> None:
+    """Add the ``bench`` parser.
+
+    Args:
+        subparsers: The ``p3at`` subparsers action.
+        name: ``bench``.
+        help_text: One-line help.
+    """
+    p = subparsers.add_parser(
+        name,
+        help=help_text,
+        description=(
+            "Train every preset on every seed, evaluate each on the suites and in the paper "
+            "world, add the APF planner, and write OUT/report.md with figures (the paper's "
+            "Figures 5-7 and Table 2 beside ours). Finished jobs are not run again; a failed "
+            "job is reported and the command exits 1 after the others."
+        ),
+        # no abbreviations: the report subcommand's --to would be taken for --total-steps or
+        # --torch-threads before the subcommand sees it
+        allow_abbrev=False,
+    )
+    p.add_argument(
+        "--presets",
+        default=",".join(DEFAULTS.presets),
+        help="comma-separated preset names or .json config files "
+        f"(default {','.join(DEFAULTS.presets)}; presets: {', '.join(PRESETS)})",
+    )
+    p.add_argument("--seeds", type=int, default=DEFAULTS.seeds, help="seeds 0..K-1 per preset")
+    p.add_argument(
+        "--total-steps",
+        type=int,
+        default=DEFAULTS.total_steps,
+        help=f"training steps per job (default {DEFAULTS.total_steps})",
+    )
+    p.add_argument(
+        "--suite",
+        action="append",
+        default=None,
+        help=f"suite(s) to evaluate on, comma-separated or repeated (default "
+        f"{','.join(DEFAULTS.suites)})",
+    )
+    p.add_argument(
+        "--paper-world",
+        default=DEFAULTS.paper_world,
+        help=f"suite or world of Figure 7 and Table 2 (default {DEFAULTS.paper_world})",
+    )
+    p.add_argument("--backend", default=DEFAULTS.backend, help="local (processes here) or ray")
+    p.add_argument("--address", default=None, help="Ray cluster address (default: start one)")
+    p.add_argument(
+        "--jobs",
+        type=int,
+        default=default_jobs(),
+        help="jobs at once: local processes or CPUs of a local Ray (default: the cores)",
+    )
+    p.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="deprecated: the configuration flags below say the same (--gamma 0.9)",
+    )
+    p.add_argument(
+        "--baselines",
+        default=",".join(DEFAULTS.baselines),
+        help=f"planner jobs, comma-separated, from {', '.join(BASELINES)} "
+        f"(default {','.join(DEFAULTS.baselines)})",
+    )
+    p.add_argument("--no-apf", action="store_true", help="leave out the planners")
+    p.add_argument(
+        "--out", default=DEFAULTS.out, help=f"benchmark directory (default {DEFAULTS.out})"
+    )
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_config_flags(p, "configuration of every preset", skip=frozenset({"seed", "total_steps"}))
+    p.set_defaults(func=_handler)
+    actions = p.add_subparsers(dest="bench_action", metavar="[report]")
+    report = actions.add_parser(
+        "report",
+        help="rebuild the report of a benchmark from its committed results, without training",
+        description="Write DIR/report.md, report.json and the figures again from DIR/results/ "
+        "(the per-episode results, curves and meta.json that p3at bench wrote).",
+    )
+    report.add_argument("dir", type=Path, help="the benchmark directory (holds results/)")
+    report.add_argument("--to", type=Path, default=None, help="write the report here instead")
+    report.set_defaults(func=_report_handler)
+
+
+def _report_handler(args: argparse.Namespace) -> int:
+    report = rebuild(args.dir, args.to)
+    log.info("report: %s", report)
+    return 0
+
+
+def _split(values: Sequence[str]) -> list[str]:
+    return [part.strip() for v in values for part in v.split(",") if part.strip()]
+
+
+def _handler(args: argparse.Namespace) -> int:
+    opts = BenchOptions(
+        presets=_split([args.presets]),
+        seeds=args.seeds,
+        total_steps=args.total_steps,
+        suites=_split(args.suite) if args.suite else list(DEFAULTS.suites),
+        out=args.out,
+        backend=args.backend,
+        address=args.address,
+        jobs=args.jobs,
+        overrides=list(args.overrides) + [f"{k}={v}" for k, v in config_texts(args).items()],
+        paper_world=args.paper_world,
+        apf=not args.no_apf,
+        baselines=_split([args.baselines]),
+        progress=not args.no_progress and sys.stderr.isatty(),
+    )
+    _, results = bench(opts)
+    return 1 if any(not r.ok for r in results) else 0
+
+
+__all__ = ["DEFAULTS", "default_jobs", "register"]

@@ -1,0 +1,339 @@
+"""The benchmark's jobs: what one job is, and the plan of every job of a benchmark.
+
+One *job* trains one preset with one seed and evaluates its ``best.pt`` on every test suite and in
+the ``paper`` world (:mod:`p3at_mj_train.bench.stages` runs it); a planner job (APF, DWA) only
+evaluates. :func:`plan_jobs` turns the presets, seeds and suites of ``p3at bench`` into the jobs,
+in a fixed order; :func:`job_done` and :func:`check_finished_match` tell which of them a repeated
+command can skip.
+
+Job directory ``OUT/runs/<preset>-s<seed>/`` (``OUT/runs/apf/`` for the planner)::
+
+    job.json      the job: preset, seed, configuration, suites (written first)
+    job.log       everything the job logged
+    run/          the training run (p3at_mj_train.loop: summary.json, curves.csv, best.pt, ...)
+    eval/<suite>.json   metrics of best.pt on each suite (p3at_mj_train.evaluate.run_eval)
+    paper.json    the greedy episode in the paper world: metrics and the driven path
+    done.json     the finish marker: wall time and steps per second
+    error.json    only for a failed job: the error and its traceback
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import json
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from p3at_mj.errors import FileFormatError, InputError, P3atError
+from p3at_mj.worlds.io import locate, resolve_suite
+from p3at_mj_train.baselines import BASELINES
+from p3at_mj_train.config import (
+    PRESETS,
+    TrainConfig,
+    current_names,
+    field_names,
+    get_preset,
+    parse_value,
+)
+
+DEFAULT_PRESETS = ("paper-classic", "paper-improved")
+"""The presets compared by default: Table 1 without and with APF shaping."""
+
+DEFAULT_SEEDS = 10
+"""Seeds per preset by default: with 3 per arm the seed level of the two-level bootstrap is thin
+(docs/benchmark.md, the A/A check), 10 is the least a verdict is drawn from."""
+
+DEFAULT_TOTAL_STEPS = 200_000
+"""Training steps per job by default (docs/benchmark.md, Budget, says how long the default
+benchmark takes)."""
+
+DEFAULT_SUITES = ("bench-easy", "bench-medium", "bench-hard")
+"""The frozen suites every job is evaluated on by default (200 worlds each, never tuned on)."""
+
+BENCH_VALIDATION: dict[str, int] = {"val_every": 5_000, "val_worlds": 25}
+"""The learning-speed protocol of a benchmark job (a preset file's or ``--FIELD`` value wins): a
+validation every 5000 steps (40 points over the default budget, plus step 0 and the end) on 25 fixed
+validation worlds."""
+
+DEFAULT_PAPER_WORLD = "paper"
+"""The world of Figure 7 and Table 2."""
+
+APF_JOB = "apf"
+"""Name of the APF planner's job and its label in the report."""
+
+DEFAULT_BASELINES = ("apf", "apf-best", "dwa", "dwa-best")
+"""The planner jobs of a benchmark by default (:data:`p3at_mj_train.baselines.BASELINES`): APF
+and DWA at the first preset's control period and at their best one."""
+
+
+@dataclass(frozen=True)
+class Job:
+    """One unit of work: train one preset with one seed and evaluate it (or evaluate the APF).
+
+    Attributes:
+        name: Directory name, ``<preset>-s<seed>`` or ``apf``.
+        preset: The preset's label (``apf`` for the planner).
+        seed: The training seed (None for the APF).
+        config: The full :class:`~p3at_mj_train.config.TrainConfig` as a dict (None for the APF).
+        suites: Suites to evaluate on (directories or shipped names).
+        paper_world: The suite or world of Figure 7.
+        directory: The job directory.
+    """
+
+    name: str
+    preset: str
+    seed: int | None
+    config: dict[str, Any] | None
+    suites: tuple[str, ...]
+    paper_world: str
+    directory: str
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready form."""
+        return {**dataclasses.asdict(self), "suites": list(self.suites)}
+
+
+@dataclass
+class JobResult:
+    """What a job reported back.
+
+    Attributes:
+        name: The job's name.
+        ok: Whether it finished.
+        wall_s: Seconds it ran.
+        error: One line naming the error (failed jobs).
+        log: The job's log file.
+        skipped: Whether it had finished in an earlier invocation.
+    """
+
+    name: str
+    ok: bool
+    wall_s: float = 0.0
+    error: str | None = None
+    log: str | None = None
+    skipped: bool = False
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready form."""
+        return dataclasses.asdict(self)
+
+
+def suite_key(suite: str) -> str:
+    """The name under which a suite's metrics are filed: its folder name."""
+    return Path(suite.rstrip("/")).name
+
+
+# --- planning -------------------------------------------------------------------------------------
+
+
+def resolve_preset(spec: str) -> tuple[str, TrainConfig]:
+    """A preset name, or a JSON file of configuration fields, as ``(label, config)``.
+
+    A JSON file holds :class:`~p3at_mj_train.config.TrainConfig` fields and optionally ``"preset"``,
+    the preset they override (default: the ``improved`` defaults); its label is the file's stem.
+    The benchmark's validation protocol (:data:`BENCH_VALIDATION`) replaces the preset's own; a
+    file's fields replace both.
+
+    Raises:
+        InputError: For an unknown preset or an unreadable or invalid file.
+    """
+    if spec in PRESETS:
+        return spec, get_preset(spec).replace(**BENCH_VALIDATION)
+    path = Path(spec)
+    if path.suffix == ".json":
+        if not path.is_file():
+            raise InputError(f"no preset file {spec!r}")
+        try:
+            data = json.loads(path.read_text())
+        except (OSError, ValueError) as exc:
+            raise InputError(f"preset file {spec!r} cannot be read: {exc}") from None
+        if not isinstance(data, dict):
+            raise InputError(f"preset file {spec!r} must hold a JSON object")
+        base = get_preset(str(data.pop("preset"))) if "preset" in data else TrainConfig()
+        base = base.replace(**BENCH_VALIDATION)
+        return path.stem, TrainConfig.from_dict({**base.to_dict(), **data})
+    raise InputError(
+        f"unknown preset {spec!r}; choose from {', '.join(PRESETS)} or give a .json config file"
+    )
+
+
+def parse_overrides(items: Sequence[str]) -> dict[str, Any]:
+    """``FIELD=VALUE`` strings as typed configuration overrides.
+
+    Raises:
+        InputError: For a malformed item, an unknown field or a value that does not parse.
+    """
+    names = set(field_names())
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        key = key.strip().replace("-", "_")
+        key = next(iter(current_names({key: None})))
+        if not sep or not key:
+            raise InputError(f"--set expects FIELD=VALUE, got {item!r}")
+        if key not in names:
+            raise InputError(f"--set: unknown configuration field {key!r}")
+        if key in ("seed", "total_steps"):
+            raise InputError(f"--set {key}: use --seeds / --total-steps")
+        out[key] = parse_value(key, value)
+    return out
+
+
+def check_suite(suite: str) -> None:
+    """Fail early with one line when a suite does not exist.
+
+    Raises:
+        InputError: When ``suite`` is neither a suite folder nor a shipped suite.
+    """
+    try:
+        resolve_suite(suite)
+    except FileFormatError:
+        raise InputError(
+            f"--suite: no suite at {suite!r} (neither a folder with suite.json nor a shipped suite)"
+        ) from None
+
+
+def check_paper_world(source: str) -> None:
+    """Fail early with one line when the world of Figure 7 does not exist.
+
+    Raises:
+        InputError: When ``source`` is neither a world or suite path nor a shipped suite.
+    """
+    try:
+        locate(source)
+    except InputError as exc:
+        raise InputError(f"--paper-world: {exc}") from None
+
+
+def plan_jobs(
+    presets: Sequence[str],
+    seeds: int,
+    total_steps: int,
+    suites: Sequence[str],
+    out: Path,
+    overrides: dict[str, Any] | None = None,
+    paper_world: str = DEFAULT_PAPER_WORLD,
+    apf: bool = True,
+    baselines: Sequence[str] = DEFAULT_BASELINES,
+) -> tuple[list[str], list[Job]]:
+    """Every job of a benchmark, in a fixed order (presets, then seeds, then the planners).
+
+    Args:
+        presets: Preset names or JSON config files.
+        seeds: Seeds per preset (seeds ``0 .. seeds - 1``).
+        total_steps: Training steps per job.
+        suites: Suites to evaluate on.
+        out: The benchmark directory.
+        overrides: Configuration fields set in every preset.
+        paper_world: The world of Figure 7.
+        apf: Add the planners' jobs.
+        baselines: The planners (:data:`p3at_mj_train.baselines.BASELINES`), one job each.
+
+    Returns:
+        The preset labels, in order, and the jobs.
+
+    Raises:
+        InputError: On a bad preset, seed count, budget, override or suite.
+    """
+    if not presets:
+        raise InputError("--presets needs at least one preset")
+    if seeds < 1:
+        raise InputError(f"--seeds must be at least 1, got {seeds}")
+    if total_steps < 1:
+        raise InputError(f"--total-steps must be at least 1, got {total_steps}")
+    if not suites:
+        raise InputError("--suite needs at least one suite")
+    for suite in suites:
+        check_suite(suite)
+    check_paper_world(paper_world)
+    keys = [suite_key(s) for s in suites]
+    if len(set(keys)) != len(keys):
+        raise InputError(f"suites must have distinct folder names, got {', '.join(keys)}")
+    unknown = [b for b in baselines if b not in BASELINES]
+    if unknown:
+        raise InputError(f"--baselines: unknown {unknown[0]!r}; expected {', '.join(BASELINES)}")
+    labels: list[str] = []
+    jobs: list[Job] = []
+    for spec in presets:
+        label, base = resolve_preset(spec)
+        if label in labels or label in BASELINES:
+            raise InputError(f"preset {label!r} is given twice (or is named like a planner)")
+        labels.append(label)
+        for seed in range(seeds):
+            cfg = base.replace(**(overrides or {}), total_steps=total_steps, seed=seed)
+            name = f"{label}-s{seed}"
+            jobs.append(
+                Job(name, label, seed, cfg.to_dict(), tuple(suites), paper_world, str(out / name))
+            )
+    if apf:
+        # The planners drive in the env of the first preset (control period, speed, episode
+        # length), so their numbers compare with the learners' (a -best one changes the period).
+        env_cfg = jobs[0].config
+        for name in dict.fromkeys(baselines):
+            jobs.append(Job(name, name, None, env_cfg, tuple(suites), paper_world, str(out / name)))
+    return labels, jobs
+
+
+def job_done(job: Job) -> bool:
+    """Whether a job finished in an earlier invocation (its ``done.json`` exists)."""
+    return (Path(job.directory) / "done.json").is_file()
+
+
+def check_finished_match(job: Job) -> None:
+    """Refuse to reuse a finished job that was run with another configuration or suites.
+
+    Raises:
+        InputError: When ``job.json`` of a finished job differs from ``job``.
+    """
+    spec_file = Path(job.directory) / "job.json"
+    if not spec_file.is_file():
+        return
+    try:
+        old = json.loads(spec_file.read_text())
+    except (OSError, ValueError):
+        return
+    new = job.to_dict()
+    if isinstance(old.get("config"), dict):
+        # Fields added to TrainConfig since (with defaults that keep the old behaviour) do not
+        # make a finished job different.
+        with contextlib.suppress(P3atError):
+            old["config"] = TrainConfig.from_dict(old["config"]).to_dict()
+    differ = sorted(
+        k
+        for k in ("config", "suites", "paper_world")
+        if json.dumps(old.get(k), sort_keys=True) != json.dumps(new[k], sort_keys=True)
+    )
+    if not differ:
+        return
+    fields: list[str] = []
+    if "config" in differ and old.get("config") and new["config"]:
+        fields = sorted(k for k in new["config"] if old["config"].get(k) != new["config"][k])
+    what = ", ".join(differ) + (f" ({', '.join(fields)})" if fields else "")
+    raise InputError(
+        f"{job.directory} finished with another {what}; use another --out or delete that folder"
+    )
+
+
+__all__ = [
+    "APF_JOB",
+    "BENCH_VALIDATION",
+    "DEFAULT_BASELINES",
+    "DEFAULT_PAPER_WORLD",
+    "DEFAULT_PRESETS",
+    "DEFAULT_SEEDS",
+    "DEFAULT_SUITES",
+    "DEFAULT_TOTAL_STEPS",
+    "Job",
+    "JobResult",
+    "check_finished_match",
+    "check_paper_world",
+    "check_suite",
+    "job_done",
+    "parse_overrides",
+    "plan_jobs",
+    "resolve_preset",
+    "suite_key",
+]

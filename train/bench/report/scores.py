@@ -1,0 +1,289 @@
+"""The report's numbers: each preset's scores over its seeds, the planner's, the paper's.
+
+:func:`load_job` reads what a finished job wrote; :func:`preset_numbers` scores a preset over its
+finished seeds (interquartile means with percentile-bootstrap intervals,
+:mod:`p3at_mj_train.stats`); :func:`pick_baseline` and :func:`pick_ablation` choose what the
+paper's claims and the shaping ablation compare.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from p3at_mj import trajectory
+from p3at_mj_train.bench.statistics.curves import stable_episode
+from p3at_mj_train.config import SHAPING_FIELDS, TrainConfig, preset_diff
+from p3at_mj_train.stats import bootstrap_ci, iqm
+
+PAPER: dict[str, Any] = {
+    "avg_loss": {"classic": 0.178, "improved": 0.112, "change": -0.3687},
+    "avg_reward_change": 0.1296,
+    "loss_stable": {"classic": 270, "improved": 200},
+    "reward_stable": {"classic": 300, "improved": 200},
+    "path_length": 28.627,
+    "turning_points": {"Ref. [25]": 5, "Ref. [26]": 7, "proposed": 4},
+}
+"""The paper's numbers (section 4.2-4.3, Table 2)."""
+
+SUITE_METRICS: tuple[tuple[str, str, str], ...] = (
+    ("success_rate", "success", "pct"),
+    ("collision_rate", "collision", "pct"),
+    ("spl", "SPL", "f3"),
+    ("time_to_goal", "time to goal (s)", "f1"),
+    ("path_length", "path length (m)", "f2"),
+    ("turning_points", "turning points", "f1"),
+)
+"""Metrics of :func:`p3at_mj_train.evaluate.summarize` shown per suite: key, label, format."""
+
+
+# --- reading the jobs -----------------------------------------------------------------------------
+
+
+def _read_json(path: Path) -> Any:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def _read_curves(path: Path) -> dict[str, np.ndarray]:
+    if not path.is_file():
+        return {}
+    with path.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    out: dict[str, np.ndarray] = {}
+    for key in ("episode", "step", "reward", "loss"):
+        out[key] = np.array(
+            [float(r[key]) if r.get(key) not in (None, "") else np.nan for r in rows]
+        )
+    return out
+
+
+def load_job(directory: Path) -> dict[str, Any]:
+    """Everything a finished job wrote that the report uses.
+
+    Returns:
+        ``{"job", "done", "summary", "curves", "eval": {suite: metrics}, "paper"}`` (missing
+        parts empty or None).
+    """
+    evals = {}
+    if (directory / "eval").is_dir():
+        for f in sorted((directory / "eval").glob("*.json")):
+            data = _read_json(f)
+            if data is not None:
+                evals[f.stem] = data
+    return {
+        "job": _read_json(directory / "job.json"),
+        "done": _read_json(directory / "done.json"),
+        "summary": _read_json(directory / "run" / "summary.json"),
+        "curves": _read_curves(directory / "run" / "curves.csv"),
+        "eval": evals,
+        "paper": _read_json(directory / "paper.json"),
+    }
+
+
+# --- numbers --------------------------------------------------------------------------------------
+
+
+def _score(values: Sequence[float | None], rng: np.random.Generator) -> dict[str, Any]:
+    """IQM, mean and 95% bootstrap interval of the IQM over the finite values."""
+    finite = [float(v) for v in values if v is not None and math.isfinite(float(v))]
+    if not finite:
+        return {"per_seed": list(values), "n": 0, "iqm": None, "mean": None, "ci95": None}
+    lo, hi = bootstrap_ci(finite, rng)
+    return {
+        "per_seed": list(values),
+        "n": len(finite),
+        "iqm": iqm(finite),
+        "mean": float(np.mean(finite)),
+        "ci95": [lo, hi],
+    }
+
+
+def _nanmean(x: np.ndarray) -> float | None:
+    x = x[np.isfinite(x)]
+    return float(x.mean()) if len(x) else None
+
+
+def _agg(metrics: dict[str, Any] | None, key: str) -> float | None:
+    if not metrics:
+        return None
+    value = metrics.get("aggregate", {}).get(key, {}).get("mean")
+    return None if value is None else float(value)
+
+
+def _stable(curve: np.ndarray) -> float | None:
+    """The stable episode of a curve; a curve never stable counts as its length (censored)."""
+    if not len(curve):
+        return None
+    at = stable_episode(curve)
+    return float(len(curve) if at is None else at)
+
+
+def preset_numbers(
+    jobs: list[dict[str, Any]], suites: Sequence[str], rng: np.random.Generator
+) -> dict[str, Any]:
+    """The scores of one preset over its finished seeds.
+
+    Args:
+        jobs: :func:`load_job` of each finished seed, in seed order.
+        suites: Suite keys.
+        rng: Bootstrap source.
+
+    Returns:
+        Average loss and reward, stable episodes, per-suite metrics, paper-world results.
+    """
+    seeds = [j["job"]["seed"] for j in jobs]
+    losses = [j["curves"].get("loss", np.zeros(0)) for j in jobs]
+    rewards = [j["curves"].get("reward", np.zeros(0)) for j in jobs]
+    out: dict[str, Any] = {
+        "seeds": seeds,
+        "avg_loss": _score([_nanmean(c) for c in losses], rng),
+        "avg_reward": _score([_nanmean(c) for c in rewards], rng),
+        "loss_stable": _score([_stable(c) for c in losses], rng),
+        "reward_stable": _score([_stable(c) for c in rewards], rng),
+        "loss_stable_seeds": sum(stable_episode(c) is not None for c in losses),
+        "reward_stable_seeds": sum(stable_episode(c) is not None for c in rewards),
+        "episodes": _score([len(c) for c in rewards], rng),
+        "steps_per_s": _score([(j["summary"] or {}).get("steps_per_s") for j in jobs], rng),
+        "suites": {},
+    }
+    for key in suites:
+        out["suites"][key] = {
+            m: _score([_agg(j["eval"].get(key), m) for j in jobs], rng) for m, _, _ in SUITE_METRICS
+        }
+    papers = [j["paper"]["episode"] if j["paper"] else None for j in jobs]
+    ok = [p is not None and p["outcome"] == "success" for p in papers]
+    reached = [p if o else None for p, o in zip(papers, ok, strict=True)]
+
+    def of(key: str) -> list[float | None]:
+        return [None if p is None or p[key] is None else float(p[key]) for p in reached]
+
+    out["paper_world"] = {
+        "outcomes": [p["outcome"] if p else None for p in papers],
+        "successes": int(sum(ok)),
+        "path_length": _score(of("path_length"), rng),
+        "turning_points": _score(of("turning_points"), rng),
+        "time_to_goal": _score(of("time_to_goal"), rng),
+    }
+
+    # Best seed: highest mean SPL over the suites, then paper-world success, then lowest seed.
+    def merit(i: int) -> tuple[float, int, int]:
+        spl = [_agg(jobs[i]["eval"].get(k), "spl") for k in suites]
+        finite = [s for s in spl if s is not None]
+        return (float(np.mean(finite)) if finite else -1.0, int(ok[i]), -seeds[i])
+
+    out["best_seed"] = seeds[max(range(len(jobs)), key=merit)] if jobs else None
+    return out
+
+
+def apf_numbers(job: dict[str, Any] | None, suites: Sequence[str]) -> dict[str, Any] | None:
+    """The APF planner's numbers (one deterministic run: no seeds)."""
+    if job is None:
+        return None
+    episode = job["paper"]["episode"] if job["paper"] else None
+    return {
+        "suites": {
+            k: {m: _agg(job["eval"].get(k), m) for m, _, _ in SUITE_METRICS} for k in suites
+        },
+        "paper_world": episode,
+    }
+
+
+def pick_baseline(configs: dict[str, dict[str, Any]], labels: Sequence[str]) -> str | None:
+    """The first preset without APF shaping, else the first preset."""
+    for label in labels:
+        cfg = configs.get(label)
+        if cfg is not None and float(cfg.get("apf_rate_start", 0.0)) == 0.0:
+            return label
+    return labels[0] if labels else None
+
+
+def changes(diff: dict[str, tuple[Any, Any]]) -> str:
+    """``"field a -> b, ..."`` of a :func:`~p3at_mj_train.config.preset_diff`."""
+    return ", ".join(f"{k} {a} -> {b}" for k, (a, b) in diff.items())
+
+
+def pick_ablation(
+    configs: dict[str, dict[str, Any]], labels: Sequence[str]
+) -> tuple[str, dict[str, str]] | None:
+    """The shaping ablation a benchmark holds, if any.
+
+    The reference is the first preset with APF shaping; its variants are the later shaped
+    presets that differ from it in shaping fields alone
+    (:data:`p3at_mj_train.config.SHAPING_FIELDS`).
+
+    Returns:
+        ``(reference, {variant: "field a -> b, ..."})``, or None when there is no variant.
+    """
+    shaped = [
+        lb for lb in labels if configs.get(lb) and float(configs[lb].get("apf_rate_start", 0.0))
+    ]
+    if len(shaped) < 2:
+        return None
+    ref = TrainConfig.from_dict(configs[shaped[0]])
+    variants = {}
+    for label in shaped[1:]:
+        diff = preset_diff(ref, TrainConfig.from_dict(configs[label]))
+        ignored = ("seed", "total_steps", "schedule_steps")
+        changed = {k: v for k, v in diff.items() if k not in ignored}
+        if changed and set(changed) <= SHAPING_FIELDS:
+            variants[label] = changes(changed)
+    return (shaped[0], variants) if variants else None
+
+
+def finished_jobs(
+    runs: Path, meta: dict[str, Any], labels: list[str]
+) -> tuple[dict[str, list[dict[str, Any]]], dict[str, dict[str, Any]], dict[str, Any] | None]:
+    """The finished jobs per preset, each preset's configuration, and the APF job (or None)."""
+    results = {r["name"]: r for r in meta["jobs"]}
+    jobs: dict[str, list[dict[str, Any]]] = {label: [] for label in labels}
+    configs: dict[str, dict[str, Any]] = {}
+    for label in labels:
+        for seed in range(int(meta["seeds"])):
+            name = f"{label}-s{seed}"
+            d = runs / name
+            if name in results and results[name]["ok"] and (d / "done.json").is_file():
+                job = load_job(d)
+                jobs[label].append(job)
+                configs.setdefault(label, job["job"]["config"])
+    apf_job = None
+    if "apf" in results and results["apf"]["ok"] and (runs / "apf" / "done.json").is_file():
+        apf_job = load_job(runs / "apf")
+    return jobs, configs, apf_job
+
+
+def reference(world: Any) -> dict[str, Any]:
+    """The paper world's id, A* reference length and turning points (None without a world)."""
+    reference_turns = None
+    if world is not None and world.reference_path:
+        reference_turns = int(trajectory.turning_points(np.asarray(world.reference_path)))
+    return {
+        "world": world.id if world is not None else None,
+        "length": float(world.reference_length) if world is not None else None,
+        "turning_points": reference_turns,
+        "start_goal_distance": (
+            world.metrics.get("start_goal_distance") if world is not None else None
+        ),
+    }
+
+
+__all__ = [
+    "PAPER",
+    "SUITE_METRICS",
+    "apf_numbers",
+    "changes",
+    "finished_jobs",
+    "load_job",
+    "pick_ablation",
+    "pick_baseline",
+    "preset_numbers",
+    "reference",
+]

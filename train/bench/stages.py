@@ -1,0 +1,200 @@
+"""One job of a benchmark, run to its end in a worker: train, evaluate, drive the paper world.
+
+:func:`run_job` trains the job's preset with its seed (:func:`p3at_mj_train.loop.train`),
+evaluates its ``best.pt`` on every test suite (:func:`p3at_mj_train.evaluate.run_eval`) and drives
+it greedily through the ``paper`` world, keeping the path (:func:`rollout`: Figure 7, Table 2). A
+planner job runs the same evaluation without training. A job is finished when its directory holds
+``done.json``, written after its last stage; an unfinished one continues its training from its
+last checkpoint (Ctrl-C writes one), or starts again from scratch when it has none. A failure is
+written to ``error.json`` and returned, never raised, so one job cannot take the others down.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import shutil
+import time
+import traceback
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from p3at_mj.files import atomic_write, file_log
+from p3at_mj.worlds.io import load_worlds
+from p3at_mj_train.baselines import baseline_config, baseline_policy, is_baseline
+from p3at_mj_train.bench.jobs import Job, JobResult, job_done, suite_key
+from p3at_mj_train.config import TrainConfig
+from p3at_mj_train.envs import make_env, nav_of
+
+log = logging.getLogger(__name__)
+
+PAPER_EPISODE_SLACK = 3.0
+"""The paper-world episode may last this many times the decisions its A* path needs (the
+presets' 400 decisions cover only 32 m at 0.8 m/s, against a 28.6 m reference)."""
+
+
+def paper_episode_limit(cfg: TrainConfig, reference_length: float) -> int:
+    """Decisions allowed in the paper world: :data:`PAPER_EPISODE_SLACK` times the A* path."""
+    per_step = cfg.speed * cfg.control_period
+    return max(cfg.max_episode_steps, math.ceil(PAPER_EPISODE_SLACK * reference_length / per_step))
+
+
+def rollout(
+    target: str, world_source: str, seed: int = 0, apf_config: TrainConfig | None = None
+) -> dict[str, Any]:
+    """Drive a policy greedily through the first world of a suite and keep its path.
+
+    Args:
+        target: A run directory, a checkpoint, or a planner (``apf``, ``apf-best``, ``dwa``, ...).
+        world_source: A suite directory, shipped suite name or world directory.
+        seed: Reset seed.
+        apf_config: The env settings the APF planner drives with (the default preset's if
+            None).
+
+    Returns:
+        ``{"world_id", "episode": Episode.to_dict(), "path": [[x, y], ...], "max_steps"}``.
+    """
+    from p3at_mj_train.evaluate import (
+        Policy,
+        load_checkpoint,
+        q_policy,
+        resolve_checkpoint,
+        run_episode,
+    )
+
+    world = load_worlds(world_source)[0]
+    planner = is_baseline(target)
+    policy: Policy
+    if planner:
+        cfg = baseline_config(target, apf_config or TrainConfig())
+    else:
+        cfg, policy = q_policy(load_checkpoint(resolve_checkpoint(target)))
+    limit = paper_episode_limit(cfg, float(world.reference_length))
+    env = make_env(cfg.replace(max_episode_steps=limit), world)
+    if planner:
+        policy = baseline_policy(target, env)
+    try:
+        episode = run_episode(env, policy, seed, world)
+        assert episode is not None
+        path = np.asarray(nav_of(env).path, dtype=np.float64)
+    finally:
+        env.close()
+    return {
+        "world_id": str(world.id),
+        "max_steps": limit,
+        "episode": episode.to_dict(),
+        "path": [[round(float(x), 4), round(float(y), 4)] for x, y in path],
+    }
+
+
+def _write_json(path: Path, data: Any) -> None:
+    atomic_write(path, lambda tmp: tmp.write_text(json.dumps(data, indent=2) + "\n"))
+
+
+def run_job(job: Job) -> JobResult:
+    """Run one job to its end; never raises (a failure comes back as a :class:`JobResult`).
+
+    A job whose training an earlier attempt left unfinished (Ctrl-C, or a failure after a
+    checkpoint) continues from its ``run/last.pt``, exactly as ``p3at train --resume`` would, when
+    it is the same job (its ``job.json`` is unchanged); any other unfinished directory is removed
+    and the job starts from scratch.
+
+    Args:
+        job: The job.
+
+    Returns:
+        Its result.
+    """
+    directory = Path(job.directory)
+    if job_done(job):
+        return JobResult(job.name, True, log=str(directory / "job.log"), skipped=True)
+    resume = resumable(job)
+    if directory.exists() and not resume:
+        shutil.rmtree(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    (directory / "error.json").unlink(missing_ok=True)
+    log_path = directory / "job.log"
+    handler = file_log(log_path)
+    root = logging.getLogger()
+    old_level = root.level
+    root.addHandler(handler)
+    if root.level == logging.NOTSET or root.level > logging.INFO:
+        root.setLevel(logging.INFO)
+    t0 = time.perf_counter()
+    try:
+        _write_json(directory / "job.json", job.to_dict())
+        if resume:
+            log.info("job %s: continuing the unfinished training in %s", job.name, directory)
+        done = _run_stages(job, directory, resume)
+        wall = time.perf_counter() - t0
+        _write_json(directory / "done.json", {"name": job.name, "wall_s": round(wall, 2), **done})
+        log.info("job %s finished in %.0f s", job.name, wall)
+        return JobResult(job.name, True, wall_s=wall, log=str(log_path))
+    except Exception as exc:  # a job's failure must not take the others down
+        wall = time.perf_counter() - t0
+        message = f"{type(exc).__name__}: {exc}".splitlines()[0]
+        log.error("job %s failed: %s\n%s", job.name, message, traceback.format_exc())
+        _write_json(
+            directory / "error.json",
+            {"name": job.name, "error": message, "traceback": traceback.format_exc()},
+        )
+        return JobResult(job.name, False, wall_s=wall, error=message, log=str(log_path))
+    finally:
+        root.removeHandler(handler)
+        root.setLevel(old_level)
+        handler.close()
+
+
+def resumable(job: Job) -> bool:
+    """Whether an earlier attempt at ``job`` left a training checkpoint to continue from."""
+    directory = Path(job.directory)
+    if job.config is None or not (directory / "run" / "last.pt").is_file():
+        return False
+    try:
+        earlier = json.loads((directory / "job.json").read_text())
+    except (OSError, ValueError):
+        return False
+    return earlier == json.loads(json.dumps(job.to_dict()))
+
+
+def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, Any]:
+    """Train (unless APF), evaluate on every suite, roll out in the paper world.
+
+    With ``resume``, the training continues from ``run/last.pt``.
+    """
+    from p3at_mj_train.evaluate import run_eval
+
+    target = job.name
+    done: dict[str, Any] = {}
+    apf_config = None
+    if job.seed is None:  # a planner
+        apf_config = TrainConfig.from_dict(job.config) if job.config else None
+    else:
+        from p3at_mj_train.loop import train
+
+        assert job.config is not None  # only the APF job has none
+        cfg = TrainConfig.from_dict(job.config)
+        # one process per job: the benchmark fills the cores with jobs already
+        summary = train(cfg, directory / "run", resume=resume, progress=False, actor=False)
+        if summary.get("interrupted"):
+            raise RuntimeError("training was interrupted")
+        done = {"steps": summary["steps"], "steps_per_s": summary["steps_per_s"]}
+        target = str(directory / "run")
+    (directory / "eval").mkdir(exist_ok=True)
+    for suite in job.suites:
+        out = str(directory / "eval" / f"{suite_key(suite)}.json")
+        run_eval(target, suite, out=out, apf_config=apf_config)
+    _write_json(directory / "paper.json", rollout(target, job.paper_world, apf_config=apf_config))
+    return done
+
+
+__all__ = [
+    "PAPER_EPISODE_SLACK",
+    "paper_episode_limit",
+    "resumable",
+    "rollout",
+    "run_job",
+]

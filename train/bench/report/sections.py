@@ -8,7 +8,7 @@ and 6, Figure 7 and Table 2, the suites, and the runs.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -150,70 +150,61 @@ def _speed_section(r: ReportInputs) -> list[str]:
     return r.statistics["speed"]
 
 
-def _figure5_section(r: ReportInputs) -> list[str]:
-    """Figure 5: the training loss, ours beside the paper's."""
-    labels, numbers, baseline = r.labels, r.numbers, r.baseline
-    md: list[str] = []
-    pl = PAPER["avg_loss"]
-    md += [
-        "## Figure 5: training loss",
+def _figure_section(
+    r: ReportInputs,
+    figure: int,
+    title: str,
+    image: str,
+    columns: Sequence[str],
+    row: Callable[[str, str], list[str]],
+) -> list[str]:
+    """A figure's heading, image and table: one row per preset (``row(label, paper_label)``)."""
+    return [
+        f"## Figure {figure}: {title}",
         "",
-        "![Figure 5: loss](fig5_loss.png)",
+        f"![Figure {figure}: {image}](fig{figure}_{image}.png)",
         "",
-        *_table(
-            [
-                "method",
-                "average loss",
-                "stable from episode",
-                "paper average loss",
-                "paper stable from",
-            ],
-            [
-                [
-                    lb,
-                    _score_cell(numbers[lb]["avg_loss"], "f4"),
-                    _stable_cell(numbers[lb], "loss"),
-                    str(pl[_paper_label(lb, baseline)]),
-                    str(PAPER["loss_stable"][_paper_label(lb, baseline)]),
-                ]
-                for lb in labels
-            ],
-        ),
+        *_table(["method", *columns], [row(lb, _paper_label(lb, r.baseline)) for lb in r.labels]),
         "",
     ]
-    return md
+
+
+def _figure5_section(r: ReportInputs) -> list[str]:
+    """Figure 5: the training loss, ours beside the paper's."""
+    numbers = r.numbers
+    return _figure_section(
+        r,
+        5,
+        "training loss",
+        "loss",
+        ["average loss", "stable from episode", "paper average loss", "paper stable from"],
+        lambda lb, paper: [
+            lb,
+            _score_cell(numbers[lb]["avg_loss"], "f4"),
+            _stable_cell(numbers[lb], "loss"),
+            str(PAPER["avg_loss"][paper]),
+            str(PAPER["loss_stable"][paper]),
+        ],
+    )
 
 
 def _figure6_section(r: ReportInputs) -> list[str]:
     """Figure 6: the episode reward, and the stability rule."""
-    labels, numbers, baseline = r.labels, r.numbers, r.baseline
-    md: list[str] = []
-    md += [
-        "## Figure 6: average reward",
-        "",
-        "![Figure 6: reward](fig6_reward.png)",
-        "",
-        *_table(
-            [
-                "method",
-                "average episode reward",
-                "stable from episode",
-                "episodes trained",
-                "paper stable from",
-            ],
-            [
-                [
-                    lb,
-                    _score_cell(numbers[lb]["avg_reward"], "f2"),
-                    _stable_cell(numbers[lb], "reward"),
-                    _score_cell(numbers[lb]["episodes"], "f0"),
-                    str(PAPER["reward_stable"][_paper_label(lb, baseline)]),
-                ]
-                for lb in labels
-            ],
-        ),
-        "",
-    ]
+    numbers = r.numbers
+    md = _figure_section(
+        r,
+        6,
+        "average reward",
+        "reward",
+        ["average episode reward", "stable from episode", "episodes trained", "paper stable from"],
+        lambda lb, paper: [
+            lb,
+            _score_cell(numbers[lb]["avg_reward"], "f2"),
+            _stable_cell(numbers[lb], "reward"),
+            _score_cell(numbers[lb]["episodes"], "f0"),
+            str(PAPER["reward_stable"][paper]),
+        ],
+    )
     md += [
         "Figures 5 and 6 as the paper draws them, described, not judged: the verdicts on the "
         "average loss and reward are in *Do the paper's claims hold here?* (intervals over seeds "

@@ -23,21 +23,18 @@ from p3at_mj_train.bench.stages import resumable, run_job
 from p3at_mj_train.bench.statistics.inference import PRIMARY_METRIC, VERDICTS
 from p3at_mj_train.config import get_preset
 
+TINY_OVERRIDES = {
+    "max_episode_steps": "60",
+    "val_worlds": "2",
+    "world_pool": "3",
+    "difficulty": "easy",
+    "learning_starts": "100",
+    "record_every": "0",
+}
 TINY = [
     "--total-steps",
     "300",
-    "--set",
-    "max_episode_steps=60",
-    "--set",
-    "val_worlds=2",
-    "--set",
-    "world_pool=3",
-    "--set",
-    "difficulty=easy",
-    "--set",
-    "learning_starts=100",
-    "--set",
-    "record_every=0",
+    *(arg for k, v in TINY_OVERRIDES.items() for arg in (f"--{k.replace('_', '-')}", v)),
     "--no-progress",
 ]
 
@@ -118,7 +115,7 @@ def test_repeat_skips_finished_jobs(local_run: Path, mini_suite: Path) -> None:
         total_steps=300,
         suites=[str(mini_suite)],
         out=str(local_run),
-        overrides=[TINY[i + 1] for i in range(len(TINY)) if TINY[i] == "--set"],
+        overrides=[f"{k}={v}" for k, v in TINY_OVERRIDES.items()],
         progress=False,
     )
     report, results = bench(opts, runner=no_runner)  # type: ignore[arg-type]
@@ -183,8 +180,7 @@ def test_ray_backend_same_structure(local_run: Path, mini_suite: Path, tmp_path:
         (["--paper-world", "/no/such/world"], "--paper-world: no suite at '/no/such/world'"),
         (["--baselines", "apf,astar"], "--baselines: unknown 'astar'"),
         (["--backend", "slurm"], "--backend must be one of local, ray"),
-        (["--set", "learning_rate=-1"], "learning_rate must be > 0"),
-        (["--set", "colour=red"], "unknown configuration field"),
+        (["--learning-rate", "-1"], "learning_rate must be > 0"),
         (["--address", "auto"], "--address needs --backend ray"),
         (["--jobs", "0"], "--jobs must be at least 1"),
     ],

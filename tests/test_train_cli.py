@@ -141,8 +141,10 @@ def test_one_config_flag_syntax_for_train_eval_and_bench(tmp_path: Path) -> None
     # a former field name is no flag
     with pytest.raises(SystemExit):
         build_parser(["train"]).parse_args(["train", "--goal-distance-obs", "false"])
-    # bench keeps --set as a deprecated spelling of the same
-    args = build_parser(["bench"]).parse_args(["bench", "--set", "gamma=0.9"])
-    assert args.overrides == ["gamma=0.9"]
+    # bench takes the same flags, and no FIELD=VALUE spelling of them
+    args = build_parser(["bench"]).parse_args(["bench", "--gamma", "0.9"])
+    assert config_overrides(args) == {"gamma": 0.9}
+    with pytest.raises(SystemExit):
+        build_parser(["bench"]).parse_args(["bench", "--set", "gamma=0.9"])
     # a checkpoint is evaluated in its own env: configuration flags are refused, in one line
     assert main(["eval", str(tmp_path), "--suite", "test-easy", "--speed", "0.5"]) == 2

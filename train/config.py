@@ -33,7 +33,6 @@ import itertools
 import json
 import types
 import typing
-import warnings
 from dataclasses import dataclass
 from typing import Any
 
@@ -232,30 +231,6 @@ class TrainConfig:
     def replace(self, **changes: Any) -> TrainConfig:
         """A copy with some fields changed (validated again)."""
         return dataclasses.replace(self, **changes)
-
-
-RENAMED_FIELDS: dict[str, str] = {
-    "goal_distance_obs": "observe_distance",
-    "previous_action_obs": "observe_previous_action",
-}
-"""Former field name -> its name now, for ``p3at bench --set`` alone: that deprecated flag still
-reads the former names (with a :class:`FutureWarning`) and goes with them. Configuration files,
-checkpoints and every other flag take today's names only."""
-
-
-def current_names(values: dict[str, Any]) -> dict[str, Any]:
-    """``values`` with former field names (:data:`RENAMED_FIELDS`) replaced by today's."""
-    out: dict[str, Any] = {}
-    for key, value in values.items():
-        if key in RENAMED_FIELDS:
-            warnings.warn(
-                f"training configuration field {key!r} is now {RENAMED_FIELDS[key]!r}",
-                FutureWarning,
-                stacklevel=3,
-            )
-            key = RENAMED_FIELDS[key]
-        out[key] = value
-    return out
 
 
 _CLASSIC_BEST: dict[str, Any] = {"apf_rate_start": 0.0, "apf_rate_end": 0.0}

@@ -205,10 +205,6 @@ def resolve_suite(source: str | Path) -> Path:
     )
 
 
-locate = resolve_suite
-"""The former name of :func:`resolve_suite`, still imported by the benchmark's code."""
-
-
 def load_worlds(source: World | Sequence[World] | str | Path | None) -> list[World]:
     """The worlds a source names: a world, worlds, a world or suite path, a shipped suite name.
 

@@ -95,14 +95,6 @@ def register(subparsers: Any, name: str, help_text: str) -> None:
         help="jobs at once: local processes or CPUs of a local Ray (default: the cores)",
     )
     p.add_argument(
-        "--set",
-        dest="overrides",
-        action="append",
-        default=[],
-        metavar="FIELD=VALUE",
-        help="deprecated: the configuration flags below say the same (--gamma 0.9)",
-    )
-    p.add_argument(
         "--baselines",
         default=",".join(DEFAULTS.baselines),
         help=f"planner jobs, comma-separated, from {', '.join(BASELINES)} "
@@ -147,7 +139,7 @@ def _handler(args: argparse.Namespace) -> int:
         backend=args.backend,
         address=args.address,
         jobs=args.jobs,
-        overrides=list(args.overrides) + [f"{k}={v}" for k, v in config_texts(args).items()],
+        overrides=[f"{k}={v}" for k, v in config_texts(args).items()],
         paper_world=args.paper_world,
         apf=not args.no_apf,
         baselines=_split([args.baselines]),

@@ -27,13 +27,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from p3at_mj.errors import FileFormatError, InputError, P3atError
-from p3at_mj.worlds.io import locate, resolve_suite
+from p3at_mj.errors import InputError, P3atError
+from p3at_mj.worlds.io import SUITE_FILE, resolve_suite
 from p3at_mj_train.baselines import BASELINES
 from p3at_mj_train.config import (
     PRESETS,
     TrainConfig,
-    current_names,
     field_names,
     get_preset,
     parse_value,
@@ -171,13 +170,12 @@ def parse_overrides(items: Sequence[str]) -> dict[str, Any]:
     for item in items:
         key, sep, value = item.partition("=")
         key = key.strip().replace("-", "_")
-        key = next(iter(current_names({key: None})))
         if not sep or not key:
-            raise InputError(f"--set expects FIELD=VALUE, got {item!r}")
+            raise InputError(f"a configuration override is FIELD=VALUE, got {item!r}")
         if key not in names:
-            raise InputError(f"--set: unknown configuration field {key!r}")
+            raise InputError(f"unknown configuration field {key!r}")
         if key in ("seed", "total_steps"):
-            raise InputError(f"--set {key}: use --seeds / --total-steps")
+            raise InputError(f"{key} is set by --seeds / --total-steps")
         out[key] = parse_value(key, value)
     return out
 
@@ -189,11 +187,11 @@ def check_suite(suite: str) -> None:
         InputError: When ``suite`` is neither a suite folder nor a shipped suite.
     """
     try:
-        resolve_suite(suite)
-    except FileFormatError:
-        raise InputError(
-            f"--suite: no suite at {suite!r} (neither a folder with suite.json nor a shipped suite)"
-        ) from None
+        path = resolve_suite(suite)
+    except InputError as exc:
+        raise InputError(f"--suite: {exc}") from None
+    if not (path / SUITE_FILE).is_file():
+        raise InputError(f"--suite: {suite!r} is not a suite (no {SUITE_FILE} in it)")
 
 
 def check_paper_world(source: str) -> None:
@@ -203,7 +201,7 @@ def check_paper_world(source: str) -> None:
         InputError: When ``source`` is neither a world or suite path nor a shipped suite.
     """
     try:
-        locate(source)
+        resolve_suite(source)
     except InputError as exc:
         raise InputError(f"--paper-world: {exc}") from None
 

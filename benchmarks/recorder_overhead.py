@@ -45,8 +45,7 @@ from mcap.stream_reader import StreamReader
 from revision import HERE, exported, run_in
 
 from p3at_mj.env import NavEnv
-from p3at_mj.recording import Recorder
-from p3at_mj.recording.live import LiveServer
+from p3at_mj.recording import LiveServer, Recorder
 
 BUDGET = 0.20
 MODES = ("bare", "file", "file + live, no client", "file + live, client")

@@ -23,7 +23,7 @@ log = logging.getLogger("p3at")
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     # Each subcommand is added here by the module that implements it.
     "worlds": ("p3at_mj.worlds.cli", "generate, show and check obstacle worlds"),
-    "log": ("p3at_mj.log_cli", "summarise MCAP logs"),
+    "log": ("p3at_mj.recording.cli", "summarise MCAP logs"),
     "train": ("p3at_mj_train.cli", "train a DQN (classic or improved) headless"),
     "eval": ("p3at_mj_train.cli", "evaluate a trained policy or the APF planner on a world suite"),
     "bench": ("p3at_mj_train.bench", "compare presets over seeds and write a report"),

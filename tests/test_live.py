@@ -18,8 +18,7 @@ from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
 from test_recorder import make_world, pose_at, ranges_at
 
 from p3at_mj.errors import InputError
-from p3at_mj.recording import Recorder, read_summary
-from p3at_mj.recording.live import LiveServer
+from p3at_mj.recording import LiveServer, Recorder, read_summary
 
 # foxglove-sdk 0.30 speaks the protocol under its new name only; it is the same protocol as
 # foxglove.websocket.v1 (Lichtblick accepts both since its pull request #819). Offer both, as the
@@ -119,8 +118,8 @@ def test_no_client_no_message_built(monkeypatch):
     def refuse(*args: object) -> None:
         raise AssertionError("a message was built with nobody to receive it")
 
-    monkeypatch.setattr(rec, "_step_messages", refuse)
-    monkeypatch.setattr(rec, "_full_path", refuse)
+    monkeypatch.setattr(rec._encoder, "step", refuse)
+    monkeypatch.setattr("p3at_mj.recording.recorder.whole_path", refuse)
     rec.begin_episode(make_world(), 0)
     for i in range(20):
         rec.log_step(pose_at(i), ranges_at(i), {"reward": 1.0})
@@ -184,10 +183,10 @@ def test_live_view_gets_steps_at_its_rate_with_the_whole_path(monkeypatch, tmp_p
     from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 
     clock = [100.0]
-    monkeypatch.setattr("p3at_mj.recording.live.time.monotonic", lambda: clock[0])
+    monkeypatch.setattr("p3at_mj.recording.sinks.time.monotonic", lambda: clock[0])
     server = LiveServer(port=0, max_rate_hz=10.0)
     sent: list[tuple[str, bytes]] = []
-    monkeypatch.setattr(server, "send", lambda batch, t_ns: sent.extend(batch))
+    monkeypatch.setattr(server, "write", lambda batch, t_ns: sent.extend(batch))
     server._subscriptions = 1  # as a subscribed client makes it
     rec = Recorder(tmp_path / "rate.mcap", live=server, path_every=10)
     rec.begin_episode(make_world(), 0)
@@ -225,7 +224,7 @@ def test_live_every_holds_for_episodes_the_file_records_too(monkeypatch, tmp_pat
     """``--live-every 2`` with every episode recorded to the file: the viewer sees episodes 0, 2."""
     server = LiveServer(port=0, every=2)
     sent: list[str] = []
-    monkeypatch.setattr(server, "send", lambda batch, t_ns: sent.extend(t for t, _ in batch))
+    monkeypatch.setattr(server, "write", lambda batch, t_ns: sent.extend(t for t, _ in batch))
     server._subscriptions = 1  # as a subscribed client makes it
     rec = Recorder(tmp_path / "every.mcap", live=server)
     shown = []

@@ -163,3 +163,14 @@ def test_a_reader_bug_is_not_reported_as_a_truncated_file(log_file, monkeypatch)
     monkeypatch.setattr(reader._Scan, "message", broken)
     with pytest.raises(ZeroDivisionError, match="a bug in the reader"):
         read_summary(log_file)
+
+
+@pytest.mark.parametrize("argv", [["log"], ["log", "info"], ["log", "episodes"]])
+def test_help_is_plain_text(argv: list[str], capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main([*argv, "--help"])
+    assert exit_info.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith("usage: p3at log")
+    for markup in ("``", ":class:", ":func:", ":mod:", ":meth:"):
+        assert markup not in out, (markup, out)

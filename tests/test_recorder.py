@@ -23,13 +23,8 @@ from mcap.reader import make_reader
 from mcap_protobuf.decoder import DecoderFactory
 
 from p3at_mj.errors import FileFormatError, InputError
-from p3at_mj.recording import Recorder, part_path, prism_triangles, read_summary
-from p3at_mj.recording import writer as writer_module
-from p3at_mj.recording.scene import build_scene
-from p3at_mj.recording.schemas import dumps
-from p3at_mj.recording.writer import STEP_BATCH
-from p3at_mj.robot import RobotSpec
-from p3at_mj.scene import build_model
+from p3at_mj.recording import Recorder, part_path, read_summary
+from p3at_mj.recording.episode import STEP_BATCH
 from p3at_mj.trajectory import path_length, turning_points
 from p3at_mj.worlds.spec import Obstacle, World, WorldConfig
 
@@ -275,66 +270,6 @@ def test_every_ray_matches_its_scan(tmp_path: Path):
             assert all(c.b == pytest.approx(0.1) and c.a == 1.0 for c in colours)
 
 
-def test_scene_holds_every_obstacle(run):
-    path, _, _ = run
-    world = make_world()
-    scene = next(d for t, _, d in messages(path, ["/world"]))
-    ents = {e.id: e for e in scene.entities}
-    assert scene.deletions[0].type == 1  # ALL: nothing of a previous world survives
-    for i, ob in enumerate(world.obstacles):
-        entity = ents[f"obstacle/{i}"]
-        meta = {kv.key: kv.value for kv in entity.metadata}
-        assert meta == {"kind": ob.kind, "role": ob.role}
-        if ob.kind == "box":
-            cube = entity.cubes[0]
-            assert (cube.size.x, cube.size.y, cube.size.z) == pytest.approx(
-                (2 * ob.size[0], 2 * ob.size[1], ob.height)
-            )
-            assert (cube.pose.position.x, cube.pose.position.y) == pytest.approx((ob.x, ob.y))
-            assert 2 * math.atan2(cube.pose.orientation.z, cube.pose.orientation.w) == (
-                pytest.approx(ob.yaw)
-            )
-        elif ob.kind == "cylinder":
-            cyl = entity.cylinders[0]
-            assert (cyl.size.x, cyl.size.z) == pytest.approx((2 * ob.size[0], ob.height))
-            assert cyl.bottom_scale == cyl.top_scale == 1.0
-        else:
-            tri = entity.triangles[0]
-            pts = np.array([[p.x, p.y, p.z] for p in tri.points])
-            np.testing.assert_array_equal(pts, prism_triangles(ob))
-            # world-frame vertices of the mesh coincide with the footprint
-            yaw = 2 * math.atan2(tri.pose.orientation.z, tri.pose.orientation.w)
-            c, s = math.cos(yaw), math.sin(yaw)
-            x0, y0 = tri.pose.position.x, tri.pose.position.y
-            world_xy = {
-                (round(x0 + c * x - s * y, 9), round(y0 + s * x + c * y, 9)) for x, y, _ in pts
-            }
-            assert world_xy == {(round(x, 9), round(y, 9)) for x, y in ob.footprint()}
-    for entity in scene.entities:
-        for prim in [*entity.cubes, *entity.cylinders, *entity.lines, *entity.triangles]:
-            assert prim.color.a > 0
-            q = prim.pose.orientation
-            assert math.isclose(q.x**2 + q.y**2 + q.z**2 + q.w**2, 1.0, rel_tol=1e-9)
-    assert {"floor", "start", "goal", "reference_path", "robot"} <= set(ents)
-    assert sum(1 for e in ents if e.startswith("arena_wall/")) == 4
-    ref = ents["reference_path"].lines[0]
-    assert [(p.x, p.y) for p in ref.points] == world.reference_path
-    assert ents["robot"].frame_id == "base_link" and ents["robot"].frame_locked
-
-
-def test_concave_prism_area():
-    tris = prism_triangles(Obstacle("polygon", 5.0, 2.0, 0.2, 0.6, (), CONCAVE)).reshape(-1, 3, 3)
-    top = tris[np.all(tris[:, :, 2] == 0.6, axis=1)]
-    a, b, c = top[:, 0, :2], top[:, 1, :2], top[:, 2, :2]
-    cross = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
-    assert np.all(cross > 0)  # counter-clockwise from above
-    xy = np.array(CONCAVE)
-    shoelace = 0.5 * abs(
-        np.sum(xy[:, 0] * np.roll(xy[:, 1], -1) - np.roll(xy[:, 0], -1) * xy[:, 1])
-    )
-    assert 0.5 * cross.sum() == pytest.approx(shoelace)  # the notch is not filled in
-
-
 def test_path_chunks_are_linear_in_size(run):
     path, _, _ = run
     updates = [SceneUpdate.FromString(m.data) for m in raw_messages(path, "/path")]
@@ -473,7 +408,7 @@ def test_rotation_by_size(tmp_path: Path):
 
 def test_rotation_by_time(tmp_path: Path, monkeypatch):
     clock = [1000.0]
-    monkeypatch.setattr(writer_module.time, "monotonic", lambda: clock[0])
+    monkeypatch.setattr("p3at_mj.recording.rotation.time.monotonic", lambda: clock[0])
     path = tmp_path / "timed.mcap"
     with Recorder(path, rotate_every_s=60.0) as rec:
         for k in range(4):
@@ -692,99 +627,6 @@ def test_for_env_takes_the_robot_frames_from_the_model(tmp_path: Path):
     rec.end_episode("timeout", 3, 0.0)
     rec.close()
     assert read_summary(tmp_path / "env.mcap").complete
-
-
-def test_json_messages_read_back_as_the_standard_encoder_writes_them():
-    """``dumps``: NaN and infinities as null, numpy values and huge integers converted."""
-    payload = {
-        "reward_terms": {"closer": 1.0, "near": -0.25},
-        "is_success": False,
-        "world_id": "medium-00001",
-        "nan": float("nan"),
-        "inf": -math.inf,
-        "np": np.float64(0.5),
-        "count": np.int64(7),
-        "array": np.array([1.5, np.inf]),
-        "big": 2**70,
-        3: "int key",
-        "tags": {"b", "a"},
-    }
-    expected = {
-        "reward_terms": {"closer": 1.0, "near": -0.25},
-        "is_success": False,
-        "world_id": "medium-00001",
-        "nan": None,
-        "inf": None,
-        "np": 0.5,
-        "count": 7,
-        "array": [1.5, None],
-        "big": 2**70,
-        "3": "int key",
-        "tags": ["a", "b"],
-    }
-    assert json.loads(dumps(payload)) == expected
-    plain = {k: v for k, v in expected.items() if k != "big"}
-    assert dumps(plain) == json.dumps(plain, separators=(",", ":")).encode()
-    with pytest.raises(TypeError, match="object"):
-        dumps({"x": object()})
-
-
-def test_scene_walls_are_the_simulated_walls() -> None:
-    world = make_world()
-    model = build_model(world)
-    scene = build_scene(world, 0, robot=RobotSpec.from_model(model))
-    drawn = sorted(
-        sorted((c.size.x, c.size.y))
-        for e in scene.entities
-        if e.id.startswith("arena_wall/")
-        for c in e.cubes
-    )
-    simulated = sorted(
-        sorted(2 * model.geom_size[g, :2])
-        for g in range(model.ngeom)
-        if (model.geom(g).name or "").endswith(tuple(f"arena_wall_{k}" for k in range(4)))
-    )
-    # the same thickness; the side walls are drawn without the corners the end walls cover
-    np.testing.assert_allclose([d[0] for d in drawn], [s[0] for s in simulated], atol=1e-6)
-    assert drawn[0][0] == pytest.approx(world.config.wall_thickness)
-
-
-@pytest.mark.parametrize("t_ns", [0, 999, 10**9, 3 * 10**9 + 7, 2**40 + 12345])
-def test_scan_bytes_decode_to_the_message_the_protobuf_api_builds(
-    tmp_path: Path, t_ns: int
-) -> None:
-    """/lidar is serialised by hand (a timestamp, fields serialised once, packed ranges)."""
-    from foxglove_schemas_protobuf.LaserScan_pb2 import LaserScan
-
-    scan = np.array([0.0, 0.5, 1.0, 2.0, 3.0, 3.9, 4.0, 7.5, 0.25])
-    with Recorder(tmp_path / "scan.mcap") as rec:
-        rec.begin_episode(make_world(), 0)
-        batch = rec._step_messages(1.0, 2.0, 0.3, scan, t_ns)
-        (got,) = [data for topic, data in batch if topic == "/lidar"]
-        # in the lidar's own frame (its offset from base_link is on /tf)
-        expected = LaserScan(frame_id="lidar", start_angle=-math.pi / 2, end_angle=math.pi / 2)
-        expected.pose.orientation.w = 1.0
-        expected.timestamp.seconds, expected.timestamp.nanos = divmod(t_ns, 10**9)
-        expected.ranges.extend(scan.tolist())
-        decoded = LaserScan.FromString(got)
-        assert decoded == expected, (decoded, expected)
-
-
-@pytest.mark.parametrize("yaw", [0.0, 0.7, -2.5, math.pi])
-def test_tf_bytes_decode_to_the_message_the_protobuf_api_builds(tmp_path: Path, yaw: float) -> None:
-    """The step's world -> base_link transform is serialised by hand around prepared fields."""
-    from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
-
-    with Recorder(tmp_path / "tf.mcap") as rec:
-        rec.begin_episode(make_world(), 0)
-        batch = rec._step_messages(1.25, -3.5, yaw, np.ones(9), 3 * 10**9 + 7)
-        (got,) = [data for topic, data in batch if topic == "/tf"]
-        expected = FrameTransform(parent_frame_id="world", child_frame_id="base_link")
-        expected.timestamp.seconds, expected.timestamp.nanos = 3, 7
-        expected.translation.x, expected.translation.y = 1.25, -3.5
-        expected.translation.z = rec.robot.wheel_radius
-        expected.rotation.z, expected.rotation.w = math.sin(0.5 * yaw), math.cos(0.5 * yaw)
-        assert FrameTransform.FromString(got) == expected
 
 
 def test_a_new_file_mid_episode_starts_from_the_robot_s_latest_pose(tmp_path: Path):

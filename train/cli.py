@@ -15,7 +15,7 @@ from argparse import SUPPRESS
 from typing import Any
 
 from p3at_mj.errors import InputError
-from p3at_mj.recording.live import add_live_arguments, live_from_args
+from p3at_mj.recording.cli import add_live_arguments, live_from_args
 from p3at_mj_train.config import (
     DEFAULT_PRESET,
     PRESETS,

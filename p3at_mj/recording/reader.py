@@ -1,4 +1,4 @@
-"""Reading a recording back: :func:`read_summary`, for ``p3at log`` (:mod:`p3at_mj.log_cli`).
+"""Reading a recording back: :func:`read_summary`, for ``p3at log`` (:mod:`p3at_mj.recording.cli`).
 
 :func:`read_summary` scans one file (channels, counts, time span, metadata, attachments and one
 :class:`~p3at_mj.recording.schemas.EpisodeSummary` per episode, taken from the ``/episode`` end
@@ -243,7 +243,7 @@ class _Scan:
 
 
 def read_summary(path: str | Path, *, allow_truncated: bool = True) -> LogSummary:
-    """Scan an MCAP file written by a :class:`~p3at_mj.recording.writer.Recorder` (or any).
+    """Scan an MCAP file written by a :class:`~p3at_mj.recording.Recorder` (or any).
 
     A file that ends before its footer (a killed writer) is read up to its last complete record:
     :attr:`LogSummary.complete` is then false, :attr:`LogSummary.error` says what stopped the

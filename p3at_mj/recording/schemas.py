@@ -7,20 +7,51 @@ property needs a ``type`` among ``boolean``, ``string``, ``number``, ``integer``
 (with ``properties``) and ``array`` (with typed ``items``). The schemas here keep to that, and
 declare every field the project writes, so that the viewers' message-path completion offers
 them all. ``tests/test_foxglove_conformance.py`` checks both on written logs.
+
+Topics:
+
+=================  ===========================  ==================================================
+topic              schema                       content
+=================  ===========================  ==================================================
+``/tf``            ``foxglove.FrameTransform``  ``world -> base_link`` every step; ``base_link ->
+                                                lidar`` at every episode start
+``/lidar``         ``foxglove.LaserScan``       the rays' ranges (m), right (-90 deg) to left, in
+                                                the ``lidar`` frame
+``/world``         ``foxglove.SceneUpdate``     floor, arena walls, every obstacle in its true
+                                                shape, start and goal markers, the A* reference
+                                                path, the robot body; sent when the world changes
+``/path``          ``foxglove.SceneUpdate``     the driven path: a new line entity per chunk of
+                                                ``path_every`` steps, replaced by one whole-path
+                                                entity at episode end (O(N) bytes per episode)
+``/rays``          ``foxglove.SceneUpdate``     the rays as lines in the ``lidar`` frame, coloured
+                                                red (near) to green (far)
+``/step``          ``p3at.Step`` (JSON)         episode, step, t, pose and every ``step_info`` key
+``/episode``       ``foxglove.Log``             one line at start and one at end of each episode
+``/train``         ``p3at.Train`` (JSON)        training scalars, one message per episode
+``/validation``    ``p3at.Validation`` (JSON)   validation results during training
+=================  ===========================  ==================================================
+
+A channel and its schema are written when the first message on it is (so an evaluation log has
+no empty ``/train``), and topics of one schema share one schema record. Every file also holds
+metadata records (the ``metadata`` dict given to the recorder plus a ``p3at.recorder`` record)
+and one attachment ``<world id>/world.json`` per distinct world.
+
+The ``/episode`` lines are ``key=value`` tokens (``shlex`` quoting), readable in Foxglove's Log
+panel and parsed back by :func:`p3at_mj.recording.reader.read_summary`::
+
+    start episode=3 world=medium-00017
+    end episode=3 world=medium-00017 outcome=success steps=120 reward=12.5 path_length=8.213
+        turning_points=3 t0=31.2 duration=12
 """
 
 from __future__ import annotations
 
 import json
-import math
 import shlex
 from collections.abc import Mapping
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
-import numpy as np
-import orjson
 from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
 from foxglove_schemas_protobuf.LaserScan_pb2 import LaserScan
 from foxglove_schemas_protobuf.Log_pb2 import Log
@@ -29,8 +60,9 @@ from mcap_protobuf.schema import build_file_descriptor_set
 
 from p3at_mj.reward import TERM_NAMES
 
-FORMAT_VERSION = "2"
-"""Version of the topic layout (``p3at.recorder`` metadata): 2 added ``/validation``."""
+RECORDING_FORMAT_VERSION = "2"
+"""Version of the topic layout (the ``format`` of the ``p3at.recorder`` metadata record): 2
+added ``/validation``. Not the world files' :data:`p3at_mj.worlds.spec.FORMAT_VERSION`."""
 
 WORLD_FRAME = "world"
 BASE_FRAME = "base_link"
@@ -156,59 +188,6 @@ def schema_record(topic: str) -> tuple[str, str, bytes, str]:
     if cls not in _DESCRIPTORS:
         _DESCRIPTORS[cls] = build_file_descriptor_set(cls).SerializeToString()
     return cls.DESCRIPTOR.full_name, "protobuf", _DESCRIPTORS[cls], "protobuf"
-
-
-def _json_default(obj: Any) -> Any:
-    if isinstance(obj, np.ndarray):
-        return obj.tolist()
-    if isinstance(obj, np.generic):
-        return obj.item()
-    if isinstance(obj, (set, frozenset)):
-        return sorted(obj)
-    if isinstance(obj, Path):
-        return str(obj)
-    raise TypeError(f"cannot write a {type(obj).__name__} to JSON")
-
-
-def _finite(obj: Any) -> Any:
-    """Replace NaN and infinities by ``None`` (JSON has no such numbers)."""
-    if isinstance(obj, float):
-        return obj if math.isfinite(obj) else None
-    if isinstance(obj, dict):
-        return {k: _finite(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_finite(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return _finite(obj.tolist())
-    if isinstance(obj, np.generic):
-        return _finite(obj.item())
-    return obj
-
-
-_ORJSON_OPTIONS = orjson.OPT_SERIALIZE_NUMPY | orjson.OPT_NON_STR_KEYS
-
-
-def dumps(payload: Mapping[str, Any]) -> bytes:
-    """A JSON message: compact, numpy values converted, NaN and infinities as ``null``.
-
-    Encoded by ``orjson`` (a tenth of the standard encoder's time for a ``/step`` message, and
-    the same bytes for Python numbers, strings and containers); what ``orjson`` refuses (an
-    integer beyond 64 bits, for one) goes through the standard encoder.
-    """
-    try:
-        return orjson.dumps(payload, default=_json_default, option=_ORJSON_OPTIONS)
-    except orjson.JSONEncodeError:
-        pass
-    try:
-        text = json.dumps(payload, default=_json_default, separators=(",", ":"), allow_nan=False)
-    except ValueError:
-        text = json.dumps(_finite(dict(payload)), default=_json_default, separators=(",", ":"))
-    return text.encode()
-
-
-def json_text(value: Any) -> str:
-    """``value`` as compact JSON text (metadata values)."""
-    return json.dumps(_finite(value), default=_json_default, separators=(",", ":"))
 
 
 def format_tokens(kind: str, fields: Mapping[str, object]) -> str:

@@ -1,4 +1,4 @@
-"""The scene of a world as Foxglove ``SceneUpdate`` messages, and the small protobuf setters.
+"""The scene of a world as a Foxglove ``SceneUpdate`` message (``/world``).
 
 Obstacles are drawn in their true shapes: boxes as cubes, cylinders as cylinders, polygons as
 the same convex prisms the simulation collides with (:func:`p3at_mj.worlds.mjcf.obstacle_meshes`).
@@ -8,9 +8,6 @@ for.
 
 from __future__ import annotations
 
-import functools
-import math
-from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -18,6 +15,7 @@ from foxglove_schemas_protobuf.LinePrimitive_pb2 import LinePrimitive
 from foxglove_schemas_protobuf.SceneEntityDeletion_pb2 import SceneEntityDeletion
 from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 
+from p3at_mj.recording.encoding import set_color, set_pose, set_time
 from p3at_mj.recording.schemas import BASE_FRAME, WORLD_FRAME
 from p3at_mj.robot import RobotSpec
 from p3at_mj.worlds.mjcf import obstacle_meshes
@@ -33,54 +31,6 @@ _GOAL = (0.90, 0.10, 0.10, 0.8)
 _REFERENCE = (0.15, 0.35, 0.95, 1.0)
 _ROBOT = (0.95, 0.80, 0.10, 0.6)
 _TEXT = (0.05, 0.05, 0.05, 1.0)
-DRIVEN_COLOR = (0.85, 0.10, 0.75, 1.0)
-"""Colour of the driven path (``/path``)."""
-
-
-def set_time(stamp: Any, t_ns: int) -> None:
-    """Set a protobuf ``Timestamp`` to ``t_ns`` nanoseconds."""
-    stamp.seconds, stamp.nanos = divmod(t_ns, 1_000_000_000)
-
-
-@functools.lru_cache(maxsize=4096)
-def varint(value: int) -> bytes:
-    """A non-negative integer as a protobuf base-128 varint.
-
-    Memoised: the per-step timestamps repeat a few values (the nanoseconds of a fixed control
-    period, the current second), and the encoding loop is most of a timestamp's cost.
-    """
-    out = bytearray()
-    while value > 0x7F:
-        out.append((value & 0x7F) | 0x80)
-        value >>= 7
-    out.append(value)
-    return bytes(out)
-
-
-def timestamp_field(t_ns: int) -> bytes:
-    """Field 1, a ``google.protobuf.Timestamp`` of ``t_ns``, as serialised bytes.
-
-    The first field of every Foxglove message with a timestamp; prefixed to a message's other
-    fields serialised once, it makes the per-step messages without setting protobuf attributes
-    (both fields are written even when zero, which parsers accept).
-    """
-    secs, nanos = divmod(t_ns, 1_000_000_000)
-    stamp = b"\x08" + varint(secs) + b"\x10" + varint(nanos)
-    return b"\x0a" + varint(len(stamp)) + stamp
-
-
-def set_color(color: Any, rgba: Sequence[float]) -> None:
-    """Set a protobuf ``Color``."""
-    color.r, color.g, color.b, color.a = rgba
-
-
-def set_pose(pose: Any, x: float, y: float, z: float, yaw: float) -> None:
-    """Set a protobuf ``Pose`` to a position and a rotation about z."""
-    pose.position.x, pose.position.y, pose.position.z = x, y, z
-    pose.orientation.x = 0.0
-    pose.orientation.y = 0.0
-    pose.orientation.z = math.sin(0.5 * yaw)
-    pose.orientation.w = math.cos(0.5 * yaw)
 
 
 def prism_triangles(obstacle: Obstacle) -> np.ndarray:

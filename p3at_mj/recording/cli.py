@@ -1,4 +1,4 @@
-"""``p3at log``: summarise MCAP logs written by :class:`p3at_mj.recording.Recorder`.
+"""The recording package's command-line parts: ``p3at log`` and the ``--live`` options.
 
 ``p3at log info FILE...`` prints each file's channels (schema, encoding, message count), time span,
 metadata, attachments and episode outcomes; ``p3at log episodes FILE...`` prints one row per
@@ -6,6 +6,9 @@ episode (world, steps, outcome, reward, path length, turning points) from the ``
 lines, recomputed from ``/tf`` for an episode without one. Give the parts of a rotated recording
 in order to list them together. A file whose writer was killed is read up to its last complete
 record; both actions say that it was truncated and what they recovered.
+
+:func:`add_live_arguments` and :func:`live_from_args` give ``p3at train`` and ``p3at eval``
+their ``--live`` view (:class:`~p3at_mj.recording.sinks.LiveServer`).
 """
 
 from __future__ import annotations
@@ -17,10 +20,21 @@ from collections import Counter
 from collections.abc import Sequence
 from dataclasses import asdict
 from pathlib import Path
+from typing import Any
 
-from p3at_mj.recording import EpisodeSummary, LogSummary, read_summary
+from p3at_mj.errors import InputError
+from p3at_mj.recording.reader import LogSummary, read_summary
+from p3at_mj.recording.schemas import EpisodeSummary
+from p3at_mj.recording.sinks import DEFAULT_PORT, DEFAULT_RATE_HZ, LiveServer
 
 log = logging.getLogger(__name__)
+
+DESCRIPTION = (
+    "Summarise MCAP logs written by p3at (p3at eval --mcap, p3at train): their channels, "
+    "metadata and episodes. Give the parts of a rotated recording together, in order; a file "
+    "whose writer was killed is read up to its last complete record."
+)
+"""The help text of ``p3at log`` (plain text: argparse prints it as it is)."""
 
 
 def register(subparsers: argparse._SubParsersAction, name: str, help_text: str) -> None:
@@ -31,7 +45,7 @@ def register(subparsers: argparse._SubParsersAction, name: str, help_text: str) 
         name: The subcommand name (``log``).
         help_text: One-line help.
     """
-    parser = subparsers.add_parser(name, help=help_text, description=__doc__.split("\n\n")[0])
+    parser = subparsers.add_parser(name, help=help_text, description=DESCRIPTION)
     actions = parser.add_subparsers(dest="log_action", metavar="ACTION", required=True)
     for action, text, func in (
         ("info", "channels, counts, time span and episodes of each file", _info),
@@ -197,3 +211,49 @@ def _merge(episodes: Sequence[EpisodeSummary]) -> list[EpisodeSummary]:
         for e in episodes
         if e.outcome != "incomplete" or (e.episode, e.world, round(e.start_s, 6)) not in done
     ]
+
+
+def add_live_arguments(parser: Any, what: str) -> None:
+    """Add ``--live``, ``--live-port``, ``--live-every`` and ``--live-rate`` to a parser.
+
+    Args:
+        parser: An ``argparse`` parser.
+        what: What is shown (``training``, ``the evaluation``), for the help text.
+    """
+    parser.add_argument(
+        "--live",
+        action="store_true",
+        help=f"show {what} live in Foxglove or Lichtblick (Open connection -> Foxglove "
+        f"WebSocket, ws://localhost:{DEFAULT_PORT})",
+    )
+    parser.add_argument(
+        "--live-port",
+        type=int,
+        default=DEFAULT_PORT,
+        help=f"port of --live (default {DEFAULT_PORT})",
+    )
+    parser.add_argument(
+        "--live-every",
+        type=int,
+        default=1,
+        metavar="N",
+        help="with --live, send every N-th training episode while a viewer is connected",
+    )
+    parser.add_argument(
+        "--live-rate",
+        type=float,
+        default=DEFAULT_RATE_HZ,
+        metavar="HZ",
+        help=f"with --live, send at most HZ steps a second (default {DEFAULT_RATE_HZ:g}; "
+        "the log file gets every step)",
+    )
+
+
+def live_from_args(args: Any) -> LiveServer | None:
+    """The server the ``--live`` arguments ask for (started), or None without ``--live``."""
+    if not getattr(args, "live", False):
+        return None
+    if not 0 <= args.live_port <= 65535:
+        raise InputError(f"--live-port must be 0..65535, got {args.live_port}")
+    rate = getattr(args, "live_rate", DEFAULT_RATE_HZ)
+    return LiveServer(port=args.live_port, every=args.live_every, max_rate_hz=rate)

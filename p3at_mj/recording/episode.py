@@ -1,0 +1,158 @@
+"""What a recorder keeps between messages: the clock, the open episode, the steps of a batch.
+
+:class:`Clock` is the simulated time every message is stamped with; :class:`Episode` the poses
+of the episode being recorded and the ``/path`` pieces already sent; :class:`KeptSteps` the
+steps waiting to be written to the file together (:data:`STEP_BATCH`).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from p3at_mj.recording.encoding import path_piece
+from p3at_mj.worlds.spec import World
+
+STEP_BATCH = 32
+"""Steps a file's per-step messages wait before they are serialised and written together.
+
+Building and writing a step's ``/tf``, ``/lidar`` and ``/step`` between two physics steps costs
+more than the same work in a run of steps (the physics has pushed the recorder's code and data
+out of the caches in between; ``benchmarks/recorder_overhead.py``). So the recorder keeps each
+step (its ``/step`` JSON encoded at once, the rest as numbers) and writes a batch when it is
+full, when anything else is written to the file, and at least every ``flush_every_s / 2``
+seconds: the file's messages and their order are the same.
+"""
+
+
+class Clock:
+    """The simulated time of a recording (ns), which never goes backwards.
+
+    Args:
+        dt: Control period (s): the advance of a step logged without a time.
+    """
+
+    def __init__(self, dt: float) -> None:
+        self.dt_ns = round(dt * 1e9)
+        self.t_ns = 0
+        self.pose_ns: int | None = None
+        """Time of the last pose logged."""
+
+    def episode_start(self) -> int:
+        """An episode's start: one control period after the last pose, if that is now."""
+        if self.pose_ns is not None and self.t_ns <= self.pose_ns:
+            self.t_ns = self.pose_ns + self.dt_ns
+        self.pose_ns = self.t_ns
+        return self.t_ns
+
+    def step(self, start_ns: int, t: float | None) -> int:
+        """A step's time: ``t`` s after the episode's start, or ``dt`` after the last."""
+        if t is None:
+            t_ns = self.t_ns + self.dt_ns
+        else:
+            t_ns = max(self.t_ns, start_ns + round(t * 1e9))
+        self.t_ns = self.pose_ns = t_ns
+        return t_ns
+
+    def reach(self, t_ns: int) -> int:
+        """Advance to ``t_ns`` unless the clock is past it already; the current time."""
+        self.t_ns = max(self.t_ns, t_ns)
+        return self.t_ns
+
+
+class PathChunk(NamedTuple):
+    """A ``/path`` piece to build: an episode's points ``lo:hi``, the piece's ``number``."""
+
+    episode: Episode
+    lo: int
+    hi: int
+    number: int
+
+    def encode(self, t_ns: int) -> bytes:
+        """The piece as its own line entity ``path/<episode>/<number>``."""
+        ep = self.episode
+        eid = f"path/{ep.index}/{self.number:05d}"
+        return path_piece(eid, ep.xs[self.lo : self.hi], ep.ys[self.lo : self.hi], t_ns)
+
+
+@dataclass
+class Episode:
+    """An episode being recorded: its world, its poses so far, the path pieces sent."""
+
+    index: int
+    world: World
+    start_ns: int
+    xs: list[float]
+    ys: list[float]
+    to_file: bool = True
+    steps: int = 0
+    reward_sum: float = 0.0
+    yaw: float = 0.0
+    chunk_start: int = 0
+    chunks: int = 0
+    live_start: int = 0
+    live_chunks: int = 0
+
+    def add(self, x: float, y: float, yaw: float, reward: Any) -> None:
+        """One step's pose, and its reward when it is a number."""
+        self.xs.append(x)
+        self.ys.append(y)
+        self.yaw = yaw
+        self.steps += 1
+        if isinstance(reward, (int, float, np.number)) and not isinstance(reward, bool):
+            self.reward_sum += float(reward)
+
+    def take_chunk(self) -> PathChunk:
+        """The file's next ``/path`` piece: the points since the last piece, to the latest."""
+        chunk = PathChunk(self, self.chunk_start, len(self.xs), self.chunks)
+        self.chunk_start = len(self.xs) - 1
+        self.chunks += 1
+        return chunk
+
+    def live_piece(self, t_ns: int) -> bytes:
+        """The path since the last piece a live viewer got, as an entity of the live view's."""
+        lo = self.live_start
+        eid = f"path/{self.index}/live{self.live_chunks:05d}"
+        piece = path_piece(eid, self.xs[lo:], self.ys[lo:], t_ns)
+        self.live_start = len(self.xs) - 1
+        self.live_chunks += 1
+        return piece
+
+
+class KeptStep(NamedTuple):
+    """A step waiting for its batch (:data:`STEP_BATCH`): its numbers and its ``/step`` JSON."""
+
+    t_ns: int
+    x: float
+    y: float
+    yaw: float
+    ranges: np.ndarray
+    step: bytes
+    path: PathChunk | None
+
+
+@dataclass
+class KeptSteps:
+    """The steps waiting to be written to the file, and since when the oldest has waited."""
+
+    max_wait_s: float | None
+    steps: list[KeptStep] = field(default_factory=list)
+    since: float = 0.0
+
+    def keep(self, step: KeptStep) -> bool:
+        """Keep a step; whether the batch is due (full, or its first step waited too long)."""
+        self.steps.append(step)
+        if len(self.steps) == 1:
+            self.since = time.monotonic()
+            return False
+        return len(self.steps) >= STEP_BATCH or (
+            self.max_wait_s is not None and time.monotonic() - self.since >= self.max_wait_s
+        )
+
+    def take(self) -> list[KeptStep]:
+        """The kept steps, in order; none are kept afterwards."""
+        steps, self.steps = self.steps, []
+        return steps

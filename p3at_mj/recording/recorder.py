@@ -1,0 +1,595 @@
+"""Writing a recording: :class:`Recorder`, to an MCAP file, to a live viewer, or both.
+
+One simulation clock (:class:`~p3at_mj.recording.episode.Clock`) gives every message its log
+time, publish time and header timestamp, in nanoseconds of simulated time. Log time never
+decreases, within a file or across rotated files, and each frame's pose is strictly later than
+the one before: an episode starts one control period after the previous one ended, so that the
+viewer, which keys transforms by time, keeps both the last pose of an episode and the first of
+the next.
+
+The topics, their schemas and the ``/episode`` lines are :mod:`p3at_mj.recording.schemas`'s; the
+bytes come from :mod:`p3at_mj.recording.encoding` and go to :mod:`p3at_mj.recording.sinks`.
+
+Robustness
+----------
+A Ctrl-C never lands in the middle of an MCAP record, and a close from a signal handler during
+a write is carried out right after it (:mod:`p3at_mj.recording.guard`). :meth:`Recorder.close`
+is idempotent and ends an open episode with outcome ``interrupted``. Writes after ``close`` are
+ignored (with one warning), so a trainer may close the recorder from its SIGINT handler and let
+the current step finish.
+
+A process killed without a chance to close (SIGKILL, power loss) leaves its current file without
+a summary, but not empty: steps reach the MCAP writer in batches
+(:data:`~p3at_mj.recording.episode.STEP_BATCH` steps, or ``flush_every_s / 2`` seconds) and the
+chunk in progress is written out every ``flush_every_s`` wall-clock seconds, so the file holds
+everything up to then, and ``p3at log info`` reads it. To get files that are each complete,
+``rotate_every_s`` (wall-clock seconds) and ``max_bytes`` start a new file, ``run.mcap`` then
+``run-0001.mcap``, ``run-0002.mcap``, ... (:mod:`p3at_mj.recording.rotation`). Each finished
+file stands alone: it repeats the metadata, the scene and the attachment of the world in use.
+:attr:`Recorder.paths` lists the files written.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import logging
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from p3at_mj import __version__
+from p3at_mj.errors import InputError
+from p3at_mj.recording.encoding import (
+    Batch,
+    StepEncoder,
+    clear_paths,
+    dumps,
+    end_line,
+    episode_line,
+    whole_path,
+)
+from p3at_mj.recording.episode import Clock, Episode, KeptStep, KeptSteps
+from p3at_mj.recording.foxglove_scene import build_scene
+from p3at_mj.recording.guard import SIGINT_GUARD, WriteGuard
+from p3at_mj.recording.rotation import FileParts, metadata_records
+from p3at_mj.recording.schemas import (
+    RECORDING_FORMAT_VERSION,
+    TOPIC_EPISODE,
+    TOPIC_PATH,
+    TOPIC_STEP,
+    TOPIC_TF,
+    TOPIC_TRAIN,
+    TOPIC_VALIDATION,
+    TOPIC_WORLD,
+    EpisodeSummary,
+    format_tokens,
+)
+from p3at_mj.recording.sinks import LiveServer, McapSink
+from p3at_mj.robot import RobotSpec, load_robot_model
+from p3at_mj.trajectory import path_length as _path_length
+from p3at_mj.trajectory import turning_points as _turning_points
+from p3at_mj.worlds.spec import World
+
+log = logging.getLogger(__name__)
+
+
+@functools.cache
+def default_robot() -> RobotSpec:
+    """The robot of ``assets/p3at.xml``, for a recorder not made from an env."""
+    return RobotSpec.from_model(load_robot_model())
+
+
+class Recorder:
+    """Writes an evaluation or training run to MCAP and/or a live viewer (module docstring).
+
+    Typical use::
+
+        with Recorder.for_env("logs/run/eval.mcap", env, metadata={"seed": "3"}) as rec:
+            rec.begin_episode(world, episode=0)
+            for ...:
+                rec.log_step((x, y, yaw), ranges, {"action": a, "reward": r, ...})
+            rec.end_episode("success", steps=n, reward=ret)
+
+    Args:
+        path: The file to write (``.mcap``); rotated parts go next to it
+            (:func:`~p3at_mj.recording.rotation.part_path`).
+            ``None``: no file (a live view alone).
+        metadata: Run metadata: each dict value becomes a metadata record of that name (values
+            that are not strings are written as JSON), the plain values together form a ``run``
+            record (e.g. ``seed``, ``git_commit``).
+        ray_angles: Bearings of the rays in the lidar frame (rad), right to left, evenly spaced
+            (LaserScan assumes so); defaults to the robot's.
+        dt: Control period (s): the clock advance of each :meth:`log_step` without ``t``.
+        max_range: Range (m) drawn green in ``/rays``; shorter rays shade to red.
+        rotate_every_s: Start a new file after this many wall-clock seconds (``None``: never).
+        max_bytes: Start a new file once the current one holds about this many bytes.
+        flush_every_s: Write the chunk in progress out after this many wall-clock seconds, so
+            that a killed process leaves its log up to then (``None``: only when full).
+        path_every: Steps per ``/path`` chunk.
+        log_rays: Whether to write ``/rays`` each step: the rays as lines from the lidar to
+            their hits. Off by default: it is a large part of the recorder's time per step, and
+            the shipped layouts colour the ``/lidar`` scan by range instead.
+        chunk_size: Uncompressed MCAP chunk size (bytes); zstd-compressed
+            (:data:`~p3at_mj.recording.sinks.ZSTD_LEVEL`).
+        robot: The robot: its frames (``base_link`` at axle height, the lidar above it) and the
+            box drawn for it; the model in ``assets/p3at.xml`` when omitted.
+        live: A :class:`~p3at_mj.recording.sinks.LiveServer` that gets every message as well
+            while a client is subscribed; the recorder stops it at :meth:`close`.
+
+    Raises:
+        InputError: A bad argument, or neither a file nor a live server.
+    """
+
+    def __init__(
+        self,
+        path: str | Path | None,
+        metadata: Mapping[str, str | Mapping[str, Any]] | None = None,
+        ray_angles: np.ndarray | Sequence[float] | None = None,
+        *,
+        dt: float = 0.1,
+        max_range: float = 4.0,
+        rotate_every_s: float | None = None,
+        max_bytes: int | None = None,
+        flush_every_s: float | None = 2.0,
+        path_every: int = 10,
+        log_rays: bool = False,
+        chunk_size: int = 1 << 20,
+        robot: RobotSpec | None = None,
+        live: LiveServer | None = None,
+    ) -> None:
+        for name, value in (
+            ("dt", dt),
+            ("rotate_every_s", rotate_every_s),
+            ("max_bytes", max_bytes),
+            ("flush_every_s", flush_every_s),
+        ):
+            if value is not None and value <= 0:
+                raise InputError(f"recorder {name} must be positive, got {value}")
+        if path_every < 1:
+            raise InputError(f"path_every must be at least 1, got {path_every}")
+        if path is None and live is None:
+            raise InputError("a recorder needs a file, a live server or both")
+        self.robot = robot if robot is not None else default_robot()
+        self.ray_angles = _check_angles(self.robot.ray_angles if ray_angles is None else ray_angles)
+        self.dt = float(dt)
+        self.max_range = float(max_range)
+        self.path_every = int(path_every)
+        self.log_rays = log_rays
+        self.live = live
+        self._clock = Clock(self.dt)
+        self._encoder = StepEncoder(self.robot, self.ray_angles, self.max_range)
+        self._kept = KeptSteps(None if flush_every_s is None else 0.5 * flush_every_s)
+        self._guard = WriteGuard(self.close)
+        self._live_world: str | None = None
+        self._episode: Episode | None = None
+        self._closed = False
+        self._warned_closed = False
+        self._calls = 0
+        self._parts: FileParts | None = None
+        self._file: McapSink | None = None
+        if path is not None:
+            recorder = {
+                "format": RECORDING_FORMAT_VERSION,
+                "p3at_mj": __version__,
+                "dt": repr(self.dt),
+                "ray_angles": json.dumps(self.ray_angles.tolist()),
+            }
+            self._parts = FileParts(
+                Path(path),
+                metadata_records(metadata or {}),
+                recorder,
+                chunk_size=int(chunk_size),
+                flush_every_s=flush_every_s,
+                rotate_every_s=rotate_every_s,
+                max_bytes=max_bytes,
+            )
+            self._file = self._parts.open_next()
+            SIGINT_GUARD.acquire()
+
+    # ---------------------------------------------------------------- public API
+
+    @classmethod
+    def for_env(
+        cls,
+        path: str | Path | None,
+        env: Any,
+        metadata: dict[str, Any] | None = None,
+        **kwargs: Any,
+    ) -> Recorder:
+        """A recorder set up for a :class:`~p3at_mj.env.NavEnv` (or a wrapper of it).
+
+        The ray angles, control period, lidar range and the robot come from the env's compiled
+        model, so the log cannot disagree with the simulation.
+
+        Args:
+            path: The MCAP file (``None``: none, with ``live=`` in ``kwargs``).
+            env: The env whose episodes will be logged.
+            metadata: Metadata records (config, seed, commit, ...).
+            **kwargs: Further :class:`Recorder` arguments (rotation, ``live``, ...).
+
+        Returns:
+            The recorder.
+        """
+        nav = env.unwrapped
+        return cls(
+            path,
+            metadata=metadata,
+            ray_angles=list(nav.ray_angles),
+            dt=float(nav.dt),
+            max_range=float(nav.max_range),
+            robot=nav.robot,
+            **kwargs,
+        )
+
+    @property
+    def paths(self) -> list[Path]:
+        """The files written so far, in order (none without a file)."""
+        return [] if self._parts is None else self._parts.paths
+
+    @property
+    def closed(self) -> bool:
+        """Whether :meth:`close` has run."""
+        return self._closed
+
+    @property
+    def time_ns(self) -> int:
+        """The current clock (ns of simulated time)."""
+        return self._clock.t_ns
+
+    def wants_episode(self, episode: int, to_file: bool) -> bool:
+        """Whether to record episode ``episode``: for the file, or for a live client now.
+
+        Args:
+            episode: The episode number.
+            to_file: Whether the file should hold it (a training run's ``record_every``).
+
+        Returns:
+            True when the episode should be given to :meth:`begin_episode` and :meth:`log_step`.
+        """
+        if self._closed:
+            return False
+        live = self.live is not None and self.live.wants_episode(episode)
+        return live or (to_file and self._file is not None)
+
+    def begin_episode(
+        self,
+        world: World,
+        episode: int,
+        pose: tuple[float, float, float] | None = None,
+        *,
+        to_file: bool = True,
+    ) -> None:
+        """Start an episode: scene (if the world changed), attachment, start line, start pose.
+
+        An episode still open is first ended with outcome ``aborted``. The episode starts one
+        control period after the last pose logged, so that no frame has two poses at one time.
+
+        Args:
+            world: The world the episode runs in.
+            episode: The episode number (free; written to the logs).
+            pose: The robot's initial ``(x, y, yaw)``; ``world.start`` when omitted. It is the
+                first point of the driven path.
+            to_file: Whether the file records it (else only a live client sees it).
+        """
+        if self._check_closed():
+            return
+        if self._episode is not None:
+            ep = self._episode
+            self.end_episode("aborted", steps=ep.steps, reward=ep.reward_sum)
+        to_file = to_file and self._file is not None
+        if to_file:
+            self._maybe_rotate()
+        x, y, yaw = (float(v) for v in (pose if pose is not None else world.start))
+        t_ns = self._clock.episode_start()
+        ep = Episode(int(episode), world, t_ns, xs=[x], ys=[y], to_file=to_file, yaw=yaw)
+        self._episode = ep
+        live = self._live_for(ep)
+        self._send_world(world, t_ns, to_file=to_file, live=live)
+        line = format_tokens("start", {"episode": ep.index, "world": world.id})
+        batch = [(TOPIC_EPISODE, episode_line(line, t_ns)), (TOPIC_PATH, clear_paths(t_ns))]
+        batch += self._encoder.pose(x, y, yaw, t_ns)
+        self._write(batch, t_ns, to_file, live=live)
+
+    def log_step(
+        self,
+        pose: tuple[float, float, float] | Sequence[float] | np.ndarray,
+        ranges: np.ndarray | Sequence[float],
+        step_info: Mapping[str, Any] | None = None,
+        t: float | None = None,
+    ) -> None:
+        """Record one control step: ``/tf``, ``/lidar``, ``/rays``, ``/step`` (and ``/path``).
+
+        With no file recording the episode and no live client subscribed, only the clock and the
+        episode's path advance: no message is built. A live client gets the step's messages at
+        most the server's ``max_rate_hz`` times a second, each with the path driven since the last.
+
+        Args:
+            pose: ``(x, y, yaw)`` of ``base_link`` after the step (m, m, rad).
+            ranges: The ray ranges (m), in the order of ``ray_angles``.
+            step_info: Values to write on ``/step`` (action, reward, reward_terms, epsilon, the
+                env's info; numpy values are converted).
+            t: Time since the episode start (s), e.g. the simulator's ``data.time``; when
+                omitted the clock advances by ``dt``. The clock never goes backwards.
+
+        Raises:
+            RuntimeError: No episode was begun.
+        """
+        ep = self._episode
+        if self._closed:
+            self._check_closed()
+            return
+        if ep is None:
+            raise RuntimeError("Recorder.log_step called outside an episode (begin_episode first)")
+        t_ns = self._clock.step(ep.start_ns, t)
+        x, y, yaw = float(pose[0]), float(pose[1]), float(pose[2])
+        info = step_info or {}
+        ep.add(x, y, yaw, info.get("reward"))
+        live_step = self._live_for(ep) and self.live.step_due()  # type: ignore[union-attr]
+        if not (ep.to_file or live_step):
+            return
+        n = ep.steps
+        payload = {"episode": ep.index, "step": n, "t": t_ns * 1e-9, "x": x, "y": y, "yaw": yaw}
+        step = dumps({**payload, **info})  # now: the caller may change ``info`` afterwards
+        if ep.to_file:
+            path = ep.take_chunk() if n % self.path_every == 0 else None
+            kept = KeptStep(t_ns, x, y, yaw, np.array(ranges, dtype="<f8"), step, path)
+            if self._kept.keep(kept):
+                self._write_steps()
+                if self._parts is not None and self._parts.rotates:  # a part from the latest pose
+                    self._maybe_rotate()
+        if live_step:  # with the path driven since the last step the viewer got: no gaps
+            batch = self._encoder.step(x, y, yaw, ranges, t_ns, self.log_rays)
+            batch += [(TOPIC_STEP, step), (TOPIC_PATH, ep.live_piece(t_ns))]
+            self._write(batch, t_ns, to_file=False)
+
+    def end_episode(
+        self,
+        outcome: str,
+        steps: int,
+        reward: float,
+        *,
+        path_length: float | None = None,
+        turning_points: int | None = None,
+    ) -> EpisodeSummary | None:
+        """End the episode: final ``/path`` (the whole path, one entity) and the end line.
+
+        Path length and turning points come from the logged poses (the start pose and every
+        :meth:`log_step` pose) unless given. When no step was logged (a training run recording
+        scalars only), the clock advances by ``steps * dt`` so that later messages stay in step
+        with the simulated time.
+
+        Args:
+            outcome: How the episode ended (``success``, ``collision``, ``timeout``, ...).
+            steps: Steps taken.
+            reward: Episode return.
+            path_length: Driven path length (m), overriding the logged poses.
+            turning_points: Turning points, overriding the logged poses.
+
+        Returns:
+            The episode summary written, or ``None`` after :meth:`close`.
+
+        Raises:
+            RuntimeError: No episode was begun.
+        """
+        ep = self._episode
+        if self._closed:
+            self._check_closed()
+            return None
+        if ep is None:
+            raise RuntimeError("Recorder.end_episode called outside an episode")
+        clock = self._clock
+        t_ns = clock.reach(ep.start_ns + int(steps) * clock.dt_ns) if ep.steps == 0 else clock.t_ns
+        batch: Batch = []
+        if ep.steps > 0:
+            xy = np.column_stack([ep.xs, ep.ys])
+            if path_length is None:
+                path_length = _path_length(xy)
+            if turning_points is None:
+                turning_points = _turning_points(xy)
+            if ep.to_file or self._live_for(ep):
+                batch.append((TOPIC_PATH, whole_path(ep.index, ep.xs, ep.ys, t_ns)))
+        summary = EpisodeSummary(
+            episode=ep.index,
+            world=ep.world.id,
+            outcome=str(outcome),
+            steps=int(steps),
+            reward=float(reward),
+            path_length=None if path_length is None else float(path_length),
+            turning_points=None if turning_points is None else int(turning_points),
+            start_s=ep.start_ns * 1e-9,
+            end_s=t_ns * 1e-9,
+        )
+        self._episode = None
+        batch.append((TOPIC_EPISODE, end_line(summary, t_ns)))
+        # the end goes with the episode's steps: the next begin_episode checks for a new part
+        self._write(batch, t_ns, ep.to_file, rotate=False, live=self._live_for(ep))
+        return summary
+
+    def log_train(self, scalars: Mapping[str, Any], t: float | None = None) -> None:
+        """Record one training episode's scalars on ``/train`` (see ``TRAIN_SCHEMA``).
+
+        Args:
+            scalars: Name -> value (episode, step, reward, loss, success_rate_100, epsilon,
+                r_ate, ...); any JSON-able value.
+            t: Absolute clock time (s), e.g. ``env_steps * dt``; the current clock when omitted.
+                The clock never goes backwards.
+        """
+        self._log_json(TOPIC_TRAIN, scalars, t)
+
+    def log_validation(self, results: Mapping[str, Any], t: float | None = None) -> None:
+        """Record a validation's results on ``/validation`` (see ``VALIDATION_SCHEMA``).
+
+        Args:
+            results: Name -> value (step, success_rate, collision_rate, spl, ...).
+            t: Absolute clock time (s), as for :meth:`log_train`.
+        """
+        self._log_json(TOPIC_VALIDATION, results, t)
+
+    def close(self) -> None:
+        """End any open episode (outcome ``interrupted``), finish the file, stop the live server.
+
+        Idempotent. Safe to call from a signal handler: a close that arrives while a message is
+        being written happens right after that write.
+        """
+        if self._closed:
+            return
+        if self._guard.busy:
+            self._guard.close_pending = True
+            return
+        try:
+            ep = self._episode
+            if ep is not None:
+                self.end_episode("interrupted", steps=ep.steps, reward=ep.reward_sum)
+        finally:
+            if not self._closed:
+                self._closed = True
+                self._close_sinks()
+
+    def __enter__(self) -> Recorder:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # ---------------------------------------------------------------- internals
+
+    def _close_sinks(self) -> None:
+        try:
+            if self._file is not None:
+                with self._guard.closing():
+                    try:
+                        if self._kept.steps:  # none wait after end_episode; this is for errors
+                            self._emit_steps()
+                    finally:
+                        self._file.close()
+        finally:
+            if self.live is not None:
+                self.live.close()
+        SIGINT_GUARD.raise_pending()
+
+    def _maybe_rotate(self) -> None:
+        """Start the next file when it is due; an open episode continues in it."""
+        f, parts = self._file, self._parts
+        if f is None or parts is None or self._closed:  # closed by a handler during a write
+            return
+        if not parts.due(f):
+            return
+        with self._guard:
+            f.close()
+            self._file = parts.open_next()
+        ep = self._episode
+        if self._closed or ep is None or not ep.to_file:
+            return
+        t_ns = self._clock.t_ns
+        line = format_tokens(
+            "continue", {"episode": ep.index, "world": ep.world.id, "t0": ep.start_ns * 1e-9}
+        )
+        self._send_world(ep.world, t_ns, to_file=True, live=False)
+        batch = [(TOPIC_EPISODE, episode_line(line, t_ns))]
+        batch += self._encoder.pose(ep.xs[-1], ep.ys[-1], ep.yaw, t_ns)
+        ep.chunk_start = len(ep.xs) - 1
+        self._write(batch, t_ns, to_file=True, rotate=False, live=False)
+
+    def _send_world(self, world: World, t_ns: int, *, to_file: bool, live: bool) -> None:
+        """``/world`` (and the world's attachment) to each sink that does not hold it yet."""
+        f = self._file if to_file else None
+        server = self.live if live else None
+        need_file = f is not None and f.scene_world != world.id
+        need_live = server is not None and (self._live_world != world.id or server.rejoined)
+        if not (need_file or need_live or (f is not None and world.id not in f.attached)):
+            return
+        scene = build_scene(world, t_ns, robot=self.robot)
+        batch = [(TOPIC_WORLD, scene.SerializeToString())]
+        if need_live and server is not None:
+            server.rejoined = False
+            self._live_world = world.id
+            server.write([*batch, (TOPIC_TF, self._encoder.lidar_tf(t_ns))], t_ns)
+        if f is None:
+            return
+        with self._guard:
+            if need_file:
+                f.write(batch, t_ns)
+                f.scene_world = world.id
+            if world.id not in f.attached:
+                f.attached.add(world.id)
+                data = json.dumps(world.to_dict(), separators=(",", ":")).encode()
+                f.attach(f"{world.id}/world.json", "application/json", data, t_ns)
+
+    def _log_json(self, topic: str, values: Mapping[str, Any], t: float | None) -> None:
+        if self._check_closed():
+            return
+        t_ns = self._clock.t_ns if t is None else self._clock.reach(round(t * 1e9))
+        if self._file is None and not self._live_on():
+            return
+        payload = {"t": t_ns * 1e-9}
+        payload.update(values)
+        self._write([(topic, dumps(payload))], t_ns, to_file=True)
+
+    def _live_on(self) -> bool:
+        return self.live is not None and self.live.active
+
+    def _live_for(self, ep: Episode) -> bool:
+        """Whether a subscribed live client is shown episode ``ep`` (every ``--live-every``-th)."""
+        return self.live is not None and self.live.wants_episode(ep.index)
+
+    def _write(
+        self, batch: Batch, t_ns: int, to_file: bool, rotate: bool = True, live: bool = True
+    ) -> None:
+        """Write a batch to the file (when ``to_file``) and to subscribed live clients.
+
+        The file first gets the kept steps (:class:`KeptSteps`), so that it keeps log order.
+        """
+        if to_file and self._file is not None:
+            self._calls += 1
+            self._write_steps()
+            rotates = self._parts is not None and self._parts.rotates
+            if rotate and (self._calls & 31) == 0 and rotates:
+                self._maybe_rotate()
+            if self._closed:  # closed by a signal handler while the batch was being built
+                return
+            with self._guard:
+                self._file.write(batch, t_ns)
+        server = self.live
+        if live and server is not None and server.active and not self._closed:
+            if server.rejoined and self._episode is not None:
+                self._send_world(self._episode.world, t_ns, to_file=False, live=True)
+            server.write(batch, t_ns)
+
+    def _write_steps(self) -> None:
+        """Serialise and write the steps :meth:`log_step` kept (:class:`KeptSteps`)."""
+        if self._file is None or not self._kept.steps:
+            return
+        with self._guard:
+            self._emit_steps()
+
+    def _emit_steps(self) -> None:
+        """The kept steps' messages into the file (the caller holds the write guard)."""
+        f = self._file
+        assert f is not None
+        for kept in self._kept.take():
+            t_ns = kept.t_ns
+            batch = self._encoder.step(kept.x, kept.y, kept.yaw, kept.ranges, t_ns, self.log_rays)
+            batch.append((TOPIC_STEP, kept.step))
+            if kept.path is not None:
+                batch.append((TOPIC_PATH, kept.path.encode(t_ns)))
+            f.write(batch, t_ns)
+
+    def _check_closed(self) -> bool:
+        if self._closed and not self._warned_closed:
+            self._warned_closed = True
+            name = None if self._parts is None else self._parts.base_path
+            log.warning("recorder %s is closed; further messages are dropped", name)
+        return self._closed
+
+
+def _check_angles(ray_angles: np.ndarray | Sequence[float]) -> np.ndarray:
+    angles = np.asarray(ray_angles, dtype=np.float64).reshape(-1)
+    if len(angles) < 2:
+        raise InputError(f"need at least two ray angles, got {angles.tolist()}")
+    spacing = np.diff(angles)
+    if np.any(spacing <= 0) or np.ptp(spacing) > 1e-6:
+        log.warning("ray angles %s are not evenly spaced; /lidar assumes so", angles.tolist())
+    return angles

@@ -13,7 +13,7 @@ round (the machine is shared; each figure is the median over the rounds):
 
 The overhead is ``t_mode / t_bare - 1`` per round (the median and range over rounds are
 printed), and the fastest run of the mode against the fastest bare run (the least disturbed
-pair on a shared machine), against the issue's budget of 20 % of an env step. Every file written
+pair on a shared machine), against the budget of 20 % of an env step. Every file written
 is then checked with the ``mcap`` package: chunk and data CRCs, and the index (messages read
 through the summary equal those streamed and the statistics).
 

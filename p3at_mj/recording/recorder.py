@@ -331,8 +331,10 @@ class Recorder:
         if not (ep.to_file or live_step):
             return
         n = ep.steps
-        payload = {"episode": ep.index, "step": n, "t": t_ns * 1e-9, "x": x, "y": y, "yaw": yaw}
-        step = dumps({**payload, **info})  # now: the caller may change ``info`` afterwards
+        # encoded now: the caller may change what ``info`` holds afterwards
+        step = dumps(
+            {"episode": ep.index, "step": n, "t": t_ns * 1e-9, "x": x, "y": y, "yaw": yaw, **info}
+        )
         if ep.to_file:
             path = ep.take_chunk() if n % self.path_every == 0 else None
             kept = KeptStep(t_ns, x, y, yaw, np.array(ranges, dtype="<f8"), step, path)

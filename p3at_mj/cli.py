@@ -26,7 +26,7 @@ log = logging.getLogger("p3at")
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     # Each subcommand is added here by the module that implements it.
     "worlds": ("p3at_mj.worlds.cli", "generate, show and check obstacle worlds"),
-    "log": ("p3at_mj.log_cli", "summarise MCAP logs"),
+    "log": ("p3at_mj.recording.cli", "summarise MCAP logs"),
     "train": ("p3at_mj_train.cli", "train a DQN (classic or improved) headless"),
     "eval": ("p3at_mj_train.cli", "evaluate a trained policy or a planner (APF, DWA) on a suite"),
     "bench": ("p3at_mj_train.bench.cli", "compare presets over seeds and write a report"),

@@ -287,7 +287,7 @@ def run_eval(
         apf_config: For a baseline: the configuration whose env the planner drives in (control
             period, speed, episode length; a ``-best`` baseline changes the period); the default
             preset's when None.
-        live: A :class:`p3at_mj.recording.live.LiveServer` to show the episodes on, or None.
+        live: A :class:`p3at_mj.recording.LiveServer` to show the episodes on, or None.
 
     Returns:
         The metrics written.

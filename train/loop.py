@@ -217,7 +217,7 @@ class Trainer:
             learner makes the update that follows the step; the run is the same bit for bit,
             1.2-1.3x faster with two free cores. None: when the machine has two cores or
             more.
-        live: A :class:`p3at_mj.recording.live.LiveServer` to show the run on while it trains
+        live: A :class:`p3at_mj.recording.LiveServer` to show the run on while it trains
             (stopped at the end), or None.
     """
 

@@ -5,10 +5,12 @@ Registered as ``P3AT-Nav-v0``; see :class:`NavEnv` for its spaces, rewards and a
 
 from __future__ import annotations
 
+import functools
 import math
 import warnings
 from collections import deque
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
@@ -22,6 +24,7 @@ from p3at_mj.errors import InputError
 from p3at_mj.prefetch import WorldPrefetcher, procedural_world
 from p3at_mj.reward import RewardConfig, reward_terms
 from p3at_mj.robot import (
+    NUM_RAYS,
     DifferentialDrive,
     RobotIds,
     RobotSpec,
@@ -56,6 +59,87 @@ P3AT_TOP_SPEED = 0.7
 
 P3AT_TOP_YAW_RATE_DEG = 140.0
 """Top yaw rate of the real P3-AT (deg/s), the cap of ``real_limits=True``."""
+
+
+@dataclass(frozen=True)
+class ObservationLayout:
+    """Where each entry of a :class:`NavEnv` observation lies, for the env's options.
+
+    The observation is, in this order: the lidar ranges, the goal bearing, the goal distance
+    (``observe_distance``) and the previous action one-hot (``observe_previous_action``).
+    Code that reads an observation indexes it with these fields, never with bare numbers.
+
+    Args:
+        observe_distance: Whether the goal distance is observed.
+        previous_actions: Length of the previous action's one-hot (0: not observed).
+        n_rays: Number of lidar ranges.
+    """
+
+    observe_distance: bool = True
+    previous_actions: int = 0
+    n_rays: int = NUM_RAYS
+
+    @functools.cached_property
+    def ranges(self) -> slice:
+        """The lidar ranges, right to left."""
+        return slice(0, self.n_rays)
+
+    @functools.cached_property
+    def goal_bearing(self) -> int:
+        """The goal bearing's index."""
+        return self.n_rays
+
+    @functools.cached_property
+    def goal_distance(self) -> int | None:
+        """The goal distance's index, or None when it is not observed."""
+        return self.n_rays + 1 if self.observe_distance else None
+
+    @functools.cached_property
+    def previous_action(self) -> slice:
+        """The previous action's one-hot (empty when it is not observed)."""
+        start = self.n_rays + 1 + int(self.observe_distance)
+        return slice(start, start + self.previous_actions)
+
+    @functools.cached_property
+    def size(self) -> int:
+        """The observation's length."""
+        return self.previous_action.stop
+
+    @property
+    def structure(self) -> dict[str, int]:
+        """Entry name -> its length, in observation order (Gymnasium's ``observation_structure``).
+
+        Only the entries observed appear.
+        """
+        structure = {"ranges": self.n_rays, "goal_bearing": 1}
+        if self.observe_distance:
+            structure["goal_distance"] = 1
+        if self.previous_actions:
+            structure["previous_action"] = self.previous_actions
+        return structure
+
+    def bounds(self) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+        """The observation space's ``(low, high)``: all in [0, 1], the bearing in [-1, 1]."""
+        low = np.zeros(self.size, dtype=np.float32)
+        low[self.goal_bearing] = -1.0
+        return low, np.ones(self.size, dtype=np.float32)
+
+
+@dataclass(frozen=True)
+class BoundModel:
+    """One compiled world bound for stepping: its data and the views into it the step reads."""
+
+    model: mujoco.MjModel
+    data: mujoco.MjData
+    ids: RobotIds
+    rays: NDArray[np.float64]
+    """The rangefinders' readings in ``data.sensordata``."""
+    contact: NDArray[np.float64]
+    """The chassis contact sensor's reading in ``data.sensordata``."""
+    xy: NDArray[np.float64]
+    """The robot's planar position in ``data.qpos``."""
+    quat: NDArray[np.float64]
+    """The robot's orientation quaternion in ``data.qpos``."""
 
 
 class NavEnv(gym.Env):
@@ -140,17 +224,15 @@ class NavEnv(gym.Env):
       env a cache of its own, for an env whose model is to be changed (domain randomisation); a
       :class:`~p3at_mj.scene.ModelCache` is used as given. ``None`` is a deprecated spelling of
       ``"private"``.
-    * ``prefetch_worlds`` (8): how many procedural worlds a helper process generates and compiles
-      ahead of the resets that will draw them (:mod:`p3at_mj.prefetch`), so that a reset costs
-      under 1 ms instead of 20 (median under random actions); the worlds and trajectories are the
-      same as without it. Short episodes draw worlds about as fast as the helper builds them, so
-      it is kept busy several worlds ahead rather than idle after two; each waiting world holds
-      its model and data (about 0.3 MB). The helper
-      starts at the first procedural reset without a seed (a reset with one draws a world no one
-      could foresee, and one after it is asked for only when the client resets without seeding
-      again); 0 builds every world at its reset (vector envs and training, which prepare worlds
-      their own way, pass 0). Off with ``range_noise`` or ``range_dropout``, which draw from
-      ``np_random`` during the episode.
+    * ``prefetch_worlds`` (0): how many procedural worlds a helper process generates and compiles
+      ahead of the resets that will draw them (:mod:`p3at_mj.prefetch`), so that a reset only
+      binds a ready world instead of building one; the worlds and trajectories are the same as
+      without it. Opt-in: the default env starts no process. The helper starts at the first
+      procedural reset without a seed (a reset with one draws a world no one could foresee, and
+      one after it is asked for only when the client resets without seeding again); each
+      waiting world holds its model and data (about 0.3 MB). Vector envs and training prepare
+      worlds their own way and leave it at 0. Off with ``range_noise`` or ``range_dropout``,
+      which draw from ``np_random`` during the episode.
 
     ## Version History
     * v0: first release (eq. 5 reward, eq. 2 steering, chi-compensated skid-steer drive).
@@ -180,7 +262,7 @@ class NavEnv(gym.Env):
         render_camera: str = TOPDOWN_CAMERA,
         render_size: tuple[int, int] = (480, 480),
         model_cache: ModelCache | Literal["shared", "private"] | None = "shared",
-        prefetch_worlds: int = 8,
+        prefetch_worlds: int = 0,
     ) -> None:
         if suite_order not in ("cycle", "sample"):
             raise InputError(f"suite_order must be 'cycle' or 'sample', got {suite_order!r}")
@@ -221,20 +303,20 @@ class NavEnv(gym.Env):
         self._requested_period = float(control_period)
 
         self._models = _model_cache(model_cache)
-        self._held: tuple[str, tuple[Any, ...]] | None = None
-        self._prepared: tuple[int, World, tuple[Any, ...]] | None = None
+        self._held: tuple[str, BoundModel] | None = None
+        self._prepared: tuple[int, World, BoundModel] | None = None
         self.prefetch_worlds = int(prefetch_worlds)
         self._prefetcher: WorldPrefetcher | None = None
         self._suite_index = 0
         self._renderer: mujoco.Renderer | None = None
         n_actions = len(self.steering)
         self.action_space: spaces.Discrete = spaces.Discrete(n_actions)
-        size = 10 + int(observe_distance) + (n_actions if observe_previous_action else 0)
-        low = np.zeros(size, dtype=np.float32)
-        low[9] = -1.0
-        self.observation_space: spaces.Box = spaces.Box(
-            low, np.ones(size, dtype=np.float32), dtype=np.float32
+        self.observation_layout = ObservationLayout(
+            observe_distance, n_actions if observe_previous_action else 0
         )
+        self.observation_structure = self.observation_layout.structure
+        low, high = self.observation_layout.bounds()
+        self.observation_space: spaces.Box = spaces.Box(low, high, dtype=np.float32)
         self.world: World = self.worlds[0] if self.worlds else self._draw_world(0)
         self._load(self.world, procedural=not self.worlds)
 
@@ -251,7 +333,7 @@ class NavEnv(gym.Env):
         peek.bit_generator.state = self.np_random.bit_generator.state
         return [int(peek.integers(TRAINING_SEED_LIMIT)) for _ in range(count)]
 
-    def _procedural(self, world_seed: int) -> tuple[World, tuple[Any, ...] | None]:
+    def _procedural(self, world_seed: int) -> tuple[World, BoundModel | None]:
         """The world of a procedural reset: prepared, prefetched, or (None) to be built now."""
         ahead, self._prepared = self._prepared, None
         if ahead is not None and ahead[0] == world_seed:
@@ -287,9 +369,7 @@ class NavEnv(gym.Env):
         """
         self._models.put(self._model_key(world), model)
 
-    def _load(
-        self, world: World, procedural: bool, prepared: tuple[Any, ...] | None = None
-    ) -> None:
+    def _load(self, world: World, procedural: bool, prepared: BoundModel | None = None) -> None:
         """Bind ``world``'s model and a data for it.
 
         A procedural world is compiled for its one episode (unless ``prepared`` holds it
@@ -308,7 +388,13 @@ class NavEnv(gym.Env):
             bound = self._models.take(key, world, self._bind)
             self._held = (key, bound)
         self.world = world
-        (self.model, self.data, self.ids, self._rays, self._contact, self._xy, self._quat) = bound
+        self.model, self.data, self.ids = bound.model, bound.data, bound.ids
+        self._rays, self._contact, self._xy, self._quat = (
+            bound.rays,
+            bound.contact,
+            bound.xy,
+            bound.quat,
+        )
         self._goal = np.asarray(world.goal, dtype=np.float64)
         if not hasattr(self, "drive"):  # first world: bind what depends on the robot alone
             self._bind_robot()
@@ -316,7 +402,7 @@ class NavEnv(gym.Env):
             self._renderer.close()
             self._renderer = None
 
-    def _bind(self, model: mujoco.MjModel) -> tuple[Any, ...]:
+    def _bind(self, model: mujoco.MjModel) -> BoundModel:
         """Data, ids and the views into mjData the step reads, for one compiled model."""
         data = mujoco.MjData(model)
         ids = RobotIds.from_model(model)
@@ -329,7 +415,9 @@ class NavEnv(gym.Env):
         contact_adr = int(model.sensor_adr[model.sensor(CONTACT_SENSOR).id])
         contact = data.sensordata[contact_adr : contact_adr + 1]
         a = ids.root_qpos
-        return (model, data, ids, rays, contact, data.qpos[a : a + 2], data.qpos[a + 3 : a + 7])
+        return BoundModel(
+            model, data, ids, rays, contact, data.qpos[a : a + 2], data.qpos[a + 3 : a + 7]
+        )
 
     def _bind_robot(self) -> None:
         """What depends on the robot alone: limits, timing and the wheel commands per action."""
@@ -397,17 +485,16 @@ class NavEnv(gym.Env):
             if self.range_dropout > 0:
                 ranges[self.np_random.random(ranges.shape) < self.range_dropout] = self.max_range
             ranges = np.clip(ranges, 0.0, self.max_range)
-        obs = self._obs
-        obs[:9] = np.minimum(ranges * (1.0 / self.range_scale), 1.0)
-        obs[9] = beta / math.pi
-        i = 10
-        if self.observe_distance:
-            obs[10] = min(distance / self.distance_scale, 1.0)
-            i = 11
-        if self.observe_previous_action:
-            obs[i:] = 0.0
+        obs, layout = self._obs, self.observation_layout
+        obs[layout.ranges] = np.minimum(ranges * (1.0 / self.range_scale), 1.0)
+        obs[layout.goal_bearing] = beta / math.pi
+        if layout.goal_distance is not None:
+            obs[layout.goal_distance] = min(distance / self.distance_scale, 1.0)
+        if layout.previous_actions:
+            previous = obs[layout.previous_action]
+            previous[:] = 0.0
             if self._prev_action >= 0:
-                obs[i + self._prev_action] = 1.0
+                previous[self._prev_action] = 1.0
         if self.latency_steps:
             self._obs_queue.append(obs.copy())
             return self._obs_queue[0].copy()
@@ -429,7 +516,7 @@ class NavEnv(gym.Env):
         """
         super().reset(seed=seed)
         procedural = False
-        prepared: tuple[Any, ...] | None = None
+        prepared: BoundModel | None = None
         if options and "world" in options:
             world = options["world"]
         elif not self.worlds:
@@ -584,14 +671,13 @@ def make_vector_env(
             or ``sync`` (one process).
         workers: Worker processes of the ``batched`` mode.
         **kwargs: Arguments of :class:`NavEnv` (and ``max_episode_steps``); ``prefetch_worlds``
-            is 0 unless given (a helper process per env would crowd the cores the envs use).
+            is best left at 0 (a helper process per env would crowd the cores the envs use).
 
     Returns:
         The vector env.
     """
     if num_envs < 1:
         raise InputError(f"num_envs must be at least 1, got {num_envs}")
-    kwargs.setdefault("prefetch_worlds", 0)
     if vectorization_mode == "batched":
         from p3at_mj.vector import BatchedNavEnv
 

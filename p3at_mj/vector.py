@@ -150,7 +150,8 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         spin_s: How long (s) a process waiting for the other side keeps looking before it naps.
             Covers the gap between two steps, a learner's update included; 0 naps at once.
         **env_kwargs: Arguments of :class:`~p3at_mj.env.NavEnv` (and ``max_episode_steps``);
-            ``prefetch_worlds`` is 0 unless given.
+            leave ``prefetch_worlds`` at 0: the processes prepare their envs' next worlds in
+            the time they wait (:meth:`~p3at_mj.env.NavEnv.prepare_next_world`).
     """
 
     def __init__(
@@ -161,7 +162,6 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         if spin_s < 0:
             raise InputError(f"spin_s must be >= 0, got {spin_s}")
         workers = min(workers, num_envs)
-        env_kwargs.setdefault("prefetch_worlds", 0)  # idle time prepares the worlds (_preparer)
         self.spin_s = float(spin_s)
         probe = gym.make("P3AT-Nav-v0", **env_kwargs)
         self.single_observation_space = probe.observation_space

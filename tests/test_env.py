@@ -47,7 +47,13 @@ def test_spaces_and_observation_layout(env):
     assert obs.shape == (11,) and obs.dtype == np.float32
     assert env.observation_space.contains(obs)
     assert np.allclose(np.degrees(env.steering), PAPER_STEERING_DEG)
-    assert obs[9] == pytest.approx(env.goal_bearing / math.pi, abs=1e-6)
+    layout = env.observation_layout
+    assert env.observation_structure == {"ranges": 9, "goal_bearing": 1, "goal_distance": 1}
+    assert obs[layout.goal_bearing] == pytest.approx(env.goal_bearing / math.pi, abs=1e-6)
+    assert obs[layout.goal_distance] == pytest.approx(env.goal_distance / 10.0, abs=1e-6)
+    assert np.array_equal(obs[layout.ranges], np.minimum(env.ranges / 10.0, 1.0).astype(np.float32))
+    assert env.observation_space.low[layout.goal_bearing] == -1.0
+    assert np.all(np.delete(env.observation_space.low, layout.goal_bearing) == 0.0)
     assert "world_id" in info
 
 
@@ -174,11 +180,16 @@ def test_bad_arguments_raise_clear_errors():
 
 def test_observation_options():
     e = NavEnv(observe_distance=False, observe_previous_action=True)
+    layout = e.observation_layout
+    assert e.observation_structure == {"ranges": 9, "goal_bearing": 1, "previous_action": 5}
+    assert layout.goal_distance is None and layout.size == 15
     obs, _ = e.reset(seed=0)
     assert obs.shape == (15,)
-    assert np.all(obs[10:] == 0)
+    assert np.all(obs[layout.previous_action] == 0)
     obs, *_ = e.step(2)
-    assert obs[10 + 2] == 1 and obs[10:].sum() == 1
+    previous = obs[layout.previous_action]
+    assert previous[2] == 1 and previous.sum() == 1
+    assert obs[layout.goal_bearing] == pytest.approx(e.goal_bearing / math.pi, abs=1e-6)
 
 
 def test_noise_and_latency_options_are_seeded():
@@ -201,7 +212,8 @@ def test_noise_changes_the_ranges_and_latency_delays_them():
     c0, _ = clean.reset(seed=0)
     n0, _ = noisy.reset(seed=0)
     l0, _ = late.reset(seed=0)
-    assert not np.array_equal(c0[:9], n0[:9]) and np.allclose(c0[:9], n0[:9], atol=0.05)
+    rays = clean.observation_layout.ranges
+    assert not np.array_equal(c0[rays], n0[rays]) and np.allclose(c0[rays], n0[rays], atol=0.05)
     assert np.array_equal(l0, c0)
     clean_obs = [clean.step(0)[0] for _ in range(3)]
     late_obs = [late.step(0)[0] for _ in range(3)]
@@ -213,9 +225,10 @@ def test_bearing_and_side_ray_geometry():
     block = Obstacle(kind="box", x=0.0, y=-1.5, yaw=0.0, height=0.6, size=(2.0, 0.2))
     e = NavEnv(world=open_world(goal=(0.0, 4.0), obstacles=[block]))
     obs, _ = e.reset(seed=0)
-    assert obs[9] == pytest.approx(0.5, abs=0.01)  # goal straight left: beta = +pi/2
+    ranges, bearing = e.observation_layout.ranges, e.observation_layout.goal_bearing
+    assert obs[bearing] == pytest.approx(0.5, abs=0.01)  # goal straight left: beta = +pi/2
     assert e.ranges[0] == pytest.approx(1.3, abs=0.03)  # the -90 degree ray sees the box
-    assert obs[0] == pytest.approx(e.ranges[0] / 10.0, rel=1e-5)
+    assert obs[ranges][0] == pytest.approx(e.ranges[0] / 10.0, rel=1e-5)
     assert e.ranges[8] > 4.0  # nothing close on the left
 
 

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import logging
+import multiprocessing
 import os
 import subprocess
 import sys
 import textwrap
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
 import pytest
 
@@ -51,7 +53,7 @@ def drive(env: NavEnv, wait: bool) -> list[np.ndarray]:
 
 
 def test_prefetched_worlds_give_the_same_trajectories() -> None:
-    plain = NavEnv(prefetch_worlds=0)
+    plain = NavEnv()
     helped = NavEnv(prefetch_worlds=2)
     try:
         a, b = drive(plain, wait=False), drive(helped, wait=True)
@@ -65,8 +67,51 @@ def test_prefetched_worlds_give_the_same_trajectories() -> None:
         helped.close()
 
 
+def child_pids() -> set[int]:
+    """The processes whose parent is this one (from /proc: any kind of child, not only
+    multiprocessing's)."""
+    me, children = os.getpid(), set()
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:  # gone meanwhile
+            continue
+        if int(fields[1]) == me:
+            children.add(int(stat.parent.name))
+    return children
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc")
+def test_the_default_env_starts_no_process() -> None:
+    """``gym.make`` with no arguments, unseeded resets included, stays in this process; the
+    same check sees the helper of an env that opts in."""
+    before = child_pids()
+    env = gym.make("P3AT-Nav-v0")
+    rng = np.random.default_rng(0)
+    try:
+        env.reset(seed=0)
+        for _ in range(4):
+            env.reset()
+            for _ in range(20):
+                _, _, term, trunc, _ = env.step(int(rng.integers(5)))
+                if term or trunc:
+                    break
+        assert env.unwrapped._prefetcher is None
+        assert child_pids() - before == set()
+        assert not multiprocessing.active_children()
+    finally:
+        env.close()
+    helped = NavEnv(prefetch_worlds=2)
+    try:
+        helped.reset()
+        assert helped._prefetcher is not None
+        assert helped._prefetcher._process.pid in child_pids() - before
+    finally:
+        helped.close()
+
+
 def test_close_stops_the_helper() -> None:
-    env = NavEnv()
+    env = NavEnv(prefetch_worlds=8)
     env.reset(seed=0)
     assert env._prefetcher is None  # a client that reseeds every reset never starts one
     env.reset()
@@ -78,7 +123,7 @@ def test_close_stops_the_helper() -> None:
 
 
 def test_a_dead_helper_warns_and_the_env_goes_on(caplog: pytest.LogCaptureFixture) -> None:
-    env, plain = NavEnv(), NavEnv(prefetch_worlds=0)
+    env, plain = NavEnv(prefetch_worlds=8), NavEnv()
     try:
         env.reset(seed=0)
         plain.reset(seed=0)
@@ -102,7 +147,7 @@ def test_a_helper_that_cannot_start_warns(
     monkeypatch: pytest.MonkeyPatch, caplog: pytest.LogCaptureFixture
 ) -> None:
     monkeypatch.setattr(prefetch.sys, "executable", "/nonexistent/python")
-    env = NavEnv()
+    env = NavEnv(prefetch_worlds=8)
     with caplog.at_level(logging.WARNING, logger="p3at_mj.prefetch"):
         env.reset(seed=0)
         env.reset()
@@ -113,7 +158,10 @@ def test_a_helper_that_cannot_start_warns(
 
 
 def test_no_helper_without_procedural_worlds_or_with_noise() -> None:
-    for env in (NavEnv(world="test-easy"), NavEnv(range_noise=0.01)):
+    for env in (
+        NavEnv(world="test-easy", prefetch_worlds=8),
+        NavEnv(range_noise=0.01, prefetch_worlds=8),
+    ):
         env.reset(seed=0)
         env.reset()
         assert env._prefetcher is None
@@ -132,7 +180,7 @@ def test_an_unguarded_script_is_not_run_again(tmp_path: Path) -> None:
             import gymnasium as gym
             import p3at_mj
             print("client ran", flush=True)
-            env = gym.make("P3AT-Nav-v0")
+            env = gym.make("P3AT-Nav-v0", prefetch_worlds=8)
             env.reset(seed=0)
             for _ in range(300):
                 _, _, term, trunc, _ = env.step(env.action_space.sample())

@@ -39,7 +39,6 @@ def env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
         "observe_distance": cfg.observe_distance,
         "observe_previous_action": cfg.observe_previous_action,
         "range_scale": cfg.range_scale,
-        "prefetch_worlds": 0,  # the actor's and the learner's processes fill the cores
     }
 
 

@@ -5,11 +5,12 @@ The pieces, each small enough to read at once:
 * :class:`QNetwork`: an MLP from observation to one Q-value per action, optionally with a
   dueling head (Wang et al. 2016).
 * :class:`NumpyPolicy`: the same forward pass in numpy over *views* of the network's weights.
-  Torch's per-call overhead (~20 us) is larger than the whole matrix work of one 64x64 forward pass
-  (~3 us), so acting uses numpy; the views share memory with the parameters, which the optimizer
-  updates in place, so no copy is ever needed.
+  Torch's per-call overhead is larger than the whole matrix work of one 64x64 forward pass, so
+  acting uses numpy; the views share memory with the parameters, which the optimizer updates in
+  place, so no copy is ever needed (``docs/performance.md`` has the figures).
 * :class:`ReplayBuffer`: a numpy ring buffer of transitions, with n-step returns folded in when a
-  transition is added (the stored ``discount`` is ``gamma**k`` or 0 at a terminal state).
+  transition is added (the stored ``discount`` is ``gamma**k`` or 0 at a terminal state); its
+  batches are :class:`ReplaySamples`.
 * :class:`DQN`: epsilon-greedy acting, the TD update (plain or double DQN target, Huber or squared
   error), the hard target-network copy and the full state for checkpoints.
 """
@@ -19,7 +20,7 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import torch
@@ -183,6 +184,23 @@ class NumpyAdam:
         self.t = int(state["t"])
 
 
+class ReplaySamples(NamedTuple):
+    """A batch of transitions drawn from a :class:`ReplayBuffer`, one row per transition."""
+
+    obs: NDArray[np.float32]
+    """Observations the actions were taken in."""
+    actions: NDArray[np.int64]
+    """The actions."""
+    rewards: NDArray[np.float32]
+    """The (n-step, scaled) returns."""
+    next_obs: NDArray[np.float32]
+    """Observations to bootstrap from."""
+    discounts: NDArray[np.float32]
+    """Factors of the bootstrap value (0 after a terminal state)."""
+    indices: NDArray[np.int64]
+    """The buffer rows drawn."""
+
+
 class ReplayBuffer:
     """Ring buffer of transitions with n-step returns.
 
@@ -280,7 +298,7 @@ class ReplayBuffer:
 
     def sample(
         self, batch_size: int, rng: np.random.Generator, size: int | None = None
-    ) -> tuple[NDArray[Any], ...]:
+    ) -> ReplaySamples:
         """Draw a batch uniformly with replacement.
 
         Args:
@@ -290,10 +308,10 @@ class ReplayBuffer:
                 is about to have, see :meth:`next_write`).
 
         Returns:
-            ``(obs, actions, rewards, next_obs, discounts)`` as numpy arrays, and the indices.
+            The transitions and the rows they were drawn from.
         """
         idx = rng.integers(0, self.size if size is None else size, size=batch_size)
-        return (
+        return ReplaySamples(
             self.obs[idx],
             self.actions[idx],
             self.rewards[idx],
@@ -476,9 +494,9 @@ class DQN:
         """The action of highest Q-value (lowest index on ties)."""
         return int(np.argmax(self.policy.q_values(obs)))
 
-    def _targets(self, batch: tuple[NDArray[Any], ...]) -> NDArray[np.float32]:
+    def _targets(self, batch: ReplaySamples) -> NDArray[np.float32]:
         """TD targets ``r + discount * Q_target(s', a*)`` of a batch (numpy, no gradient)."""
-        rewards, next_obs, discounts = batch[2], batch[3], batch[4]
+        rewards, next_obs, discounts = batch.rewards, batch.next_obs, batch.discounts
         next_target = self.target_policy.q_values(next_obs)
         if self.double_dqn:
             best = np.argmax(self.policy.q_values(next_obs), axis=1)
@@ -523,7 +541,7 @@ class DQN:
             updates=self.updates,
         )
         batch = self.buffer.sample(self.batch_size, self.rng, size=size)
-        if rows and np.isin(batch[-1], rows).any():
+        if rows and np.isin(batch.indices, rows).any():
             self.rng.bit_generator.state = saved.rng
             return None
         saved.loss = self._update(batch)
@@ -538,14 +556,14 @@ class DQN:
         self.rng.bit_generator.state = saved.rng
         self.updates = saved.updates
 
-    def _update(self, batch: tuple[NDArray[Any], ...]) -> float:
+    def _update(self, batch: ReplaySamples) -> float:
         y = self._targets(batch)
         loss = self._step_torch(batch, y) if self.backend == "torch" else self._step_numpy(batch, y)
         self.updates += 1
         return loss
 
-    def _step_torch(self, batch: tuple[NDArray[Any], ...], y: NDArray[np.float32]) -> float:
-        obs, actions = batch[0], batch[1]
+    def _step_torch(self, batch: ReplaySamples, y: NDArray[np.float32]) -> float:
+        obs, actions = batch.obs, batch.actions
         q = self.q(torch.from_numpy(obs))
         q = q.gather(1, torch.from_numpy(actions).unsqueeze(1)).squeeze(1)
         target = torch.from_numpy(y)
@@ -558,8 +576,8 @@ class DQN:
         self.optimizer.step()
         return float(loss.detach())
 
-    def _step_numpy(self, batch: tuple[NDArray[Any], ...], y: NDArray[np.float32]) -> float:
-        obs, actions = batch[0], batch[1]
+    def _step_numpy(self, batch: ReplaySamples, y: NDArray[np.float32]) -> float:
+        obs, actions = batch.obs, batch.actions
         q, hs = self.policy.forward(obs)
         rows = np.arange(len(actions))
         diff = q[rows, actions] - y

@@ -12,9 +12,9 @@ from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import episode_seed
 from p3at_mj_train.evaluate import make_env
 from p3at_mj_train.loop import WorldPool, reset_episode
+from p3at_mj_train.runner import Reset, Step
 
 CFG = TrainConfig(world_pool=3, difficulty="easy", max_episode_steps=40, apf_rate_start=0.3)
-OBS_DIM = int(make_env(CFG).observation_space.shape[0])
 
 
 @pytest.mark.parametrize("in_order", [True, False])
@@ -23,36 +23,42 @@ def test_steps_match_the_env_in_this_process(monkeypatch, in_order):
     monkeypatch.setattr(actor_module, "STORES_IN_ORDER", in_order)
     env = make_env(CFG, None, shaping=True)
     pool = WorldPool(CFG.world_pool, CFG.difficulty, CFG.seed)
-    actor = EnvActor(CFG, OBS_DIM)
+    actor = EnvActor(CFG)
     try:
-        here, _ = reset_episode(env, CFG, pool, 0)
-        there, info = actor.reset(0, recorded=True)
-        assert np.array_equal(here, there) and info["world"].id == env.unwrapped.world.id
+        here, here_info = reset_episode(env, CFG, pool, 0)
+        there = actor.reset(0, recorded=True)
+        assert isinstance(there, Reset) and np.array_equal(here, there.obs)
+        assert there.world is not None and there.world.id == env.unwrapped.world.id
+        assert there.info == here_info
+        assert actor.reset(0, recorded=False).world is None
         for i, action in enumerate([0, 3, 3, 1, 4, 0, 2, 2, 0, 0, 1, 3]):
             recorded = i % 2 == 0  # recorded steps come whole through the pipe
             env.r_ate = 0.25 + 0.01 * i
-            want = env.step(action)
+            obs, reward, terminated, truncated, info = env.step(action)
             actor.step_async(action, 0.25 + 0.01 * i, recorded=recorded)
             got = actor.step_wait()
-            assert np.array_equal(want[0], got[0]) and want[1:4] == got[1:4]
+            assert isinstance(got, Step) and np.array_equal(obs, got.obs)
+            assert (reward, terminated, truncated) == (got.reward, got.terminated, got.truncated)
             if recorded:
-                assert got[4].pop("pose") == env.unwrapped.pose
-                assert np.array_equal(got[4].pop("ranges"), env.unwrapped.ranges)
-                assert got[4] == want[4]
-            elif in_order:  # the usual step, through the shared block: what the loop reads
-                assert got[4]["apf"]["env_reward"] == want[4]["apf"]["env_reward"]
-                assert got[4]["is_success"] is want[4]["is_success"] is False
-                assert got[4]["collision"] is want[4]["collision"] is False
+                assert got.pose == env.unwrapped.pose
+                assert got.ranges is not None and np.array_equal(got.ranges, env.unwrapped.ranges)
+                assert got.info == info
             else:
-                assert got[4] == want[4]
-            if want[2] or want[3]:
+                assert got.pose is None and got.ranges is None
+            if not recorded and in_order:  # the usual step, through the block: what the loop reads
+                assert got.info["apf"]["env_reward"] == info["apf"]["env_reward"]
+                assert got.info["is_success"] is info["is_success"] is False
+                assert got.info["collision"] is info["collision"] is False
+            elif not recorded:
+                assert got.info == info
+            if got.done:
                 break
     finally:
         actor.close()
 
 
 def test_an_env_error_is_raised_here():
-    actor = EnvActor(CFG, OBS_DIM)
+    actor = EnvActor(CFG)
     try:
         actor.reset(0, recorded=False)
         actor.step_async(9, None, recorded=False)
@@ -66,7 +72,7 @@ def test_an_env_error_is_raised_here():
 
 @pytest.mark.timeout(60)
 def test_a_dead_actor_is_reported_not_waited_for():
-    actor = EnvActor(CFG, OBS_DIM)
+    actor = EnvActor(CFG)
     try:
         actor.reset(0, recorded=False)
         os.kill(actor._proc.pid, signal.SIGKILL)
@@ -83,7 +89,7 @@ def test_the_learner_sleeps_only_while_pool_worlds_lie_ahead_to_build():
 
     The first reply comes long before the helper, a new interpreter, has built anything.
     """
-    actor = EnvActor(CFG, OBS_DIM)
+    actor = EnvActor(CFG)
     try:
         seen, sleeps = set(), []
         for episode in range(12):

@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 
 from p3at_mj.apf import ApfShaping
+from p3at_mj.env import NavEnv
 from p3at_mj.ipc import CONTROL_COLUMNS, STORES_IN_ORDER, Layout, Peer, SharedArrays, serve, wakeup
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import (
@@ -38,6 +39,7 @@ from p3at_mj_train.envs import (
     training_env,
     training_pool,
 )
+from p3at_mj_train.runner import Reset, Step
 
 
 def _layout(obs_dim: int) -> Layout:
@@ -75,9 +77,7 @@ def _serve(
             episode, recorded = arg
             obs, info = reset_episode(env, cfg, pool, episode, recorded)
             a["helper_busy"][0] = pool is not None and pool.helper_busy()
-            if recorded:
-                info["world"] = nav.world
-            return obs, info
+            return Reset(obs, info, nav.world if recorded else None)
         if arg is None:  # a plain step: its action and r_ate are in the block
             rate = float(a["r_ate"][0])
             arg = (int(a["action"][0]), None if math.isnan(rate) else rate, False)
@@ -86,9 +86,9 @@ def _serve(
             set_r_ate(env, r_ate)
         obs, reward, terminated, truncated, info = env.step(action)
         if recorded:
-            info["pose"], info["ranges"] = nav.pose, nav.ranges.copy()
-        if recorded or terminated or truncated or not in_order:
-            return obs, reward, terminated, truncated, info
+            return Step(obs, reward, terminated, truncated, info, nav.pose, nav.ranges.copy())
+        if terminated or truncated or not in_order:
+            return Step(obs, reward, terminated, truncated, info)
         # the usual step: the block holds all that the loop reads of it
         a["obs"][:] = obs
         a["reward"][0] = reward
@@ -107,16 +107,19 @@ def _serve(
 
 
 class EnvActor:
-    """The training env of a configuration, stepped in its own process.
+    """The training env of a configuration, stepped in its own process (an ``EnvRunner``).
 
     Args:
         cfg: The training configuration (env, shaping and world pool settings are used).
-        obs_dim: Size of the env's observation.
         first_episode: The episode the run starts (or resumes) at: the pool's helper starts on
             the worlds of the episodes from there.
     """
 
-    def __init__(self, cfg: TrainConfig, obs_dim: int, first_episode: int = 0) -> None:
+    concurrent = True
+
+    def __init__(self, cfg: TrainConfig, first_episode: int = 0) -> None:
+        self._nav = nav_of(training_env(cfg))  # only read here: spaces, robot, control period
+        obs_dim = int(np.prod(self._nav.observation_space.shape))
         self._shared = SharedArrays(_layout(obs_dim))
         self._a = self._shared.arrays
         self._shaping = cfg.apf_shaping
@@ -130,18 +133,24 @@ class EnvActor:
         self._pending = False
         self._closed = False
 
-    def reset(self, episode: int, recorded: bool) -> tuple[Any, dict[str, Any]]:
+    @property
+    def nav(self) -> NavEnv:
+        """A ``NavEnv`` of the run's settings in this process, to read (it is not stepped)."""
+        return self._nav
+
+    def reset(self, episode: int, recorded: bool) -> Reset:
         """Start training episode ``episode`` (its seed and world as in the one-process loop).
 
         Args:
             episode: The episode number.
-            recorded: Also return the world, as ``info["world"]``.
+            recorded: Also return the world.
         """
         self._peer.sleep = True  # a reset may build its world: milliseconds
         self._peer.send("reset", (episode, recorded))
         reply = self._peer.receive()
         # the episode's steps: sleep while the pool's helper can use the time, else watch
         self._peer.sleep = bool(self._a["helper_busy"][0])
+        assert isinstance(reply, Reset)
         return reply
 
     def step_async(self, action: int, r_ate: float | None, recorded: bool) -> None:
@@ -150,8 +159,7 @@ class EnvActor:
         Args:
             action: The action.
             r_ate: The APF shaping weight for this step, or None.
-            recorded: Also return the robot's pose and ranges, as ``info["pose"]`` and
-                ``info["ranges"]``.
+            recorded: Also return the robot's pose and ranges.
         """
         if self._pending:
             raise RuntimeError("step_async called twice without step_wait")
@@ -161,30 +169,35 @@ class EnvActor:
         self._peer.send("step", (action, r_ate, recorded), in_block=not recorded)
         self._pending = True
 
-    def step_wait(self) -> tuple[Any, float, bool, bool, dict[str, Any]]:
+    def step_wait(self) -> Step:
         """The result of the step started by :meth:`step_async`.
 
         ``info`` is the env's whole info on recorded steps and at episode ends. On the other
         steps it holds what the training loop reads of it: ``is_success`` and ``collision``
         (both False: the episode goes on) and, with shaping, ``apf["env_reward"]``.
+
+        Raises:
+            RuntimeError: No step is pending, or the env failed (its error in the message).
         """
         if not self._pending:
             raise RuntimeError("step_wait called without step_async")
         self._pending = False
         reply = self._peer.receive()
         if reply is not None:
+            assert isinstance(reply, Step)
             return reply
         reward = float(self._a["reward"][0])
         info: dict[str, Any] = {"is_success": False, "collision": False}
         if self._shaping:
             info["apf"] = {"env_reward": float(self._a["env_reward"][0])}
-        return self._a["obs"].copy(), reward, False, False, info
+        return Step(self._a["obs"].copy(), reward, False, False, info)
 
     def close(self) -> None:
-        """Stop the actor process and free the shared block."""
+        """Stop the actor process, free the shared block and close the env read here."""
         if self._closed:
             return
         self._closed = True
         self._peer.close()
+        self._nav.close()
         self._a = {}
         self._shared.close(unlink=True)

@@ -26,18 +26,14 @@ session), ``summary.json`` and ``train.log``.
 
 from __future__ import annotations
 
-import csv
 import json
 import logging
 import os
-import signal
 import time
 from collections import deque
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from types import FrameType
-from typing import Any, SupportsFloat
+from typing import Any
 
 import numpy as np
 import torch
@@ -50,50 +46,21 @@ from p3at_mj_train.actor import EnvActor
 from p3at_mj_train.checkpoint import Checkpoint, Counters
 from p3at_mj_train.config import TrainConfig, preset_diff
 from p3at_mj_train.dqn import DQN
-from p3at_mj_train.envs import (
-    WorldPool,
-    make_env,
-    nav_of,
-    recorded,
-    reset_episode,
-    set_r_ate,
-    training_env,
-    training_pool,
-    validation_worlds,
-)
-from p3at_mj_train.evaluate import OUTCOMES, Episode, evaluate, load_checkpoint
+from p3at_mj_train.envs import WorldPool, make_env, recorded, reset_episode, validation_worlds
+from p3at_mj_train.evaluate import OUTCOMES, Episode, evaluate
 from p3at_mj_train.provenance import git_commit, versions
+from p3at_mj_train.run_files import (
+    EPISODE_FIELDS,
+    VALIDATION_FIELDS,
+    CsvLog,
+    last_row,
+    resume_config,
+    rewrite_csv,
+)
+from p3at_mj_train.runner import EnvRunner, InProcessRunner
+from p3at_mj_train.signals import StopFlag
 
 log = logging.getLogger(__name__)
-
-EPISODE_FIELDS: tuple[str, ...] = (
-    "episode",
-    "step",
-    "outcome",
-    "length",
-    "reward",
-    "shaped_reward",
-    "epsilon",
-    "r_ate",
-    "loss",
-    "success_rate_100",
-    "world_id",
-    "wall_s",
-)
-"""Columns of ``curves.csv``; all but ``wall_s`` are deterministic."""
-
-VALIDATION_FIELDS: tuple[str, ...] = (
-    "step",
-    "episode",
-    "success_rate",
-    "collision_rate",
-    "timeout_rate",
-    "spl",
-    "reward",
-    "best",
-    "wall_s",
-)
-"""Columns of ``validation.csv``; all but ``wall_s`` are deterministic."""
 
 
 def linear(start: float, end: float, duration: float, step: int) -> float:
@@ -101,74 +68,6 @@ def linear(start: float, end: float, duration: float, step: int) -> float:
     if duration <= 0:
         return end
     return start + min(step / duration, 1.0) * (end - start)
-
-
-class StopFlag:
-    """Set by SIGINT/SIGTERM: finish the episode, checkpoint, exit (a second SIGINT aborts)."""
-
-    def __init__(self) -> None:
-        self.requested = False
-        self._previous: dict[int, Any] = {}
-
-    def __call__(self) -> bool:
-        """Whether a stop was requested."""
-        return self.requested
-
-    def _handle(self, signum: int, frame: FrameType | None) -> None:
-        if self.requested:
-            raise KeyboardInterrupt
-        self.requested = True
-        log.warning("signal %d: stopping at the end of this episode (again to abort)", signum)
-
-    def install(self) -> None:
-        """Install the handlers (main thread only; elsewhere a no-op)."""
-        try:
-            for sig in (signal.SIGINT, signal.SIGTERM):
-                self._previous[sig] = signal.signal(sig, self._handle)
-        except ValueError:
-            self._previous.clear()
-
-    def restore(self) -> None:
-        """Put the previous handlers back."""
-        for sig, handler in self._previous.items():
-            signal.signal(sig, handler)
-        self._previous.clear()
-
-
-def _rewrite_csv(path: Path, fields: tuple[str, ...], keep: Callable[[dict], bool]) -> None:
-    """Drop the rows written after the checkpoint being resumed (they will be written again)."""
-    rows: list[dict[str, str]] = []
-    if path.exists():
-        with path.open(newline="") as f:
-            rows = [r for r in csv.DictReader(f) if keep(r)]
-    with path.open("w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=fields)
-        writer.writeheader()
-        writer.writerows(rows)
-
-
-class _CsvLog:
-    def __init__(self, path: Path, fields: tuple[str, ...], fresh: bool) -> None:
-        if fresh:
-            with path.open("w", newline="") as f:
-                csv.DictWriter(f, fieldnames=fields).writeheader()
-        self._file = path.open("a", newline="")
-        self._writer = csv.DictWriter(self._file, fieldnames=fields)
-
-    def write(self, row: dict[str, Any]) -> None:
-        self._writer.writerow({k: _fmt(v) for k, v in row.items()})
-
-    def flush(self) -> None:
-        self._file.flush()
-
-    def close(self) -> None:
-        self._file.close()
-
-
-def _fmt(value: Any) -> Any:
-    if isinstance(value, float):
-        return repr(value)  # shortest exact form: curves compare bit for bit
-    return value
 
 
 def _validation_score(results: list[Episode]) -> tuple[float, float]:
@@ -214,9 +113,9 @@ class Trainer:
             this session (tests and time slicing).
         progress: Show the tqdm progress bar.
         actor: Step the env in a second process (:class:`p3at_mj_train.actor.EnvActor`) while the
-            learner makes the update that follows the step; the run is the same bit for bit,
-            1.2-1.3x faster with two free cores. None: when the machine has two cores or
-            more.
+            learner makes the update that follows the step, rather than here
+            (:class:`p3at_mj_train.runner.InProcessRunner`); the run is the same bit for bit,
+            faster with two free cores. None: when the machine has two cores or more.
         live: A :class:`p3at_mj.recording.live.LiveServer` to show the run on while it trains
             (stopped at the end), or None.
     """
@@ -274,31 +173,34 @@ class Trainer:
             (out / "config.json").write_text(json.dumps(cfg.to_dict(), indent=2) + "\n")
             self._build(ckpt)
         except BaseException:
-            self._close_built()
+            self._close_parts(setup_failed=True)
             self._release_log()
             raise
 
-    def _close_built(self) -> None:
-        """Close what a failed :meth:`_build` had opened: the actor process, envs, logs, recorder.
+    def _close_parts(self, setup_failed: bool = False) -> None:
+        """Restore the signal handlers; close the progress bar, logs, recorder, envs and runner.
 
-        A part that fails to close is logged; the error that stopped the build is the one raised.
+        Args:
+            setup_failed: Close only what a failed :meth:`_build` had opened, logging a part that
+                fails to close (the error that stopped the build is the one raised).
         """
-        for name in ("remote", "val_env", "env", "recorder", "curves", "val_log", "stop"):
+        for name in ("stop", "bar", "curves", "val_log", "recorder", "runner", "val_env"):
             part = getattr(self, name, None)
             if part is None:
                 continue
             try:
                 part.restore() if name == "stop" else part.close()
             except Exception:
+                if not setup_failed:
+                    raise
                 log.warning("closing %s after a failed setup failed", name, exc_info=True)
 
     def _build(self, ckpt: Checkpoint | None) -> None:
         cfg, out = self.cfg, self.out
-        self.env = training_env(cfg)
-        self.nav = nav_of(self.env)  # with an actor, this env is only read (spaces, frames, dt)
-        self.obs_dim = int(np.prod(self.nav.observation_space.shape))
         first = ckpt.counters.episode if ckpt is not None and ckpt.counters is not None else 0
-        self.remote = EnvActor(cfg, self.obs_dim, first) if self.use_actor else None
+        self.runner: EnvRunner = EnvActor(cfg, first) if self.use_actor else InProcessRunner(cfg)
+        self.nav = self.runner.nav  # spaces, robot frames and control period are read here
+        self.obs_dim = int(np.prod(self.nav.observation_space.shape))
         self.n_actions = int(self.nav.action_space.n)
         self.agent = DQN.from_config(cfg, self.obs_dim, self.n_actions)
         self.c = Counters(
@@ -306,9 +208,8 @@ class Trainer:
         )
         if ckpt is not None:
             self._restore(ckpt)
-        self.curves = _CsvLog(out / "curves.csv", EPISODE_FIELDS, fresh=ckpt is None)
-        self.val_log = _CsvLog(out / "validation.csv", VALIDATION_FIELDS, fresh=ckpt is None)
-        self.pool = training_pool(cfg) if self.remote is None else None  # an actor holds its own
+        self.curves = CsvLog(out / "curves.csv", EPISODE_FIELDS, fresh=ckpt is None)
+        self.val_log = CsvLog(out / "validation.csv", VALIDATION_FIELDS, fresh=ckpt is None)
         self.horizon = cfg.schedule_steps or cfg.total_steps
         self.val_worlds = validation_worlds(cfg) if cfg.val_every and cfg.val_worlds else []
         self.val_env = make_env(cfg, self.val_worlds) if self.val_worlds else None
@@ -336,8 +237,8 @@ class Trainer:
         c = self.c = ckpt.counters
         c.sessions += 1
         out = self.out
-        _rewrite_csv(out / "curves.csv", EPISODE_FIELDS, lambda r: int(r["episode"]) < c.episode)
-        _rewrite_csv(out / "validation.csv", VALIDATION_FIELDS, lambda r: int(r["step"]) <= c.step)
+        rewrite_csv(out / "curves.csv", EPISODE_FIELDS, lambda r: int(r["episode"]) < c.episode)
+        rewrite_csv(out / "validation.csv", VALIDATION_FIELDS, lambda r: int(r["step"]) <= c.step)
         log.info("resuming %s at step %d, episode %d", out, c.step, c.episode)
 
     def wall_clock(self) -> float:
@@ -381,18 +282,15 @@ class Trainer:
         return self.write_summary()
 
     def start_episode(self) -> tuple[Any, Any]:
-        """Reset for episode ``c.episode``: the first observation, and the world.
+        """Reset for episode ``c.episode``: the first observation, and the world (when recorded).
 
         The episode is recorded (:attr:`recording`) when the file records it or a live viewer
         wants it.
         """
         episode = self.c.episode
         self.recording = self.recorder.wants_episode(episode, recorded(self.cfg, episode))
-        if self.remote is not None:
-            obs, info = self.remote.reset(episode, self.recording)
-            return obs, info.get("world")
-        obs, _ = reset_episode(self.env, self.cfg, self.pool, episode, self.recording)
-        return obs, self.nav.world
+        start = self.runner.reset(episode, self.recording)
+        return start.obs, start.world
 
     def act(self, obs: Any) -> int:
         """The action at step ``c.step``: set the schedules, then random or epsilon-greedy."""
@@ -404,7 +302,6 @@ class Trainer:
             sums.r_ate = linear(
                 cfg.apf_rate_start, cfg.apf_rate_end, cfg.apf_decay_fraction * self.horizon, step
             )
-            set_r_ate(self.env, sums.r_ate)
         if step < cfg.learning_starts:
             return int(self.agent.rng.integers(self.n_actions))
         return self.agent.act(obs, sums.epsilon)
@@ -415,35 +312,31 @@ class Trainer:
         Returns:
             The next observation, whether the episode ended, and the step's info.
         """
-        cfg, c, sums = self.cfg, self.c, self.sums
+        cfg, c, sums, runner = self.cfg, self.c, self.sums, self.runner
         action = self.act(obs)
         recording = self.recording
         ahead = None
-        reward: SupportsFloat
-        if self.remote is not None:
-            self.remote.step_async(action, sums.r_ate if cfg.apf_shaping else None, recording)
-            if self._learn_due(c.step + 1):  # the update after this step, made while it runs
-                self._set_learning_rate(c.step + 1)
-                ahead = self.agent.update_ahead()
-            next_obs, reward, terminated, truncated, info = self.remote.step_wait()
-            pose, ranges = info.pop("pose", None), info.pop("ranges", None)
-        else:
-            next_obs, reward, terminated, truncated, info = self.env.step(action)
-            pose, ranges = (self.nav.pose, self.nav.ranges) if recording else (None, None)
+        runner.step_async(action, sums.r_ate if cfg.apf_shaping else None, recording)
+        if runner.concurrent and self._learn_due(c.step + 1):  # made while the step runs
+            self._set_learning_rate(c.step + 1)
+            ahead = self.agent.update_ahead()
+        done = runner.step_wait()
+        info, reward = done.info, done.reward
         c.step += 1
         sums.length += 1
         sums.shaped += float(reward)
         sums.reward += float(info["apf"]["env_reward"]) if "apf" in info else float(reward)
         self.agent.buffer.add(
-            obs, action, float(reward) * cfg.reward_scale, next_obs, terminated, truncated
+            obs, action, float(reward) * cfg.reward_scale, done.obs, done.terminated, done.truncated
         )
         if recording:
             if sums.length == 1:
                 self.recorder.begin_episode(world, c.episode, to_file=recorded(cfg, c.episode))
             step_info = {**info, "action": action, "reward": reward, "epsilon": sums.epsilon}
-            self.recorder.log_step(pose, ranges, step_info)
-        self.learn(ahead, terminated or truncated)
-        return next_obs, terminated or truncated, info
+            assert done.pose is not None and done.ranges is not None  # a recorded step has them
+            self.recorder.log_step(done.pose, done.ranges, step_info)
+        self.learn(ahead, done.done)
+        return done.obs, done.done, info
 
     def _learn_due(self, step: int) -> bool:
         """Whether env step ``step`` is followed by an update (given a batch's worth)."""
@@ -603,17 +496,8 @@ class Trainer:
 
     # --- the end -------------------------------------------------------------------------------
     def close(self) -> None:
-        """Restore the signal handlers, close the logs, envs and the actor process."""
-        self.stop.restore()
-        self.bar.close()
-        self.curves.close()
-        self.val_log.close()
-        self.recorder.close()
-        self.env.close()
-        if self.remote is not None:
-            self.remote.close()
-        if self.val_env is not None:
-            self.val_env.close()
+        """Restore the signal handlers; close the logs, envs and env runner; release the log."""
+        self._close_parts()
         self._release_log()
 
     def _release_log(self) -> None:
@@ -649,7 +533,7 @@ class Trainer:
                 "reward": c.best_score[1] if found else None,
                 "step": c.best_step if found else None,
             },
-            "last_validation": _last_row(out / "validation.csv"),
+            "last_validation": last_row(out / "validation.csv"),
         }
         (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
         log.info(
@@ -678,32 +562,6 @@ def train(cfg: TrainConfig, out: str | Path, **options: Any) -> dict[str, Any]:
         stopped before ``total_steps``.
     """
     return Trainer(cfg, out, **options).run()
-
-
-def resume_config(out: str | Path, total_steps: int | None = None) -> TrainConfig:
-    """The saved configuration of a run, optionally with a new ``total_steps``.
-
-    Raises:
-        InputError: When the run directory holds no checkpoint.
-    """
-    last = Path(out) / "last.pt"
-    if not last.is_file():
-        raise InputError(f"--resume: no checkpoint {last}")
-    cfg = TrainConfig.from_dict(load_checkpoint(last)["config"])
-    if total_steps is None or total_steps == cfg.total_steps:
-        return cfg
-    # The schedules keep the horizon the run started with, so the curve goes on unchanged.
-    return cfg.replace(
-        total_steps=total_steps, schedule_steps=cfg.schedule_steps or cfg.total_steps
-    )
-
-
-def _last_row(path: Path) -> dict[str, str] | None:
-    if not path.exists():
-        return None
-    with path.open(newline="") as f:
-        rows = list(csv.DictReader(f))
-    return rows[-1] if rows else None
 
 
 def _open_train_recorder(

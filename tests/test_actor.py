@@ -12,7 +12,7 @@ from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import episode_seed
 from p3at_mj_train.evaluate import make_env
 from p3at_mj_train.loop import WorldPool, reset_episode
-from p3at_mj_train.runner import Reset, Step
+from p3at_mj_train.runner import InProcessRunner, Reset, Step
 
 CFG = TrainConfig(world_pool=3, difficulty="easy", max_episode_steps=40, apf_rate_start=0.3)
 
@@ -102,3 +102,46 @@ def test_the_learner_sleeps_only_while_pool_worlds_lie_ahead_to_build():
         assert len(seen) == 3 and all(not sleep for n, sleep in sleeps if n == 3)
     finally:
         actor.close()
+
+
+def test_both_runners_give_the_same_episodes():
+    """The in-process runner and the actor: the same resets, steps and recorded frames."""
+    here, there = InProcessRunner(CFG), EnvActor(CFG)
+    rng = np.random.default_rng(1)
+    try:
+        for episode in range(3):
+            recorded = episode == 1
+            a, b = here.reset(episode, recorded), there.reset(episode, recorded)
+            assert np.array_equal(a.obs, b.obs) and a.info == b.info
+            assert (a.world is None) is (b.world is None) is (not recorded)
+            for step in range(60):
+                action, r_ate = int(rng.integers(5)), 0.3 + 0.001 * step
+                here.step_async(action, r_ate, recorded)
+                there.step_async(action, r_ate, recorded)
+                x, y = here.step_wait(), there.step_wait()
+                assert np.array_equal(x.obs, y.obs) and x.reward == y.reward
+                assert (x.terminated, x.truncated) == (y.terminated, y.truncated)
+                assert x.info["apf"]["env_reward"] == y.info["apf"]["env_reward"]
+                assert x.pose == y.pose and (x.pose is None) is (not recorded)
+                if recorded:
+                    assert np.array_equal(x.ranges, y.ranges)
+                if x.done:
+                    assert x.info == y.info
+                    break
+    finally:
+        here.close()
+        there.close()
+
+
+def test_the_in_process_runner_keeps_step_order():
+    runner = InProcessRunner(CFG)
+    try:
+        runner.reset(0, recorded=False)
+        with pytest.raises(RuntimeError, match="without step_async"):
+            runner.step_wait()
+        runner.step_async(0, None, recorded=False)
+        with pytest.raises(RuntimeError, match="twice"):
+            runner.step_async(0, None, recorded=False)
+        assert runner.step_wait().pose is None
+    finally:
+        runner.close()

@@ -159,7 +159,5 @@ class InProcessRunner:
         return Step(obs, reward, terminated, truncated, info, self._nav.pose, self._nav.ranges)
 
     def close(self) -> None:
-        """Close the env and the world pool."""
+        """Close the env."""
         self.env.close()
-        if self.pool is not None:
-            self.pool.close()

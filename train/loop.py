@@ -6,7 +6,9 @@ epsilon-greedy action, step the env (eq. 5 reward, APF-shaped by eq. 6 for the i
 weight ``r_ate`` set from a linear schedule), store the transition, take a gradient step every
 ``train_frequency`` steps and copy the target network every ``target_update_every`` steps. At
 episode ends: log the episode, validate greedily on fixed validation worlds every ``val_every``
-steps (keeping ``best.pt``), and checkpoint every ``checkpoint_every`` steps (``last.pt``).
+steps (keeping ``best.pt``), and checkpoint every ``checkpoint_every`` steps (``last.pt``). The
+training env is driven through one interface, :class:`p3at_mj_train.runner.EnvRunner`: in this
+process or in the actor's (:mod:`p3at_mj_train.actor`), the same run either way.
 
 Determinism and resume. Every episode starts with ``env.reset(seed=...)`` from a seed derived from
 ``(seed, episode)``, so the env carries no state from one episode to the next; the loop's own

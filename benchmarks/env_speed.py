@@ -6,9 +6,9 @@ Prints, all measured in this one run on one world:
   * reset: the median cost of a reset with a fresh procedural world (generation + compile),
   * the default env as a user meets it: ``gym.make("P3AT-Nav-v0")``, random actions, every
     reset counted, as a fraction of the bare physics rate; the median and the mean cost of its
-    resets (a fresh world each, prefetched by a helper process, ``p3at_mj/prefetch.py``) and
-    the share of them that waited more than 5 ms for their world; and the median cost of
-    resets after 150-step episodes (time enough for the helper to have the next world ready),
+    resets (a fresh world each, built at the reset: the default env starts no helper process,
+    ``NavEnv(prefetch_worlds=...)`` opts in to ``p3at_mj/prefetch.py``'s) and the share of them
+    that took more than 5 ms; and the median cost of resets after 150-step episodes,
   * vector: steps/s of the batched vector env on 2 processes against the same envs stepped in
     one (the one-core rate), in alternating rounds so that the machine's drifts hit both alike:
     the median of the rounds' ratios, and the ratio of the best rates (timeit's rule: the
@@ -125,7 +125,7 @@ elif mode == "reset":  # ms of a reset with a fresh procedural world, median (st
         env.reset(seed=100 + i)
         costs.append(time.perf_counter() - t0)
     print(1e3 * float(np.median(costs)))
-elif mode == "long-reset":  # median ms of a reset after 150-step episodes (a helper keeps up)
+elif mode == "long-reset":  # median ms of a reset after 150-step episodes
     env = gym.make("P3AT-Nav-v0")
     env.reset(seed=0)
     env.action_space.seed(0)
@@ -239,13 +239,13 @@ def main() -> None:
     )
     median, mean, waited = (float(np.median([run[k] for run in runs])) for k in (1, 2, 3))
     print(
-        f"  its resets (new worlds, prefetched): median {median:.1f} ms, mean {mean:.1f} ms, "
+        f"  its resets (new worlds): median {median:.1f} ms, mean {mean:.1f} ms, "
         f"{waited:.0%} over 5 ms (medians of 3 runs)"
     )
     long_reset = float(
         np.median([run_in(HERE, ENV_RUN, "long-reset", args.steps) for _ in range(3)])
     )
-    print(f"  resets after 150-step episodes (the helper has time): {long_reset:.1f} ms (median)")
+    print(f"  resets after 150-step episodes: {long_reset:.1f} ms (median)")
 
     if args.no_vector:
         return

@@ -202,6 +202,8 @@ class ApfShaping(gym.Wrapper):
         self.protect_terminal = protect_terminal
         self.gamma = float(gamma)
         self.planner = ApfPlanner(cast("NavEnv", env.unwrapped).ray_angles, config)
+        self._ahead: tuple[tuple[Any, int, float], tuple[float, float], float] | None = None
+        self._started = False  # prepare() needs a state: nothing before the first reset
 
     def _before(self) -> tuple[tuple[float, float], float]:
         """What the shaping needs of the state before a step: P0 (world frame) and ``Phi(s)``."""
@@ -218,11 +220,44 @@ class ApfShaping(gym.Wrapper):
             phi = -self.planner.potential(nav.ranges, nav.goal_distance) / max(full_step, 1e-9)
         return p0, phi
 
+    def _state(self) -> tuple[Any, int, float]:
+        """What tells one state of the env from another (its data, step count and clock)."""
+        nav = cast("NavEnv", self.env.unwrapped)
+        return nav.data, nav.steps, float(nav.data.time)
+
+    def prepare(self) -> bool:
+        """Compute now what the next :meth:`step` needs of the state it starts from.
+
+        For a process that waits for its next action anyway (the training actor, between a reply
+        and the next command): the step then only finishes the shaping. The result is the same;
+        a step from another state (after a reset, say) computes its own.
+
+        Returns:
+            False: there is nothing more to prepare (the ``idle`` work convention of
+            :func:`p3at_mj.ipc.serve`).
+        """
+        if not self._started:
+            return False
+        state = self._state()
+        if self._ahead is None or not _same(self._ahead[0], state):
+            self._ahead = (state, *self._before())
+        return False
+
+    def reset(self, **kwargs: Any) -> tuple[Any, dict[str, Any]]:
+        """Reset the env (and forget a prepared step)."""
+        self._ahead = None
+        self._started = True
+        return self.env.reset(**kwargs)
+
     def step(self, action: Any) -> tuple[Any, float, bool, bool, dict[str, Any]]:
         """Step the env and shape its reward by eq. 6."""
         nav = cast("NavEnv", self.env.unwrapped)
         full_step = nav.speed * nav.dt
-        p0, phi = self._before()
+        ahead, self._ahead = self._ahead, None
+        if ahead is not None and _same(ahead[0], self._state()):
+            p0, phi = ahead[1], ahead[2]
+        else:
+            p0, phi = self._before()
         obs, reward, terminated, truncated, info = self.env.step(action)
         x1, y1, _ = nav.pose
         deviation = math.hypot(x1 - p0[0], y1 - p0[1])
@@ -251,3 +286,8 @@ class ApfShaping(gym.Wrapper):
             "env_reward": float(reward),
         }
         return obs, shaped, terminated, truncated, info
+
+
+def _same(a: tuple[Any, int, float], b: tuple[Any, int, float]) -> bool:
+    """Whether two :meth:`ApfShaping._state` keys name one state (the same data object)."""
+    return a[0] is b[0] and a[1:] == b[1:]

@@ -165,19 +165,16 @@ class NavEnv(gym.Env):
     ``speed``.
 
     ## Observation Space
-    ``Box(float32)``, dimensionless, in this order (``observation_layout``, an
-    :class:`ObservationLayout`, gives each entry's index or slice; ``observation_structure`` each
-    entry's length, as Gymnasium's MuJoCo envs do):
+    ``Box(float32)``, dimensionless, in this order:
 
-    * ``ranges``, 0-8: lidar ranges at -90, -67.5, ..., +90 deg (right to left) divided by
-      ``range_scale`` (10 m, the lidar's range, as in eq. 3) and clipped to [0, 1]; a ray that
-      hits nothing within 10 m reads 1.
-    * ``goal_bearing``, 9: beta, the bearing of the goal from the heading, divided by pi (left
-      positive), in (-1, 1].
-    * ``goal_distance``, 10: the goal distance divided by ``distance_scale`` and clipped to
-      [0, 1] (``observe_distance``, on by default).
-    * ``previous_action``, the next 5: the previous action, one-hot (``observe_previous_action``,
-      off by default).
+    * 0-8: lidar ranges at -90, -67.5, ..., +90 deg (right to left) divided by ``range_scale``
+      (10 m, the lidar's range, as in eq. 3) and clipped to [0, 1]; a ray that hits nothing
+      within 10 m reads 1.
+    * 9: beta, the bearing of the goal from the heading, divided by pi (left positive), in
+      (-1, 1].
+    * 10: the goal distance divided by ``distance_scale`` and clipped to [0, 1]
+      (``observe_distance``, on by default).
+    * next 5: the previous action, one-hot (``observe_previous_action``, off by default).
 
     ## Rewards
     Eq. 5 of the paper as named terms (:mod:`p3at_mj.reward`), exactly one non-zero per step,
@@ -233,13 +230,12 @@ class NavEnv(gym.Env):
       without it. Opt-in: the default env starts no process. The helper starts at the first
       procedural reset without a seed (a reset with one draws a world no one could foresee, and
       one after it is asked for only when the client resets without seeding again); each
-      waiting world holds its model and data. Vector envs and training prepare worlds their
-      own way and leave it at 0. Off with ``range_noise`` or ``range_dropout``, which draw from
-      ``np_random`` during the episode.
+      waiting world holds its model and data (about 0.3 MB). Vector envs and training prepare
+      worlds their own way and leave it at 0. Off with ``range_noise`` or ``range_dropout``,
+      which draw from ``np_random`` during the episode.
 
     ## Version History
-    * v0: first release (eq. 5 reward, eq. 2 steering, chi-compensated skid-steer drive);
-      ``prefetch_worlds`` later became opt-in (0 by default), which changes no trajectory.
+    * v0: first release (eq. 5 reward, eq. 2 steering, chi-compensated skid-steer drive).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}  # noqa: RUF012
@@ -359,6 +355,19 @@ class NavEnv(gym.Env):
     def _model_key(self, world: World) -> str:
         """``world``'s key in the model cache (models are bound per control period)."""
         return self._models.key(world, f"{self._requested_period!r}")
+
+    def add_model(self, world: World, model: mujoco.MjModel) -> None:
+        """Keep a model of ``world`` compiled elsewhere, for a reset with ``options["world"]``.
+
+        The reset then binds ``model`` instead of compiling the world (the model must be
+        :func:`p3at_mj.scene.build_model` of ``world``, as a helper process that built the world
+        ahead makes it). A model the cache already holds for the world is kept instead.
+
+        Args:
+            world: The world.
+            model: Its compiled model.
+        """
+        self._models.put(self._model_key(world), model)
 
     def _load(self, world: World, procedural: bool, prepared: BoundModel | None = None) -> None:
         """Bind ``world``'s model and a data for it.
@@ -586,8 +595,8 @@ class NavEnv(gym.Env):
         """Generate and compile now the procedural world that the next reset will draw.
 
         For a process that would otherwise wait: :class:`p3at_mj.vector.BatchedNavEnv` calls
-        it while one process waits for another, so that building a new world takes time that
-        was idle, and a reset only binds what is ready. The next world's seed is read
+        it while one process waits for another, so that the 20 ms of a new world are spent in
+        time that was idle, and a reset only binds what is ready. The next world's seed is read
         from a copy of ``np_random``; the reset draws its own as always and uses the prepared
         world only if the seeds agree (not after ``reset(seed=...)``), so trajectories are the
         same with or without it. Nothing is prepared for suites, or when noise or dropout draw

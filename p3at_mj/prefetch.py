@@ -1,14 +1,14 @@
 """Procedural worlds generated and compiled in a helper process, ahead of the resets that draw them.
 
-A fresh procedural world costs as much as dozens of env steps to generate and compile
-(``docs/performance.md``); under random actions an episode is barely longer, so a client that
-resets often spends much of its time in resets. Yet the worlds the next resets will draw are
-known in advance: a procedural reset draws exactly one integer from ``np_random`` (the world's
-seed) and nothing else in the episode does, so the seeds of the next ``k`` worlds are the next
-``k`` integers of a copy of the generator. :class:`WorldPrefetcher` hands them to a helper
-process, which generates and compiles each and sends back the world and its model (pickled as
-MuJoCo's binary model format); a reader thread unpickles each model and makes its data while the
-client steps, so a reset only swaps in what is ready.
+A fresh procedural world costs about 20 ms (generation 15, compilation 5), the time of some 60 env
+steps; under random actions an episode is barely longer, so a client of the default env spends
+half its time in resets. Yet the worlds the next resets will draw are known in advance: a
+procedural reset draws exactly one integer from ``np_random`` (the world's seed) and nothing else
+in the episode does, so the seeds of the next ``k`` worlds are the next ``k`` integers of a copy of
+the generator. :class:`WorldPrefetcher` hands them to a helper process, which generates and
+compiles each and sends back the world and its model (pickled as MuJoCo's binary model format);
+a reader thread unpickles each model and makes its data while the client steps, so a reset only
+swaps in what is ready.
 
 Nothing changes what a seed gives: the helper runs the same generator and compiler, and a reset
 whose seed was not asked for (after ``reset(seed=...)``) or not ready, and not being built right
@@ -128,12 +128,21 @@ class WorldPrefetcher:
         prepare: Called on each received model in the reader thread; its result is what
             :meth:`take` returns beside the world (default: the model itself). It must touch
             nothing but the model it is given.
+        background: Run the helper at idle priority (Linux's ``SCHED_IDLE``, else the lowest
+            nice level): it then builds only while every core would otherwise idle, and never
+            slows the processes beside it (the training learner sleeps while it waits for the
+            env, ``p3at_mj.ipc.Peer(wake=...)``, which leaves it that time). Worlds it has not
+            finished are built by the client, so :meth:`take` does not wait for them.
     """
 
     def __init__(
-        self, config: WorldConfig, prepare: Callable[[mujoco.MjModel], Any] | None = None
+        self,
+        config: WorldConfig,
+        prepare: Callable[[mujoco.MjModel], Any] | None = None,
+        background: bool = False,
     ) -> None:
         self.config = config
+        self.background = background
         self._prepare = prepare or (lambda model: model)
         self._conn: Connection | None = None
         self._process: Any = None
@@ -155,7 +164,8 @@ class WorldPrefetcher:
         path = os.pathsep.join(p for p in (root, os.environ.get("PYTHONPATH")) if p)
         try:
             process = subprocess.Popen(
-                [sys.executable, "-m", "p3at_mj.prefetch", str(theirs.fileno())],
+                [sys.executable, "-m", "p3at_mj.prefetch", str(theirs.fileno())]
+                + (["--background"] if self.background else []),
                 pass_fds=(theirs.fileno(),),
                 stdin=subprocess.DEVNULL,
                 stdout=subprocess.DEVNULL,
@@ -194,7 +204,10 @@ class WorldPrefetcher:
         self._send(self._wanted)
 
     def take(self, seed: int) -> tuple[World, Any] | None:
-        """The world of ``seed`` if it is ready, or being built or received now (waited for).
+        """The world of ``seed`` if it is ready, or being built or received now.
+
+        A world being built or received is waited for, unless the helper runs in the
+        ``background``.
 
         Returns:
             ``(world, prepare(model))``, or None: the caller builds the world itself.
@@ -202,14 +215,22 @@ class WorldPrefetcher:
         if self._conn is None or self.failed:
             return None
         with self._lock:
-            self._lock.wait_for(
-                lambda: seed in self._ready or self._building != seed or self.failed,
-                timeout=WAIT_LIMIT_S,
-            )
+            if not self.background:
+                self._lock.wait_for(
+                    lambda: seed in self._ready or self._building != seed or self.failed,
+                    timeout=WAIT_LIMIT_S,
+                )
             got = self._ready.pop(seed, None)
         if got is not None:
             self.served += 1
         return got
+
+    def pending(self) -> int:
+        """How many of the wanted worlds are not ready yet: the helper's work left."""
+        if self._conn is None or self.failed:
+            return 0
+        with self._lock:
+            return sum(1 for s in self._wanted if s not in self._ready)
 
     def wait_ready(self, seed: int, timeout: float) -> bool:
         """Block until the world of ``seed`` is ready (for tests and benchmarks).
@@ -286,5 +307,17 @@ class WorldPrefetcher:
         self._process, self._building, self._reader = None, None, None
 
 
+def _background() -> None:
+    """Lower this process to idle priority: it runs only on cores nothing else wants."""
+    if hasattr(os, "sched_setscheduler") and hasattr(os, "SCHED_IDLE"):
+        with contextlib.suppress(OSError):
+            os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
+            return
+    with contextlib.suppress(OSError, AttributeError):
+        os.nice(19)
+
+
 if __name__ == "__main__":
+    if "--background" in sys.argv[2:]:
+        _background()
     _serve(Connection(int(sys.argv[1])))

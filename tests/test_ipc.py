@@ -19,7 +19,7 @@ LAYOUT = {
 }
 
 
-def _server(conn: Connection, name: str, in_order: bool) -> None:
+def _server(conn: Connection, name: str, in_order: bool, wake: Any = None) -> None:
     shared = ipc.SharedArrays(LAYOUT, name=name)
     x = shared.arrays["x"]
 
@@ -35,18 +35,23 @@ def _server(conn: Connection, name: str, in_order: bool) -> None:
         raise ValueError(f"no command {cmd!r}")
 
     try:
-        ipc.serve(conn, shared.arrays["control"], handle, spin_s=0.001, in_order=in_order)
+        ipc.serve(
+            conn, shared.arrays["control"], handle, spin_s=0.001, in_order=in_order, wake=wake
+        )
     finally:
         shared.close()
         conn.close()
 
 
-@pytest.fixture(params=[True, False], ids=["in-order", "pipe-only"])
+@pytest.fixture(
+    params=[(True, False), (False, False), (True, True)], ids=["in-order", "pipe-only", "wake"]
+)
 def peer(request: pytest.FixtureRequest):
     shared = ipc.SharedArrays(LAYOUT)
-    in_order = request.param
-    args = (shared.shm.name, in_order)
-    p = ipc.Peer(shared.arrays["control"], _server, args, "the toy", 0.001, in_order)
+    in_order, sleeps = request.param
+    wake = ipc.wakeup() if sleeps else None
+    args = (shared.shm.name, in_order, wake)
+    p = ipc.Peer(shared.arrays["control"], _server, args, "the toy", 0.001, in_order, wake=wake)
     yield p, shared.arrays["x"], in_order
     p.close()
     shared.close(unlink=True)
@@ -128,14 +133,17 @@ def test_close_peers_asks_every_process_before_waiting_and_shares_the_timeout() 
 
 
 @pytest.mark.timeout(60)
-def test_every_reply_is_the_one_to_its_command(peer) -> None:
+def test_a_sleeping_commander_gets_every_reply_in_turn(peer) -> None:
     """Many commands in a row, some answered late: each reply is the one to its own command."""
     p, x, _ = peer
     for i in range(200):
+        p.sleep = i % 3 != 0  # switched between commands: sleeping where it can, else watching
         x[:] = [float(i), 0.0, 0.0]
-        if i % 50 == 0:  # longer than a waiting side's naps between looks at the server's life
+        if i % 50 == 0:  # longer than a sleeping side's wait between looks at the server's life
             p.send("slow", 0.12)
             assert p.receive() == "slept"
         p.send("add", 0.5)
         assert p.receive() == i + 0.5
     assert p.row[ipc.SENT] == p.row[ipc.SERVED] == 204
+    if p.wake is not None:
+        assert p.wake.get_value() == 0  # a post for each reply slept for, and only for those

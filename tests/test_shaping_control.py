@@ -70,3 +70,29 @@ def test_ablations_change_one_shaping_field_of_improved() -> None:
         TrainConfig(apf_mode="other")
     with pytest.raises(ValueError, match="mode"):
         ApfShaping(NavEnv(world=generate("easy", 1)), mode="other")  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("mode", ["follow", "potential"])
+def test_a_prepared_shaping_step_is_the_step_it_would_compute(mode: str) -> None:
+    """prepare() before a step (as the training actor does) changes nothing, resets included."""
+    worlds = [generate("easy", 4), generate("easy", 5)]
+
+    def run(prepare: bool) -> list[tuple[float, float]]:
+        env = ApfShaping(NavEnv(world=worlds, prefetch_worlds=0), r_ate=0.5, mode=mode)
+        rng = np.random.default_rng(1)
+        assert env.prepare() is False  # nothing to prepare before the first reset
+        out = []
+        for episode in range(3):
+            env.reset(seed=episode)
+            for _ in range(20):
+                if prepare:
+                    assert env.prepare() is False
+                _, reward, term, _, info = env.step(int(rng.integers(5)))
+                out.append((reward, info["apf"]["deviation"]))
+                if term:
+                    break
+            if prepare:
+                env.prepare()  # prepared, then the episode is reset: the reset's state counts
+        return out
+
+    assert run(prepare=True) == run(prepare=False)

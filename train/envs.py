@@ -13,6 +13,8 @@ validation range, and evaluation uses the test suites.
 
 from __future__ import annotations
 
+import functools
+from collections.abc import Iterable
 from typing import Any, cast
 
 import gymnasium as gym
@@ -21,8 +23,9 @@ from gymnasium.wrappers import TimeLimit
 
 from p3at_mj.apf import ApfMode, ApfShaping
 from p3at_mj.env import NavEnv
+from p3at_mj.prefetch import WorldPrefetcher
 from p3at_mj.scene import ModelCache
-from p3at_mj.worlds import World, generate
+from p3at_mj.worlds import World, config_for, generate
 from p3at_mj.worlds.seeds import pool_seed
 from p3at_mj_train.config import TrainConfig
 
@@ -79,7 +82,7 @@ def set_r_ate(env: gym.Env, r_ate: float) -> None:
 
 
 POOL_MODELS = 1000
-"""Most compiled pool worlds a training env keeps (``docs/performance.md`` has their memory)."""
+"""Most compiled pool worlds a training env keeps (about 0.3 MB of memory each, world included)."""
 
 
 def training_env(cfg: TrainConfig) -> gym.Env:
@@ -87,39 +90,53 @@ def training_env(cfg: TrainConfig) -> gym.Env:
 
     With a world pool the env keeps the compiled model of every pool world it has met (up to
     :data:`POOL_MODELS`; the models alone, not their data), so that a world met again costs a new
-    data and a reset, not a compilation: a 300k-step run meets its 1000 worlds nearly four times
-    each.
+    data and a reset (0.5 ms), not a compilation (3 ms): a 300k-step run meets its 1000 worlds
+    nearly four times each.
     """
     models = ModelCache(min(cfg.world_pool, POOL_MODELS), spares=False) if pooled(cfg) else None
     return make_env(cfg, cfg.world, shaping=cfg.apf_shaping, models=models)
 
 
+@functools.lru_cache(maxsize=256)
 def episode_seed(seed: int, episode: int) -> int:
-    """The reset seed of a training episode, a pure function of the run seed and its index."""
+    """The reset seed of a training episode, a pure function of the run seed and its index.
+
+    Memoised: a prefetching pool asks for the next episodes' seeds at every reset (8.5 us each).
+    """
     return int(np.random.SeedSequence([seed, episode]).generate_state(1)[0])
 
 
 class WorldPool:
     """A fixed set of training worlds, generated lazily.
 
-    Worlds are generated without their reference path and metrics (several times cheaper for a
-    medium world; the obstacles are the same), unless an episode asks for them: a recorded one
+    Worlds are generated without their reference path and metrics (~10 ms instead of ~70 ms for
+    a medium world; the obstacles are the same), unless an episode asks for them: a recorded one
     shows the reference path.
 
     World ``i`` has seed :func:`~p3at_mj.worlds.seeds.pool_seed` ``(seed, i)``: always a training
     seed, never a validation or test one.
 
+    With ``prefetch``, a helper process at idle priority (:class:`p3at_mj.prefetch.WorldPrefetcher`
+    in the ``background``) generates and compiles ahead the worlds that the next episodes will
+    meet for the first time (:meth:`ahead`), in CPU time that the processes beside it leave idle;
+    :meth:`take` hands out its model with the world. A world it has not finished is generated
+    here, as without it. The worlds are the same either way (the same generator and seed).
+
     Args:
         size: Number of distinct worlds.
         difficulty: Generator preset.
         seed: The run seed.
+        prefetch: How many episodes ahead the helper looks (0: no helper).
     """
 
-    def __init__(self, size: int, difficulty: str, seed: int) -> None:
+    def __init__(self, size: int, difficulty: str, seed: int, prefetch: int = 0) -> None:
         self.size = size
         self.difficulty = difficulty
         self.seed = seed
+        self.prefetch = prefetch
         self._worlds: dict[int, World] = {}
+        self._helper: WorldPrefetcher | None = None
+        self._wanted: list[int] = []
 
     def world(self, index: int, analyse: bool = False) -> World:
         """World ``index`` of the pool (generated on first use; analysed when ``analyse``)."""
@@ -133,17 +150,71 @@ class WorldPool:
         """The pool world training episode ``episode`` drives (from its reset seed)."""
         return episode_seed(self.seed, episode) % self.size
 
+    def take(self, index: int, analyse: bool = False) -> tuple[World, Any]:
+        """World ``index`` and, where the helper compiled it, its model (else None)."""
+        if self._helper is not None and index not in self._worlds and not analyse:
+            got = self._helper.take(pool_seed(self.seed, index))
+            if got is not None:
+                self._worlds[index] = got[0]
+                return got
+        return self.world(index, analyse), None
+
+    def ahead(self, indices: Iterable[int]) -> None:
+        """Have the helper build, in order, those of the worlds ``indices`` not generated yet."""
+        if not self.prefetch:
+            return
+        wanted = [pool_seed(self.seed, i) for i in dict.fromkeys(indices) if i not in self._worlds]
+        if wanted == self._wanted:
+            return
+        if self._helper is None:
+            self._helper = WorldPrefetcher(config_for(self.difficulty), background=True)
+        self._wanted = wanted
+        self._helper.want(wanted)
+
+    def prefetch_from(self, episode: int) -> None:
+        """Have the helper build the worlds that the next episodes will meet first.
+
+        The episodes are ``episode`` and the ones after it, as many as the pool looks ahead.
+        """
+        if self.prefetch:
+            self.ahead(self.episode_index(e) for e in range(episode, episode + self.prefetch))
+
+    def helper_busy(self) -> bool:
+        """Whether the helper has worlds left to build for the episodes :meth:`ahead` named."""
+        return self._helper is not None and self._helper.pending() > 0
+
+    def close(self) -> None:
+        """Stop the helper, if any."""
+        if self._helper is not None:
+            self._helper.close()
+            self._helper = None
+
 
 def pooled(cfg: TrainConfig) -> bool:
     """Whether a run trains on a world pool (not on a given world or suite)."""
     return cfg.world_pool > 0 and cfg.world is None
 
 
-def training_pool(cfg: TrainConfig) -> WorldPool | None:
-    """The run's training world pool; None when a given world or suite replaces it."""
+POOL_PREFETCH = 32
+"""How many episodes ahead a prefetching pool's helper builds the worlds they will meet first.
+
+Deep enough for the helper to use long idle spells (a validation, the learner's setup) to get
+ahead; each world waiting costs about 0.3 MB.
+"""
+
+
+def training_pool(cfg: TrainConfig, prefetch: bool = False) -> WorldPool | None:
+    """The run's training world pool; None when a given world or suite replaces it.
+
+    Args:
+        cfg: The configuration.
+        prefetch: Build the worlds of the next :data:`POOL_PREFETCH` episodes ahead, in a helper
+            at idle priority (see :class:`WorldPool`).
+    """
     if not pooled(cfg):
         return None
-    return WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed)
+    ahead = POOL_PREFETCH if prefetch else 0
+    return WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed, prefetch=ahead)
 
 
 def recorded(cfg: TrainConfig, episode: int) -> bool:
@@ -160,13 +231,17 @@ def reset_episode(
 ) -> tuple[Any, dict[str, Any]]:
     """Reset ``env`` for training episode ``episode``: its seed, and its pool world if any.
 
-    The pool world is analysed (reference path) when ``analyse``; by default when recorded.
+    The pool world is analysed (reference path) when ``analyse``; by default when recorded. A
+    prefetching pool is then asked for the worlds of the episodes that follow.
     """
     seed = episode_seed(cfg.seed, episode)
     if pool is None:
         return env.reset(seed=seed)
     analysed = recorded(cfg, episode) if analyse is None else analyse
-    world = pool.world(pool.episode_index(episode), analyse=analysed)
+    world, model = pool.take(pool.episode_index(episode), analyse=analysed)
+    if model is not None:
+        nav_of(env).add_model(world, model)
+    pool.prefetch_from(episode + 1)
     return env.reset(seed=seed, options={"world": world})
 
 

@@ -199,7 +199,8 @@ class Trainer:
 
     def _build(self, ckpt: Checkpoint | None) -> None:
         cfg, out = self.cfg, self.out
-        self.runner: EnvRunner = EnvActor(cfg) if self.use_actor else InProcessRunner(cfg)
+        first = ckpt.counters.episode if ckpt is not None and ckpt.counters is not None else 0
+        self.runner: EnvRunner = EnvActor(cfg, first) if self.use_actor else InProcessRunner(cfg)
         self.nav = self.runner.nav  # spaces, robot frames and control period are read here
         self.obs_dim = int(np.prod(self.nav.observation_space.shape))
         self.n_actions = int(self.nav.action_space.n)

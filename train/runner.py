@@ -159,5 +159,7 @@ class InProcessRunner:
         return Step(obs, reward, terminated, truncated, info, self._nav.pose, self._nav.ranges)
 
     def close(self) -> None:
-        """Close the env."""
+        """Close the env and the world pool."""
         self.env.close()
+        if self.pool is not None:
+            self.pool.close()

@@ -230,7 +230,7 @@ class NavEnv(gym.Env):
       without it. Opt-in: the default env starts no process. The helper starts at the first
       procedural reset without a seed (a reset with one draws a world no one could foresee, and
       one after it is asked for only when the client resets without seeding again); each
-      waiting world holds its model and data (about 0.3 MB). Vector envs and training prepare
+      waiting world holds its model and data. Vector envs and training prepare
       worlds their own way and leave it at 0. Off with ``range_noise`` or ``range_dropout``,
       which draw from ``np_random`` during the episode.
 
@@ -595,8 +595,8 @@ class NavEnv(gym.Env):
         """Generate and compile now the procedural world that the next reset will draw.
 
         For a process that would otherwise wait: :class:`p3at_mj.vector.BatchedNavEnv` calls
-        it while one process waits for another, so that the 20 ms of a new world are spent in
-        time that was idle, and a reset only binds what is ready. The next world's seed is read
+        it while one process waits for another, so that building a new world takes time that
+        was idle, and a reset only binds what is ready. The next world's seed is read
         from a copy of ``np_random``; the reset draws its own as always and uses the prepared
         world only if the seeds agree (not after ``reset(seed=...)``), so trajectories are the
         same with or without it. Nothing is prepared for suites, or when noise or dropout draw

@@ -1,9 +1,9 @@
 """A batched vector env: many ``NavEnv`` copies split over a few worker processes.
 
 Gymnasium's ``AsyncVectorEnv`` runs one env per process and pays a pipe round trip per env and
-step; a ``NavEnv`` step is only a few hundred microseconds, so that overhead eats much of the
-second core. :class:`BatchedNavEnv` runs ``num_envs`` envs in ``workers`` processes, the calling
-one included, each stepping its share in a loop.
+step; a ``NavEnv`` step is short enough that this overhead eats much of the second core
+(``docs/performance.md``). :class:`BatchedNavEnv` runs ``num_envs`` envs in ``workers``
+processes, the calling one included, each stepping its share in a loop.
 
 Actions and results travel through one shared memory block, handed over by :mod:`p3at_mj.ipc`
 (a count written per step, no pipe message; errors and resets through a pipe). While a process

@@ -372,9 +372,9 @@ class DQN:
     """Deep Q-learning: online and target networks, replay, epsilon-greedy, Adam.
 
     Two backends compute the same update. ``numpy`` (the default) does the forward pass, the
-    backward pass and Adam by hand on the flat parameter array: about 4x faster than torch for
-    these small networks, where torch's per-operation overhead dominates
-    (``benchmarks/train_speed.py``). ``torch`` uses autograd and ``torch.optim.Adam`` (fused);
+    backward pass and Adam by hand on the flat parameter array: faster than torch for these
+    small networks, where torch's per-operation overhead dominates (``benchmarks/train_speed.py``,
+    ``docs/performance.md``). ``torch`` uses autograd and ``torch.optim.Adam`` (fused);
     it is the reference the tests compare the numpy backend with, and the faster choice for wide
     networks.
 

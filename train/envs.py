@@ -82,7 +82,7 @@ def set_r_ate(env: gym.Env, r_ate: float) -> None:
 
 
 POOL_MODELS = 1000
-"""Most compiled pool worlds a training env keeps (about 0.3 MB of memory each, world included)."""
+"""Most compiled pool worlds a training env keeps (``docs/performance.md`` has their memory)."""
 
 
 def training_env(cfg: TrainConfig) -> gym.Env:
@@ -90,8 +90,8 @@ def training_env(cfg: TrainConfig) -> gym.Env:
 
     With a world pool the env keeps the compiled model of every pool world it has met (up to
     :data:`POOL_MODELS`; the models alone, not their data), so that a world met again costs a new
-    data and a reset (0.5 ms), not a compilation (3 ms): a 300k-step run meets its 1000 worlds
-    nearly four times each.
+    data and a reset, not a compilation: a 300k-step run meets its 1000 worlds nearly four times
+    each.
     """
     models = ModelCache(min(cfg.world_pool, POOL_MODELS), spares=False) if pooled(cfg) else None
     return make_env(cfg, cfg.world, shaping=cfg.apf_shaping, models=models)
@@ -101,7 +101,7 @@ def training_env(cfg: TrainConfig) -> gym.Env:
 def episode_seed(seed: int, episode: int) -> int:
     """The reset seed of a training episode, a pure function of the run seed and its index.
 
-    Memoised: a prefetching pool asks for the next episodes' seeds at every reset (8.5 us each).
+    Memoised: a prefetching pool asks for the next episodes' seeds at every reset.
     """
     return int(np.random.SeedSequence([seed, episode]).generate_state(1)[0])
 
@@ -109,8 +109,8 @@ def episode_seed(seed: int, episode: int) -> int:
 class WorldPool:
     """A fixed set of training worlds, generated lazily.
 
-    Worlds are generated without their reference path and metrics (~10 ms instead of ~70 ms for
-    a medium world; the obstacles are the same), unless an episode asks for them: a recorded one
+    Worlds are generated without their reference path and metrics (several times cheaper for a
+    medium world; the obstacles are the same), unless an episode asks for them: a recorded one
     shows the reference path.
 
     World ``i`` has seed :func:`~p3at_mj.worlds.seeds.pool_seed` ``(seed, i)``: always a training
@@ -199,7 +199,7 @@ POOL_PREFETCH = 32
 """How many episodes ahead a prefetching pool's helper builds the worlds they will meet first.
 
 Deep enough for the helper to use long idle spells (a validation, the learner's setup) to get
-ahead; each world waiting costs about 0.3 MB.
+ahead; each world waiting holds its model.
 """
 
 

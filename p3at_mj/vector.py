@@ -1,9 +1,9 @@
 """A batched vector env: many ``NavEnv`` copies split over a few worker processes.
 
 Gymnasium's ``AsyncVectorEnv`` runs one env per process and pays a pipe round trip per env and
-step; a ``NavEnv`` step is only a few hundred microseconds, so that overhead eats much of the
-second core. :class:`BatchedNavEnv` runs ``num_envs`` envs in ``workers`` processes, the calling
-one included, each stepping its share in a loop.
+step; a ``NavEnv`` step is short enough that this overhead eats much of the second core
+(``docs/performance.md``). :class:`BatchedNavEnv` runs ``num_envs`` envs in ``workers``
+processes, the calling one included, each stepping its share in a loop.
 
 Actions and results travel through one shared memory block, handed over by :mod:`p3at_mj.ipc`
 (a count written per step, no pipe message; errors and resets through a pipe). While a process
@@ -150,7 +150,8 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         spin_s: How long (s) a process waiting for the other side keeps looking before it naps.
             Covers the gap between two steps, a learner's update included; 0 naps at once.
         **env_kwargs: Arguments of :class:`~p3at_mj.env.NavEnv` (and ``max_episode_steps``);
-            ``prefetch_worlds`` is 0 unless given.
+            leave ``prefetch_worlds`` at 0: the processes prepare their envs' next worlds in
+            the time they wait (:meth:`~p3at_mj.env.NavEnv.prepare_next_world`).
     """
 
     def __init__(
@@ -161,7 +162,6 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         if spin_s < 0:
             raise InputError(f"spin_s must be >= 0, got {spin_s}")
         workers = min(workers, num_envs)
-        env_kwargs.setdefault("prefetch_worlds", 0)  # idle time prepares the worlds (_preparer)
         self.spin_s = float(spin_s)
         probe = gym.make("P3AT-Nav-v0", **env_kwargs)
         self.single_observation_space = probe.observation_space

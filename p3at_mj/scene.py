@@ -81,6 +81,9 @@ def _arena_spec(
         id="arena", seed=0, config=config, arena=arena, obstacles=[], start=(0, 0, 0), goal=(0, 0)
     )
     spec = mujoco.MjSpec.from_string(_robot_text(robot_xml))
+    # A world's few small meshes compile faster in this thread than in a pool that MuJoCo
+    # starts and joins at every compilation; the compiled model is the same to the byte.
+    spec.compiler.usethread = False
     spec.attach(world_spec(empty), frame=spec.worldbody.add_frame(), prefix=WORLD_PREFIX)
     # The wheels (contype 2, assets/p3at.xml) collide with the floor alone.
     spec.geom(WORLD_PREFIX + FLOOR_NAME).conaffinity |= WHEEL_CONTACT_BIT

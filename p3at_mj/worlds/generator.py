@@ -247,14 +247,16 @@ class _Placer:
     def __init__(self, config: WorldConfig, arena: tuple[float, float, float, float]) -> None:
         self.config = config
         self.arena = arena
-        self.shapes: list[shapely.Geometry] = []
+        self.shapes = np.empty(0, dtype=object)  # shapely geometries, indexed by the near ones
         # per placed shape (x0, y0, -x1, -y1): a candidate box's distance from each placed box
         # along the axes is then one subtraction, (x0 - cx1, y0 - cy1, cx0 - x1, cy0 - y1)
         self.keys = np.empty((0, 4))
         self.points = np.empty(0, dtype=object)
+        self.point_xy: list[tuple[float, float]] = []
 
     def protect(self, x: float, y: float) -> None:
         self.points = np.append(self.points, shapely.Point(x, y))
+        self.point_xy.append((x, y))
 
     def fits(self, pieces: list[Obstacle], may_touch_arena: bool = False) -> bool:
         """Whether the pieces keep the rules; if they do, they are placed."""
@@ -271,7 +273,11 @@ class _Placer:
         else:
             shapes = [shapely_footprint(pieces[0])]
             rows = [shapely.bounds(shapes[0]).tolist()]
-        self.shapes.extend(shapes)
+        placed = np.empty(len(self.shapes) + len(shapes), dtype=object)
+        placed[: len(self.shapes)] = self.shapes
+        for k, shape in enumerate(shapes, start=len(self.shapes)):
+            placed[k] = shape
+        self.shapes = placed
         keys = np.asarray(rows, dtype=np.float64)
         keys[:, 2:] *= -1.0
         self.keys = np.concatenate([self.keys, keys])
@@ -307,15 +313,30 @@ class _Placer:
             for p, s in zip(pieces, shapes, strict=True)
         ]
         for shape, (bx0, by0, bx1, by1) in zip(made, rows, strict=True):
-            if len(self.points) and shapely.distance(shape, self.points).min() < cfg.clearance:
-                return None
+            if self._near_points(bx0, by0, bx1, by1):
+                if shapely.distance(shape, self.points).min() < cfg.clearance:
+                    return None
             apart = (self.keys - np.array([bx1, by1, -bx0, -by0])).max(axis=1)
             near = np.flatnonzero(apart < gap + 1e-6)
             if len(near):
-                d = shapely.distance(shape, [self.shapes[i] for i in near.tolist()])
+                d = shapely.distance(shape, self.shapes[near])
                 if np.any((d > 1e-9) & (d < gap)):
                     return None
         return made, rows
+
+    def _near_points(self, x0: float, y0: float, x1: float, y1: float) -> bool:
+        """Whether a protected point may lie closer than the clearance to a shape in this box.
+
+        A shape is no closer to a point than its bounding box is; a box farther than the
+        clearance (with ``1e-9`` to spare for rounding) from every point needs no exact measure.
+        """
+        reach = self.config.clearance + 1e-9
+        for px, py in self.point_xy:
+            dx = max(x0 - px, 0.0, px - x1)
+            dy = max(y0 - py, 0.0, py - y1)
+            if math.hypot(dx, dy) < reach:
+                return True
+        return False
 
     def _cylinder_verdict(self, piece: Obstacle) -> bool | None:
         """A clutter cylinder's verdict from its centre and radius, or None when too close to call.
@@ -346,7 +367,7 @@ class _Placer:
         apart = (self.keys - np.array([bx1, by1, -bx0, -by0])).max(axis=1)
         near = np.flatnonzero(apart < gap + 1e-6 + eps)  # a superset of the exact box's near
         if len(near):
-            dc = shapely.distance(shapely.points(x, y), [self.shapes[i] for i in near.tolist()])
+            dc = shapely.distance(shapely.points(x, y), self.shapes[near])
             low, high = dc - r, np.maximum(dc - r + slack, 0.0)
             if np.any((low > 1e-9 + eps) & (high < gap - eps)):
                 return False
@@ -452,9 +473,10 @@ def _polygon(
             radii[dents] = r * rng.uniform(0.25, 0.45, len(dents))
         else:
             radii = np.full(n, r)
+        # on Python floats, whose arithmetic is numpy's to the bit and several times cheaper
         verts = tuple(
             (_r(rad * math.cos(a)), _r(rad * math.sin(a)))
-            for rad, a in zip(radii, angles, strict=True)
+            for rad, a in zip(radii.tolist(), angles.tolist(), strict=True)
         )
         # the angles rise by at least 0.4 spacing around one turn and the radii are positive,
         # so the polygon is simple (star-shaped about the origin) and counter-clockwise

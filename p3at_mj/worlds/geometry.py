@@ -151,17 +151,33 @@ def prism(
     Returns:
         ``(vertices (2n, 3), faces (4n - 4, 3))`` with outward (counter-clockwise) faces.
     """
-    n = len(poly)
-    xy = np.asarray(poly, dtype=np.float64)
-    verts = np.concatenate(
-        [np.column_stack([xy, np.zeros(n)]), np.column_stack([xy, np.full(n, height)])]
+    verts, faces = prism_lists(poly, height)
+    return (
+        np.asarray(verts, dtype=np.float64).reshape(-1, 3),
+        np.asarray(faces, dtype=np.int32).reshape(-1, 3),
     )
-    faces: list[tuple[int, int, int]] = []
+
+
+def prism_lists(poly: Sequence[Sequence[float]], height: float) -> tuple[list[float], list[int]]:
+    """:func:`prism` as flat lists, ``(x, y, z, ...)`` and ``(a, b, c, ...)``, as a spec takes them.
+
+    Args:
+        poly: The convex footprint.
+        height: The prism's height (m).
+
+    Returns:
+        The vertices and the faces, flattened row by row.
+    """
+    n = len(poly)
+    xy = [(float(x), float(y)) for x, y in poly]
+    verts = [v for x, y in xy for v in (x, y, 0.0)]
+    verts += [v for x, y in xy for v in (x, y, float(height))]
+    faces: list[int] = []
     for k in range(1, n - 1):
-        faces.append((0, k + 1, k))  # bottom, facing down
-        faces.append((n, n + k, n + k + 1))  # top, facing up
+        faces += (0, k + 1, k)  # bottom, facing down
+        faces += (n, n + k, n + k + 1)  # top, facing up
     for i in range(n):
         j = (i + 1) % n
-        faces.append((i, j, n + j))
-        faces.append((i, n + j, n + i))
-    return verts, np.asarray(faces, dtype=np.int32)
+        faces += (i, j, n + j)
+        faces += (i, n + j, n + i)
+    return verts, faces

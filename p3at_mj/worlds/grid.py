@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import ndimage
 
 from p3at_mj.trajectory import path_length
-from p3at_mj.worlds.geometry import world_outline
+from p3at_mj.worlds.geometry import local_outline, world_outline
 from p3at_mj.worlds.spec import Obstacle, World
 
 SQRT2 = math.sqrt(2.0)
@@ -79,36 +79,74 @@ class Grid:
 def _segment_distance(pts: NDArray[np.float64], poly: NDArray[np.float64]) -> NDArray[np.float64]:
     """Distance from each point ``(P, 2)`` to the closed polyline ``poly`` ``(E, 2)``.
 
-    Computed per coordinate on ``(P, E)`` arrays; the arithmetic of each distance is that of the
-    vector form ``|ap - t ab|``, and the square root is taken after the minimum (it is monotone
-    and correctly rounded, so the result is the same to the bit).
+    Computed per coordinate on ``(E, P)`` arrays (a reduction over the first axis runs along
+    whole rows); the arithmetic of each distance is that of the vector form ``|ap - t ab|``, and
+    the square root is taken after the minimum (it is monotone and correctly rounded, so the
+    result is the same to the bit).
     """
-    ax, ay = poly[:, 0], poly[:, 1]
-    bx, by = _next(ax), _next(ay)
-    abx, aby = bx - ax, by - ay
-    apx = pts[:, 0:1] - ax
-    apy = pts[:, 1:2] - ay
+    ax, ay = poly[:, 0:1], poly[:, 1:2]
+    abx, aby = _next(ax) - ax, _next(ay) - ay
+    apx = pts[:, 0] - ax
+    apy = pts[:, 1] - ay
     denom = np.maximum(abx * abx + aby * aby, 1e-18)
-    t = np.clip((apx * abx + apy * aby) / denom, 0.0, 1.0)
+    # clipped as np.clip would, but without its overhead (a zero's sign is squared away)
+    t = np.minimum(np.maximum((apx * abx + apy * aby) / denom, 0.0), 1.0)
     dx = apx - t * abx
     dy = apy - t * aby
-    return np.sqrt((dx * dx + dy * dy).min(axis=1))
+    return np.sqrt((dx * dx + dy * dy).min(axis=0))
 
 
 def _next(a: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``a`` shifted one place to the left, cyclically (``np.roll(a, -1)``)."""
+    """``a`` shifted one place up its first axis, cyclically (``np.roll(a, -1, axis=0)``)."""
     return np.concatenate((a[1:], a[:1]))
 
 
 def _inside(pts: NDArray[np.float64], poly: NDArray[np.float64]) -> NDArray[np.bool_]:
-    """Even-odd point-in-polygon test for ``(P, 2)`` points."""
-    x, y = pts[:, 0:1], pts[:, 1:2]
-    x0, y0 = poly[:, 0], poly[:, 1]
+    """Even-odd point-in-polygon test for ``(P, 2)`` points (on ``(E, P)`` arrays)."""
+    x, y = pts[:, 0], pts[:, 1]
+    x0, y0 = poly[:, 0:1], poly[:, 1:2]
     x1, y1 = _next(x0), _next(y0)
     crosses = (y0 > y) != (y1 > y)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        xint = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
-    return np.logical_xor.reduce(crosses & (x < xint), axis=1)
+    # an edge a row crosses is not level; a level edge's quotient is never used
+    rise = np.where(y1 == y0, 1.0, y1 - y0)
+    xint = x0 + (y - y0) * (x1 - x0) / rise
+    return np.logical_xor.reduce(crosses & (x < xint), axis=0)
+
+
+NEAR_MARGIN = 1e-6
+"""Slack (m) of :func:`_near`'s test, far above the rounding of the coordinates it compares."""
+
+
+def _near(
+    cx: NDArray[np.float64], cy: NDArray[np.float64], obstacle: Obstacle, r: float
+) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """The cells of a window that may lie within ``r`` of a polygonal obstacle (or inside it).
+
+    The test is on the box that bounds the outline in the obstacle's own frame, grown by ``r``
+    and :data:`NEAR_MARGIN`: a cell centre outside it is farther than ``r`` from the obstacle, so
+    the exact tests (:func:`_inside`, :func:`_segment_distance`) would call it free. For a
+    rotated wall this box holds a fraction of the cells of the world-frame bounding box.
+
+    Args:
+        cx: The window's cell centres along x.
+        cy: The window's cell centres along y.
+        obstacle: The obstacle.
+        r: The inflation radius.
+
+    Returns:
+        The rows and the columns (in the window) of the cells that may be blocked.
+    """
+    xs, ys = zip(*local_outline(obstacle), strict=True)
+    grow = r + NEAR_MARGIN
+    c, s = math.cos(obstacle.yaw), math.sin(obstacle.yaw)
+    dx = (cx - obstacle.x)[None, :]
+    dy = (cy - obstacle.y)[:, None]
+    u = c * dx + s * dy
+    v = c * dy - s * dx
+    inside = (u >= min(xs) - grow) & (u <= max(xs) + grow)
+    inside &= (v >= min(ys) - grow) & (v <= max(ys) + grow)
+    rows, cols = np.nonzero(inside)
+    return rows, cols
 
 
 def occupancy(world: World, inflate: float | None = None, resolution: float | None = None) -> Grid:
@@ -168,17 +206,15 @@ def _stamp(
     cx, cy = xs[c0:c1], ys[r0:r1]
     if poly is None:
         hit = np.hypot(cx[None, :] - obstacle.x, cy[:, None] - obstacle.y) < obstacle.size[0] + r
-    else:
-        grid = np.empty((len(cy), len(cx), 2))
-        grid[..., 0] = cx
-        grid[..., 1] = cy[:, None]
-        pts = grid.reshape(-1, 2)
-        inside = _inside(pts, poly)
-        if r > 0:
-            out = np.flatnonzero(~inside)
-            inside[out] = _segment_distance(pts[out], poly) < r
-        hit = inside.reshape(len(cy), len(cx))
-    blocked[r0:r1, c0:c1] |= hit
+        blocked[r0:r1, c0:c1] |= hit
+        return
+    rows, cols = _near(cx, cy, obstacle, r)
+    pts = np.column_stack((cx[cols], cy[rows]))
+    inside = _inside(pts, poly)
+    if r > 0:
+        out = np.flatnonzero(~inside)
+        inside[out] = _segment_distance(pts[out], poly) < r
+    blocked[r0 + rows[inside], c0 + cols[inside]] = True
 
 
 def astar(

@@ -23,7 +23,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from p3at_mj.worlds.geometry import convex_pieces, local_outline, prism, yaw_quat
+from p3at_mj.worlds.geometry import convex_pieces, local_outline, prism, prism_lists, yaw_quat
 from p3at_mj.worlds.spec import Obstacle, World
 
 OBSTACLE_GROUP = 1
@@ -177,13 +177,12 @@ def add_obstacle(
             **extra,
         )
         return
-    meshes = obstacle_meshes(obstacle)
-    for k, (verts, faces) in enumerate(meshes):
-        name = prefix + (f"obstacle_{i}" if len(meshes) == 1 else f"obstacle_{i}_{k}")
+    pieces = convex_pieces(local_outline(obstacle))
+    for k, piece in enumerate(pieces):
+        name = prefix + (f"obstacle_{i}" if len(pieces) == 1 else f"obstacle_{i}_{k}")
         mesh = spec.add_mesh(name=name)
         if mesh_dir is None:
-            mesh.uservert = verts.ravel().tolist()
-            mesh.userface = faces.ravel().tolist()
+            mesh.uservert, mesh.userface = prism_lists(piece, obstacle.height)
         else:
             mesh.file = f"{name}.stl"
         body.add_geom(

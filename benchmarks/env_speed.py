@@ -9,6 +9,10 @@ Prints, all measured in this one run on one world:
     resets (a fresh world each, prefetched by a helper process, ``p3at_mj/prefetch.py``) and
     the share of them that waited more than 5 ms for their world; and the median cost of
     resets after 150-step episodes (time enough for the helper to have the next world ready),
+  * the default env in one process (``prefetch_worlds=0``: each reset generates and compiles its
+    world here), random actions, resets counted, as a fraction of bare ``mj_step`` on the same
+    worlds with the same wheel commands (each round against its own replay; the median and the
+    spread of the rounds),
   * vector: steps/s of the batched vector env on 2 processes against the same envs stepped in
     one (the one-core rate), in alternating rounds so that the machine's drifts hit both alike:
     the median of the rounds' ratios, and the ratio of the best rates (timeit's rule: the
@@ -23,7 +27,7 @@ Usage: .venv/bin/python benchmarks/env_speed.py [--steps 5000] [--rounds 5] [--p
 ``--base REV`` measures instead ``NavEnv.step`` on one world, the median cost of a reset with a
 fresh procedural world built in place, and the default env with its resets (steps/s, the median
 and mean cost of those resets, the share over 5 ms) in this tree and in revision REV's, each in a
-fresh process, in alternating rounds.
+fresh process, in alternating rounds; and the default env in one process (``prefetch_worlds=0``).
 
 ``--plot`` also draws the vector env's rates (median of the rounds) as a bar chart.
 """
@@ -35,6 +39,7 @@ import math
 import multiprocessing as mp
 import time
 
+import gymnasium as gym
 import mujoco
 import numpy as np
 from revision import HERE, exported, numbers_in, run_in
@@ -75,6 +80,48 @@ def bare_run(env: NavEnv, acts: list[int], resets: set[int]) -> float:
         if i in resets:
             mujoco.mj_resetDataKeyframe(model, data, env.ids.home_key)
     return len(acts) / spent
+
+
+def local_against_bare(steps: int) -> tuple[float, float]:
+    """The default env in this process (``prefetch_worlds=0``) against bare physics on its worlds.
+
+    The env runs random actions with every reset counted (each a fresh procedural world,
+    generated and compiled here); then each of its episodes is replayed as bare ``mj_step`` calls
+    on the episode's model, from the ``home`` keyframe, with the wheel commands the env sent.
+
+    Returns:
+        The env's steps/s and the bare replay's control steps/s.
+    """
+    env = gym.make("P3AT-Nav-v0", prefetch_worlds=0)
+    nav = env.unwrapped
+    assert isinstance(nav, NavEnv)
+    env.reset(seed=0)
+    env.action_space.seed(0)
+    episodes: list[tuple[mujoco.MjModel, list[int]]] = []
+    acts: list[int] = []
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        action = int(env.action_space.sample())
+        _, _, term, trunc, _ = env.step(action)
+        acts.append(action)
+        if term or trunc:
+            episodes.append((nav.model, acts))
+            acts = []
+            env.reset()
+    rate = steps / (time.perf_counter() - t0)
+    episodes.append((nav.model, acts))
+    ctrl, substeps, home = nav._ctrl, nav.n_substeps, nav.ids.home_key
+    env.close()
+    spent = 0.0
+    for model, episode in episodes:
+        data = mujoco.MjData(model)
+        mujoco.mj_resetDataKeyframe(model, data, home)
+        t0 = time.perf_counter()
+        for action in episode:
+            data.ctrl[:] = ctrl[action]
+            mujoco.mj_step(model, data, nstep=substeps)
+        spent += time.perf_counter() - t0
+    return rate, steps / spent
 
 
 def vector_rate(mode: str, num_envs: int, workers: int, worlds: list | None, steps: int) -> float:
@@ -138,6 +185,17 @@ elif mode == "long-reset":  # median ms of a reset after 150-step episodes (a he
             costs.append(time.perf_counter() - t1)
     env.close()
     print(1e3 * float(np.median(costs[1:])))
+elif mode == "local":  # the default env in this one process (no helper): steps/s, resets counted
+    env = gym.make("P3AT-Nav-v0", prefetch_worlds=0)
+    env.reset(seed=0)
+    env.action_space.seed(0)
+    t0 = time.perf_counter()
+    for i in range(steps):
+        _, _, term, trunc, _ = env.step(env.action_space.sample())
+        if term or trunc:
+            env.reset()
+    print(steps / (time.perf_counter() - t0))
+    env.close()
 else:  # "user": the default env as a user meets it: random actions, every reset counted
     env = gym.make("P3AT-Nav-v0")
     env.reset(seed=0)
@@ -166,7 +224,13 @@ def against(base_rev: str, steps: int, rounds: int) -> None:
     rates: dict[tuple[str, str], list[float]] = {}
     with exported(base_rev) as base:
         for _ in range(rounds):
-            runs = (("step", steps), ("reset", RESETS), ("user", steps), ("long-reset", steps))
+            runs = (
+                ("step", steps),
+                ("reset", RESETS),
+                ("user", steps),
+                ("local", steps),
+                ("long-reset", steps),
+            )
             for mode, n in runs:
                 for name, root in ((base_rev, base), ("this tree", HERE)):
                     figures = numbers_in(root, ENV_RUN, mode, n)
@@ -190,7 +254,11 @@ def against(base_rev: str, steps: int, rounds: int) -> None:
         f"{'  resets over 5 ms':<26} {base_rev} {float(np.median(theirs)):6.0%}, this tree "
         f"{float(np.median(ours)):6.0%} (medians of {rounds} rounds)"
     )
-    for mode, label in (("step", "NavEnv.step, one world"), ("user", "default env with resets")):
+    for mode, label in (
+        ("step", "NavEnv.step, one world"),
+        ("user", "default env with resets"),
+        ("local", "  in one process"),
+    ):
         ours, theirs = rates[(mode, "this tree")], rates[(mode, base_rev)]
         ratio = float(np.median(np.divide(ours, theirs)))
         print(
@@ -246,6 +314,15 @@ def main() -> None:
         np.median([run_in(HERE, ENV_RUN, "long-reset", args.steps) for _ in range(3)])
     )
     print(f"  resets after 150-step episodes (the helper has time): {long_reset:.1f} ms (median)")
+    shares = [local_against_bare(args.steps) for _ in range(args.rounds)]
+    local = [rate for rate, _ in shares]
+    ratio = np.divide(local, [bare for _, bare in shares])
+    print(
+        f"gym.make('P3AT-Nav-v0', prefetch_worlds=0), one process, resets counted: "
+        f"{max(local):6.0f} steps/s, {float(np.median(ratio)):4.2f} of bare mj_step on the same "
+        f"worlds (median of {args.rounds} rounds, each against its own replay; "
+        f"rounds {ratio.min():4.2f}-{ratio.max():4.2f})"
+    )
 
     if args.no_vector:
         return

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import importlib
 import itertools
 import json
@@ -34,7 +35,14 @@ from p3at_mj.worlds import (
     training_seed,
     world_json,
 )
-from p3at_mj.worlds.geometry import convex_pieces, is_convex, shapely_footprint, signed_area
+from p3at_mj.worlds import grid as grid_module
+from p3at_mj.worlds.geometry import (
+    convex_pieces,
+    is_convex,
+    shapely_footprint,
+    signed_area,
+    world_outline,
+)
 from p3at_mj.worlds.grid import astar
 from p3at_mj.worlds.metrics import METRIC_NAMES, ray_lengths, segments
 
@@ -47,6 +55,59 @@ def test_same_seed_same_bytes(difficulty: str) -> None:
     b = world_json(generate(difficulty, 123))
     assert a == b
     assert a != world_json(generate(difficulty, 124))
+
+
+PINNED_WORLDS = {
+    "easy": "2f22192138810b652bb3ee69bc8914c2",
+    "medium": "cd3cb9bb5a3a9bb4323a17d2379e9c84",
+    "hard": "85d28fdb6947bd7b7ed4efd3c632cba3",
+}
+"""Digest of the worlds of seeds 0-24 (no A*) and 0-2 (analysed), as generator version 1 made
+them before its placer, grid and mesh building were made cheaper (revision 9145004)."""
+
+
+@pytest.mark.parametrize("difficulty", DIFFICULTIES)
+def test_seeds_give_the_worlds_they_always_gave(difficulty: str) -> None:
+    digest = hashlib.blake2b(digest_size=16)
+    for seed in range(25):
+        digest.update(world_json(generate(difficulty, seed, analyse=False)).encode())
+    for seed in range(3):
+        digest.update(world_json(generate(difficulty, seed)).encode())
+    assert digest.hexdigest() == PINNED_WORLDS[difficulty]
+
+
+def _every_cell(world: World, inflate: float) -> np.ndarray:
+    """The occupancy grid with every cell tested against every obstacle (no window, no filter)."""
+    grid = occupancy(world, inflate=inflate)
+    ny, nx = grid.shape
+    xs = grid.xmin + (np.arange(nx) + 0.5) * grid.resolution
+    ys = grid.ymin + (np.arange(ny) + 0.5) * grid.resolution
+    pts = np.column_stack([np.tile(xs, ny), np.repeat(ys, nx)])
+    xmin, ymin, xmax, ymax = world.arena
+    blocked = (pts[:, 0] - xmin < inflate) | (xmax - pts[:, 0] < inflate)
+    blocked |= (pts[:, 1] - ymin < inflate) | (ymax - pts[:, 1] < inflate)
+    for obstacle in world.obstacles:
+        if obstacle.kind == "cylinder":
+            reach = obstacle.size[0] + inflate
+            blocked |= np.hypot(pts[:, 0] - obstacle.x, pts[:, 1] - obstacle.y) < reach
+        else:
+            outline = world_outline(obstacle)
+            blocked |= grid_module._inside(pts, outline)
+            if inflate > 0:
+                blocked |= grid_module._segment_distance(pts, outline) < inflate
+    return blocked.reshape(ny, nx)
+
+
+@pytest.mark.parametrize(("difficulty", "seed"), [("easy", 3), ("medium", 5), ("hard", 11)])
+def test_the_grid_is_every_cell_tested_against_every_obstacle(difficulty: str, seed: int) -> None:
+    world = generate(difficulty, seed, analyse=False)
+    for inflate in (0.0, world.config.robot_radius, 0.55):
+        grid = occupancy(world, inflate=inflate)
+        np.testing.assert_array_equal(grid.blocked, _every_cell(world, inflate))
+    rotated = [
+        o for o in world.obstacles if o.kind != "cylinder" and abs(math.sin(2 * o.yaw)) > 0.5
+    ]
+    assert rotated  # the obstacle-frame filter matters for these
 
 
 def _check_world(world: World) -> None:

@@ -45,6 +45,12 @@ def test_shipped_bench_suites_are_frozen_and_held_out(name: str) -> None:
     assert not list(folder.glob("*/world.xml")) and not list(folder.glob("*/preview.png"))
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(BENCH_SUITES))
+def test_every_world_of_a_bench_suite_is_what_its_seed_generates(name: str) -> None:
+    assert main(["worlds", "check", "--regenerate", str(WORLDS_DIR / name)]) == 0
+
+
 def test_bench_and_development_suites_are_disjoint() -> None:
     seen: set[int] = set()
     for name in [*TEST_SUITES, *BENCH_SUITES, "paper"]:

@@ -9,8 +9,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from p3at_mj.scene import WHEEL_CONTACT_BIT, WORLD_PREFIX, build_model
+from p3at_mj.scene import WHEEL_CONTACT_BIT, WORLD_PREFIX, build_model, build_spec
 from p3at_mj.worlds import OBSTACLE_GROUP, Obstacle, generate, obstacle_index, world_spec
+from p3at_mj.worlds.geometry import prism, prism_lists
 from p3at_mj.worlds.metrics import ray_lengths, segments
 from p3at_mj.worlds.mjcf import write_world_xml
 
@@ -163,6 +164,26 @@ def test_robot_model_holds_the_world_geoms_and_no_other_worlds() -> None:
             )
     world_geoms = [combined.geom(g).name for g in range(combined.ngeom)]
     assert sum(n.startswith(WORLD_PREFIX) for n in world_geoms) == alone.ngeom
+
+
+@pytest.mark.parametrize(("difficulty", "seed"), [("medium", 4), ("hard", 6)])
+def test_a_world_compiles_in_the_calling_thread_to_the_same_model(difficulty, seed) -> None:
+    world = generate(difficulty, seed, analyse=False)
+    spec = build_spec(world)
+    assert not spec.compiler.usethread
+    pooled = build_spec(world)
+    pooled.compiler.usethread = True  # MuJoCo's default: meshes compiled by a thread pool
+    assert any(o.kind == "polygon" for o in world.obstacles)
+    assert _mjb(spec.compile()) == _mjb(pooled.compile())
+
+
+def test_prism_lists_are_the_prism_flattened() -> None:
+    square = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]
+    verts, faces = prism(square, 0.6)
+    flat_verts, flat_faces = prism_lists(square, 0.6)
+    assert flat_verts == verts.ravel().tolist() and flat_faces == faces.ravel().tolist()
+    assert verts.shape == (8, 3) and faces.shape == (12, 3)
+    assert verts[4:, 2].tolist() == [0.6] * 4 and verts[:4, 2].tolist() == [0.0] * 4
 
 
 def _mesh_vertices(model: mujoco.MjModel, mesh: int) -> np.ndarray:

@@ -313,9 +313,9 @@ class _Placer:
             for p, s in zip(pieces, shapes, strict=True)
         ]
         for shape, (bx0, by0, bx1, by1) in zip(made, rows, strict=True):
-            if self._near_points(bx0, by0, bx1, by1):
-                if shapely.distance(shape, self.points).min() < cfg.clearance:
-                    return None
+            near_points = self._near_points(bx0, by0, bx1, by1)
+            if near_points and shapely.distance(shape, self.points).min() < cfg.clearance:
+                return None
             apart = (self.keys - np.array([bx1, by1, -bx0, -by0])).max(axis=1)
             near = np.flatnonzero(apart < gap + 1e-6)
             if len(near):

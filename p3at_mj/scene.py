@@ -149,9 +149,9 @@ class ModelCache:
 
     Args:
         capacity: Most models kept; the least recently used one goes first.
-        spares: Keep the states envs give back (about 0.5 MB each). False keeps the models alone,
-            for one env over many worlds: a world met again then costs a new data (0.5 ms)
-            instead of a compilation (3 ms).
+        spares: Keep the states envs give back. False keeps the models alone, for one env over
+            many worlds: a world met again then costs a new data instead of a compilation
+            (``docs/performance.md`` has the sizes and costs).
     """
 
     def __init__(self, capacity: int = 64, spares: bool = True) -> None:

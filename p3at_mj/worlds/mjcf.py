@@ -78,7 +78,7 @@ def world_spec(world: World, mesh_dir: str | Path | None = None) -> mujoco.MjSpe
     wall_default.geom.rgba = [0.6, 0.6, 0.65, 1.0]
 
     # 128 pixels a metre (texuniform, one repeat a metre): every compiled world carries the image,
-    # and a 300-pixel one made up 270 of a model's 330 KB, which a prefetched world is sent as
+    # and a larger one made up most of the bytes a prefetched world is sent as
     spec.add_texture(
         name="grid",
         type=mujoco.mjtTexture.mjTEXTURE_2D,

@@ -23,7 +23,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from p3at_mj.worlds.geometry import convex_pieces, local_outline, prism, yaw_quat
+from p3at_mj.worlds.geometry import convex_pieces, local_outline, prism, prism_lists, yaw_quat
 from p3at_mj.worlds.spec import Obstacle, World
 
 OBSTACLE_GROUP = 1
@@ -78,7 +78,7 @@ def world_spec(world: World, mesh_dir: str | Path | None = None) -> mujoco.MjSpe
     wall_default.geom.rgba = [0.6, 0.6, 0.65, 1.0]
 
     # 128 pixels a metre (texuniform, one repeat a metre): every compiled world carries the image,
-    # and a 300-pixel one made up 270 of a model's 330 KB, which a prefetched world is sent as
+    # and a larger one made up most of the bytes a prefetched world is sent as
     spec.add_texture(
         name="grid",
         type=mujoco.mjtTexture.mjTEXTURE_2D,
@@ -177,13 +177,12 @@ def add_obstacle(
             **extra,
         )
         return
-    meshes = obstacle_meshes(obstacle)
-    for k, (verts, faces) in enumerate(meshes):
-        name = prefix + (f"obstacle_{i}" if len(meshes) == 1 else f"obstacle_{i}_{k}")
+    pieces = convex_pieces(local_outline(obstacle))
+    for k, piece in enumerate(pieces):
+        name = prefix + (f"obstacle_{i}" if len(pieces) == 1 else f"obstacle_{i}_{k}")
         mesh = spec.add_mesh(name=name)
         if mesh_dir is None:
-            mesh.uservert = verts.ravel().tolist()
-            mesh.userface = faces.ravel().tolist()
+            mesh.uservert, mesh.userface = prism_lists(piece, obstacle.height)
         else:
             mesh.file = f"{name}.stl"
         body.add_geom(

@@ -15,6 +15,11 @@ name          planner                                         control period
 ``dwa-best``  dynamic window approach                         0.05 s
 ============  ==============================================  ======================
 
+``map`` and ``map-pursuit`` (:mod:`p3at_mj.pursuit`) know the map and their pose: the A* path
+followed by pure pursuit with a lookahead search on the grid, and by pure pursuit alone, at the
+preset's control period. They are the benchmark's ceiling, not fair competitors
+(``docs/ceiling.md``).
+
 The best periods come from sweeping 0.05, 0.1, 0.15 and 0.2 s on ``test-medium`` and
 ``test-hard`` (20 worlds each, development suites, never the frozen ``bench-*``), under the
 ``improved`` preset's env, taking the highest mean success over the two suites:
@@ -43,7 +48,7 @@ from p3at_mj_train.envs import nav_of
 BEST_CONTROL_PERIOD: dict[str, float] = {"apf": 0.05, "dwa": 0.05}
 """The control period (s) each planner did best at on the development suites."""
 
-BASELINES: tuple[str, ...] = ("apf", "apf-best", "dwa", "dwa-best")
+BASELINES: tuple[str, ...] = ("apf", "apf-best", "dwa", "dwa-best", "map", "map-pursuit")
 """The names ``p3at eval`` accepts as a baseline target."""
 
 
@@ -88,6 +93,11 @@ def baseline_policy(name: str, env: gym.Env) -> Any:
         from p3at_mj.apf import ApfPlanner
 
         planner = ApfPlanner(nav_of(env).ray_angles)
+    elif name.startswith("map"):
+        from p3at_mj.pursuit import PursuitConfig, PursuitPlanner
+
+        depth = 0 if name == "map-pursuit" else PursuitConfig().depth
+        planner = PursuitPlanner.for_env(env, PursuitConfig(depth=depth))
     else:
         from p3at_mj.dwa import DwaPlanner
 

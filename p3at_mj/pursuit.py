@@ -71,7 +71,7 @@ class PursuitConfig:
     detour: float = 1.5
     lookahead: float = 0.6
     depth: int = 3
-    margin: float = 0.05
+    margin: float = 0.1
     resolution: float = 0.05
     samples: int = 4
     lateral_weight: float = 1.0

@@ -148,6 +148,37 @@ def bottleneck(world: World, top: float = 1.0, tolerance: float = 0.005) -> floa
     return lo
 
 
+FAILURE_CAUSES: tuple[str, ...] = ("world", "start", "path", "time")
+"""Why an episode of the map baseline failed (:func:`failure_cause`)."""
+
+
+def failure_cause(
+    outcome: str, narrowest: float, clearance: float, progress: float, start_stretch: float = 1.0
+) -> str | None:
+    """Why an episode failed: the world, the drive at the start or along the path, or time.
+
+    Args:
+        outcome: ``success``, ``collision`` or ``timeout``.
+        narrowest: The world's :func:`bottleneck` (m).
+        clearance: The clearance the episode rules demand (:meth:`PursuitPlanner.rule_clearance`).
+        progress: How far along its path the robot came (m).
+        start_stretch: A collision within this far along the path is the start's.
+
+    Returns:
+        None for a success; ``world`` when every route has a pass narrower than ``clearance``,
+        ``start`` for a collision while turning from the start heading onto the path, ``path``
+        for a collision further along it (the discrete actions did not follow the path's
+        turn), ``time`` for a timeout.
+    """
+    if outcome == "success":
+        return None
+    if outcome == "timeout":
+        return "time"
+    if narrowest < clearance:
+        return "world"
+    return "start" if progress < start_stretch else "path"
+
+
 def arc_rollouts(
     speeds: NDArray[np.float64],
     yaw_rates: NDArray[np.float64],
@@ -357,6 +388,11 @@ class PursuitPlanner:
         lasting = np.argmax(hit, axis=1)  # index of the first blocked point
         longest = lasting == lasting.max()
         return int(first[np.argmax(np.where(longest, score, -np.inf))])
+
+    @property
+    def progress(self) -> float:
+        """How far along the current plan's path the robot has come (m)."""
+        return self._progress
 
     def act(self, env: gym.Env) -> int:
         """The action for a :class:`~p3at_mj.env.NavEnv` in its current state.

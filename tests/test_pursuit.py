@@ -5,7 +5,13 @@ import pytest
 
 from p3at_mj.env import NavEnv
 from p3at_mj.errors import InputError
-from p3at_mj.pursuit import PursuitConfig, PursuitPlanner, arc_rollouts, bottleneck
+from p3at_mj.pursuit import (
+    PursuitConfig,
+    PursuitPlanner,
+    arc_rollouts,
+    bottleneck,
+    failure_cause,
+)
 from p3at_mj.worlds import World, WorldConfig
 from p3at_mj.worlds.spec import Obstacle
 
@@ -151,3 +157,29 @@ def test_rollouts_follow_the_arcs():
     r = 1.0 / (math.pi / 2)  # a half circle of radius v / omega after 2 s
     np.testing.assert_allclose(pts[1, -1], [0.0, 2 * r], atol=1e-12)
     np.testing.assert_allclose(pts[1, 1], [r, r], atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("outcome", "narrowest", "progress", "cause"),
+    [
+        ("success", 0.2, 0.0, None),
+        ("timeout", 0.6, 5.0, "time"),
+        ("collision", 0.3, 5.0, "world"),
+        ("collision", 0.6, 0.4, "start"),
+        ("collision", 0.6, 5.0, "path"),
+    ],
+)
+def test_failure_causes(outcome, narrowest, progress, cause):
+    assert failure_cause(outcome, narrowest, 0.355, progress) == cause
+
+
+def test_progress_reaches_the_path_end_at_the_goal():
+    env = NavEnv(world=U_TURN, control_period=0.2, prefetch_worlds=0, model_cache="private")
+    planner = PursuitPlanner.for_env(env)
+    env.reset(seed=0)
+    terminated = False
+    while not terminated:
+        _, _, terminated, _, _ = env.step(planner.act(env))
+    length = planner.plan(U_TURN).arc[-1]
+    assert length - 0.6 < planner.progress <= length
+    env.close()

@@ -3,6 +3,7 @@ import math
 import numpy as np
 import pytest
 
+from p3at_mj.cli import main
 from p3at_mj.env import NavEnv
 from p3at_mj.errors import InputError
 from p3at_mj.pursuit import (
@@ -13,6 +14,7 @@ from p3at_mj.pursuit import (
     failure_cause,
 )
 from p3at_mj.worlds import World, WorldConfig
+from p3at_mj.worlds.io import save_suite
 from p3at_mj.worlds.spec import Obstacle
 
 
@@ -105,26 +107,38 @@ def test_same_world_same_actions():
     np.testing.assert_array_equal(a_path, b_path)
 
 
+BOXED_IN = world(
+    "boxed-in",
+    (-6.0, -6.0, 6.0, 6.0),
+    [
+        wall(2.0, -2.0, 2.2, 2.0),
+        wall(5.8, -2.0, 6.0, 2.0),
+        wall(2.0, 1.8, 6.0, 2.0),
+        wall(2.0, -2.0, 6.0, -1.8),
+    ],
+    (-4.0, 0.0, 0.0),
+    (4.0, 0.0),
+)
+"""The goal inside a closed box: no path."""
+
+
 def test_a_world_without_a_path_is_a_clear_error():
-    boxed = world(
-        "boxed-in",
-        (-6.0, -6.0, 6.0, 6.0),
-        [
-            wall(2.0, -2.0, 2.2, 2.0),
-            wall(5.8, -2.0, 6.0, 2.0),
-            wall(2.0, 1.8, 6.0, 2.0),
-            wall(2.0, -2.0, 6.0, -1.8),
-        ],
-        (-4.0, 0.0, 0.0),
-        (4.0, 0.0),
-    )
-    env = NavEnv(world=boxed, control_period=0.2, prefetch_worlds=0, model_cache="private")
+    env = NavEnv(world=BOXED_IN, control_period=0.2, prefetch_worlds=0, model_cache="private")
     env.reset(seed=0)
     planner = PursuitPlanner.for_env(env)
     with pytest.raises(InputError, match=r"world 'boxed-in': no path .* 0\.360 m"):
         planner.act(env)
     env.close()
-    assert bottleneck(boxed) == 0.0
+    assert bottleneck(BOXED_IN) == 0.0
+
+
+def test_eval_map_on_a_world_without_a_path_prints_one_line(tmp_path, capsys):
+    save_suite("boxed", [BOXED_IN], tmp_path / "boxed", xml=False, preview=False)
+    out = tmp_path / "metrics.json"
+    status = main(["eval", "map", "--suite", str(tmp_path / "boxed"), "--out", str(out)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert status == 2 and not out.exists()
+    assert len(err) == 1 and "world 'boxed-in': no path" in err[0]
 
 
 def test_bottleneck_is_the_narrowest_pass():

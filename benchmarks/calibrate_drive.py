@@ -32,7 +32,7 @@ from p3at_mj.env import PAPER_STEERING_DEG
 from p3at_mj.robot import (
     DifferentialDrive,
     RobotIds,
-    RobotSpec,
+    RobotParams,
     load_scene_model,
     steering_to_omega,
 )
@@ -80,7 +80,7 @@ def simulate(
 ) -> Run:
     """Drive with constant wheel speeds; average over [settle, duration]."""
     ids = RobotIds.from_model(model)
-    spec = RobotSpec.from_model(model)
+    spec = RobotParams.from_model(model)
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, ids.home_key)
     mujoco.mj_forward(model, data)
@@ -133,7 +133,7 @@ def random_drive(model: mujoco.MjModel, seconds: float, seed: int = 0) -> tuple[
     """Random (v, omega) every 0.1 s; returns (warnings, any NaN, all-four-wheels fraction)."""
     rng = np.random.default_rng(seed)
     ids = RobotIds.from_model(model)
-    drive = DifferentialDrive(RobotSpec.from_model(model))
+    drive = DifferentialDrive(RobotParams.from_model(model))
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, ids.home_key)
     substeps = round(0.1 / model.opt.timestep)
@@ -241,7 +241,7 @@ def compliance_curve(model: mujoco.MjModel, speed: float, lams: np.ndarray) -> n
 
 def action_tracking(model: mujoco.MjModel, speeds: tuple, duration: float) -> list:
     """Steady yaw rate of each env action against the yaw rate the drive commands for it."""
-    spec = RobotSpec.from_model(model)
+    spec = RobotParams.from_model(model)
     drive = DifferentialDrive(spec)
     rows = []
     print(f"{'speed':>6}{'steer':>7}{'v':>8}{'w_cmd':>8}{'w':>8}{'w err %':>9}{'v err %':>9}")
@@ -263,7 +263,7 @@ def action_tracking(model: mujoco.MjModel, speeds: tuple, duration: float) -> li
 
 def raw_cases(model: mujoco.MjModel, quick: bool) -> list:
     """Spins and arcs at fixed wheel speeds: chi, chi_cmd, contact, chatter."""
-    r, track = RobotSpec.from_model(model).wheel_radius, RobotSpec.from_model(model).track
+    r, track = RobotParams.from_model(model).wheel_radius, RobotParams.from_model(model).track
     header = (
         f"{'case':<22}{'v_l':>6}{'v_r':>6}{'v':>7}{'yaw':>7}{'chi':>7}{'chi_cmd':>8}"
         f"{'R_cmd':>7}{'R':>7}{'4-wheel':>8}{'minc':>5}{'chatter':>8}"
@@ -305,7 +305,7 @@ def raw_cases(model: mujoco.MjModel, quick: bool) -> list:
 
 def straight(model: mujoco.MjModel, quick: bool) -> None:
     """Straight driving: speed error and drift."""
-    r = RobotSpec.from_model(model).wheel_radius
+    r = RobotParams.from_model(model).wheel_radius
     print(f"{'v_cmd':>6}{'v':>8}{'err %':>8}{'yaw rate':>10}{'heading':>9}{'v_lat':>8}")
     for v in (0.3, 0.7) if quick else (0.2, 0.5, 0.7, 0.8, 1.0):
         run = simulate(model, np.full(4, v / r), duration=4.0)
@@ -317,7 +317,7 @@ def straight(model: mujoco.MjModel, quick: bool) -> None:
 
 def tracking(model: mujoco.MjModel, quick: bool) -> list:
     """The default drive's (feed-forward) yaw rate against a list of (v, omega) commands."""
-    drive = DifferentialDrive(RobotSpec.from_model(model))
+    drive = DifferentialDrive(RobotParams.from_model(model))
     print(f"{'v_cmd':>6}{'w_cmd':>7}{'v':>8}{'w':>8}{'w err %':>8}")
     tracked = []
     commands = [(0.0, 1.0), (0.0, 2.0), (0.3, 0.6), (0.5, 1.0), (0.5, 0.3), (0.8, 0.5), (0.2, -1.5)]
@@ -339,7 +339,7 @@ def main() -> int:
     args = parser.parse_args()
 
     model = load_scene_model()
-    spec = RobotSpec.from_model(model)
+    spec = RobotParams.from_model(model)
     t0 = time.perf_counter()
     print(
         f"model: timestep {model.opt.timestep} s, integrator "

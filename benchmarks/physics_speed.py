@@ -32,7 +32,7 @@ from p3at_mj.robot import (
     RAY_SENSORS,
     WHEEL_GEOMS,
     DifferentialDrive,
-    RobotSpec,
+    RobotParams,
     load_scene_model,
     refresh_rays,
 )
@@ -159,7 +159,7 @@ def main() -> int:
     args = parser.parse_args()
     world = generate("medium", args.seed)
     rng = np.random.default_rng(0)
-    drive = DifferentialDrive(RobotSpec.from_model(load_scene_model()), chi=1.5)
+    drive = DifferentialDrive(RobotParams.from_model(load_scene_model()), chi=1.5)
     commands = np.array(
         [drive.wheel_speeds(rng.uniform(0.0, 0.8), rng.uniform(-1.5, 1.5)) for _ in range(200)]
     )

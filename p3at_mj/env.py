@@ -26,7 +26,7 @@ from p3at_mj.robot import (
     NUM_RAYS,
     DifferentialDrive,
     RobotIds,
-    RobotSpec,
+    RobotParams,
     refresh_rays,
     set_ray_period,
     steering_to_omega,
@@ -419,7 +419,7 @@ class NavEnv(gym.Env):
 
     def _bind_robot(self) -> None:
         """What depends on the robot alone: limits, timing and the wheel commands per action."""
-        self.robot = RobotSpec.from_model(self.model)  # the same robot in every world
+        self.robot = RobotParams.from_model(self.model)  # the same robot in every world
         self.drive = DifferentialDrive(
             self.robot,
             max_speed=P3AT_TOP_SPEED if self.real_limits else None,

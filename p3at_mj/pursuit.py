@@ -46,7 +46,7 @@ from p3at_mj.worlds.grid import Grid, connected, occupancy, reference_path
 
 if TYPE_CHECKING:
     from p3at_mj.env import NavEnv
-    from p3at_mj.worlds.spec import World
+    from p3at_mj.worlds.world import World
 
 
 @dataclass(frozen=True)

@@ -1,6 +1,6 @@
 """The Pioneer 3-AT: names in ``assets/p3at.xml``, its dimensions and the skid-steer drive.
 
-Every dimension is read from the compiled MuJoCo model (:meth:`RobotSpec.from_model`); this module
+Every dimension is read from the compiled MuJoCo model (:meth:`RobotParams.from_model`); this module
 holds no second copy of them. The one number that is not geometry, the effective track-width
 factor :data:`CHI`, is a calibrated constant (see ``docs/calibration.md``).
 
@@ -112,7 +112,7 @@ on wide arcs the wheel servos hold less torque (and give way less) than under Co
 
 
 @dataclass(frozen=True)
-class RobotSpec:
+class RobotParams:
     """Dimensions and limits of the robot, read from a compiled model.
 
     Attributes:
@@ -160,7 +160,7 @@ class RobotSpec:
         return self.max_wheel_speed * self.wheel_radius
 
     @classmethod
-    def from_model(cls, model: mujoco.MjModel, prefix: str = "") -> RobotSpec:
+    def from_model(cls, model: mujoco.MjModel, prefix: str = "") -> RobotParams:
         """Read the robot's dimensions from a compiled model holding it.
 
         Works for ``assets/p3at.xml`` alone, ``assets/scene.xml`` and worlds the robot was
@@ -452,7 +452,7 @@ class DifferentialDrive:
 
     def __init__(
         self,
-        robot: RobotSpec,
+        robot: RobotParams,
         chi: float | None = None,
         max_wheel_speed: float | None = None,
         max_speed: float | None = None,

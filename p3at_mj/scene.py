@@ -23,7 +23,7 @@ from p3at_mj.robot import BASE_LINK, CHASSIS_GEOM, ROOT_JOINT
 from p3at_mj.worlds.geometry import yaw_quat
 from p3at_mj.worlds.io import world_json
 from p3at_mj.worlds.mjcf import FLOOR_NAME, OBSTACLE_CLASS, add_obstacle, world_spec
-from p3at_mj.worlds.spec import World, WorldConfig
+from p3at_mj.worlds.world import World, WorldConfig
 
 TOPDOWN_CAMERA = "topdown"
 CHASE_CAMERA = "chase"

@@ -12,7 +12,7 @@ from p3at_mj.env import PAPER_STEERING_DEG, NavEnv
 from p3at_mj.errors import InputError
 from p3at_mj.reward import TERM_NAMES, RewardConfig
 from p3at_mj.worlds import World, WorldConfig
-from p3at_mj.worlds.spec import Obstacle
+from p3at_mj.worlds.world import Obstacle
 from p3at_mj_train.config import PRESETS, TrainConfig
 from p3at_mj_train.envs import make_env
 

@@ -10,9 +10,9 @@ from test_recorder import CONCAVE, make_world
 
 from p3at_mj.recording import build_scene, prism_triangles
 from p3at_mj.recording.recorder import default_robot
-from p3at_mj.robot import RobotSpec
+from p3at_mj.robot import RobotParams
 from p3at_mj.scene import build_model
-from p3at_mj.worlds.spec import Obstacle
+from p3at_mj.worlds.world import Obstacle
 
 
 def test_scene_holds_every_obstacle():
@@ -77,7 +77,7 @@ def test_concave_prism_area():
 def test_scene_walls_are_the_simulated_walls() -> None:
     world = make_world()
     model = build_model(world)
-    scene = build_scene(world, 0, robot=RobotSpec.from_model(model))
+    scene = build_scene(world, 0, robot=RobotParams.from_model(model))
     drawn = sorted(
         sorted((c.size.x, c.size.y))
         for e in scene.entities

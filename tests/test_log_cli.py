@@ -11,7 +11,7 @@ import pytest
 
 from p3at_mj.cli import main
 from p3at_mj.recording import Recorder, read_summary
-from p3at_mj.worlds.spec import Obstacle, World, WorldConfig
+from p3at_mj.worlds.world import Obstacle, World, WorldConfig
 
 RUNS = [
     ("w-0001", 12, "success", 3.5),

@@ -9,7 +9,7 @@ from p3at_mj.env import NavEnv
 from p3at_mj.errors import InputError
 from p3at_mj.scene import SHARED_MODELS, ModelCache
 from p3at_mj.worlds import load_suite
-from p3at_mj.worlds.spec import Obstacle
+from p3at_mj.worlds.world import Obstacle
 
 
 @pytest.fixture(scope="module")

@@ -15,7 +15,7 @@ from p3at_mj.pursuit import (
 )
 from p3at_mj.worlds import World, WorldConfig
 from p3at_mj.worlds.io import save_suite
-from p3at_mj.worlds.spec import Obstacle
+from p3at_mj.worlds.world import Obstacle
 
 
 def wall(x0: float, y0: float, x1: float, y1: float) -> Obstacle:

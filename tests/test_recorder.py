@@ -26,7 +26,7 @@ from p3at_mj.errors import FileFormatError, InputError
 from p3at_mj.recording import Recorder, part_path, read_summary
 from p3at_mj.recording.episode import STEP_BATCH
 from p3at_mj.trajectory import path_length, turning_points
-from p3at_mj.worlds.spec import Obstacle, World, WorldConfig
+from p3at_mj.worlds.world import Obstacle, World, WorldConfig
 
 CONCAVE = ((0.0, 0.0), (1.2, 0.0), (1.2, 1.0), (0.6, 0.4), (0.0, 1.0))  # a "U"-ish notch
 PROTO_TOPICS = {

@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 from p3at_mj.errors import FileFormatError, InputError
 from p3at_mj.reward import RewardConfig
-from p3at_mj.robot import RobotSpec, load_robot_model
+from p3at_mj.robot import RobotParams, load_robot_model
 from p3at_mj.trajectory import path_length
 from p3at_mj.worlds import (
     DIFFICULTIES,
@@ -52,7 +52,7 @@ from p3at_mj.worlds.metrics import METRIC_NAMES, ray_lengths, segments
 
 SETTINGS = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
-ROBOT = RobotSpec.from_model(load_robot_model())
+ROBOT = RobotParams.from_model(load_robot_model())
 """The robot's dimensions, read from its model."""
 
 

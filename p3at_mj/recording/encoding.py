@@ -38,7 +38,7 @@ from p3at_mj.recording.schemas import (
     EpisodeSummary,
     format_tokens,
 )
-from p3at_mj.robot import RobotSpec
+from p3at_mj.robot import RobotParams
 
 Batch = list[tuple[str, bytes]]
 """Messages of one log time: ``(topic, serialized message)``."""
@@ -226,7 +226,7 @@ class StepEncoder:
         max_range: Range (m) drawn green in ``/rays``; shorter rays shade to red.
     """
 
-    def __init__(self, robot: RobotSpec, ray_angles: np.ndarray, max_range: float) -> None:
+    def __init__(self, robot: RobotParams, ray_angles: np.ndarray, max_range: float) -> None:
         self.max_range = float(max_range)
         self._base_z = float(robot.wheel_radius)  # base_link sits at axle height
         frames = FrameTransform(parent_frame_id=WORLD_FRAME, child_frame_id=BASE_FRAME)

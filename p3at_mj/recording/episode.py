@@ -14,7 +14,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from p3at_mj.recording.encoding import path_piece
-from p3at_mj.worlds.spec import World
+from p3at_mj.worlds.world import World
 
 STEP_BATCH = 32
 """Steps a file's per-step messages wait before they are serialised and written together.

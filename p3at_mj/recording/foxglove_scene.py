@@ -2,7 +2,7 @@
 
 Obstacles are drawn in their true shapes: boxes as cubes, cylinders as cylinders, polygons as
 the same convex prisms the simulation collides with (:func:`p3at_mj.worlds.mjcf.obstacle_meshes`).
-The robot's box has the chassis footprint of the :class:`~p3at_mj.robot.RobotSpec` it is drawn
+The robot's box has the chassis footprint of the :class:`~p3at_mj.robot.RobotParams` it is drawn
 for.
 """
 
@@ -17,9 +17,9 @@ from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 
 from p3at_mj.recording.encoding import set_color, set_pose, set_time
 from p3at_mj.recording.schemas import BASE_FRAME, WORLD_FRAME
-from p3at_mj.robot import RobotSpec
+from p3at_mj.robot import RobotParams
 from p3at_mj.worlds.mjcf import obstacle_meshes
-from p3at_mj.worlds.spec import Obstacle, World
+from p3at_mj.worlds.world import Obstacle, World
 
 # Colours (r, g, b, a).
 _FLOOR = (0.85, 0.85, 0.82, 1.0)
@@ -85,7 +85,7 @@ def build_scene(
     world: World,
     t_ns: int,
     *,
-    robot: RobotSpec,
+    robot: RobotParams,
 ) -> SceneUpdate:
     """The ``/world`` scene of a world: floor, walls, obstacles, start, goal, reference path.
 
@@ -170,7 +170,7 @@ def build_scene(
     return update
 
 
-def _add_robot(update: Any, robot: RobotSpec, t_ns: int) -> None:
+def _add_robot(update: Any, robot: RobotParams, t_ns: int) -> None:
     """The chassis as a box in ``base_link`` (at axle height): its footprint, axle to top."""
     entity = _entity(update, "robot", t_ns, frame=BASE_FRAME)
     entity.frame_locked = True

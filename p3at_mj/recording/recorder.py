@@ -68,18 +68,18 @@ from p3at_mj.recording.schemas import (
     format_tokens,
 )
 from p3at_mj.recording.sinks import LiveServer, McapSink
-from p3at_mj.robot import RobotSpec, load_robot_model
+from p3at_mj.robot import RobotParams, load_robot_model
 from p3at_mj.trajectory import path_length as _path_length
 from p3at_mj.trajectory import turning_points as _turning_points
-from p3at_mj.worlds.spec import World
+from p3at_mj.worlds.world import World
 
 log = logging.getLogger(__name__)
 
 
 @functools.cache
-def default_robot() -> RobotSpec:
+def default_robot() -> RobotParams:
     """The robot of ``assets/p3at.xml``, for a recorder not made from an env."""
-    return RobotSpec.from_model(load_robot_model())
+    return RobotParams.from_model(load_robot_model())
 
 
 class Recorder:
@@ -137,7 +137,7 @@ class Recorder:
         path_every: int = 10,
         log_rays: bool = False,
         chunk_size: int = 1 << 20,
-        robot: RobotSpec | None = None,
+        robot: RobotParams | None = None,
         live: LiveServer | None = None,
     ) -> None:
         for name, value in (

@@ -62,7 +62,7 @@ from p3at_mj.reward import TERM_NAMES
 
 RECORDING_FORMAT_VERSION = "2"
 """Version of the topic layout (the ``format`` of the ``p3at.recorder`` metadata record): 2
-added ``/validation``. Not the world files' :data:`p3at_mj.worlds.spec.FORMAT_VERSION`."""
+added ``/validation``. Not the world files' :data:`p3at_mj.worlds.world.FORMAT_VERSION`."""
 
 WORLD_FRAME = "world"
 BASE_FRAME = "base_link"

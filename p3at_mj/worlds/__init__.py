@@ -32,7 +32,7 @@ from p3at_mj.worlds.seeds import (
     is_validation_seed,
     training_seed,
 )
-from p3at_mj.worlds.spec import (
+from p3at_mj.worlds.world import (
     DIFFICULTIES,
     FORMAT_VERSION,
     SHAPE_KINDS,

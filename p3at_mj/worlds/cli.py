@@ -33,7 +33,7 @@ from p3at_mj.worlds.io import (
 from p3at_mj.worlds.metrics import METRIC_NAMES
 from p3at_mj.worlds.mjcf import obstacle_index, world_spec
 from p3at_mj.worlds.preview import save_preview
-from p3at_mj.worlds.spec import DIFFICULTIES, World
+from p3at_mj.worlds.world import DIFFICULTIES, World
 
 log = logging.getLogger(__name__)
 

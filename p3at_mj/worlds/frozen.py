@@ -16,7 +16,7 @@ extra world, naming the file; ``p3at worlds check --regenerate`` also regenerate
 its seed and compares the bytes.
 
 Rebuild with ``python -m p3at_mj.worlds.frozen [OUT]`` (default ``assets/worlds``); the files are
-byte-identical as long as the generator's :data:`~p3at_mj.worlds.spec.FORMAT_VERSION` is.
+byte-identical as long as the generator's :data:`~p3at_mj.worlds.world.FORMAT_VERSION` is.
 """
 
 from __future__ import annotations
@@ -32,7 +32,7 @@ from p3at_mj.errors import CheckFailedError, FileFormatError, InputError
 from p3at_mj.worlds.generator import generate
 from p3at_mj.worlds.io import SUITE_FILE, WORLD_FILE, read_json, save_suite, world_json
 from p3at_mj.worlds.seeds import BENCH_SUITE_SIZE, BENCH_SUITES
-from p3at_mj.worlds.spec import FORMAT_VERSION, World
+from p3at_mj.worlds.world import FORMAT_VERSION, World
 
 log = logging.getLogger(__name__)
 

@@ -28,7 +28,7 @@ from p3at_mj.errors import InputError
 from p3at_mj.worlds.geometry import is_convex, shapely_footprint, signed_area, world_outline
 from p3at_mj.worlds.grid import connected, occupancy, reference_path
 from p3at_mj.worlds.metrics import compute_metrics
-from p3at_mj.worlds.spec import DIFFICULTIES, Obstacle, World, WorldConfig
+from p3at_mj.worlds.world import DIFFICULTIES, Obstacle, World, WorldConfig
 
 log = logging.getLogger(__name__)
 

@@ -17,7 +17,7 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from p3at_mj.worlds.spec import Obstacle
+from p3at_mj.worlds.world import Obstacle
 
 CYLINDER_SEGMENTS = 48
 """Vertices used to approximate a cylinder's outline in planar geometry (not in MuJoCo)."""

@@ -18,7 +18,7 @@ from scipy import ndimage
 
 from p3at_mj.trajectory import path_length
 from p3at_mj.worlds.geometry import local_outline, world_outline
-from p3at_mj.worlds.spec import Obstacle, World
+from p3at_mj.worlds.world import Obstacle, World
 
 SQRT2 = math.sqrt(2.0)
 

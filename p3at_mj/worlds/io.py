@@ -20,7 +20,7 @@ from p3at_mj import WORLDS_DIR
 from p3at_mj.errors import FileFormatError, InputError
 from p3at_mj.worlds.mjcf import write_world_xml
 from p3at_mj.worlds.preview import save_preview
-from p3at_mj.worlds.spec import FORMAT_VERSION, World
+from p3at_mj.worlds.world import FORMAT_VERSION, World
 
 WORLD_FILE = "world.json"
 SUITE_FILE = "suite.json"

@@ -31,7 +31,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from p3at_mj.worlds.geometry import world_outline
-from p3at_mj.worlds.spec import World
+from p3at_mj.worlds.world import World
 
 SAMPLE_SPACING = 0.25
 """Arc-length spacing (m) of the path points at which metrics are measured."""

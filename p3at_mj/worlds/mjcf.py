@@ -24,7 +24,7 @@ import mujoco
 import numpy as np
 
 from p3at_mj.worlds.geometry import convex_pieces, local_outline, prism, prism_lists, yaw_quat
-from p3at_mj.worlds.spec import Obstacle, World
+from p3at_mj.worlds.world import Obstacle, World
 
 OBSTACLE_GROUP = 1
 """Geom group of every arena wall and obstacle geom."""

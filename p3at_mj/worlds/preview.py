@@ -6,7 +6,7 @@ import math
 from pathlib import Path
 
 from p3at_mj.worlds.geometry import world_outline
-from p3at_mj.worlds.spec import World
+from p3at_mj.worlds.world import World
 
 
 def save_preview(world: World, path: str | Path, dpi: int = 80) -> Path:

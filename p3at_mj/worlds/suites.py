@@ -24,7 +24,7 @@ from p3at_mj.errors import InputError
 from p3at_mj.worlds.generator import generate
 from p3at_mj.worlds.io import save_suite
 from p3at_mj.worlds.seeds import PAPER_SEED_BASE, TEST_SUITE_SIZE, TEST_SUITES
-from p3at_mj.worlds.spec import World
+from p3at_mj.worlds.world import World
 
 log = logging.getLogger(__name__)
 

@@ -31,7 +31,7 @@ def scene() -> mujoco.MjModel:
 
 
 @pytest.fixture(scope="module")
-def robot(scene: mujoco.MjModel) -> RobotParams:
+def params(scene: mujoco.MjModel) -> RobotParams:
     return RobotParams.from_model(scene)
 
 
@@ -96,10 +96,10 @@ def test_names_and_counts(scene):
     assert scene.key("home").id == ids.home_key >= 0
 
 
-def test_ray_angles(robot):
+def test_ray_angles(params):
     expected = np.radians(np.linspace(-90.0, 90.0, 9))
-    np.testing.assert_allclose(robot.ray_angles, expected, atol=1e-6)
-    assert robot.ray_range == 10.0
+    np.testing.assert_allclose(params.ray_angles, expected, atol=1e-6)
+    assert params.ray_range == 10.0
 
 
 def test_ray_sites_are_horizontal(scene):
@@ -112,21 +112,21 @@ def test_ray_sites_are_horizontal(scene):
         np.testing.assert_allclose(data.site(f"ray_{i}").xpos, data.site("lidar").xpos)
 
 
-def test_dimensions_match_sources(robot):
+def test_dimensions_match_sources(params):
     # assets/README.md: MobileRobots pioneer3at.urdf.xacro, Adept / Webots P3-AT datasheet.
-    assert robot.wheel_radius == pytest.approx(0.111)
-    assert robot.track == pytest.approx(0.394)
-    assert robot.wheelbase == pytest.approx(0.269)
-    assert (robot.body_length, robot.body_width, robot.body_height) == pytest.approx(
+    assert params.wheel_radius == pytest.approx(0.111)
+    assert params.track == pytest.approx(0.394)
+    assert params.wheelbase == pytest.approx(0.269)
+    assert (params.body_length, params.body_width, params.body_height) == pytest.approx(
         (0.508, 0.497, 0.277)
     )
-    assert robot.half_width == pytest.approx(0.2485)
-    assert robot.mass == pytest.approx(12.0)
-    assert robot.lidar_height == pytest.approx(0.33, abs=0.01)
-    assert robot.lidar_height > robot.body_height
-    assert robot.lidar_height < 0.6  # obstacles in the worlds are 0.6 m tall
-    assert robot.max_rim_speed == pytest.approx(1.2, abs=0.005)
-    assert robot.chi == CHI
+    assert params.half_width == pytest.approx(0.2485)
+    assert params.mass == pytest.approx(12.0)
+    assert params.lidar_height == pytest.approx(0.33, abs=0.01)
+    assert params.lidar_height > params.body_height
+    assert params.lidar_height < 0.6  # obstacles in the worlds are 0.6 m tall
+    assert params.max_rim_speed == pytest.approx(1.2, abs=0.005)
+    assert params.chi == CHI
 
 
 def test_rays_do_not_hit_the_robot(scene):
@@ -184,9 +184,9 @@ def test_options_copied_into_a_parent_spec():
 # --- the drive -------------------------------------------------------------------------------
 
 
-def test_wheel_speeds_known_commands(robot):
-    drive = DifferentialDrive(robot, chi=1.5)
-    r, b = robot.wheel_radius, robot.track
+def test_wheel_speeds_known_commands(params):
+    drive = DifferentialDrive(params, chi=1.5)
+    r, b = params.wheel_radius, params.track
     np.testing.assert_allclose(drive.wheel_speeds(0.5, 0.0), np.full(4, 0.5 / r))
     w = drive.wheel_speeds(0.0, 1.0)
     half = 0.5 * 1.5 * b / r
@@ -194,48 +194,48 @@ def test_wheel_speeds_known_commands(robot):
     w = drive.wheel_speeds(0.3, -0.5)
     assert w[0] == w[2] > w[1] == w[3]  # a right turn: left wheels faster
     assert drive.twist(w) == pytest.approx((0.3, -0.5))
-    plain = DifferentialDrive(robot, chi=1.0)
+    plain = DifferentialDrive(params, chi=1.0)
     assert plain.wheel_speeds(0.0, 1.0)[1] == pytest.approx(0.5 * b / r)
 
 
-def test_saturation_keeps_the_turn(robot):
-    drive = DifferentialDrive(robot)
+def test_saturation_keeps_the_turn(params):
+    drive = DifferentialDrive(params)
     v, omega = 1.0, 2.0
     w = drive.wheel_speeds(v, omega)
-    assert np.max(np.abs(w)) == pytest.approx(robot.max_wheel_speed)
+    assert np.max(np.abs(w)) == pytest.approx(params.max_wheel_speed)
     v_out, omega_out = drive.twist(w)
     assert v_out / omega_out == pytest.approx(v / omega)
     assert v_out < v
     # Spin at full rate saturates symmetric wheels, still a pure spin.
     w = drive.wheel_speeds(0.0, 50.0)
-    assert w[1] == pytest.approx(robot.max_wheel_speed)
-    assert w[0] == pytest.approx(-robot.max_wheel_speed)
-    slow = DifferentialDrive(robot, max_wheel_speed=5.0)
+    assert w[1] == pytest.approx(params.max_wheel_speed)
+    assert w[0] == pytest.approx(-params.max_wheel_speed)
+    slow = DifferentialDrive(params, max_wheel_speed=5.0)
     assert np.max(np.abs(slow.wheel_speeds(1.0, 0.0))) == pytest.approx(5.0)
 
 
-def test_real_robot_limits(robot):
-    drive = DifferentialDrive(robot, max_speed=0.7, max_yaw_rate=math.radians(140))
+def test_real_robot_limits(params):
+    drive = DifferentialDrive(params, max_speed=0.7, max_yaw_rate=math.radians(140))
     assert drive.twist(drive.wheel_speeds(2.0, 0.0))[0] == pytest.approx(0.7)
     assert drive.twist(drive.wheel_speeds(0.0, 10.0))[1] == pytest.approx(math.radians(140))
     assert drive.twist(drive.wheel_speeds(-2.0, 0.0))[0] == pytest.approx(-0.7)
 
 
-def test_a_turn_the_wheels_cannot_hold_is_an_input_error(robot):
-    drive = DifferentialDrive(robot)
-    fast = robot.max_wheel_speed * robot.wheel_radius
-    omega = steering_to_omega(fast, math.radians(60), robot.wheelbase)
+def test_a_turn_the_wheels_cannot_hold_is_an_input_error(params):
+    drive = DifferentialDrive(params)
+    fast = params.max_wheel_speed * params.wheel_radius
+    omega = steering_to_omega(fast, math.radians(60), params.wheelbase)
     with pytest.raises(InputError, match="cannot drive"):
         drive.wheel_speeds(fast, omega)
 
 
-def test_drive_rejects_bad_limits(robot):
+def test_drive_rejects_bad_limits(params):
     with pytest.raises(ValueError):
-        DifferentialDrive(robot, max_wheel_speed=robot.max_wheel_speed * 1.5)
+        DifferentialDrive(params, max_wheel_speed=params.max_wheel_speed * 1.5)
     with pytest.raises(ValueError):
-        DifferentialDrive(robot, chi=0.0)
+        DifferentialDrive(params, chi=0.0)
     with pytest.raises(ValueError):
-        DifferentialDrive(robot, max_speed=-1.0)
+        DifferentialDrive(params, max_speed=-1.0)
 
 
 def test_steering_to_omega():
@@ -254,31 +254,31 @@ def test_steering_to_omega():
     [(-0.4, 0.4), (0.3, 0.7), (0.11, 0.89), (0.0, 0.6)],
     ids=["spin", "arc_R0.5", "arc_R0.25", "one_side_stopped"],
 )
-def test_chi_like_the_real_p3at(scene, robot, v_left, v_right):
-    ctrl = np.array([v_left, v_right, v_left, v_right]) / robot.wheel_radius
+def test_chi_like_the_real_p3at(scene, params, v_left, v_right):
+    ctrl = np.array([v_left, v_right, v_left, v_right]) / params.wheel_radius
     _, yaw_rate, rim_l, rim_r, four = drive_constant(scene, ctrl)
-    chi = (rim_r - rim_l) / robot.track / yaw_rate
+    chi = (rim_r - rim_l) / params.track / yaw_rate
     assert 1.4 <= chi <= 1.6
     assert four >= 0.95
 
 
-def test_straight_driving(scene, robot):
-    v, yaw_rate, *_ = drive_constant(scene, np.full(4, 0.7 / robot.wheel_radius))
+def test_straight_driving(scene, params):
+    v, yaw_rate, *_ = drive_constant(scene, np.full(4, 0.7 / params.wheel_radius))
     assert v == pytest.approx(0.7, rel=0.005)  # the wheels roll on their 0.111 m radius
     assert abs(yaw_rate) < 1e-3
 
 
 @pytest.mark.parametrize(("v", "omega"), [(0.0, 1.0), (0.5, 1.0), (0.8, 0.5), (0.2, -1.5)])
-def test_drive_reaches_commanded_yaw_rate(scene, robot, v, omega):
-    drive = DifferentialDrive(robot)
+def test_drive_reaches_commanded_yaw_rate(scene, params, v, omega):
+    drive = DifferentialDrive(params)
     v_out, yaw_rate, *_ = drive_constant(scene, drive.wheel_speeds(v, omega))
     assert yaw_rate == pytest.approx(omega, rel=0.05)
     assert v_out == pytest.approx(v, abs=0.05 * max(v, 0.1))
 
 
-def test_random_driving_no_nan_or_warnings(scene, robot):
+def test_random_driving_no_nan_or_warnings(scene, params):
     rng = np.random.default_rng(1)
-    drive = DifferentialDrive(robot)
+    drive = DifferentialDrive(params)
     ids = RobotIds.from_model(scene)
     data = mujoco.MjData(scene)
     mujoco.mj_resetDataKeyframe(scene, data, ids.home_key)
@@ -302,12 +302,12 @@ def contacts(scene):
     return skid.robot_contacts(scene, RobotIds.from_model(scene).wheel_geoms)
 
 
-def test_contacts_read_from_the_model(contacts, robot):
-    assert contacts.track == pytest.approx(robot.track)
-    assert contacts.wheelbase == pytest.approx(robot.wheelbase)
-    assert contacts.mass == pytest.approx(robot.mass)
+def test_contacts_read_from_the_model(contacts, params):
+    assert contacts.track == pytest.approx(params.track)
+    assert contacts.wheelbase == pytest.approx(params.wheelbase)
+    assert contacts.mass == pytest.approx(params.mass)
     assert contacts.mu == pytest.approx(0.9)
-    assert contacts.radius == pytest.approx(robot.wheel_radius)
+    assert contacts.radius == pytest.approx(params.wheel_radius)
     assert 0.1 < contacts.com_height < 0.2
 
 
@@ -355,11 +355,11 @@ def test_encoder_chi_within_one_percent_of_the_rigid_coulomb_model(
 
 
 @pytest.mark.parametrize("speed", [0.3, 0.8])
-def test_env_actions_turn_at_their_commanded_yaw_rate(scene, robot, speed):
-    drive = DifferentialDrive(robot)
+def test_env_actions_turn_at_their_commanded_yaw_rate(scene, params, speed):
+    drive = DifferentialDrive(params)
     for deg in (30.0, -45.0):
         ctrl = drive.wheel_speeds(
-            speed, steering_to_omega(speed, math.radians(deg), robot.wheelbase)
+            speed, steering_to_omega(speed, math.radians(deg), params.wheelbase)
         )
         _, omega_cmd = drive.twist(ctrl)
         _, yaw_rate, *_ = drive_constant(scene, ctrl)

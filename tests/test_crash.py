@@ -82,7 +82,7 @@ def test_sigkill_during_recording_leaves_the_log_up_to_the_last_flush(tmp_path: 
 
 def test_sigkill_of_training_keeps_train_mcap_and_train_log(tmp_path: Path):
     out = tmp_path / "run"
-    cmd = [sys.executable, "-m", "p3at_mj.cli", "train", "--out", str(out), "--no-progress"]
+    cmd = [sys.executable, "-m", "p3at_mj", "train", "--out", str(out), "--no-progress"]
     flags = {
         "total-steps": 1_000_000,
         "world-pool": 3,

@@ -75,7 +75,7 @@ def test_a_checkpoint_that_would_run_code_is_refused(
 
 def test_no_traceback_in_a_subprocess() -> None:
     proc = subprocess.run(
-        [sys.executable, "-m", "p3at_mj.cli", "train", "--preset", "bogus"],
+        [sys.executable, "-m", "p3at_mj", "train", "--preset", "bogus"],
         capture_output=True,
         text=True,
         timeout=60,

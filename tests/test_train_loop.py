@@ -104,7 +104,7 @@ def test_sigint_leaves_checkpoint_and_log(tmp_path: Path) -> None:
     from p3at_mj.recording import read_summary
 
     out = tmp_path / "run"
-    cmd = [sys.executable, "-m", "p3at_mj.cli", "train", "--out", str(out), "--no-progress"]
+    cmd = [sys.executable, "-m", "p3at_mj", "train", "--out", str(out), "--no-progress"]
     flags = {**TINY, "total_steps": 200_000, "checkpoint_every": 100_000}
     for k, v in flags.items():
         cmd += [

@@ -15,6 +15,7 @@ from typing import Any
 
 from p3at_mj.errors import InputError
 from p3at_mj.recording.cli import add_live_arguments, live_from_args
+from p3at_mj_train.baselines import BASELINES
 from p3at_mj_train.config import (
     DEFAULT_PRESET,
     ENV_FIELDS,
@@ -184,13 +185,14 @@ def _register_eval(subparsers: Any, name: str, help_text: str) -> None:
             "on a world suite and write metrics.json (rates, path length, turning points, SPL, "
             "time to goal, BARN score; per world and aggregated with 95% bootstrap intervals). "
             "Planners: apf and dwa at the preset's control period, apf-best and dwa-best at the "
-            "period each did best at on the development suites."
+            "period each did best at on the development suites; map and map-pursuit follow the "
+            "A* path of the world's own map (the ceiling, docs/ceiling.md)."
         ),
     )
     p.add_argument(
         "target",
         metavar="RUN_OR_CHECKPOINT",
-        help="run directory, .pt file, or apf, apf-best, dwa, dwa-best",
+        help=f"run directory, .pt file, or a planner: {', '.join(BASELINES)}",
     )
     p.add_argument("--suite", required=True, help="suite directory or shipped suite name")
     p.add_argument("--episodes", type=int, default=None, help="episodes (default: one per world)")

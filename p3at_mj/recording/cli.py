@@ -237,7 +237,7 @@ def add_live_arguments(parser: Any, what: str) -> None:
         type=int,
         default=1,
         metavar="N",
-        help="with --live, send every N-th training episode while a viewer is connected",
+        help="with --live, send every N-th episode while a viewer is connected",
     )
     parser.add_argument(
         "--live-rate",

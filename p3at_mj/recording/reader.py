@@ -183,6 +183,7 @@ class _Scan:
         self.ordered = True
         self.header = self.complete = False
         self.read_bytes = 0
+        self.path = Path()
 
     def message(self, record: Message) -> None:
         t = record.log_time
@@ -194,7 +195,9 @@ class _Scan:
         self.count += 1
         channel = self.channels.get(record.channel_id)
         if channel is None:
-            raise ValueError(f"message on unknown channel {record.channel_id}")
+            raise FileFormatError(
+                self.path, "channel_id", record.channel_id, "a message on a channel never defined"
+            )
         channel.count += 1
         if channel.topic == TOPIC_TF:
             self.episodes.pose(record.data, t)
@@ -223,6 +226,7 @@ class _Scan:
 
     def walk(self, path: Path, stream: IO[bytes]) -> str | None:
         """Read every record; return what stopped the scan early (``None``: the footer)."""
+        self.path = path
         records = iter(StreamReader(stream, record_size_limit=1 << 32).records)
         while True:
             # Only reading the next record may fail on a cut or damaged file; a failure in

@@ -13,6 +13,7 @@ import importlib
 import logging
 import re
 import sys
+import textwrap
 from collections.abc import Sequence
 from typing import Any
 
@@ -74,6 +75,22 @@ class PlainHelpFormatter(argparse.HelpFormatter):
 
     def _expand_help(self, action: argparse.Action) -> str:
         return plain_text(super()._expand_help(action))
+
+    def _split_lines(self, text: str, width: int) -> list[str]:
+        # never inside a hyphenated name (apf-best, --total-steps) or a long path
+        text = " ".join(text.split())
+        return textwrap.wrap(text, width, break_on_hyphens=False, break_long_words=False)
+
+    def _fill_text(self, text: str, width: int, indent: str) -> str:
+        text = " ".join(text.split())
+        return textwrap.fill(
+            text,
+            width,
+            initial_indent=indent,
+            subsequent_indent=indent,
+            break_on_hyphens=False,
+            break_long_words=False,
+        )
 
 
 class HelpParser(argparse.ArgumentParser):

@@ -5,7 +5,7 @@ import sys
 import pytest
 
 from p3at_mj import __version__
-from p3at_mj.cli import SUBCOMMANDS, main, plain_text
+from p3at_mj.cli import SUBCOMMANDS, HelpParser, PlainHelpFormatter, main, plain_text
 
 
 def test_version(capsys):
@@ -111,3 +111,16 @@ def test_field_help_names_every_choice_and_no_figure(capsys):
         assert mode in train.rsplit("--apf-mode APF_MODE", 1)[1].split("--", 1)[0]
     world_pool = train.rsplit("--world-pool WORLD_POOL", 1)[1].split("--", 1)[0]
     assert not re.search(r"\d\s*(ms|s)\b", world_pool), world_pool
+
+
+def test_help_never_breaks_a_hyphenated_name():
+    parser = HelpParser(prog="x", description="word " * 14 + "apf-best and --total-steps")
+    parser.add_argument("--opt", help="word " * 9 + "dwa-best " + "word " * 3 + "map-pursuit")
+    for width in range(40, 90):
+        formatter = PlainHelpFormatter("x", width=width)
+        lines = formatter._split_lines(parser._actions[-1].help, width)  # type: ignore[arg-type]
+        text = formatter._fill_text(parser.description, width, "")  # type: ignore[arg-type]
+        for name in ("dwa-best", "map-pursuit"):
+            assert any(name in line for line in lines)
+        for name in ("apf-best", "--total-steps"):
+            assert name in text.replace("\n", " ")

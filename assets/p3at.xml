@@ -4,9 +4,11 @@
   <!--
     Physics options tuned for skid-steer contact (see docs/calibration.md). p3at_mj/scene.py uses
     this file as the parent spec, so they hold; a spec that attaches this robot as a child keeps
-    its own <option> and must call p3at_mj.robot.copy_physics_options(spec).
+    its own <option> and must call p3at_mj.robot.copy_physics_options(spec). The solver
+    tolerance 1e-5 (MuJoCo's default 1e-8) ends the constraint solve earlier and leaves every
+    calibration figure unchanged to its printed digits; it is what P3AT-Nav-v1 changed.
   -->
-  <option timestep="0.01" integrator="implicitfast" cone="elliptic" impratio="1">
+  <option timestep="0.01" integrator="implicitfast" cone="elliptic" impratio="1" tolerance="1e-5">
     <!-- Mid-phase culling costs more than it saves for a few dozen geoms (benchmarks/physics_speed.py). -->
     <flag midphase="disable"/>
   </option>

@@ -4,7 +4,7 @@ Prints, all measured in this one run on one world:
   * bare physics: control steps/s of ``mj_step(model, data, nstep=n_substeps)`` alone,
   * env: ``NavEnv.step`` steps/s (ray readout, reward, observation, Python) and its overhead,
   * reset: the median cost of a reset with a fresh procedural world (generation + compile),
-  * the default env as a user meets it: ``gym.make("P3AT-Nav-v0")``, random actions, every
+  * the default env as a user meets it: ``gym.make("P3AT-Nav-v1")``, random actions, every
     reset counted, as a fraction of the bare physics rate; the median and the mean cost of its
     resets (a fresh world each, prefetched by a helper process, ``p3at_mj/prefetch.py``) and
     the share of them that waited more than 5 ms for their world; and the median cost of
@@ -126,7 +126,7 @@ elif mode == "reset":  # ms of a reset with a fresh procedural world, median (st
         costs.append(time.perf_counter() - t0)
     print(1e3 * float(np.median(costs)))
 elif mode == "long-reset":  # median ms of a reset after 150-step episodes (a helper keeps up)
-    env = gym.make("P3AT-Nav-v0")
+    env = gym.make("P3AT-Nav-v1")
     env.reset(seed=0)
     env.action_space.seed(0)
     costs = []
@@ -139,7 +139,7 @@ elif mode == "long-reset":  # median ms of a reset after 150-step episodes (a he
     env.close()
     print(1e3 * float(np.median(costs[1:])))
 else:  # "user": the default env as a user meets it: random actions, every reset counted
-    env = gym.make("P3AT-Nav-v0")
+    env = gym.make("P3AT-Nav-v1")
     env.reset(seed=0)
     env.action_space.seed(0)
     costs = []
@@ -234,7 +234,7 @@ def main() -> None:
     runs = [numbers_in(HERE, ENV_RUN, "user", args.steps) for _ in range(3)]
     user = max(run[0] for run in runs)
     print(
-        f"gym.make('P3AT-Nav-v0'), random actions, resets counted: {user:6.0f} steps/s, "
+        f"gym.make('P3AT-Nav-v1'), random actions, resets counted: {user:6.0f} steps/s, "
         f"{user / best_bare:4.2f} of bare physics (best of 3 runs)"
     )
     median, mean, waited = (float(np.median([run[k] for run in runs])) for k in (1, 2, 3))

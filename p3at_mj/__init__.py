@@ -27,10 +27,10 @@ ROBOT_XML = ASSETS_DIR / "p3at.xml"
 SCENE_XML = ASSETS_DIR / "scene.xml"
 WORLDS_DIR = ASSETS_DIR / "worlds"
 
-NAV_ENV_ID = "P3AT-Nav-v0"
+NAV_ENV_ID = "P3AT-Nav-v1"
 """The paper's env: 0.1 s control period, ranges normalised by 10 m, 500 steps."""
 
-TUNED_ENV_ID = "P3AT-NavTuned-v0"
+TUNED_ENV_ID = "P3AT-NavTuned-v1"
 """The env the ``classic`` and ``improved`` training presets train in (``docs/training.md``): a
 0.2 s control period, ranges normalised by 3 m, the previous action observed, 250 steps. A
 Stable-Baselines3 user who makes this id trains on exactly what those presets train on

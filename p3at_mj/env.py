@@ -1,6 +1,6 @@
 """The navigation env: a Pioneer 3-AT drives to a goal through an obstacle world.
 
-Registered as ``P3AT-Nav-v0``; see :class:`NavEnv` for its spaces, rewards and arguments.
+Registered as ``P3AT-Nav-v1``; see :class:`NavEnv` for its spaces, rewards and arguments.
 """
 
 from __future__ import annotations
@@ -109,10 +109,10 @@ class NavEnv(gym.Env):
     the wheels' footprint, with an obstacle or wall) or a lidar ray reads less than ``d_o``
     (``info["collision"]``), or when the goal distance drops below ``d_g``
     (``info["is_success"]``). Truncated after ``max_episode_steps`` steps by Gymnasium's
-    ``TimeLimit`` (500 for ``P3AT-Nav-v0``, 50 s at the default control period).
+    ``TimeLimit`` (500 for ``P3AT-Nav-v1``, 50 s at the default control period).
 
     ## Arguments
-    ``gymnasium.make("P3AT-Nav-v0", **kwargs)`` takes every argument of ``__init__``:
+    ``gymnasium.make("P3AT-Nav-v1", **kwargs)`` takes every argument of ``__init__``:
 
     * ``world`` (None): None for procedural worlds, a World, a list of Worlds, a path to a world
       or a suite folder, or a shipped suite name (``test-medium``, ``paper``).
@@ -153,6 +153,10 @@ class NavEnv(gym.Env):
       ``np_random`` during the episode.
 
     ## Version History
+    * v1: the constraint solver stops at a tolerance of 1e-5 instead of MuJoCo's default 1e-8
+      (``assets/p3at.xml``): a cheaper control step, every calibration figure of
+      ``docs/calibration.md`` unchanged to its printed digits, but trajectories (and so training
+      runs) differ from v0's in their last digits and then beyond.
     * v0: first release (eq. 5 reward, eq. 2 steering, chi-compensated skid-steer drive).
     """
 
@@ -571,7 +575,7 @@ def _model_cache(choice: ModelCache | str | None) -> ModelCache:
 def make_vector_env(
     num_envs: int, vectorization_mode: str = "batched", workers: int = 2, **kwargs: Any
 ) -> gym.vector.VectorEnv:
-    """Several ``P3AT-Nav-v0`` envs stepping together.
+    """Several ``P3AT-Nav-v1`` envs stepping together.
 
     Episodes restart in the same step they end (``AutoresetMode.SAME_STEP``): the observation
     returned is the new episode's first, and the last one of the old episode is in
@@ -601,7 +605,7 @@ def make_vector_env(
             f"vectorization_mode must be batched, async or sync, got {vectorization_mode!r}"
         )
     return gym.make_vec(
-        "P3AT-Nav-v0",
+        "P3AT-Nav-v1",
         num_envs=num_envs,
         vectorization_mode=vectorization_mode,
         vector_kwargs={"autoreset_mode": gym.vector.AutoresetMode.SAME_STEP},

@@ -333,13 +333,23 @@ def copy_physics_options(spec: mujoco.MjSpec) -> None:
     """Give ``spec`` the physics options of ``assets/p3at.xml``.
 
     ``MjSpec.attach`` keeps the parent's ``<option>``; a world spec that the robot is attached to
-    must call this so the robot drives as calibrated (timestep, integrator, friction cone).
+    must call this so the robot drives as calibrated (timestep, integrator, friction cone,
+    solver tolerance).
 
     Args:
         spec: The spec to modify in place (e.g. a world spec before compiling).
     """
     robot = mujoco.MjSpec.from_file(str(p3at_mj.ROBOT_XML))
-    fields = ("timestep", "integrator", "cone", "impratio", "jacobian", "solver", "disableflags")
+    fields = (
+        "timestep",
+        "integrator",
+        "cone",
+        "impratio",
+        "tolerance",
+        "jacobian",
+        "solver",
+        "disableflags",
+    )
     for field in fields:
         setattr(spec.option, field, getattr(robot.option, field))
 

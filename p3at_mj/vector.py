@@ -84,7 +84,7 @@ def _worker(
     gym.logger.min_level = 40
     shared = SharedArrays(_layout(*layout), name=shm_name)
     a = shared.arrays
-    envs = [gym.make("P3AT-Nav-v0", **env_kwargs) for _ in indices]
+    envs = [gym.make("P3AT-Nav-v1", **env_kwargs) for _ in indices]
 
     def handle(cmd: str, payload: Any) -> dict[int, str] | None:
         return _serve(cmd, payload, envs, indices, a) or None
@@ -141,7 +141,7 @@ def _serve(
 
 
 class BatchedNavEnv(gym.vector.VectorEnv):
-    """``num_envs`` copies of ``P3AT-Nav-v0`` stepped by ``workers`` processes.
+    """``num_envs`` copies of ``P3AT-Nav-v1`` stepped by ``workers`` processes.
 
     Args:
         num_envs: Number of envs.
@@ -163,7 +163,7 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         workers = min(workers, num_envs)
         env_kwargs.setdefault("prefetch_worlds", 0)  # idle time prepares the worlds (_preparer)
         self.spin_s = float(spin_s)
-        probe = gym.make("P3AT-Nav-v0", **env_kwargs)
+        probe = gym.make("P3AT-Nav-v1", **env_kwargs)
         self.single_observation_space = probe.observation_space
         self.single_action_space = probe.action_space
         probe.close()
@@ -181,7 +181,7 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         splits = np.array_split(np.arange(num_envs), workers)
         # The calling process steps the first share itself while the others step theirs.
         self._local = splits[0].tolist()
-        self._local_envs = [gym.make("P3AT-Nav-v0", **env_kwargs) for _ in self._local]
+        self._local_envs = [gym.make("P3AT-Nav-v1", **env_kwargs) for _ in self._local]
         self._prepare = _preparer(self._local_envs)
         in_order = STORES_IN_ORDER  # read here: a test switches the protocol by patching it
         self._peers: list[Peer] = []

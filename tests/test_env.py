@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-import p3at_mj  # noqa: F401  (registers P3AT-Nav-v0)
+import p3at_mj  # noqa: F401  (registers P3AT-Nav-v1)
 from p3at_mj import TUNED_ENV_ID
 from p3at_mj.apf import ApfPlanner, ApfShaping
 from p3at_mj.env import PAPER_STEERING_DEG, NavEnv
@@ -37,7 +37,7 @@ def env():
 
 
 def test_check_env_passes():
-    e = gym.make("P3AT-Nav-v0").unwrapped
+    e = gym.make("P3AT-Nav-v1").unwrapped
     check_env(e, skip_render_check=True)
 
 
@@ -153,7 +153,7 @@ def test_left_actions_turn_left(env):
 
 
 def test_timelimit_truncates():
-    e = gym.make("P3AT-Nav-v0", world=open_world(goal=(9.0, 4.0)), max_episode_steps=5)
+    e = gym.make("P3AT-Nav-v1", world=open_world(goal=(9.0, 4.0)), max_episode_steps=5)
     e.reset(seed=0)
     trunc = False
     for _ in range(5):

@@ -132,7 +132,7 @@ def test_an_unguarded_script_is_not_run_again(tmp_path: Path) -> None:
             import gymnasium as gym
             import p3at_mj
             print("client ran", flush=True)
-            env = gym.make("P3AT-Nav-v0")
+            env = gym.make("P3AT-Nav-v1")
             env.reset(seed=0)
             for _ in range(300):
                 _, _, term, trunc, _ = env.step(env.action_space.sample())

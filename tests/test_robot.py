@@ -178,6 +178,13 @@ def test_options_copied_into_a_parent_spec():
     assert parent.option.timestep == model.opt.timestep
     assert parent.option.integrator == model.opt.integrator
     assert parent.option.cone == model.opt.cone
+    assert parent.option.tolerance == model.opt.tolerance
+
+
+def test_solver_tolerance_is_the_cheaper_one():
+    # The dynamics of the -v1 envs: the constraint solver stops at 1e-5, not MuJoCo's 1e-8.
+    assert load_robot_model().opt.tolerance == pytest.approx(1e-5)
+    assert load_scene_model().opt.tolerance == pytest.approx(1e-5)
 
 
 # --- the drive -------------------------------------------------------------------------------

@@ -7,7 +7,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-import p3at_mj  # noqa: F401  (registers P3AT-Nav-v0)
+import p3at_mj  # noqa: F401  (registers P3AT-Nav-v1)
 from p3at_mj import vector
 from p3at_mj.errors import InputError
 from p3at_mj.vector import BatchedNavEnv
@@ -21,7 +21,7 @@ def worlds():
 
 def single_rollout(worlds, n, steps, actions):
     """What n separate envs give for the same actions, reset by hand when an episode ends."""
-    envs = [gym.make("P3AT-Nav-v0", world=worlds) for _ in range(n)]
+    envs = [gym.make("P3AT-Nav-v1", world=worlds) for _ in range(n)]
     obs = np.stack([e.reset(seed=i)[0] for i, e in enumerate(envs)])
     out = [obs]
     for t in range(steps):

@@ -88,7 +88,7 @@ def test_installed_wheel_runs_from_another_folder(venv: Path, tmp_path: Path) ->
     python, p3at = str(venv / "bin" / "python"), str(venv / "bin" / "p3at")
     probe = (
         "import json, importlib.util, gymnasium as gym, p3at_mj, p3at_mj_train\n"
-        "env = gym.make('P3AT-Nav-v0')\n"
+        "env = gym.make('P3AT-Nav-v1')\n"
         "obs, _ = env.reset(seed=0)\n"
         "print(json.dumps({'pkg': p3at_mj.__file__, 'train': p3at_mj_train.__file__,\n"
         "  'assets': str(p3at_mj.ASSETS_DIR), 'obs': len(obs),\n"

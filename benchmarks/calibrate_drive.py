@@ -17,7 +17,6 @@ import dataclasses
 import math
 import sys
 import time
-from dataclasses import dataclass
 
 import matplotlib
 import mujoco
@@ -29,6 +28,13 @@ import matplotlib.pyplot as plt
 import p3at_mj
 from p3at_mj import skid
 from p3at_mj.env import PAPER_STEERING_DEG
+from p3at_mj.fidelity.drive import (
+    chi_case,
+    rims_for,
+    simulate,
+    wang_chi,
+    wheel_floor_contacts,
+)
 from p3at_mj.robot import (
     DifferentialDrive,
     RobotIds,
@@ -36,97 +42,6 @@ from p3at_mj.robot import (
     load_scene_model,
     steering_to_omega,
 )
-
-
-@dataclass
-class Run:
-    """Steady-state averages of one constant command."""
-
-    v: float  # forward speed (m/s), body frame
-    vy: float  # lateral speed (m/s), body frame
-    yaw_rate: float  # rad/s
-    rim_left: float  # measured rim speed (m/s)
-    rim_right: float
-    contact_frac: float  # fraction of steps with all four wheels touching the floor
-    min_wheel_contacts: int
-    heading_change: float  # total yaw over the measured window (rad)
-    warnings: int
-    yaw_chatter: float  # std of the per-step yaw rate in the window (rad/s): 0 when smooth
-    t: np.ndarray
-    yaw_series: np.ndarray
-
-
-def wheel_floor_contacts(model: mujoco.MjModel, data: mujoco.MjData, ids: RobotIds) -> int:
-    """Wheels the floor pushes with more than 1 % of their static load."""
-    wheels = set(ids.wheel_geoms)
-    threshold = -0.01 * model.opt.gravity[2] * model.body_subtreemass[ids.base_body] / 4
-    force = np.zeros(6)
-    touching = set()
-    for i in range(data.ncon):
-        c = data.contact[i]
-        for g in (c.geom1, c.geom2):
-            if g in wheels:
-                mujoco.mj_contactForce(model, data, i, force)
-                if force[0] > threshold:
-                    touching.add(g)
-    return len(touching)
-
-
-def simulate(
-    model: mujoco.MjModel,
-    ctrl: np.ndarray,
-    duration: float = 4.0,
-    settle: float = 1.5,
-) -> Run:
-    """Drive with constant wheel speeds; average over [settle, duration]."""
-    ids = RobotIds.from_model(model)
-    spec = RobotSpec.from_model(model)
-    data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, ids.home_key)
-    mujoco.mj_forward(model, data)
-    data.ctrl[list(ids.actuators)] = ctrl
-    n = round(duration / model.opt.timestep)
-    n0 = round(settle / model.opt.timestep)
-    rec = np.zeros((n, 6))
-    contacts = np.zeros(n, dtype=int)
-    yaw = np.zeros(n)
-    yaw_rates = np.zeros(n)
-    dof = ids.root_dof
-    for k in range(n):
-        mujoco.mj_step(model, data)
-        q = data.qpos[ids.root_qpos + 3 : ids.root_qpos + 7]
-        heading = math.atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] ** 2 + q[3] ** 2))
-        c, s = math.cos(heading), math.sin(heading)
-        vx, vy = data.qvel[dof], data.qvel[dof + 1]
-        wv = data.qvel[list(ids.wheel_dofs)]
-        rec[k] = (
-            c * vx + s * vy,
-            -s * vx + c * vy,
-            data.qvel[dof + 5],
-            0.5 * (wv[0] + wv[2]) * spec.wheel_radius,
-            0.5 * (wv[1] + wv[3]) * spec.wheel_radius,
-            0.0,
-        )
-        yaw[k] = heading
-        yaw_rates[k] = data.qvel[dof + 5]
-        contacts[k] = wheel_floor_contacts(model, data, ids)
-    window = slice(n0, n)
-    unwrapped = np.unwrap(yaw)
-    mean = rec[window].mean(axis=0)
-    return Run(
-        v=mean[0],
-        vy=mean[1],
-        yaw_rate=mean[2],
-        rim_left=mean[3],
-        rim_right=mean[4],
-        contact_frac=float(np.mean(contacts[window] == 4)),
-        min_wheel_contacts=int(contacts[window].min()),
-        heading_change=float(unwrapped[-1] - unwrapped[n0]),
-        warnings=int(sum(w.number for w in data.warning)),
-        yaw_chatter=float(np.std(yaw_rates[window])),
-        t=np.arange(1, n + 1) * model.opt.timestep,
-        yaw_series=unwrapped,
-    )
 
 
 def random_drive(model: mujoco.MjModel, seconds: float, seed: int = 0) -> tuple[int, bool, float]:
@@ -151,30 +66,9 @@ def random_drive(model: mujoco.MjModel, seconds: float, seed: int = 0) -> tuple[
     return int(sum(w.number for w in data.warning)), bad, four / steps
 
 
-WANG = (0.4728, 0.0538)
-"""Wang et al. 2015 (Sensors 15(5):9681), the P3-AT's fit: chi = 1 + a / (1 + b sqrt(lambda))."""
-
-
-def wang_chi(lam: np.ndarray) -> np.ndarray:
-    """The measured P3-AT's chi at turn-radius ratio ``lam`` (Wang et al.'s fit)."""
-    return 1 + WANG[0] / (1 + WANG[1] * np.sqrt(lam))
-
-
-def rims_for(speed: float, lam_kin: float) -> tuple[float, float] | None:
-    """Rim speeds of mean magnitude ``speed`` and ratio ``(v_r + v_l) / (v_r - v_l) = lam_kin``."""
-    if lam_kin >= 1:
-        vl, vr = speed - speed / lam_kin, speed + speed / lam_kin
-    else:
-        vl, vr = speed * lam_kin - speed, speed * lam_kin + speed
-    return (vl, vr) if max(abs(vl), abs(vr)) <= 1.2 + 1e-9 else None
-
-
 def theory_sweep(model: mujoco.MjModel, speeds: tuple, lams: tuple, duration: float) -> list:
     """chi of the MuJoCo robot and of the rigid Coulomb model at the same measured rim speeds."""
-    ids = RobotIds.from_model(model)
-    contacts = skid.robot_contacts(model, ids.wheel_geoms)
-    r = contacts.radius
-    chi0 = 1 + (contacts.wheelbase / contacts.track) ** 2
+    contacts = skid.robot_contacts(model, RobotIds.from_model(model).wheel_geoms)
     rows = []
     print(
         f"{'speed':>6}{'lambda':>8}{'v_l':>7}{'v_r':>7}{'chi':>8}{'theory':>8}{'err %':>7}"
@@ -182,25 +76,16 @@ def theory_sweep(model: mujoco.MjModel, speeds: tuple, lams: tuple, duration: fl
     )
     for speed in speeds:
         for lam in lams:
-            rims = rims_for(speed, lam / chi0)
-            if rims is None:
+            case = chi_case(model, contacts, speed, lam, duration)
+            if case is None:
                 continue
-            vl, vr = rims
-            run = simulate(model, np.array([vl, vr, vl, vr]) / r, duration=duration)
-            chi = (run.rim_right - run.rim_left) / contacts.track / run.yaw_rate
-            turn = skid.steady_turn(contacts, run.rim_left, run.rim_right)
-            equal = skid.steady_turn(contacts, run.rim_left, run.rim_right, transfer=False)
-            still = skid.steady_turn(contacts, run.rim_left, run.rim_right, inertia=False)
-            theory = skid.chi_of(contacts, run.rim_left, run.rim_right, turn.omega)
-            lam_meas = abs(run.v) / abs(run.yaw_rate) / (0.5 * contacts.track)
-            row = (speed, lam_meas, chi, theory, 100 * (chi / theory - 1))
+            row = (speed, case.lam, case.chi, case.theory, 100 * case.error)
             rows.append(row)
+            vl, vr = case.command
             print(
-                f"{speed:>6.2f}{lam_meas:>8.2f}{vl:>7.3f}{vr:>7.3f}{chi:>8.4f}{theory:>8.4f}"
-                f"{row[4]:>+7.2f}"
-                f"{skid.chi_of(contacts, run.rim_left, run.rim_right, equal.omega):>8.4f}"
-                f"{skid.chi_of(contacts, run.rim_left, run.rim_right, still.omega):>7.3f}"
-                f"{(vr - vl) / contacts.track / run.yaw_rate:>8.4f}{run.contact_frac:>8.3f}"
+                f"{speed:>6.2f}{case.lam:>8.2f}{vl:>7.3f}{vr:>7.3f}{case.chi:>8.4f}"
+                f"{case.theory:>8.4f}{row[4]:>+7.2f}{case.equal_loads:>8.4f}"
+                f"{case.quasi_static:>7.3f}{case.chi_cmd:>8.4f}{case.run.contact_frac:>8.3f}"
             )
     worst = max(rows, key=lambda x: abs(x[4]))
     print(

@@ -24,6 +24,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     # Each subcommand is added here by the module that implements it.
     "worlds": ("p3at_mj.worlds.cli", "generate, show and check obstacle worlds"),
     "log": ("p3at_mj.log_cli", "summarise MCAP logs"),
+    "fidelity": ("p3at_mj.fidelity.cli", "measure the robot's physics and write its fidelity card"),
     "train": ("p3at_mj_train.cli", "train a DQN (classic or improved) headless"),
     "eval": ("p3at_mj_train.cli", "evaluate a trained policy or the APF planner on a world suite"),
     "bench": ("p3at_mj_train.bench", "compare presets over seeds and write a report"),

@@ -78,6 +78,17 @@ class Section:
     tables: list[Table] = field(default_factory=list)
 
 
+def percent(x: float) -> str:
+    """A ratio minus one, as a signed percentage (``+1.23 %``)."""
+    return f"{100 * x:+.2f} %"
+
+
+def span(values: list[float], spec: str) -> str:
+    """``low-high`` of the values as printed, one figure where both print alike."""
+    low, high = format(min(values), spec), format(max(values), spec)
+    return low if low == high else f"{low}-{high}"
+
+
 def _cell(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
 

@@ -78,6 +78,31 @@ def wheel_floor_contacts(model: mujoco.MjModel, data: mujoco.MjData, ids: RobotI
     return len(touching)
 
 
+SETTLE = 1.5
+"""Seconds left out at the start of each constant-command run."""
+
+
+def com_offset(model: mujoco.MjModel) -> NDArray[np.float64]:
+    """The centre of mass in the chassis frame of ``base_link`` (x, y; m), at ``home``."""
+    ids = RobotIds.from_model(model)
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, ids.home_key)
+    mujoco.mj_forward(model, data)
+    rot = data.xmat[ids.base_body].reshape(3, 3)
+    return (rot.T @ (data.subtree_com[ids.base_body] - data.xpos[ids.base_body]))[:2]
+
+
+def wheel_centre(model: mujoco.MjModel) -> NDArray[np.float64]:
+    """The centre of the four wheel centres in the chassis frame (x, y; m)."""
+    ids = RobotIds.from_model(model)
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    rot = data.xmat[ids.base_body].reshape(3, 3)
+    base = data.xpos[ids.base_body]
+    local = [rot.T @ (data.geom_xpos[g] - base) for g in ids.wheel_geoms]
+    return np.mean(local, axis=0)[:2]
+
+
 @dataclass(frozen=True)
 class Trace:
     """One run recorded at every physics step (arrays of one row per step).
@@ -210,7 +235,7 @@ def simulate(
     model: mujoco.MjModel,
     ctrl: NDArray[np.float64],
     duration: float = 4.0,
-    settle: float = 1.5,
+    settle: float = SETTLE,
 ) -> Run:
     """Drive with constant wheel speeds; average over ``[settle, duration]``.
 

@@ -4,7 +4,7 @@ Prints, all measured in this one run on one world:
   * bare physics: control steps/s of ``mj_step(model, data, nstep=n_substeps)`` alone,
   * env: ``NavEnv.step`` steps/s (ray readout, reward, observation, Python) and its overhead,
   * reset: the median cost of a reset with a fresh procedural world (generation + compile),
-  * the default env as a user meets it: ``gym.make("P3AT-Nav-v0")``, random actions, every
+  * the default env as a user meets it: ``gym.make("P3AT-Nav-v1")``, random actions, every
     reset counted, as a fraction of the bare physics rate; the median and the mean cost of its
     resets (a fresh world each, built at the reset: the default env starts no helper process,
     ``NavEnv(prefetch_worlds=...)`` opts in to ``p3at_mj/prefetch.py``'s) and the share of them
@@ -90,7 +90,7 @@ def local_against_bare(steps: int) -> tuple[float, float]:
     Returns:
         The env's steps/s and the bare replay's control steps/s.
     """
-    env = gym.make("P3AT-Nav-v0", prefetch_worlds=0)
+    env = gym.make("P3AT-Nav-v1", prefetch_worlds=0)
     nav = env.unwrapped
     assert isinstance(nav, NavEnv)
     env.reset(seed=0)
@@ -171,7 +171,7 @@ elif mode == "reset":  # ms of a reset with a fresh procedural world, median (st
         costs.append(time.perf_counter() - t0)
     print(1e3 * float(np.median(costs)))
 elif mode == "long-reset":  # median ms of a reset after 150-step episodes
-    env = gym.make("P3AT-Nav-v0")
+    env = gym.make("P3AT-Nav-v1")
     env.reset(seed=0)
     env.action_space.seed(0)
     costs = []
@@ -184,7 +184,7 @@ elif mode == "long-reset":  # median ms of a reset after 150-step episodes
     env.close()
     print(1e3 * float(np.median(costs[1:])))
 elif mode == "local":  # the default env in this one process (no helper): steps/s, resets counted
-    env = gym.make("P3AT-Nav-v0", prefetch_worlds=0)
+    env = gym.make("P3AT-Nav-v1", prefetch_worlds=0)
     env.reset(seed=0)
     env.action_space.seed(0)
     t0 = time.perf_counter()
@@ -195,7 +195,7 @@ elif mode == "local":  # the default env in this one process (no helper): steps/
     print(steps / (time.perf_counter() - t0))
     env.close()
 else:  # "user": the default env as a user meets it: random actions, every reset counted
-    env = gym.make("P3AT-Nav-v0")
+    env = gym.make("P3AT-Nav-v1")
     env.reset(seed=0)
     env.action_space.seed(0)
     costs = []
@@ -300,7 +300,7 @@ def main() -> None:
     runs = [numbers_in(HERE, ENV_RUN, "user", args.steps) for _ in range(3)]
     user = max(run[0] for run in runs)
     print(
-        f"gym.make('P3AT-Nav-v0'), random actions, resets counted: {user:6.0f} steps/s, "
+        f"gym.make('P3AT-Nav-v1'), random actions, resets counted: {user:6.0f} steps/s, "
         f"{user / best_bare:4.2f} of bare physics (best of 3 runs)"
     )
     median, mean, waited = (float(np.median([run[k] for run in runs])) for k in (1, 2, 3))

@@ -86,7 +86,7 @@ def test_the_default_env_starts_no_process() -> None:
     """``gym.make`` with no arguments, unseeded resets included, stays in this process; the
     same check sees the helper of an env that opts in."""
     before = child_pids()
-    env = gym.make("P3AT-Nav-v0")
+    env = gym.make("P3AT-Nav-v1")
     rng = np.random.default_rng(0)
     try:
         env.reset(seed=0)
@@ -180,7 +180,7 @@ def test_an_unguarded_script_is_not_run_again(tmp_path: Path) -> None:
             import gymnasium as gym
             import p3at_mj
             print("client ran", flush=True)
-            env = gym.make("P3AT-Nav-v0", prefetch_worlds=8)
+            env = gym.make("P3AT-Nav-v1", prefetch_worlds=8)
             env.reset(seed=0)
             for _ in range(300):
                 _, _, term, trunc, _ = env.step(env.action_space.sample())

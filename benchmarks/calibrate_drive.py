@@ -126,13 +126,13 @@ def compliance_curve(model: mujoco.MjModel, speed: float, lams: np.ndarray) -> n
 
 def action_tracking(model: mujoco.MjModel, speeds: tuple, duration: float) -> list:
     """Steady yaw rate of each env action against the yaw rate the drive commands for it."""
-    spec = RobotParams.from_model(model)
-    drive = DifferentialDrive(spec)
+    robot = RobotParams.from_model(model)
+    drive = DifferentialDrive(robot)
     rows = []
     print(f"{'speed':>6}{'steer':>7}{'v':>8}{'w_cmd':>8}{'w':>8}{'w err %':>9}{'v err %':>9}")
     for speed in speeds:
         for deg in PAPER_STEERING_DEG:
-            omega = steering_to_omega(speed, math.radians(deg), spec.wheelbase)
+            omega = steering_to_omega(speed, math.radians(deg), robot.wheelbase)
             ctrl = drive.wheel_speeds(speed, omega)
             v_cmd, w_cmd = drive.twist(ctrl)
             run = simulate(model, ctrl, duration=duration)
@@ -224,13 +224,13 @@ def main() -> int:
     args = parser.parse_args()
 
     model = load_scene_model()
-    spec = RobotParams.from_model(model)
+    robot = RobotParams.from_model(model)
     t0 = time.perf_counter()
     print(
         f"model: timestep {model.opt.timestep} s, integrator "
         f"{mujoco.mjtIntegrator(model.opt.integrator).name}, cone "
         f"{mujoco.mjtCone(model.opt.cone).name}; theory chi = 1 + (L/B)^2 = "
-        f"{1 + (spec.wheelbase / spec.track) ** 2:.3f}"
+        f"{1 + (robot.wheelbase / robot.track) ** 2:.3f}"
     )
     print("\n[against the rigid four-contact Coulomb model, wheels driven directly]")
     print("theory: with the chassis' inertia and load transfer; 'equal N': without the load")

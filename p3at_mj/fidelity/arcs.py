@@ -61,7 +61,7 @@ class DriveRun:
 
 def drive_runs(model: mujoco.MjModel, fast: bool) -> list[DriveRun]:
     """Straights, left and right arcs and spins at 0.2-0.8 m/s (constant commands)."""
-    spec = RobotParams.from_model(model)
+    robot = RobotParams.from_model(model)
     speeds = (0.2, 0.5, 0.8) if fast else (0.2, 0.35, 0.5, 0.65, 0.8)
     ratios = (0.0, 0.4, 1.5, 4.0) if fast else (0.0, 0.25, 0.5, 1.0, 1.5, 2.5, 4.0, 7.0)
     runs = []
@@ -73,9 +73,9 @@ def drive_runs(model: mujoco.MjModel, fast: bool) -> list[DriveRun]:
                 vl, vr = speed * ratio - speed, speed * ratio + speed
             if k % 2:  # every other turn to the right
                 vl, vr = vr, vl
-            if max(abs(vl), abs(vr)) > spec.max_rim_speed:
+            if max(abs(vl), abs(vr)) > robot.max_rim_speed:
                 continue
-            ctrl = np.array([vl, vr, vl, vr]) / spec.wheel_radius
+            ctrl = np.array([vl, vr, vl, vr]) / robot.wheel_radius
             run = simulate(model, ctrl, duration=3.0 if fast else 4.0, settle=SETTLE)
             runs.append(
                 DriveRun(

@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 import torch
 
-from p3at_mj_train.dqn import DQN, NumpyAdam, NumpyPolicy, QNetwork, ReplayBuffer
+from p3at_mj_train.dqn import DQN
+from p3at_mj_train.network import NumpyAdam, NumpyPolicy, QNetwork
+from p3at_mj_train.replay import ReplayBuffer
 
 
 def _filled(agent: DQN, n: int = 300, seed: int = 0) -> None:

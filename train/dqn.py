@@ -1,26 +1,16 @@
 """One DQN for both the classic and the improved method.
 
-The pieces, each small enough to read at once:
-
-* :class:`QNetwork`: an MLP from observation to one Q-value per action, optionally with a
-  dueling head (Wang et al. 2016).
-* :class:`NumpyPolicy`: the same forward pass in numpy over *views* of the network's weights.
-  Torch's per-call overhead is larger than the whole matrix work of one 64x64 forward pass, so
-  acting uses numpy; the views share memory with the parameters, which the optimizer updates in
-  place, so no copy is ever needed (``docs/performance.md`` has the figures).
-* :class:`ReplayBuffer`: a numpy ring buffer of transitions, with n-step returns folded in when a
-  transition is added (the stored ``discount`` is ``gamma**k`` or 0 at a terminal state); its
-  batches are :class:`ReplaySamples`.
-* :class:`DQN`: epsilon-greedy acting, the TD update (plain or double DQN target, Huber or squared
-  error), the hard target-network copy and the full state for checkpoints.
+:class:`DQN`: epsilon-greedy acting, the TD update (plain or double DQN target, Huber or squared
+error), the hard target-network copy and the full state for checkpoints. Its pieces live beside
+it: the network and the numpy backend's forward pass and optimizer in
+:mod:`p3at_mj_train.network`, the replay buffer in :mod:`p3at_mj_train.replay`.
 """
 
 from __future__ import annotations
 
-from collections import deque
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import Any
 
 import numpy as np
 import torch
@@ -29,321 +19,8 @@ from numpy.typing import NDArray
 from torch import nn
 
 from p3at_mj_train.config import TrainConfig
-
-
-class QNetwork(nn.Module):
-    """MLP Q-network with ReLU hidden layers, its parameters in one flat tensor.
-
-    All parameters are views into :attr:`flat` (registration order: trunk layers, head, value
-    head), so the numpy update and the target copy each touch one contiguous array.
-
-    Args:
-        obs_dim: Size of the observation vector.
-        n_actions: Number of discrete actions.
-        hidden: Widths of the hidden layers.
-        dueling: Use a dueling head, ``Q = V + A - mean(A)``.
-    """
-
-    def __init__(
-        self, obs_dim: int, n_actions: int, hidden: tuple[int, ...], dueling: bool = False
-    ) -> None:
-        super().__init__()
-        layers: list[nn.Module] = []
-        width = obs_dim
-        for h in hidden:
-            layers += [nn.Linear(width, h), nn.ReLU()]
-            width = h
-        self.trunk = nn.Sequential(*layers)
-        self.dueling = dueling
-        self.head = nn.Linear(width, n_actions)
-        self.value = nn.Linear(width, 1) if dueling else None
-        params = list(self.parameters())
-        self.flat = torch.zeros(sum(p.numel() for p in params))
-        offset = 0
-        for p in params:
-            n = p.numel()
-            self.flat[offset : offset + n] = p.detach().reshape(-1)
-            p.data = self.flat[offset : offset + n].view_as(p)
-            offset += n
-
-    def linears(self) -> list[nn.Linear]:
-        """The linear layers in parameter order: trunk, head, then the value head if dueling."""
-        found = [m for m in self.trunk if isinstance(m, nn.Linear)] + [self.head]
-        return found + ([self.value] if self.value is not None else [])
-
-    def forward(self, obs: torch.Tensor) -> torch.Tensor:
-        """Q-values, shape ``(batch, n_actions)``."""
-        x = self.trunk(obs)
-        q = self.head(x)
-        if self.value is not None:
-            q = self.value(x) + q - q.mean(dim=1, keepdim=True)
-        return q
-
-
-def _layer_views(flat: NDArray[np.float32], net: QNetwork) -> list[tuple[NDArray, NDArray]]:
-    """``(weight (out, in), bias)`` numpy views into ``flat`` for each linear layer of ``net``."""
-    views = []
-    offset = 0
-    for m in net.linears():
-        out_f, in_f = m.weight.shape
-        w = flat[offset : offset + out_f * in_f].reshape(out_f, in_f)
-        offset += out_f * in_f
-        b = flat[offset : offset + out_f]
-        offset += out_f
-        views.append((w, b))
-    return views
-
-
-class NumpyPolicy:
-    """The forward pass of a :class:`QNetwork` in numpy, sharing the network's memory.
-
-    Args:
-        net: The network; its parameters are updated in place (optimizers, ``load_state_dict``),
-            so these views always see the current weights.
-    """
-
-    def __init__(self, net: QNetwork) -> None:
-        self.layers = _layer_views(net.flat.numpy(), net)
-        self.n_trunk = len(self.layers) - (2 if net.dueling else 1)
-        self.dueling = net.dueling
-
-    def forward(self, obs: NDArray[np.float32]) -> tuple[NDArray[np.float32], list[NDArray]]:
-        """Q-values of a batch ``(n, obs_dim)`` and the hidden activations (for backprop)."""
-        hs = [obs]
-        x = obs
-        for w, b in self.layers[: self.n_trunk]:
-            x = x @ w.T
-            x += b
-            np.maximum(x, 0.0, out=x)
-            hs.append(x)
-        w, b = self.layers[self.n_trunk]
-        q = x @ w.T + b
-        if self.dueling:
-            wv, bv = self.layers[-1]
-            q = (x @ wv.T + bv) + q - q.mean(axis=-1, keepdims=True)
-        return q, hs
-
-    def q_values(self, obs: NDArray[np.float32]) -> NDArray[np.float32]:
-        """Q-values of one observation ``(obs_dim,)`` or a batch ``(n, obs_dim)``."""
-        return self.forward(obs)[0]
-
-
-class NumpyAdam:
-    """Adam on one flat array, the arithmetic of ``torch.optim.Adam`` (no weight decay).
-
-    Args:
-        params: The flat parameter array, updated in place.
-        lr: Step size.
-        betas: Decay rates of the first and second moment.
-        eps: Term added to the denominator.
-    """
-
-    def __init__(
-        self,
-        params: NDArray[np.float32],
-        lr: float,
-        betas: tuple[float, float] = (0.9, 0.999),
-        eps: float = 1e-8,
-    ) -> None:
-        self.params = params
-        self.lr = lr
-        self.betas = betas
-        self.eps = eps
-        self.m = np.zeros_like(params)
-        self.v = np.zeros_like(params)
-        self.t = 0
-        self._tmp = np.zeros_like(params)
-
-    def step(self, grad: NDArray[np.float32]) -> None:
-        """Apply one update with gradient ``grad`` (same shape as the parameters)."""
-        b1, b2 = self.betas
-        self.t += 1
-        self.m *= b1
-        self.m += (1.0 - b1) * grad
-        self.v *= b2
-        np.multiply(grad, grad, out=self._tmp)
-        self._tmp *= 1.0 - b2
-        self.v += self._tmp
-        bias1 = 1.0 - b1**self.t
-        bias2_sqrt = (1.0 - b2**self.t) ** 0.5
-        np.sqrt(self.v, out=self._tmp)
-        self._tmp /= bias2_sqrt
-        self._tmp += self.eps
-        np.divide(self.m, self._tmp, out=self._tmp)
-        self._tmp *= self.lr / bias1
-        self.params -= self._tmp
-
-    def state_dict(self) -> dict[str, Any]:
-        """Moments and step count."""
-        return {"m": self.m.copy(), "v": self.v.copy(), "t": self.t}
-
-    def load_state_dict(self, state: dict[str, Any]) -> None:
-        """Restore from :meth:`state_dict`."""
-        self.m[:] = state["m"]
-        self.v[:] = state["v"]
-        self.t = int(state["t"])
-
-
-class ReplaySamples(NamedTuple):
-    """A batch of transitions drawn from a :class:`ReplayBuffer`, one row per transition."""
-
-    obs: NDArray[np.float32]
-    """Observations the actions were taken in."""
-    actions: NDArray[np.int64]
-    """The actions."""
-    rewards: NDArray[np.float32]
-    """The (n-step, scaled) returns."""
-    next_obs: NDArray[np.float32]
-    """Observations to bootstrap from."""
-    discounts: NDArray[np.float32]
-    """Factors of the bootstrap value (0 after a terminal state)."""
-    indices: NDArray[np.int64]
-    """The buffer rows drawn."""
-
-
-class ReplayBuffer:
-    """Ring buffer of transitions with n-step returns.
-
-    Each stored row is ``(obs, action, reward, next_obs, discount)`` where ``reward`` is the n-step
-    discounted sum and ``discount`` the factor of the bootstrap value: ``gamma**k`` after ``k``
-    steps, 0 when the episode terminated within them. A truncated (timed-out) episode still
-    bootstraps from its last observation.
-
-    Args:
-        capacity: Maximum number of stored transitions.
-        obs_dim: Size of the observation vector.
-        gamma: Discount factor.
-        n_step: Steps of the return.
-    """
-
-    def __init__(self, capacity: int, obs_dim: int, gamma: float, n_step: int = 1) -> None:
-        self.capacity = capacity
-        self.gamma = gamma
-        self.n_step = n_step
-        self.obs = np.zeros((capacity, obs_dim), dtype=np.float32)
-        self.next_obs = np.zeros((capacity, obs_dim), dtype=np.float32)
-        self.actions = np.zeros(capacity, dtype=np.int64)
-        self.rewards = np.zeros(capacity, dtype=np.float32)
-        self.discounts = np.zeros(capacity, dtype=np.float32)
-        self.pos = 0
-        self.size = 0
-        self._pending: deque[tuple[NDArray[np.float32], int, float]] = deque()
-
-    def __len__(self) -> int:
-        return self.size
-
-    def _write(
-        self,
-        obs: NDArray[np.float32],
-        action: int,
-        ret: float,
-        nxt: NDArray[np.float32],
-        disc: float,
-    ) -> None:
-        i = self.pos
-        self.obs[i] = obs
-        self.actions[i] = action
-        self.rewards[i] = ret
-        self.next_obs[i] = nxt
-        self.discounts[i] = disc
-        self.pos = (i + 1) % self.capacity
-        self.size = min(self.size + 1, self.capacity)
-
-    def add(
-        self,
-        obs: NDArray[np.float32],
-        action: int,
-        reward: float,
-        next_obs: NDArray[np.float32],
-        terminated: bool,
-        truncated: bool,
-    ) -> None:
-        """Add one environment step.
-
-        Args:
-            obs: Observation the action was taken in.
-            action: The action.
-            reward: The (scaled) reward received.
-            next_obs: Observation after the step (the final one at an episode end).
-            terminated: The episode ended in a terminal state (no bootstrap).
-            truncated: The episode was cut off (bootstrap from ``next_obs``).
-        """
-        if self.n_step == 1:
-            self._write(obs, action, reward, next_obs, 0.0 if terminated else self.gamma)
-            return
-        self._pending.append((obs, action, reward))
-        if terminated or truncated:
-            while self._pending:
-                self._emit(next_obs, terminated)
-        elif len(self._pending) == self.n_step:
-            self._emit(next_obs, False)
-
-    def _emit(self, next_obs: NDArray[np.float32], terminated: bool) -> None:
-        ret = 0.0
-        for k, (_, _, r) in enumerate(self._pending):
-            ret += self.gamma**k * r
-        k = len(self._pending)
-        obs, action, _ = self._pending.popleft()
-        self._write(obs, action, ret, next_obs, 0.0 if terminated else self.gamma**k)
-
-    def next_write(self) -> tuple[int, list[int]]:
-        """What the next :meth:`add` of a step that does not end the episode will do.
-
-        Returns:
-            The size after it, and the rows it will write.
-        """
-        writes = self.n_step == 1 or len(self._pending) == self.n_step - 1
-        rows = [self.pos] if writes else []
-        return min(self.size + len(rows), self.capacity), rows
-
-    def sample(
-        self, batch_size: int, rng: np.random.Generator, size: int | None = None
-    ) -> ReplaySamples:
-        """Draw a batch uniformly with replacement.
-
-        Args:
-            batch_size: Number of transitions.
-            rng: Source of the indices.
-            size: Draw from the first ``size`` rows instead of the filled ones (a size the buffer
-                is about to have, see :meth:`next_write`).
-
-        Returns:
-            The transitions and the rows they were drawn from.
-        """
-        idx = rng.integers(0, self.size if size is None else size, size=batch_size)
-        return ReplaySamples(
-            self.obs[idx],
-            self.actions[idx],
-            self.rewards[idx],
-            self.next_obs[idx],
-            self.discounts[idx],
-            idx,
-        )
-
-    def state_dict(self) -> dict[str, Any]:
-        """Everything needed to restore the buffer exactly (only the filled part of the arrays)."""
-        n = self.size
-        return {
-            "capacity": self.capacity,
-            "pos": self.pos,
-            "size": n,
-            "obs": self.obs[:n].copy(),
-            "next_obs": self.next_obs[:n].copy(),
-            "actions": self.actions[:n].copy(),
-            "rewards": self.rewards[:n].copy(),
-            "discounts": self.discounts[:n].copy(),
-            "pending": list(self._pending),
-        }
-
-    def load_state_dict(self, state: dict[str, Any]) -> None:
-        """Restore from :meth:`state_dict`."""
-        if state["capacity"] != self.capacity:
-            raise ValueError(f"replay capacity {state['capacity']} != {self.capacity}")
-        n = state["size"]
-        self.pos, self.size = state["pos"], n
-        for name in ("obs", "next_obs", "actions", "rewards", "discounts"):
-            getattr(self, name)[:n] = state[name]
-        self._pending = deque(state["pending"])
+from p3at_mj_train.network import NumpyAdam, NumpyPolicy, QNetwork, layer_views
+from p3at_mj_train.replay import ReplayBuffer, ReplaySamples
 
 
 @dataclass
@@ -440,7 +117,7 @@ class DQN:
         else:
             self.optimizer = NumpyAdam(self._params, learning_rate)
             self._grad = np.zeros_like(self._params)
-            self._grad_layers = _layer_views(self._grad, self.q)
+            self._grad_layers = layer_views(self._grad, self.q)
         self.updates = 0
 
     @classmethod
@@ -503,7 +180,8 @@ class DQN:
             next_value = next_target[np.arange(len(best)), best]
         else:
             next_value = next_target.max(axis=1)
-        return (rewards + discounts * next_value).astype(np.float32)
+        targets: NDArray[np.float32] = (rewards + discounts * next_value).astype(np.float32)
+        return targets
 
     def update(self) -> float:
         """One gradient step on a batch from the replay buffer.

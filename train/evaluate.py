@@ -31,8 +31,8 @@ from p3at_mj_train.barn import barn_score
 from p3at_mj_train.baselines import baseline_config, baseline_policy, is_baseline
 from p3at_mj_train.checkpoint import Checkpoint, load_checkpoint
 from p3at_mj_train.config import TrainConfig
-from p3at_mj_train.dqn import NumpyPolicy, QNetwork
 from p3at_mj_train.envs import make_env, nav_of
+from p3at_mj_train.network import NumpyPolicy, QNetwork
 from p3at_mj_train.provenance import provenance
 from p3at_mj_train.stats import bootstrap_ci
 

@@ -19,7 +19,7 @@ RECORDING = textwrap.dedent(
     """
     import sys, time
     sys.path.insert(0, {tests!r})
-    from test_recorder import make_world, pose_at, ranges_at
+    from recordings import make_world, pose_at, ranges_at
     from p3at_mj.recording import Recorder
 
     rec = Recorder(sys.argv[1], flush_every_s=0.3)

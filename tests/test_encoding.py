@@ -23,7 +23,7 @@ from foxglove_schemas_protobuf.Log_pb2 import Log
 from foxglove_schemas_protobuf.SceneEntityDeletion_pb2 import SceneEntityDeletion
 from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 from mcap.reader import make_reader
-from test_recorder import make_world, pose_at, ranges_at
+from recordings import make_world, pose_at, ranges_at
 
 from p3at_mj.recording import JSON_TOPICS, PROTO_TOPICS, EpisodeSummary, Recorder
 from p3at_mj.recording.encoding import (

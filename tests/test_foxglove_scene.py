@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from test_recorder import CONCAVE, make_world
+from recordings import CONCAVE, make_world
 
 from p3at_mj.recording import build_scene, prism_triangles
 from p3at_mj.recording.recorder import default_robot

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import websockets
 from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
-from test_recorder import make_world, pose_at, ranges_at
+from recordings import make_world, pose_at, ranges_at
 
 from p3at_mj.errors import InputError
 from p3at_mj.recording import LiveServer, Recorder, read_summary

@@ -15,7 +15,7 @@ import re
 import sys
 import textwrap
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, TypeAlias
 
 from p3at_mj import __version__
 from p3at_mj.errors import P3atError
@@ -33,6 +33,10 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "eval": ("p3at_mj_train.cli", "evaluate a trained policy or a planner (APF, DWA) on a suite"),
     "bench": ("p3at_mj_train.bench.cli", "compare presets over seeds and write a report"),
 }
+
+
+Subparsers: TypeAlias = "argparse._SubParsersAction[argparse.ArgumentParser]"
+"""What a subcommand module's ``register`` adds its parser to."""
 
 
 _ROLE = re.compile(r":[a-z]+(?::[a-z]+)?:`(?P<body>[^`]+)`")

@@ -124,7 +124,8 @@ class DwaPlanner:
         blocked = np.flatnonzero((gaps < c.radius) & (gaps < gaps[0] - 1e-9))
         if not len(blocked):
             return v * c.horizon
-        return v * times[blocked[0]]
+        clearance: float = v * times[blocked[0]]
+        return clearance
 
     def scores(
         self,

@@ -181,7 +181,8 @@ class RobotParams:
         base_rot = data.xmat[ids.base_body].reshape(3, 3).copy()
 
         def local(pos: NDArray[np.float64]) -> NDArray[np.float64]:
-            return base_rot.T @ (pos - base_pos)
+            moved: NDArray[np.float64] = base_rot.T @ (pos - base_pos)
+            return moved
 
         wheel_pos = np.array([local(data.xpos[model.geom_bodyid[g]]) for g in ids.wheel_geoms])
         fl, fr, rl, _ = wheel_pos
@@ -288,7 +289,8 @@ class RobotIds:
         """
 
         def find(kind: mujoco.mjtObj, name: str) -> int:
-            idx = mujoco.mj_name2id(model, kind, prefix + name)
+            # mujoco's bindings ship no types: the id is an int
+            idx: int = mujoco.mj_name2id(model, kind, prefix + name)
             if idx < 0:
                 raise KeyError(f"the model has no {kind.name[6:].lower()} named {prefix + name!r}")
             return idx

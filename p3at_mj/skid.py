@@ -36,7 +36,7 @@ import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import NamedTuple, TypeVar
 
 import mujoco
 import numpy as np
@@ -165,8 +165,13 @@ def robot_contacts(model: mujoco.MjModel, wheel_geoms: tuple[int, ...]) -> Conta
 
 
 def _forces(
-    c: Contacts, twist: NDArray, rims: NDArray, eps: float, inertia: bool, transfer: bool
-) -> tuple[NDArray, NDArray, NDArray]:
+    c: Contacts,
+    twist: NDArray[np.float64],
+    rims: NDArray[np.float64],
+    eps: float,
+    inertia: bool,
+    transfer: bool,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Wheel forces ``(fx, fy)`` at a twist and the residual of the chassis balance."""
     u, v, w = twist
     x, y = c.xy[:, 0], c.xy[:, 1]
@@ -189,8 +194,11 @@ def _floor(c: Contacts) -> float:
 
 
 def _newton(
-    fun: Callable[[NDArray, float], NDArray], x0: NDArray, speed: float, floor: float
-) -> NDArray:
+    fun: Callable[[NDArray[np.float64], float], NDArray[np.float64]],
+    x0: NDArray[np.float64],
+    speed: float,
+    floor: float,
+) -> NDArray[np.float64]:
     """Solve ``fun(x, eps) = 0`` by damped Newton steps while ``eps`` shrinks to ``floor``."""
     x = np.array(x0, dtype=np.float64)
     floor = max(floor, 1e-9)
@@ -216,7 +224,7 @@ def _newton(
         eps = max(0.1 * eps, floor)
 
 
-def _start(c: Contacts, rim_left: float, rim_right: float) -> NDArray:
+def _start(c: Contacts, rim_left: float, rim_right: float) -> NDArray[np.float64]:
     """The kinematic twist of chi = 1 + (L/B)^2 (a start close to every answer), as (u, v, B w)."""
     chi0 = 1 + (c.wheelbase / c.track) ** 2
     return np.array([0.5 * (rim_left + rim_right), 0.0, (rim_right - rim_left) / chi0])
@@ -240,7 +248,7 @@ def steady_turn(
     rims = np.where(c.left, rim_left, rim_right).astype(np.float64)
     scale = np.array([1.0, 1.0, 1.0 / c.track])  # solve for (u, v, B omega): all speeds
 
-    def fun(x: NDArray, eps: float) -> NDArray:
+    def fun(x: NDArray[np.float64], eps: float) -> NDArray[np.float64]:
         return _forces(c, x * scale, rims, eps, inertia, transfer)[2]
 
     speed = max(abs(rim_left), abs(rim_right), 1e-6)
@@ -250,33 +258,46 @@ def steady_turn(
 
 
 def _servo_fun(
-    c: Contacts, commands: NDArray, inertia: bool, transfer: bool
-) -> Callable[[NDArray, float], NDArray]:
+    c: Contacts, commands: NDArray[np.float64], inertia: bool, transfer: bool
+) -> Callable[[NDArray[np.float64], float], NDArray[np.float64]]:
     """Residual of the chassis balance and the four servos; unknowns (u, v, B w, rims)."""
     scale = np.array([1.0, 1.0, 1.0 / c.track])
     gain = c.radius**2 / c.kv
 
-    def fun(x: NDArray, eps: float) -> NDArray:
+    def fun(x: NDArray[np.float64], eps: float) -> NDArray[np.float64]:
         fx, _, balance = _forces(c, x[:3] * scale, x[3:7], eps, inertia, transfer)
         return np.concatenate([balance, x[3:7] - c.radius * commands + fx * gain])
 
     return fun
 
 
-_MEMO: dict[tuple, Any] = {}
-"""Solves already done (an env asks for the same five actions every time it is built)."""
+_MemoKey = tuple[str, tuple[float, ...], tuple[float | bool | None, ...]]
+_TURNS: dict[_MemoKey, Turn] = {}
+"""Servo turns already solved (an env asks for the same five actions every time it is built)."""
+_COMMANDS: dict[_MemoKey, NDArray[np.float64]] = {}
+"""Wheel commands already solved, likewise."""
+
+_Solved = TypeVar("_Solved")
 
 
-def _memo(kind: str, c: Contacts, args: tuple, solve: Callable[[], Any]) -> Any:
+def _memo(
+    memo: dict[_MemoKey, _Solved],
+    kind: str,
+    c: Contacts,
+    args: tuple[float | bool | None, ...],
+    solve: Callable[[], _Solved],
+) -> _Solved:
     key = (kind, c.key, args)
-    if key not in _MEMO:
-        if len(_MEMO) >= 4096:
-            _MEMO.clear()
-        _MEMO[key] = solve()
-    return _MEMO[key]
+    if key not in memo:
+        if len(memo) >= 4096:
+            memo.clear()
+        memo[key] = solve()
+    return memo[key]
 
 
-def servo_turn(c: Contacts, commands: NDArray, inertia: bool = True, transfer: bool = True) -> Turn:
+def servo_turn(
+    c: Contacts, commands: NDArray[np.float64], inertia: bool = True, transfer: bool = True
+) -> Turn:
     """The steady turn of four wheel-speed commands through the velocity servos.
 
     Args:
@@ -290,10 +311,10 @@ def servo_turn(c: Contacts, commands: NDArray, inertia: bool = True, transfer: b
     """
     commands = np.asarray(commands, dtype=np.float64)
     args = (*commands.tolist(), inertia, transfer)
-    return _memo("servo", c, args, lambda: _servo_turn(c, commands, inertia, transfer))
+    return _memo(_TURNS, "servo", c, args, lambda: _servo_turn(c, commands, inertia, transfer))
 
 
-def _servo_turn(c: Contacts, commands: NDArray, inertia: bool, transfer: bool) -> Turn:
+def _servo_turn(c: Contacts, commands: NDArray[np.float64], inertia: bool, transfer: bool) -> Turn:
     cmd_rims = c.radius * commands
     left, right = float(cmd_rims[c.left].mean()), float(cmd_rims[~c.left].mean())
     x0 = np.concatenate([_start(c, left, right), cmd_rims])
@@ -329,10 +350,17 @@ def wheel_commands(
     """
     mirror = np.array([1, 0, 3, 2])
     if omega < 0 and np.allclose(c.xy[mirror] * [1.0, -1.0], c.xy):  # left-right symmetric
-        return wheel_commands(c, v, -omega, limit, inertia, transfer)[mirror]
+        mirrored: NDArray[np.float64] = wheel_commands(c, v, -omega, limit, inertia, transfer)[
+            mirror
+        ]
+        return mirrored
     args = (float(v), float(omega), limit, inertia, transfer)
     solve = _memo(
-        "commands", c, args, lambda: _wheel_commands(c, v, omega, limit, inertia, transfer)
+        _COMMANDS,
+        "commands",
+        c,
+        args,
+        lambda: _wheel_commands(c, v, omega, limit, inertia, transfer),
     )
     return solve.copy()
 
@@ -348,7 +376,7 @@ def _wheel_commands(
         return np.full(4, scale * v / c.radius)
     speed = max(abs(left0), abs(right0), 1e-6)
 
-    def fun(x: NDArray, eps: float) -> NDArray:
+    def fun(x: NDArray[np.float64], eps: float) -> NDArray[np.float64]:
         commands = np.where(c.left, x[7], x[8]) / c.radius
         inner = _servo_fun(c, commands, inertia, transfer)(x[:7], eps)
         return np.concatenate([inner, [x[0] - v, x[2] - c.track * omega]])
@@ -358,11 +386,12 @@ def _wheel_commands(
     x = _newton(fun, x0, speed, _floor(c))
     peak = max(abs(x[7]), abs(x[8])) / c.radius
     if limit is None or peak <= limit:
-        return np.where(c.left, x[7], x[8]) / c.radius
+        commands: NDArray[np.float64] = np.where(c.left, x[7], x[8]) / c.radius
+        return commands
     outer = 7 if abs(x[7]) > abs(x[8]) else 8
     bound = math.copysign(limit * c.radius, x[outer])
 
-    def scaled(y: NDArray, eps: float) -> NDArray:
+    def scaled(y: NDArray[np.float64], eps: float) -> NDArray[np.float64]:
         rim_cmd = np.array([y[7], y[7]])
         rim_cmd[outer - 7] = bound
         commands = np.where(c.left, rim_cmd[0], rim_cmd[1]) / c.radius
@@ -374,7 +403,8 @@ def _wheel_commands(
     y = _newton(scaled, y0, speed * s0, _floor(c))
     rim_cmd = np.array([y[7], y[7]])
     rim_cmd[outer - 7] = bound
-    return np.where(c.left, rim_cmd[0], rim_cmd[1]) / c.radius
+    limited: NDArray[np.float64] = np.where(c.left, rim_cmd[0], rim_cmd[1]) / c.radius
+    return limited
 
 
 def chi_of(c: Contacts, rim_left: float, rim_right: float, omega: float) -> float:

@@ -108,6 +108,7 @@ def baseline_policy(name: str, env: gym.Env) -> Any:
         planner = DwaPlanner.for_env(env)
 
     def policy(obs: NDArray[np.float32], e: gym.Env) -> int:
-        return planner.act(e)
+        action: int = planner.act(e)
+        return action
 
     return policy

@@ -97,7 +97,8 @@ class Checkpoint:
     def q_state(self) -> dict[str, Any]:
         """The Q network's weights, from either kind."""
         if self.agent is not None:
-            return self.agent["q"]
+            weights: dict[str, Any] = self.agent["q"]
+            return weights
         assert self.q is not None
         return self.q
 

@@ -13,6 +13,7 @@ import typing
 from collections.abc import Collection
 from typing import Any
 
+from p3at_mj.cli import Subparsers
 from p3at_mj.errors import InputError
 from p3at_mj.recording.cli import add_live_arguments, live_from_args
 from p3at_mj_train.baselines import BASELINES
@@ -30,7 +31,7 @@ INTERRUPTED_EXIT = 130
 """Exit status of a run stopped by Ctrl-C / SIGTERM after writing its checkpoint."""
 
 
-def register(subparsers: Any, name: str, help_text: str) -> None:
+def register(subparsers: Subparsers, name: str, help_text: str) -> None:
     """Add the ``train`` or ``eval`` parser.
 
     Args:
@@ -46,7 +47,7 @@ def register(subparsers: Any, name: str, help_text: str) -> None:
         raise ValueError(f"p3at_mj_train.cli cannot register {name!r}")
 
 
-def _register_train(subparsers: Any, name: str, help_text: str) -> None:
+def _register_train(subparsers: Subparsers, name: str, help_text: str) -> None:
     p = subparsers.add_parser(
         name,
         help=help_text,
@@ -176,7 +177,7 @@ def _train_handler(args: argparse.Namespace) -> int:
     return INTERRUPTED_EXIT if summary["interrupted"] else 0
 
 
-def _register_eval(subparsers: Any, name: str, help_text: str) -> None:
+def _register_eval(subparsers: Subparsers, name: str, help_text: str) -> None:
     p = subparsers.add_parser(
         name,
         help=help_text,

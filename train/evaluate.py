@@ -25,8 +25,9 @@ from numpy.typing import NDArray
 
 from p3at_mj import trajectory
 from p3at_mj.errors import InputError
-from p3at_mj.recording import Recorder
+from p3at_mj.recording import LiveServer, Recorder
 from p3at_mj.worlds.io import load_worlds
+from p3at_mj.worlds.world import World
 from p3at_mj_train.barn import barn_score
 from p3at_mj_train.baselines import baseline_config, baseline_policy, is_baseline
 from p3at_mj_train.checkpoint import Checkpoint, load_checkpoint
@@ -84,8 +85,8 @@ def run_episode(
     env: gym.Env,
     policy: Policy,
     seed: int,
-    world: Any = None,
-    recorder: Any = None,
+    world: World | None = None,
+    recorder: Recorder | None = None,
     episode: int = 0,
     stop: Callable[[], bool] | None = None,
 ) -> Episode | None:
@@ -145,10 +146,10 @@ def run_episode(
 def evaluate(
     env: gym.Env,
     policy: Policy,
-    worlds: Sequence[Any],
+    worlds: Sequence[World],
     episodes: int,
     seed: int = 0,
-    recorder: Any = None,
+    recorder: Recorder | None = None,
     stop: Callable[[], bool] | None = None,
 ) -> list[Episode] | None:
     """Run ``episodes`` episodes round-robin over ``worlds``.
@@ -270,7 +271,7 @@ def run_eval(
     out: str | None = None,
     seed: int = 0,
     apf_config: TrainConfig | None = None,
-    live: Any = None,
+    live: LiveServer | None = None,
 ) -> dict[str, Any]:
     """``p3at eval``: evaluate a run, a checkpoint or ``apf`` on a suite and write metrics.json.
 
@@ -352,7 +353,9 @@ def run_eval(
     return metrics
 
 
-def _open_recorder(path: str | None, env: gym.Env, metadata: dict[str, Any], live: Any) -> Any:
+def _open_recorder(
+    path: str | None, env: gym.Env, metadata: dict[str, Any], live: LiveServer | None
+) -> Recorder:
     """A :class:`p3at_mj.recording.Recorder` for ``env``'s robot: the file and/or the live view."""
     meta = {k: str(v) for k, v in metadata.items()}
     return Recorder.for_env(None if path is None else Path(path), env, meta, live=live)

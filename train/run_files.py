@@ -47,7 +47,9 @@ VALIDATION_FIELDS: tuple[str, ...] = (
 """Columns of ``validation.csv``; all but ``wall_s`` are deterministic."""
 
 
-def rewrite_csv(path: Path, fields: tuple[str, ...], keep: Callable[[dict], bool]) -> None:
+def rewrite_csv(
+    path: Path, fields: tuple[str, ...], keep: Callable[[dict[str, str]], bool]
+) -> None:
     """Drop the rows written after the checkpoint being resumed (they will be written again)."""
     rows: list[dict[str, str]] = []
     if path.exists():

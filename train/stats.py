@@ -46,7 +46,8 @@ def _iqm_rows(samples: NDArray[np.float64]) -> NDArray[np.float64]:
     """IQM of every row of a 2-D array (vectorised, for the bootstrap)."""
     n = samples.shape[-1]
     cut = n // 4
-    return np.sort(samples, axis=-1)[..., cut : n - cut].mean(axis=-1)
+    iqms: NDArray[np.float64] = np.sort(samples, axis=-1)[..., cut : n - cut].mean(axis=-1)
+    return iqms
 
 
 def bootstrap_ci(

@@ -85,7 +85,9 @@ def drive_runs(model: mujoco.MjModel, fast: bool) -> list[DriveRun]:
     return runs
 
 
-def _arrays(runs: list[DriveRun]) -> tuple[NDArray, NDArray, NDArray]:
+def _arrays(
+    runs: list[DriveRun],
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     return (
         np.array([r.command for r in runs]),
         np.array([r.rims for r in runs]),
@@ -93,7 +95,7 @@ def _arrays(runs: list[DriveRun]) -> tuple[NDArray, NDArray, NDArray]:
     )
 
 
-def _icrs(twists: NDArray, rims: NDArray) -> NDArray:
+def _icrs(twists: NDArray[np.float64], rims: NDArray[np.float64]) -> NDArray[np.float64]:
     """ICRs ``(n, 3)``: y of each side's wheels' and x of the chassis' (m, chassis frame).
 
     ``y_l`` and ``y_r`` are where the chassis moves forward at the left and right rim speeds,
@@ -198,7 +200,7 @@ def _side_speed_rows(model: mujoco.MjModel, runs: list[DriveRun]) -> list[Row]:
         "effective rolling radius and longitudinal slip, which the model leaves out."
     )
 
-    def row(where: str, values: NDArray) -> Row:
+    def row(where: str, values: NDArray[np.float64]) -> Row:
         low, high = float(values.min()), float(values.max())
         inside = MANDOW_FACTORS[0] <= low and high <= MANDOW_FACTORS[1]
         edge = MANDOW_FACTORS[1] if low > MANDOW_FACTORS[1] else MANDOW_FACTORS[0]

@@ -52,7 +52,8 @@ SPIN_RIM = 0.4
 
 
 def _spin_ctrl(rim: float, radius: float) -> NDArray[np.float64]:
-    return np.array([-rim, rim, -rim, rim]) / radius
+    ctrl: NDArray[np.float64] = np.array([-rim, rim, -rim, rim]) / radius
+    return ctrl
 
 
 # --- chi ---------------------------------------------------------------------------------------

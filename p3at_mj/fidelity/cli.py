@@ -9,6 +9,7 @@ from pathlib import Path
 import mujoco
 
 import p3at_mj
+from p3at_mj.cli import Subparsers
 from p3at_mj.errors import CheckFailedError, InputError
 from p3at_mj.fidelity.card import markdown
 from p3at_mj.fidelity.checks import REFERENCES, measure, model_summary
@@ -60,7 +61,7 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def register(subparsers: argparse._SubParsersAction, name: str, help_text: str) -> None:
+def register(subparsers: Subparsers, name: str, help_text: str) -> None:
     """Add ``p3at fidelity`` to the command line.
 
     Args:

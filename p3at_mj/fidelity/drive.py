@@ -89,7 +89,8 @@ def com_offset(model: mujoco.MjModel) -> NDArray[np.float64]:
     mujoco.mj_resetDataKeyframe(model, data, ids.home_key)
     mujoco.mj_forward(model, data)
     rot = data.xmat[ids.base_body].reshape(3, 3)
-    return (rot.T @ (data.subtree_com[ids.base_body] - data.xpos[ids.base_body]))[:2]
+    com: NDArray[np.float64] = rot.T @ (data.subtree_com[ids.base_body] - data.xpos[ids.base_body])
+    return com[:2]
 
 
 def wheel_centre(model: mujoco.MjModel) -> NDArray[np.float64]:
@@ -100,7 +101,8 @@ def wheel_centre(model: mujoco.MjModel) -> NDArray[np.float64]:
     rot = data.xmat[ids.base_body].reshape(3, 3)
     base = data.xpos[ids.base_body]
     local = [rot.T @ (data.geom_xpos[g] - base) for g in ids.wheel_geoms]
-    return np.mean(local, axis=0)[:2]
+    centre: NDArray[np.float64] = np.mean(local, axis=0)
+    return centre[:2]
 
 
 @dataclass(frozen=True)

@@ -49,7 +49,7 @@ class KinematicModel:
         """Its fitted parameters, as printed."""
         return "no parameters"
 
-    def _twists(self, vx: NDArray, omega: NDArray) -> NDArray[np.float64]:
+    def _twists(self, vx: NDArray[np.float64], omega: NDArray[np.float64]) -> NDArray[np.float64]:
         return np.stack([vx, np.zeros_like(vx), omega], axis=1)
 
 
@@ -76,7 +76,7 @@ class ExtendedDifferentialDrive(KinematicModel):
         self.alpha = np.ones(2)
         self.chi = 1.0
 
-    def _design(self, rims: NDArray, chi: float) -> NDArray:
+    def _design(self, rims: NDArray[np.float64], chi: float) -> NDArray[np.float64]:
         half = np.stack([rims[:, 0], rims[:, 1]], axis=1) / 2
         turn = np.stack([-rims[:, 0], rims[:, 1]], axis=1) / (2 * chi)
         return np.concatenate([half, turn])
@@ -111,14 +111,17 @@ class RadiusOfCurvature(KinematicModel):
         super().__init__(track)
         self.a, self.b = 0.0, 0.0
 
-    def _omega(self, rims: NDArray, a: NDArray, b: NDArray) -> NDArray:
+    def _omega(
+        self, rims: NDArray[np.float64], a: NDArray[np.float64], b: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
         """Yaw rates, ``(len(a), n)``: chi solved by fixed-point from the kinematic ratio."""
         diff = rims[:, 1] - rims[:, 0]
         ratio = np.abs(rims.sum(axis=1)) / np.maximum(np.abs(diff), 1e-12)
         chi = np.ones((len(a), len(rims)))
         for _ in range(30):
             chi = 1 + a[:, None] / (1 + b[:, None] * np.sqrt(chi * ratio))
-        return diff / (chi * self.track)
+        omega: NDArray[np.float64] = diff / (chi * self.track)
+        return omega
 
     def fit(self, rims: NDArray[np.float64], twists: NDArray[np.float64]) -> None:
         """See :meth:`KinematicModel.fit`; ``(a, b)`` by a grid, then a finer one about it."""
@@ -173,7 +176,9 @@ MODELS: tuple[type[KinematicModel], ...] = (
 """The four models, in Baril et al.'s order."""
 
 
-def twist_error(track: float, predicted: NDArray, measured: NDArray) -> float:
+def twist_error(
+    track: float, predicted: NDArray[np.float64], measured: NDArray[np.float64]
+) -> float:
     """RMS error (m/s) of the forward speed and the yaw rate times half the track, together.
 
     The lateral speed is left out: only the full linear model predicts one (see
@@ -191,6 +196,6 @@ def twist_error(track: float, predicted: NDArray, measured: NDArray) -> float:
     return float(np.sqrt(np.mean(np.sum(diff**2, axis=1))))
 
 
-def lateral_error(predicted: NDArray, measured: NDArray) -> float:
+def lateral_error(predicted: NDArray[np.float64], measured: NDArray[np.float64]) -> float:
     """RMS error (m/s) of the lateral speed ``v_y``."""
     return float(np.sqrt(np.mean((predicted[:, 1] - measured[:, 1]) ** 2)))

@@ -22,6 +22,7 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
+from p3at_mj.cli import Subparsers
 from p3at_mj.errors import InputError
 from p3at_mj.recording.reader import LogSummary, read_summary
 from p3at_mj.recording.schemas import EpisodeSummary
@@ -37,7 +38,7 @@ DESCRIPTION = (
 """The help text of ``p3at log`` (plain text: argparse prints it as it is)."""
 
 
-def register(subparsers: argparse._SubParsersAction, name: str, help_text: str) -> None:
+def register(subparsers: Subparsers, name: str, help_text: str) -> None:
     """Add the ``log`` subcommand and its actions to the ``p3at`` parser.
 
     Args:

@@ -17,16 +17,19 @@ import math
 import struct
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 import orjson
+from foxglove_schemas_protobuf.Color_pb2 import Color
 from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
 from foxglove_schemas_protobuf.LaserScan_pb2 import LaserScan
 from foxglove_schemas_protobuf.LinePrimitive_pb2 import LinePrimitive
 from foxglove_schemas_protobuf.Log_pb2 import Log
+from foxglove_schemas_protobuf.Pose_pb2 import Pose
 from foxglove_schemas_protobuf.SceneEntityDeletion_pb2 import SceneEntityDeletion
 from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
+from numpy.typing import NDArray
 
 from p3at_mj.recording.schemas import (
     BASE_FRAME,
@@ -81,12 +84,25 @@ def timestamp_field(t_ns: int) -> bytes:
     return b"\x0a" + varint(len(stamp)) + stamp
 
 
-def set_color(color: Any, rgba: Sequence[float]) -> None:
+class Serializable(Protocol):
+    """A protobuf message (``google.protobuf`` ships no types, so its base class is untyped)."""
+
+    def SerializeToString(self) -> bytes:  # noqa: N802 (protobuf's name)
+        """The message's wire bytes."""
+        ...
+
+
+def serialized(message: Serializable) -> bytes:
+    """A protobuf message's bytes."""
+    return message.SerializeToString()
+
+
+def set_color(color: Color, rgba: Sequence[float]) -> None:
     """Set a protobuf ``Color``."""
     color.r, color.g, color.b, color.a = rgba
 
 
-def set_pose(pose: Any, x: float, y: float, z: float, yaw: float) -> None:
+def set_pose(pose: Pose, x: float, y: float, z: float, yaw: float) -> None:
     """Set a protobuf ``Pose`` to a position and a rotation about z."""
     pose.position.x, pose.position.y, pose.position.z = x, y, z
     pose.orientation.x = 0.0
@@ -158,7 +174,7 @@ def episode_line(text: str, t_ns: int, level: int = Log.INFO) -> bytes:
     """An ``/episode`` line as a serialised ``foxglove.Log`` (name ``p3at.episode``)."""
     msg = Log(level=level, message=text, name="p3at.episode")  # type: ignore[arg-type]
     set_time(msg.timestamp, t_ns)
-    return msg.SerializeToString()
+    return serialized(msg)
 
 
 def end_line(summary: EpisodeSummary, t_ns: int) -> bytes:
@@ -178,7 +194,7 @@ def end_line(summary: EpisodeSummary, t_ns: int) -> bytes:
     return episode_line(format_tokens("end", fields), t_ns, level)
 
 
-def _path_update(eid: str, xs: Iterable[float], ys: Iterable[float], t_ns: int) -> Any:
+def _path_update(eid: str, xs: Iterable[float], ys: Iterable[float], t_ns: int) -> SceneUpdate:
     update = SceneUpdate()
     entity = update.entities.add(id=eid, frame_id=WORLD_FRAME)
     set_time(entity.timestamp, t_ns)
@@ -193,7 +209,7 @@ def _path_update(eid: str, xs: Iterable[float], ys: Iterable[float], t_ns: int) 
 
 def path_piece(eid: str, xs: Iterable[float], ys: Iterable[float], t_ns: int) -> bytes:
     """A ``/path`` update adding one piece of the driven path as the line entity ``eid``."""
-    return _path_update(eid, xs, ys, t_ns).SerializeToString()
+    return serialized(_path_update(eid, xs, ys, t_ns))
 
 
 def whole_path(episode: int, xs: Iterable[float], ys: Iterable[float], t_ns: int) -> bytes:
@@ -201,14 +217,14 @@ def whole_path(episode: int, xs: Iterable[float], ys: Iterable[float], t_ns: int
     update = _path_update(f"path/{episode}", xs, ys, t_ns)
     deletion = update.deletions.add(type=SceneEntityDeletion.ALL)
     set_time(deletion.timestamp, t_ns)
-    return update.SerializeToString()
+    return serialized(update)
 
 
 def clear_paths(t_ns: int) -> bytes:
     """The ``/path`` update of an episode's start: every entity on the topic deleted."""
     clear = SceneUpdate()
     set_time(clear.deletions.add(type=SceneEntityDeletion.ALL).timestamp, t_ns)
-    return clear.SerializeToString()
+    return serialized(clear)
 
 
 # ---------------------------------------------------------------- /tf, /lidar, /rays
@@ -226,11 +242,13 @@ class StepEncoder:
         max_range: Range (m) drawn green in ``/rays``; shorter rays shade to red.
     """
 
-    def __init__(self, robot: RobotParams, ray_angles: np.ndarray, max_range: float) -> None:
+    def __init__(
+        self, robot: RobotParams, ray_angles: NDArray[np.float64], max_range: float
+    ) -> None:
         self.max_range = float(max_range)
         self._base_z = float(robot.wheel_radius)  # base_link sits at axle height
         frames = FrameTransform(parent_frame_id=WORLD_FRAME, child_frame_id=BASE_FRAME)
-        self._tf_fields = frames.SerializeToString()
+        self._tf_fields = serialized(frames)
         self._tf_lidar = FrameTransform(parent_frame_id=BASE_FRAME, child_frame_id=LIDAR_FRAME)
         offset = self._tf_lidar.translation
         offset.x, offset.y = robot.lidar_offset
@@ -240,10 +258,10 @@ class StepEncoder:
         scan.pose.orientation.w = 1.0
         scan.start_angle = float(ray_angles[0])
         scan.end_angle = float(ray_angles[-1])
-        self._scan_fields = scan.SerializeToString() + b"\x32" + varint(8 * len(ray_angles))
+        self._scan_fields = serialized(scan) + b"\x32" + varint(8 * len(ray_angles))
         self._build_rays(ray_angles)
 
-    def _build_rays(self, ray_angles: np.ndarray) -> None:
+    def _build_rays(self, ray_angles: NDArray[np.float64]) -> None:
         """The ``/rays`` template: a line per ray from the lidar, both ends coloured."""
         rays = SceneUpdate()
         entity = rays.entities.add(id="rays", frame_id=LIDAR_FRAME, frame_locked=True)
@@ -267,7 +285,7 @@ class StepEncoder:
     def lidar_tf(self, t_ns: int) -> bytes:
         """The ``base_link -> lidar`` transform at ``t_ns``."""
         set_time(self._tf_lidar.timestamp, t_ns)
-        return self._tf_lidar.SerializeToString()
+        return serialized(self._tf_lidar)
 
     def base_tf(self, stamp: bytes, x: float, y: float, yaw: float) -> bytes:
         """The serialised ``world -> base_link`` transform, built without protobuf objects.
@@ -288,7 +306,7 @@ class StepEncoder:
         )  # fmt: skip
         return stamp + self._tf_fields + pose
 
-    def scan(self, stamp: bytes, ranges: np.ndarray | Sequence[float]) -> bytes:
+    def scan(self, stamp: bytes, ranges: NDArray[np.float64] | Sequence[float]) -> bytes:
         """The serialised ``/lidar`` scan: the prepared fields, then the ranges packed (field 6).
 
         Args:
@@ -300,7 +318,7 @@ class StepEncoder:
         """
         return stamp + self._scan_fields + np.asarray(ranges, dtype="<f8").tobytes()
 
-    def rays(self, t_ns: int, ranges: np.ndarray | Sequence[float]) -> bytes:
+    def rays(self, t_ns: int, ranges: NDArray[np.float64] | Sequence[float]) -> bytes:
         """The ``/rays`` update: each ray a line to its hit, red (near) to green (far)."""
         secs, nanos = divmod(t_ns, 1_000_000_000)
         rl = np.asarray(ranges, dtype=np.float64).tolist()
@@ -324,7 +342,7 @@ class StepEncoder:
             else:
                 c0.r = c1.r = 2.0 - r / half if r < 2.0 * half else 0.0
                 c0.g = c1.g = 1.0
-        return self._rays.SerializeToString()
+        return serialized(self._rays)
 
     def pose(self, x: float, y: float, yaw: float, t_ns: int) -> Batch:
         """``world -> base_link`` and ``base_link -> lidar``: an episode's start or a new file."""
@@ -336,7 +354,7 @@ class StepEncoder:
         x: float,
         y: float,
         yaw: float,
-        ranges: np.ndarray | Sequence[float],
+        ranges: NDArray[np.float64] | Sequence[float],
         t_ns: int,
         rays: bool,
     ) -> Batch:

@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Any, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
+from numpy.typing import NDArray
 
 from p3at_mj.recording.encoding import path_piece
 from p3at_mj.worlds.world import World
@@ -96,7 +97,7 @@ class Episode:
     live_start: int = 0
     live_chunks: int = 0
 
-    def add(self, x: float, y: float, yaw: float, reward: Any) -> None:
+    def add(self, x: float, y: float, yaw: float, reward: object) -> None:
         """One step's pose, and its reward when it is a number."""
         self.xs.append(x)
         self.ys.append(y)
@@ -129,7 +130,7 @@ class KeptStep(NamedTuple):
     x: float
     y: float
     yaw: float
-    ranges: np.ndarray
+    ranges: NDArray[np.float64]
     step: bytes
     path: PathChunk | None
 

@@ -8,12 +8,12 @@ for.
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 from foxglove_schemas_protobuf.LinePrimitive_pb2 import LinePrimitive
+from foxglove_schemas_protobuf.SceneEntity_pb2 import SceneEntity
 from foxglove_schemas_protobuf.SceneEntityDeletion_pb2 import SceneEntityDeletion
 from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
+from numpy.typing import NDArray
 
 from p3at_mj.recording.encoding import set_color, set_pose, set_time
 from p3at_mj.recording.schemas import BASE_FRAME, WORLD_FRAME
@@ -33,7 +33,7 @@ _ROBOT = (0.95, 0.80, 0.10, 0.6)
 _TEXT = (0.05, 0.05, 0.05, 1.0)
 
 
-def prism_triangles(obstacle: Obstacle) -> np.ndarray:
+def prism_triangles(obstacle: Obstacle) -> NDArray[np.float64]:
     """The triangles of a polygonal obstacle in its own frame, as the simulation builds it.
 
     Args:
@@ -47,18 +47,18 @@ def prism_triangles(obstacle: Obstacle) -> np.ndarray:
     )
 
 
-def _entity(update: Any, eid: str, t_ns: int, frame: str = WORLD_FRAME) -> Any:
-    entity = update.entities.add(id=eid, frame_id=frame)
+def _entity(update: SceneUpdate, eid: str, t_ns: int, frame: str = WORLD_FRAME) -> SceneEntity:
+    entity: SceneEntity = update.entities.add(id=eid, frame_id=frame)
     set_time(entity.timestamp, t_ns)
     return entity
 
 
-def _add_kv(entity: Any, **items: object) -> None:
+def _add_kv(entity: SceneEntity, **items: object) -> None:
     for key, value in items.items():
         entity.metadata.add(key=key, value=str(value))
 
 
-def _add_obstacle(entity: Any, ob: Obstacle) -> None:
+def _add_obstacle(entity: SceneEntity, ob: Obstacle) -> None:
     color = _WALL_PIECE if ob.role == "wall" else _OBSTACLE
     if ob.kind == "box":
         hx, hy = ob.size
@@ -170,7 +170,7 @@ def build_scene(
     return update
 
 
-def _add_robot(update: Any, robot: RobotParams, t_ns: int) -> None:
+def _add_robot(update: SceneUpdate, robot: RobotParams, t_ns: int) -> None:
     """The chassis as a box in ``base_link`` (at axle height): its footprint, axle to top."""
     entity = _entity(update, "robot", t_ns, frame=BASE_FRAME)
     entity.frame_locked = True

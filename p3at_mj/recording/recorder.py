@@ -39,6 +39,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from p3at_mj import __version__
 from p3at_mj.errors import InputError
@@ -49,6 +50,7 @@ from p3at_mj.recording.encoding import (
     dumps,
     end_line,
     episode_line,
+    serialized,
     whole_path,
 )
 from p3at_mj.recording.episode import Clock, Episode, KeptStep, KeptSteps
@@ -127,7 +129,7 @@ class Recorder:
         self,
         path: str | Path | None,
         metadata: Mapping[str, str | Mapping[str, Any]] | None = None,
-        ray_angles: np.ndarray | Sequence[float] | None = None,
+        ray_angles: NDArray[np.float64] | Sequence[float] | None = None,
         *,
         dt: float = 0.1,
         max_range: float = 4.0,
@@ -295,8 +297,8 @@ class Recorder:
 
     def log_step(
         self,
-        pose: tuple[float, float, float] | Sequence[float] | np.ndarray,
-        ranges: np.ndarray | Sequence[float],
+        pose: tuple[float, float, float] | Sequence[float] | NDArray[np.float64],
+        ranges: NDArray[np.float64] | Sequence[float],
         step_info: Mapping[str, Any] | None = None,
         t: float | None = None,
     ) -> None:
@@ -504,7 +506,7 @@ class Recorder:
         if not (need_file or need_live or (f is not None and world.id not in f.attached)):
             return
         scene = build_scene(world, t_ns, robot=self.robot)
-        batch = [(TOPIC_WORLD, scene.SerializeToString())]
+        batch = [(TOPIC_WORLD, serialized(scene))]
         if need_live and server is not None:
             server.rejoined = False
             self._live_world = world.id
@@ -587,7 +589,7 @@ class Recorder:
         return self._closed
 
 
-def _check_angles(ray_angles: np.ndarray | Sequence[float]) -> np.ndarray:
+def _check_angles(ray_angles: NDArray[np.float64] | Sequence[float]) -> NDArray[np.float64]:
     angles = np.asarray(ray_angles, dtype=np.float64).reshape(-1)
     if len(angles) < 2:
         raise InputError(f"need at least two ray angles, got {angles.tolist()}")

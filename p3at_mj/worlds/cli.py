@@ -12,6 +12,7 @@ import mujoco
 import shapely
 from tqdm import tqdm
 
+from p3at_mj.cli import Subparsers
 from p3at_mj.errors import CheckFailedError, FileFormatError, InputError, P3atError
 from p3at_mj.trajectory import path_length
 from p3at_mj.worlds.frozen import is_frozen, verify_manifest
@@ -53,7 +54,7 @@ _SHORT = {
 }
 
 
-def register(subparsers: argparse._SubParsersAction, name: str, help_text: str) -> None:
+def register(subparsers: Subparsers, name: str, help_text: str) -> None:
     """Add ``p3at worlds`` and its subcommands to the ``p3at`` parser.
 
     Args:

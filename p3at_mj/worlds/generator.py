@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 import shapely
+from numpy.typing import NDArray
 
 from p3at_mj.errors import InputError
 from p3at_mj.worlds.geometry import is_convex, shapely_footprint, signed_area, world_outline
@@ -184,8 +185,8 @@ def generate_world(
         world_id: The world's id.
         seed: The seed recorded in the world (the one ``rng`` was made from).
         analyse: Compute the A* reference path and the difficulty metrics. Without, solvability
-            is checked by connectivity (the same verdict as A*, several times faster) and the
-            world has no reference path or metrics: what training on fresh worlds needs. The
+            is checked by connectivity (the same verdict as A*, for less work) and the world
+            has no reference path or metrics: what training on fresh worlds needs. The
             obstacles, start and goal are the same either way.
 
     Returns:
@@ -290,7 +291,7 @@ class _Placer:
         cfg = self.config
         gap = cfg.corridor_width
         xmin, ymin, xmax, ymax = self.arena
-        shapes: list[shapely.Geometry | np.ndarray] = []
+        shapes: list[shapely.Geometry | NDArray[np.float64]] = []
         rows = []
         for piece in pieces:
             if piece.kind == "cylinder":  # its bounds are those of the buffered polygon
@@ -499,7 +500,7 @@ def _wall(cx: float, cy: float, yaw: float, length: float, thickness: float, hei
 
 
 def _exit(
-    p: np.ndarray, d: np.ndarray, arena: tuple[float, float, float, float]
+    p: NDArray[np.float64], d: NDArray[np.float64], arena: tuple[float, float, float, float]
 ) -> tuple[float, float]:
     """Where a ray from inside the arena leaves it.
 

@@ -121,7 +121,8 @@ def world_outline(obstacle: Obstacle, segments: int = CYLINDER_SEGMENTS) -> NDAr
     local = np.asarray(local_outline(obstacle, segments), dtype=np.float64)
     c, s = math.cos(obstacle.yaw), math.sin(obstacle.yaw)
     rot = np.array([[c, -s], [s, c]])
-    return local @ rot.T + np.array([obstacle.x, obstacle.y])
+    outline: NDArray[np.float64] = local @ rot.T + np.array([obstacle.x, obstacle.y])
+    return outline
 
 
 def shapely_footprint(

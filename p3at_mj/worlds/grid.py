@@ -93,7 +93,8 @@ def _segment_distance(pts: NDArray[np.float64], poly: NDArray[np.float64]) -> ND
     t = np.minimum(np.maximum((apx * abx + apy * aby) / denom, 0.0), 1.0)
     dx = apx - t * abx
     dy = apy - t * aby
-    return np.sqrt((dx * dx + dy * dy).min(axis=0))
+    distance: NDArray[np.float64] = np.sqrt((dx * dx + dy * dy).min(axis=0))
+    return distance
 
 
 def _next(a: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -110,7 +111,8 @@ def _inside(pts: NDArray[np.float64], poly: NDArray[np.float64]) -> NDArray[np.b
     # an edge a row crosses is not level; a level edge's quotient is never used
     rise = np.where(y1 == y0, 1.0, y1 - y0)
     xint = x0 + (y - y0) * (x1 - x0) / rise
-    return np.logical_xor.reduce(crosses & (x < xint), axis=0)
+    inside: NDArray[np.bool_] = np.logical_xor.reduce(crosses & (x < xint), axis=0)
+    return inside
 
 
 NEAR_MARGIN = 1e-6

@@ -115,7 +115,8 @@ def ray_lengths(
         t = (w[..., 0] * e[..., 1] - w[..., 1] * e[..., 0]) / denom
         u = (w[..., 0] * d[..., 1] - w[..., 1] * d[..., 0]) / denom
     ok = (np.abs(denom) > 1e-12) & (t >= 0) & (u >= 0) & (u <= 1)
-    return np.where(ok, t, np.inf).min(axis=2)
+    hits: NDArray[np.float64] = np.where(ok, t, np.inf).min(axis=2)
+    return hits
 
 
 def point_distances(points: ArrayLike, segs: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -125,7 +126,8 @@ def point_distances(points: ArrayLike, segs: NDArray[np.float64]) -> NDArray[np.
     ab = segs[None, :, 2:4] - a
     t = np.clip(((p - a) * ab).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-18), 0.0, 1.0)
     q = a + t[..., None] * ab
-    return np.hypot(*(p - q).transpose(2, 0, 1)).min(axis=1)
+    nearest: NDArray[np.float64] = np.hypot(*(p - q).transpose(2, 0, 1)).min(axis=1)
+    return nearest
 
 
 def compute_metrics(world: World) -> dict[str, float]:

@@ -22,6 +22,7 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
+from numpy.typing import NDArray
 
 from p3at_mj.worlds.geometry import convex_pieces, local_outline, prism, prism_lists, yaw_quat
 from p3at_mj.worlds.world import Obstacle, World
@@ -44,7 +45,7 @@ def obstacle_index(geom_name: str) -> int | None:
 
 def obstacle_meshes(
     obstacle: Obstacle,
-) -> list[tuple[np.ndarray, np.ndarray]]:
+) -> list[tuple[NDArray[np.float64], NDArray[np.int32]]]:
     """The convex prism meshes ``(vertices, faces)`` of a polygonal obstacle, in its own frame."""
     return [prism(piece, obstacle.height) for piece in convex_pieces(local_outline(obstacle))]
 

@@ -18,8 +18,8 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
 
+from p3at_mj.cli import Subparsers
 from p3at_mj_train.baselines import BASELINES
 from p3at_mj_train.bench.benchmark import BenchOptions, bench
 from p3at_mj_train.bench.data import rebuild
@@ -40,7 +40,7 @@ def default_jobs() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def register(subparsers: Any, name: str, help_text: str) -> None:
+def register(subparsers: Subparsers, name: str, help_text: str) -> None:
     """Add the ``bench`` parser.
 
     Args:

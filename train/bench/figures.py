@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from p3at_mj.worlds.geometry import world_outline
 from p3at_mj_train.bench.statistics.curves import STABLE_WINDOW, curve_band, moving_average
@@ -38,7 +39,7 @@ SMOOTH_WINDOW = STABLE_WINDOW
 
 def curve_figure(
     path: Path,
-    curves: dict[str, list[np.ndarray]],
+    curves: dict[str, list[NDArray[np.float64]]],
     stable: dict[str, float | None],
     ylabel: str,
     title: str,

@@ -157,7 +157,7 @@ def resumable(job: Job) -> bool:
         earlier = json.loads((directory / "job.json").read_text())
     except (OSError, ValueError):
         return False
-    return earlier == json.loads(json.dumps(job.to_dict()))
+    return bool(earlier == json.loads(json.dumps(job.to_dict())))
 
 
 def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, Any]:

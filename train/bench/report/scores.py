@@ -16,8 +16,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from p3at_mj import trajectory
+from p3at_mj.worlds.world import World
 from p3at_mj_train.bench.statistics.curves import stable_episode
 from p3at_mj_train.config import SHAPING_FIELDS, TrainConfig, preset_diff
 from p3at_mj_train.stats import bootstrap_ci, iqm
@@ -53,12 +55,12 @@ def _read_json(path: Path) -> Any:
         return None
 
 
-def _read_curves(path: Path) -> dict[str, np.ndarray]:
+def _read_curves(path: Path) -> dict[str, NDArray[np.float64]]:
     if not path.is_file():
         return {}
     with path.open(newline="") as f:
         rows = list(csv.DictReader(f))
-    out: dict[str, np.ndarray] = {}
+    out: dict[str, NDArray[np.float64]] = {}
     for key in ("episode", "step", "reward", "loss"):
         out[key] = np.array(
             [float(r[key]) if r.get(key) not in (None, "") else np.nan for r in rows]
@@ -107,7 +109,7 @@ def _score(values: Sequence[float | None], rng: np.random.Generator) -> dict[str
     }
 
 
-def _nanmean(x: np.ndarray) -> float | None:
+def _nanmean(x: NDArray[np.float64]) -> float | None:
     x = x[np.isfinite(x)]
     return float(x.mean()) if len(x) else None
 
@@ -119,7 +121,7 @@ def _agg(metrics: dict[str, Any] | None, key: str) -> float | None:
     return None if value is None else float(value)
 
 
-def _stable(curve: np.ndarray) -> float | None:
+def _stable(curve: NDArray[np.float64]) -> float | None:
     """The stable episode of a curve; a curve never stable counts as its length (censored)."""
     if not len(curve):
         return None
@@ -260,7 +262,7 @@ def finished_jobs(
     return jobs, configs, apf_job
 
 
-def reference(world: Any) -> dict[str, Any]:
+def reference(world: World | None) -> dict[str, Any]:
     """The paper world's id, A* reference length and turning points (None without a world)."""
     reference_turns = None
     if world is not None and world.reference_path:

@@ -93,7 +93,8 @@ def crossed_means(
 ) -> NDArray[np.float64]:
     """The mean over drawn (seed, world) cells of ``x`` for every resample."""
     s, w = x.shape
-    return np.einsum("bs,sw,bw->b", seed_counts, x, world_counts) / (s * w)
+    means: NDArray[np.float64] = np.einsum("bs,sw,bw->b", seed_counts, x, world_counts) / (s * w)
+    return means
 
 
 def bootstrap_p_value(stats: NDArray[np.float64]) -> float:

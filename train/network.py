@@ -12,7 +12,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TypedDict
 
 import numpy as np
 import torch
@@ -121,6 +121,17 @@ class NumpyPolicy:
         return self.forward(obs)[0]
 
 
+class AdamState(TypedDict):
+    """What :meth:`NumpyAdam.state_dict` returns."""
+
+    m: NDArray[np.float32]
+    """First moment."""
+    v: NDArray[np.float32]
+    """Second moment."""
+    t: int
+    """Steps taken."""
+
+
 class NumpyAdam:
     """Adam on one flat array, the arithmetic of ``torch.optim.Adam`` (no weight decay).
 
@@ -166,11 +177,11 @@ class NumpyAdam:
         self._tmp *= self.lr / bias1
         self.params -= self._tmp
 
-    def state_dict(self) -> dict[str, Any]:
+    def state_dict(self) -> AdamState:
         """Moments and step count."""
         return {"m": self.m.copy(), "v": self.v.copy(), "t": self.t}
 
-    def load_state_dict(self, state: dict[str, Any]) -> None:
+    def load_state_dict(self, state: AdamState) -> None:
         """Restore from :meth:`state_dict`."""
         self.m[:] = state["m"]
         self.v[:] = state["v"]

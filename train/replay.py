@@ -7,7 +7,7 @@ The stored ``discount`` is ``gamma**k``, or 0 at a terminal state; the buffer's 
 from __future__ import annotations
 
 from collections import deque
-from typing import Any, NamedTuple
+from typing import NamedTuple, TypedDict
 
 import numpy as np
 from numpy.typing import NDArray
@@ -28,6 +28,23 @@ class ReplaySamples(NamedTuple):
     """Factors of the bootstrap value (0 after a terminal state)."""
     indices: NDArray[np.int64]
     """The buffer rows drawn."""
+
+
+class ReplayState(TypedDict):
+    """What :meth:`ReplayBuffer.state_dict` returns.
+
+    The filled rows, the ring's place and the steps of an n-step return not yet written.
+    """
+
+    capacity: int
+    pos: int
+    size: int
+    obs: NDArray[np.float32]
+    next_obs: NDArray[np.float32]
+    actions: NDArray[np.int64]
+    rewards: NDArray[np.float32]
+    discounts: NDArray[np.float32]
+    pending: list[tuple[NDArray[np.float32], int, float]]
 
 
 class ReplayBuffer:
@@ -149,7 +166,7 @@ class ReplayBuffer:
             idx,
         )
 
-    def state_dict(self) -> dict[str, Any]:
+    def state_dict(self) -> ReplayState:
         """Everything needed to restore the buffer exactly (only the filled part of the arrays)."""
         n = self.size
         return {
@@ -164,12 +181,15 @@ class ReplayBuffer:
             "pending": list(self._pending),
         }
 
-    def load_state_dict(self, state: dict[str, Any]) -> None:
+    def load_state_dict(self, state: ReplayState) -> None:
         """Restore from :meth:`state_dict`."""
         if state["capacity"] != self.capacity:
             raise ValueError(f"replay capacity {state['capacity']} != {self.capacity}")
         n = state["size"]
         self.pos, self.size = state["pos"], n
-        for name in ("obs", "next_obs", "actions", "rewards", "discounts"):
-            getattr(self, name)[:n] = state[name]
+        self.obs[:n] = state["obs"]
+        self.next_obs[:n] = state["next_obs"]
+        self.actions[:n] = state["actions"]
+        self.rewards[:n] = state["rewards"]
+        self.discounts[:n] = state["discounts"]
         self._pending = deque(state["pending"])

@@ -40,6 +40,7 @@ import time
 import gymnasium as gym
 import mujoco
 import numpy as np
+from performance import add_record_flag, recorded
 from revision import HERE, exported, numbers_in, run_in
 
 from p3at_mj.env import NavEnv, make_vector_env
@@ -272,6 +273,7 @@ def main() -> None:
     parser.add_argument("--no-vector", action="store_true", help="the one-env lines only")
     parser.add_argument("--plot", default=None, help="write a bar chart of the vector rates here")
     parser.add_argument("--base", default=None, help="compare the env with this git revision's")
+    add_record_flag(parser)
     args = parser.parse_args()
     if args.base is not None:
         against(args.base, args.steps, args.rounds)
@@ -407,4 +409,5 @@ def compare(
 
 
 if __name__ == "__main__":
-    main()
+    with recorded(__file__):
+        main()

@@ -1,8 +1,9 @@
 """Record what a benchmark script prints into ``docs/performance.md``, with how it was measured.
 
-Every script under ``benchmarks/`` takes ``--record``: the lines it prints go, unchanged, into its
-own section of ``docs/performance.md`` (between ``<!-- begin NAME -->`` and ``<!-- end NAME -->``),
-under the command that printed them, the revision, the date and the machine. The project's
+Every timing script under ``benchmarks/`` takes ``--record``: the lines it prints go, unchanged,
+into its own section of ``docs/performance.md`` (between ``<!-- begin NAME -->`` and
+``<!-- end NAME -->``), under the command that printed them, the revision, the date and the
+machine. The project's
 measured figures live there and nowhere else: docstrings and help texts say what a mechanism does,
 the page says what it measured, on which machine, so a figure can always be traced and redone.
 """
@@ -19,7 +20,7 @@ import re
 import shlex
 import subprocess
 import sys
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -121,20 +122,21 @@ class _Tee(io.TextIOBase):
 
 
 @contextlib.contextmanager
-def recorded(args: argparse.Namespace, script: str) -> Iterator[None]:
-    """Inside this block, what the script prints is also recorded when ``args.record`` is set.
+def recorded(script: str, argv: Sequence[str] | None = None) -> Iterator[None]:
+    """Inside this block, what the script prints is also recorded when ``--record`` is given.
 
     Args:
-        args: The parsed arguments (``--record`` from :func:`add_record_flag`).
         script: The script's ``__file__``; its file name names the section.
+        argv: The script's arguments (default ``sys.argv[1:]``); the script's own parser takes
+            ``--record`` too (:func:`add_record_flag`), so that its ``--help`` lists it.
     """
-    if not getattr(args, "record", False):
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if "--record" not in argv:
         yield
         return
     name = Path(script).name
     tee = _Tee(sys.stdout)  # type: ignore[arg-type]
     with contextlib.redirect_stdout(tee):  # type: ignore[type-var]
         yield
-    argv = [a for a in sys.argv[1:] if a != "--record"]
-    command = shlex.join(["python", f"benchmarks/{name}", *argv])
+    command = shlex.join(["python", f"benchmarks/{name}", *(a for a in argv if a != "--record")])
     write_section(name, section(name, command, tee.kept.getvalue()))

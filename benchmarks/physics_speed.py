@@ -23,6 +23,7 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
+from performance import add_record_flag, recorded
 
 import p3at_mj
 from p3at_mj.robot import (
@@ -156,6 +157,7 @@ def main() -> int:
         "--base", default=BEFORE, help="git revision of the model to compare against"
     )
     parser.add_argument("--seed", type=int, default=1, help="seed of the medium world")
+    add_record_flag(parser)
     args = parser.parse_args()
     world = generate("medium", args.seed)
     rng = np.random.default_rng(0)
@@ -189,4 +191,6 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    with recorded(__file__):
+        status = main()
+    sys.exit(status)

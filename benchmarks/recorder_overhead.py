@@ -42,6 +42,7 @@ from typing import Any
 import numpy as np
 from mcap.reader import make_reader
 from mcap.stream_reader import StreamReader
+from performance import add_record_flag, recorded
 from revision import HERE, exported, run_in
 
 from p3at_mj.env import NavEnv
@@ -211,6 +212,7 @@ def main() -> None:
         "--one-world", action="store_true", help="every episode in one world (per-step cost only)"
     )
     parser.add_argument("--base", metavar="REV", help="also measure git revision REV")
+    add_record_flag(parser)
     args = parser.parse_args()
     if args.base:
         compare(args.base, args.steps, args.rounds, args.one_world)
@@ -255,4 +257,5 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    with recorded(__file__):
+        main()

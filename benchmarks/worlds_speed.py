@@ -19,6 +19,7 @@ import argparse
 import time
 
 import numpy as np
+from performance import add_record_flag, recorded
 from revision import HERE, exported, numbers_in
 
 from p3at_mj.worlds import DIFFICULTIES, generate, world_spec
@@ -91,6 +92,7 @@ def main() -> None:
         "--base", default=None, help="compare a fresh world's cost with this git revision's"
     )
     parser.add_argument("--rounds", type=int, default=5, help="alternating rounds (with --base)")
+    add_record_flag(parser)
     args = parser.parse_args()
     if args.base is not None:
         against(args.base, args.count, args.rounds)
@@ -99,4 +101,5 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    with recorded(__file__):
+        main()

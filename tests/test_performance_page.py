@@ -44,8 +44,8 @@ def test_recorded_prints_and_writes_the_command_and_machine(
     parser = argparse.ArgumentParser()
     performance.add_record_flag(parser)
     parser.add_argument("--steps")
-    args = parser.parse_args(sys.argv[1:])
-    with performance.recorded(args, "/somewhere/benchmarks/x_speed.py"):
+    assert parser.parse_args(sys.argv[1:]).record
+    with performance.recorded("/somewhere/benchmarks/x_speed.py"):
         print("rate 1234 steps/s")
     assert capsys.readouterr().out == "rate 1234 steps/s\n"
     text = page.read_text()
@@ -57,6 +57,6 @@ def test_recorded_prints_and_writes_the_command_and_machine(
 def test_without_record_nothing_is_written(performance, tmp_path: Path, monkeypatch):
     page = tmp_path / "performance.md"
     monkeypatch.setattr(performance, "PAGE", page)
-    with performance.recorded(argparse.Namespace(record=False), "x.py"):
+    with performance.recorded("x.py", ["--steps", "10"]):
         print("nothing kept")
     assert not page.exists()

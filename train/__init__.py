@@ -6,10 +6,13 @@ The folder ``train/`` is installed as the package ``p3at_mj_train``. Training an
 - ``envs``: the envs and world pools of a configuration;
 - ``dqn``: one DQN (network, replay buffer, update) for both the classic and improved methods;
 - ``loop``: the training loop (:class:`~p3at_mj_train.loop.Trainer`);
-- ``actor``: the training env in a second process;
+- ``runner``: the one interface the loop steps its env through, and its in-process runner;
+- ``actor``: the other runner: the training env in a second process;
+- ``run_files``: a run's ``curves.csv`` and ``validation.csv``, and what a resume reads back;
+- ``signals``: Ctrl-C and SIGTERM as a flag the loop checks;
 - ``checkpoint``: what ``last.pt`` and ``best.pt`` hold;
 - ``evaluate``: a policy on a suite, to ``metrics.json``;
-- ``baselines``: the APF and DWA planners that evaluation and the benchmark drive;
+- ``baselines``: the planners (APF, DWA, the map-aware ceiling) evaluation and the benchmark drive;
 - ``barn``: the BARN score of an episode;
 - ``stats``: scores over runs (interquartile mean, bootstrap interval);
 - ``provenance``: where a result came from (code, package versions, hardware);

@@ -5,11 +5,9 @@ Registered as ``P3AT-Nav-v1``; see :class:`NavEnv` for its spaces, rewards and a
 
 from __future__ import annotations
 
-import functools
 import math
 from collections import deque
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
@@ -19,21 +17,14 @@ import numpy as np
 from gymnasium import spaces
 from numpy.typing import NDArray
 
+from p3at_mj.binding import BoundModel, bind
 from p3at_mj.errors import InputError
+from p3at_mj.observation import ObservationLayout
 from p3at_mj.prefetch import WorldPrefetcher, procedural_world
 from p3at_mj.reward import RewardConfig, reward_terms
-from p3at_mj.robot import (
-    NUM_RAYS,
-    DifferentialDrive,
-    RobotIds,
-    RobotParams,
-    refresh_rays,
-    set_ray_period,
-    steering_to_omega,
-)
+from p3at_mj.robot import DifferentialDrive, RobotParams, refresh_rays, steering_to_omega
 from p3at_mj.scene import (
     CHASE_CAMERA,
-    CONTACT_SENSOR,
     SHARED_MODELS,
     TOPDOWN_CAMERA,
     ModelCache,
@@ -58,87 +49,6 @@ P3AT_TOP_SPEED = 0.7
 
 P3AT_TOP_YAW_RATE_DEG = 140.0
 """Top yaw rate of the real P3-AT (deg/s), the cap of ``real_limits=True``."""
-
-
-@dataclass(frozen=True)
-class ObservationLayout:
-    """Where each entry of a :class:`NavEnv` observation lies, for the env's options.
-
-    The observation is, in this order: the lidar ranges, the goal bearing, the goal distance
-    (``observe_distance``) and the previous action one-hot (``observe_previous_action``).
-    Code that reads an observation indexes it with these fields, never with bare numbers.
-
-    Args:
-        observe_distance: Whether the goal distance is observed.
-        previous_actions: Length of the previous action's one-hot (0: not observed).
-        n_rays: Number of lidar ranges.
-    """
-
-    observe_distance: bool = True
-    previous_actions: int = 0
-    n_rays: int = NUM_RAYS
-
-    @functools.cached_property
-    def ranges(self) -> slice:
-        """The lidar ranges, right to left."""
-        return slice(0, self.n_rays)
-
-    @functools.cached_property
-    def goal_bearing(self) -> int:
-        """The goal bearing's index."""
-        return self.n_rays
-
-    @functools.cached_property
-    def goal_distance(self) -> int | None:
-        """The goal distance's index, or None when it is not observed."""
-        return self.n_rays + 1 if self.observe_distance else None
-
-    @functools.cached_property
-    def previous_action(self) -> slice:
-        """The previous action's one-hot (empty when it is not observed)."""
-        start = self.n_rays + 1 + int(self.observe_distance)
-        return slice(start, start + self.previous_actions)
-
-    @functools.cached_property
-    def size(self) -> int:
-        """The observation's length."""
-        return self.previous_action.stop
-
-    @property
-    def structure(self) -> dict[str, int]:
-        """Entry name -> its length, in observation order (Gymnasium's ``observation_structure``).
-
-        Only the entries observed appear.
-        """
-        structure = {"ranges": self.n_rays, "goal_bearing": 1}
-        if self.observe_distance:
-            structure["goal_distance"] = 1
-        if self.previous_actions:
-            structure["previous_action"] = self.previous_actions
-        return structure
-
-    def bounds(self) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
-        """The observation space's ``(low, high)``: all in [0, 1], the bearing in [-1, 1]."""
-        low = np.zeros(self.size, dtype=np.float32)
-        low[self.goal_bearing] = -1.0
-        return low, np.ones(self.size, dtype=np.float32)
-
-
-@dataclass(frozen=True)
-class BoundModel:
-    """One compiled world bound for stepping: its data and the views into it the step reads."""
-
-    model: mujoco.MjModel
-    data: mujoco.MjData
-    ids: RobotIds
-    rays: NDArray[np.float64]
-    """The rangefinders' readings in ``data.sensordata``."""
-    contact: NDArray[np.float64]
-    """The chassis contact sensor's reading in ``data.sensordata``."""
-    xy: NDArray[np.float64]
-    """The robot's planar position in ``data.qpos``."""
-    quat: NDArray[np.float64]
-    """The robot's orientation quaternion in ``data.qpos``."""
 
 
 class NavEnv(gym.Env):
@@ -406,20 +316,7 @@ class NavEnv(gym.Env):
 
     def _bind(self, model: mujoco.MjModel) -> BoundModel:
         """Data, ids and the views into mjData the step reads, for one compiled model."""
-        data = mujoco.MjData(model)
-        ids = RobotIds.from_model(model)
-        n_substeps = max(1, round(self._requested_period / model.opt.timestep))
-        set_ray_period(model, n_substeps * model.opt.timestep)
-        adr = np.asarray(ids.ray_adr)
-        if not np.all(np.diff(adr) == 1):
-            raise ValueError("the robot's rangefinders must be consecutive sensors")
-        rays = data.sensordata[adr[0] : adr[-1] + 1]
-        contact_adr = int(model.sensor_adr[model.sensor(CONTACT_SENSOR).id])
-        contact = data.sensordata[contact_adr : contact_adr + 1]
-        a = ids.root_qpos
-        return BoundModel(
-            model, data, ids, rays, contact, data.qpos[a : a + 2], data.qpos[a + 3 : a + 7]
-        )
+        return bind(model, self._requested_period)
 
     def _bind_robot(self) -> None:
         """What depends on the robot alone: limits, timing and the wheel commands per action."""

@@ -203,7 +203,7 @@ class ApfShaping(gym.Wrapper):
         self.gamma = float(gamma)
         self.planner = ApfPlanner(cast("NavEnv", env.unwrapped).ray_angles, config)
         self._ahead: tuple[tuple[Any, int, float], tuple[float, float], float] | None = None
-        self._started = False  # prepare() needs a state: nothing before the first reset
+        self._started = False  # state_terms() needs a state: nothing before the first reset
 
     def _before(self) -> tuple[tuple[float, float], float]:
         """What the shaping needs of the state before a step: P0 (world frame) and ``Phi(s)``."""
@@ -225,26 +225,31 @@ class ApfShaping(gym.Wrapper):
         nav = cast("NavEnv", self.env.unwrapped)
         return nav.data, nav.steps, float(nav.data.time)
 
-    def prepare(self) -> bool:
-        """Compute now what the next :meth:`step` needs of the state it starts from.
+    def state_terms(self) -> tuple[tuple[float, float], float]:
+        """What the next :meth:`step` needs of the current state: ``P0`` and ``Phi(s)``.
 
-        For a process that waits for its next action anyway (the training actor, between a reply
-        and the next command): the step then only finishes the shaping. The result is the same;
-        a step from another state (after a reset, say) computes its own.
+        ``P0`` is the point (world frame, m) the APF planner's step from here would reach,
+        ``Phi(s)`` the potential term (0 unless ``mode`` is ``potential``). Computed once per
+        state: the step from this state uses what a call made before it, so a caller with time
+        to spare before the next action (waiting for it) may call this then.
 
-        Returns:
-            False: there is nothing more to prepare (the ``idle`` work convention of
-            :func:`p3at_mj.ipc.serve`).
+        Raises:
+            RuntimeError: The env has not been reset yet.
         """
         if not self._started:
-            return False
+            raise RuntimeError("ApfShaping.state_terms needs a state: reset the env first")
         state = self._state()
         if self._ahead is None or not _same(self._ahead[0], state):
             self._ahead = (state, *self._before())
-        return False
+        return self._ahead[1], self._ahead[2]
+
+    @property
+    def started(self) -> bool:
+        """Whether the env has been reset (and so has a state)."""
+        return self._started
 
     def reset(self, **kwargs: Any) -> tuple[Any, dict[str, Any]]:
-        """Reset the env (and forget a prepared step)."""
+        """Reset the env (and forget the terms of the state before it)."""
         self._ahead = None
         self._started = True
         return self.env.reset(**kwargs)
@@ -253,11 +258,8 @@ class ApfShaping(gym.Wrapper):
         """Step the env and shape its reward by eq. 6."""
         nav = cast("NavEnv", self.env.unwrapped)
         full_step = nav.speed * nav.dt
-        ahead, self._ahead = self._ahead, None
-        if ahead is not None and _same(ahead[0], self._state()):
-            p0, phi = ahead[1], ahead[2]
-        else:
-            p0, phi = self._before()
+        p0, phi = self.state_terms()
+        self._ahead = None
         obs, reward, terminated, truncated, info = self.env.step(action)
         x1, y1, _ = nav.pose
         deviation = math.hypot(x1 - p0[0], y1 - p0[1])

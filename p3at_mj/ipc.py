@@ -3,26 +3,19 @@
 :class:`~p3at_mj.vector.BatchedNavEnv` (its worker processes) and the training actor
 (``train/actor.py``, the env beside the learner) both hand work over this way.
 
-Each pair of processes shares a *control row* of five counts in a shared memory block
-(:class:`SharedArrays`): commands sent, commands served, how the command travels, how its reply
-does, and whether the commanding side sleeps for it. A plain command (a step, its arguments already
-written in the block) is a number written, not a message sent: on a virtual machine a pipe message
-costs a few tens of microseconds to write and read, and waking the sleeping process it is for costs
-a few hundred more, as much as stepping one env. The waiting side watches the count for ``spin_s``
-seconds (:data:`SPIN_S`), yielding its core between looks, then sleeps in short naps until it
-changes (:func:`await_count`). Commands with arguments and replies the block cannot hold (errors,
-whole info dicts) go through a pipe, announced by the same counts.
+Each pair of processes shares a *control row* of four counts in a shared memory block
+(:class:`SharedArrays`): commands sent, commands served, how the command travels and how its reply
+does. A plain command (a step, its arguments already written in the block) is a number written,
+not a message sent: a pipe message costs system calls to write and read, and waking the sleeping
+process it is for costs more (``docs/performance.md``). The waiting side watches the count for
+``spin_s`` seconds (:data:`SPIN_S`), yielding its core between looks, then sleeps in short naps
+until it changes (:func:`await_count`). Commands with arguments and replies the block cannot hold
+(errors, whole info dicts) go through a pipe, announced by the same counts.
 
-A commanding side may instead sleep while it waits (``Peer(wake=...)``, a semaphore the serving side
-posts after each reply the commanding side said it sleeps for, :attr:`Peer.sleep`): its core is then
-free, for a process at idle priority that has work (the training pool's world helper,
-:class:`p3at_mj.prefetch.WorldPrefetcher` in the background), and the post takes the core back from
-that process at once. A yield, by contrast, hands the core over for the rest of the other process's
-time slice, which comes back as latency; and a core left free by a sleeper that nothing else wants
-costs a wake-up from idle, a few tens of microseconds more than a watcher's look. The training
-actor's learner sleeps this way while the pool's helper has worlds to build (its waits of 100-200 us
-a step are the idle time the helper builds them in), and watches otherwise; the vector env's waits
-always watch.
+Two hooks let a pair wait its own way: the commanding side may wait for replies otherwise than by
+watching the count (``Peer(waiter=...)``, a :class:`Waiter`), and the serving side may act after
+each reply is handed over (``serve(replied=...)``), for instance to wake a commanding side that
+sleeps.
 
 Where the hardware may reorder stores (anything but x86, :data:`STORES_IN_ORDER`), the counts
 alone would not guarantee that the results written before them are visible, so there every
@@ -43,7 +36,7 @@ import traceback
 from collections.abc import Callable, Sequence
 from multiprocessing.connection import Connection
 from multiprocessing.shared_memory import SharedMemory
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -58,8 +51,8 @@ MAX_NAP_S = 0.002
 """Longest nap between two looks at a count, once ``spin_s`` has passed."""
 
 # The control row's columns,
-SENT, SERVED, CMD, REPLY, SLEEPS = range(5)
-CONTROL_COLUMNS = 5
+SENT, SERVED, CMD, REPLY = range(4)
+CONTROL_COLUMNS = 4
 # CMD's values: the block holds the command, or read the command from the pipe,
 CMD_BLOCK, CMD_PIPE = 0, 1
 # REPLY's values: the block holds the reply, or a reply waits in the pipe.
@@ -70,6 +63,25 @@ Layout = dict[str, tuple[tuple[int, ...], np.dtype]]
 
 Handler = Callable[[str, Any], Any]
 """The serving side's work: ``(command, payload) -> reply``; None means the block holds it."""
+
+
+class Waiter(Protocol):
+    """A commanding side's own way of waiting for its replies (``Peer(waiter=...)``)."""
+
+    def sending(self, cmd: str) -> None:
+        """Called before command ``cmd`` is handed over (before the sent count moves)."""
+
+    def wait(
+        self, row: NDArray[np.int64], column: int, target: int, alive: Callable[[], bool]
+    ) -> bool:
+        """Wait until ``row[column] >= target``, or decline to.
+
+        Returns:
+            Whether it waited; False: the :class:`Peer` watches the count (:func:`await_count`).
+
+        Raises:
+            RuntimeError: ``alive()`` turned false while waiting.
+        """
 
 
 class SharedArrays:
@@ -104,27 +116,18 @@ def await_count(
     spin_s: float,
     alive: Callable[[], bool],
     idle: Callable[[], bool] | None = None,
-    wake: Any = None,
 ) -> None:
     """Return once ``row[column] >= target``.
 
     Meanwhile calls ``idle`` (work for a waiting process, one piece a call) for as long as it
     returns True; then looks for ``spin_s`` seconds, yielding the core between looks (a process
-    with other work gets it), then naps up to :data:`MAX_NAP_S` between looks. With ``wake`` (a
-    semaphore from :func:`wakeup`, posted once per reply slept for) it sleeps on that instead.
+    with other work gets it), then naps up to :data:`MAX_NAP_S` between looks.
 
     Raises:
         RuntimeError: ``alive()`` turned false while waiting.
     """
     while row[column] < target and idle is not None and idle():
         pass
-    if row[column] >= target:
-        return
-    if wake is not None:
-        while row[column] < target:
-            if not wake.acquire(timeout=0.05) and not alive():
-                raise RuntimeError("the process on the other side of the handover has died")
-        return
     deadline = time.perf_counter() + spin_s
     while row[column] < target and time.perf_counter() < deadline:
         os.sched_yield()
@@ -134,11 +137,6 @@ def await_count(
             raise RuntimeError("the process on the other side of the handover has died")
         time.sleep(nap)
         nap = min(2 * nap, MAX_NAP_S)
-
-
-def wakeup() -> Any:
-    """A semaphore for ``Peer(wake=...)`` and :func:`serve`'s ``wake`` (pass it to both)."""
-    return context().Semaphore(0)
 
 
 def context() -> Any:
@@ -163,9 +161,8 @@ class Peer:
         spin_s: How long :meth:`receive` watches the count before it naps.
         in_order: Whether plain commands and replies may travel in the block
             (:data:`STORES_IN_ORDER`); False sends everything through the pipe.
-        wake: Sleep for replies instead of watching the count, while :attr:`sleep` is True
-            (it starts so): a semaphore from :func:`wakeup` that the serving process's
-            :func:`serve` posts (it must get the same one).
+        waiter: Waits for the replies instead of watching the count (where it says it waited),
+            and hears of each command before it goes out.
     """
 
     def __init__(
@@ -176,12 +173,10 @@ class Peer:
         name: str,
         spin_s: float = SPIN_S,
         in_order: bool = STORES_IN_ORDER,
-        wake: Any = None,
+        waiter: Waiter | None = None,
     ) -> None:
         self.row, self.name, self.spin_s, self.in_order = row, name, spin_s, in_order
-        self.wake = wake
-        self.sleep = wake is not None
-        """Whether the next commands' replies are slept for (needs ``wake``); settable."""
+        self.waiter = waiter
         ctx = context()
         self.conn, child = ctx.Pipe()
         self.proc = ctx.Process(target=_child, args=(target, child, args), daemon=True)
@@ -200,7 +195,8 @@ class Peer:
         Raises:
             RuntimeError: The serving process has died.
         """
-        self.row[SLEEPS] = int(self.sleep and self.wake is not None)
+        if self.waiter is not None:
+            self.waiter.sending(cmd)
         if in_block and self.in_order:
             self.row[CMD] = CMD_BLOCK
         else:
@@ -221,9 +217,10 @@ class Peer:
             RuntimeError: The serving side raised (its error and traceback in the message), or
                 its process died.
         """
-        wake = self.wake if self.row[SLEEPS] else None
         sent = int(self.row[SENT])
-        await_count(self.row, SERVED, sent, self.spin_s, self.proc.is_alive, idle, wake)
+        alive = self.proc.is_alive
+        if self.waiter is None or not self.waiter.wait(self.row, SERVED, sent, alive):
+            await_count(self.row, SERVED, sent, self.spin_s, alive, idle)
         if self.row[REPLY] == REPLY_BLOCK:
             return None
         status, reply = self.conn.recv()
@@ -268,7 +265,7 @@ def serve(
     spin_s: float = SPIN_S,
     idle: Callable[[], bool] | None = None,
     in_order: bool = STORES_IN_ORDER,
-    wake: Any = None,
+    replied: Callable[[], None] | None = None,
 ) -> None:
     """The serving side's loop: answer the commanding process until it says ``close`` or dies.
 
@@ -283,8 +280,7 @@ def serve(
         spin_s: How long to watch the count before napping.
         idle: Work to do while no command is waiting (one piece a call; False: none left).
         in_order: As :class:`Peer`'s; both sides must agree.
-        wake: The commanding side's ``Peer(wake=...)`` semaphore, posted after each reply
-            whose command said that side sleeps for it.
+        replied: Called after each reply is handed over (the served count moved).
     """
     parent = os.getppid()
     served = 0
@@ -293,7 +289,6 @@ def serve(
             await_count(row, SENT, served + 1, spin_s, lambda: os.getppid() == parent, idle)
             served += 1
             cmd, payload = ("step", None) if row[CMD] == CMD_BLOCK else conn.recv()
-            post = wake is not None and bool(row[SLEEPS])  # read before SERVED frees the row
             if cmd == "close":
                 break
             try:
@@ -307,7 +302,7 @@ def serve(
                 conn.send((status, reply))
                 row[REPLY] = REPLY_PIPE
             row[SERVED] = served
-            if post:
-                wake.release()
+            if replied is not None:
+                replied()
     except RuntimeError:  # the commanding process is gone: nobody to report to
         pass

@@ -1,12 +1,12 @@
 """Procedural worlds generated and compiled in a helper process, ahead of the resets that draw them.
 
-A fresh procedural world costs about 20 ms (generation 15, compilation 5), the time of some 60 env
-steps; under random actions an episode is barely longer, so a client of the default env spends
-half its time in resets. Yet the worlds the next resets will draw are known in advance: a
-procedural reset draws exactly one integer from ``np_random`` (the world's seed) and nothing else
-in the episode does, so the seeds of the next ``k`` worlds are the next ``k`` integers of a copy of
-the generator. :class:`WorldPrefetcher` hands them to a helper process, which generates and
-compiles each and sends back the world and its model (pickled as MuJoCo's binary model format);
+A fresh procedural world costs a generation and a compilation, the time of many env steps
+(``docs/performance.md``); under random actions an episode is barely longer, so a client of the
+default env spends much of its time in resets. Yet the worlds the next resets will draw are known in
+advance: a procedural reset draws exactly one integer from ``np_random`` (the world's seed) and
+nothing else in the episode does, so the seeds of the next ``k`` worlds are the next ``k`` integers
+of a copy of the generator. :class:`WorldPrefetcher` hands them to a helper process, which generates
+and compiles each and sends back the world and its model (pickled as MuJoCo's binary model format);
 a reader thread unpickles each model and makes its data while the client steps, so a reset only
 swaps in what is ready.
 
@@ -128,21 +128,18 @@ class WorldPrefetcher:
         prepare: Called on each received model in the reader thread; its result is what
             :meth:`take` returns beside the world (default: the model itself). It must touch
             nothing but the model it is given.
-        background: Run the helper at idle priority (Linux's ``SCHED_IDLE``, else the lowest
-            nice level): it then builds only while every core would otherwise idle, and never
-            slows the processes beside it (the training learner sleeps while it waits for the
-            env, ``p3at_mj.ipc.Peer(wake=...)``, which leaves it that time). Worlds it has not
-            finished are built by the client, so :meth:`take` does not wait for them.
+        wait_s: Longest :meth:`take` waits for a world being built or received (None:
+            :data:`WAIT_LIMIT_S`; 0: it does not wait, the client builds the world itself).
     """
 
     def __init__(
         self,
         config: WorldConfig,
         prepare: Callable[[mujoco.MjModel], Any] | None = None,
-        background: bool = False,
+        wait_s: float | None = None,
     ) -> None:
         self.config = config
-        self.background = background
+        self.wait_s = wait_s
         self._prepare = prepare or (lambda model: model)
         self._conn: Connection | None = None
         self._process: Any = None
@@ -164,8 +161,7 @@ class WorldPrefetcher:
         path = os.pathsep.join(p for p in (root, os.environ.get("PYTHONPATH")) if p)
         try:
             process = subprocess.Popen(
-                [sys.executable, "-m", "p3at_mj.prefetch", str(theirs.fileno())]
-                + (["--background"] if self.background else []),
+                [sys.executable, "-m", "p3at_mj.prefetch", str(theirs.fileno())],
                 pass_fds=(theirs.fileno(),),
                 stdin=subprocess.DEVNULL,
                 stdout=subprocess.DEVNULL,
@@ -177,6 +173,7 @@ class WorldPrefetcher:
             return
         finally:
             theirs.close()
+        self.started(process.pid)
         conn = Connection(ours.detach())
         self._conn, self._process, self._closing = conn, process, threading.Event()
         self._reader = threading.Thread(
@@ -188,6 +185,13 @@ class WorldPrefetcher:
         self._finalizer = weakref.finalize(self, _stop, process, conn, self._reader, self._closing)
         self._send(self.config)
         self._reader.start()
+
+    def started(self, pid: int) -> None:
+        """Called once the helper process ``pid`` runs, before it gets work; a subclass may act.
+
+        Args:
+            pid: The helper's process id.
+        """
 
     def want(self, seeds: Sequence[int]) -> None:
         """Ask for the worlds of ``seeds``, in order; ready worlds of other seeds are dropped."""
@@ -206,19 +210,19 @@ class WorldPrefetcher:
     def take(self, seed: int) -> tuple[World, Any] | None:
         """The world of ``seed`` if it is ready, or being built or received now.
 
-        A world being built or received is waited for, unless the helper runs in the
-        ``background``.
+        A world being built or received is waited for, up to ``wait_s``.
 
         Returns:
             ``(world, prepare(model))``, or None: the caller builds the world itself.
         """
         if self._conn is None or self.failed:
             return None
+        wait_s = WAIT_LIMIT_S if self.wait_s is None else self.wait_s
         with self._lock:
-            if not self.background:
+            if wait_s > 0:
                 self._lock.wait_for(
                     lambda: seed in self._ready or self._building != seed or self.failed,
-                    timeout=WAIT_LIMIT_S,
+                    timeout=wait_s,
                 )
             got = self._ready.pop(seed, None)
         if got is not None:
@@ -307,17 +311,5 @@ class WorldPrefetcher:
         self._process, self._building, self._reader = None, None, None
 
 
-def _background() -> None:
-    """Lower this process to idle priority: it runs only on cores nothing else wants."""
-    if hasattr(os, "sched_setscheduler") and hasattr(os, "SCHED_IDLE"):
-        with contextlib.suppress(OSError):
-            os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
-            return
-    with contextlib.suppress(OSError, AttributeError):
-        os.nice(19)
-
-
 if __name__ == "__main__":
-    if "--background" in sys.argv[2:]:
-        _background()
     _serve(Connection(int(sys.argv[1])))

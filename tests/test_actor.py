@@ -9,7 +9,6 @@ import pytest
 from p3at_mj_train import actor as actor_module
 from p3at_mj_train.actor import EnvActor
 from p3at_mj_train.config import TrainConfig
-from p3at_mj_train.envs import episode_seed
 from p3at_mj_train.evaluate import make_env
 from p3at_mj_train.loop import WorldPool, reset_episode
 from p3at_mj_train.runner import InProcessRunner, Reset, Step
@@ -80,26 +79,6 @@ def test_a_dead_actor_is_reported_not_waited_for():
         with pytest.raises(RuntimeError, match="died"):
             actor.step_async(0, None, recorded=False)
             actor.step_wait()
-    finally:
-        actor.close()
-
-
-def test_the_learner_sleeps_only_while_pool_worlds_lie_ahead_to_build():
-    """A 3-world pool: worlds to build at first (sleep), none once all three are met (watch).
-
-    The first reply comes long before the helper, a new interpreter, has built anything.
-    """
-    actor = EnvActor(CFG)
-    try:
-        seen, sleeps = set(), []
-        for episode in range(12):
-            actor.reset(episode, recorded=False)
-            seen.add(episode_seed(CFG.seed, episode) % CFG.world_pool)
-            sleeps.append((len(seen), actor._peer.sleep))
-            actor.step_async(0, 0.3, recorded=False)
-            actor.step_wait()  # a step either way gets its own reply
-        assert sleeps[0] == (1, True)
-        assert len(seen) == 3 and all(not sleep for n, sleep in sleeps if n == 3)
     finally:
         actor.close()
 

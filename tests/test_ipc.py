@@ -19,11 +19,46 @@ LAYOUT = {
 }
 
 
-def _server(conn: Connection, name: str, in_order: bool, wake: Any = None) -> None:
+class _Sleeper:
+    """A toy :class:`ipc.Waiter`: sleeps for the replies of commands sent while ``sleep`` is set.
+
+    The server posts ``wake`` after each reply whose command ``flag`` marked as slept for.
+    """
+
+    def __init__(self) -> None:
+        ctx = ipc.context()
+        self.wake = ctx.Semaphore(0)
+        self.flag = ctx.Value("b", 0, lock=False)
+        self.sleep = True
+        self.sent: list[str] = []
+
+    def sending(self, cmd: str) -> None:
+        self.sent.append(cmd)
+        self.flag.value = int(self.sleep)
+
+    def wait(self, row, column: int, target: int, alive) -> bool:
+        if not self.flag.value:
+            return False
+        while not self.wake.acquire(timeout=0.05):
+            if not alive():
+                raise RuntimeError("the toy server has died")
+        assert row[column] >= target  # posted only once the count has moved
+        return True
+
+
+def _server(conn: Connection, name: str, in_order: bool, sleeper: _Sleeper | None = None) -> None:
     shared = ipc.SharedArrays(LAYOUT, name=name)
     x = shared.arrays["x"]
+    post = [False]
+
+    def replied() -> None:
+        if post[0]:
+            post[0] = False
+            assert sleeper is not None
+            sleeper.wake.release()
 
     def handle(cmd: str, payload: Any) -> Any:
+        post[0] = sleeper is not None and bool(sleeper.flag.value)
         if cmd == "step":  # announced in the block: double what it holds, answer there too
             x[:] *= 2.0
             return None if in_order else x.tolist()
@@ -36,7 +71,12 @@ def _server(conn: Connection, name: str, in_order: bool, wake: Any = None) -> No
 
     try:
         ipc.serve(
-            conn, shared.arrays["control"], handle, spin_s=0.001, in_order=in_order, wake=wake
+            conn,
+            shared.arrays["control"],
+            handle,
+            spin_s=0.001,
+            in_order=in_order,
+            replied=replied if sleeper is not None else None,
         )
     finally:
         shared.close()
@@ -44,14 +84,14 @@ def _server(conn: Connection, name: str, in_order: bool, wake: Any = None) -> No
 
 
 @pytest.fixture(
-    params=[(True, False), (False, False), (True, True)], ids=["in-order", "pipe-only", "wake"]
+    params=[(True, False), (False, False), (True, True)], ids=["in-order", "pipe-only", "waiter"]
 )
 def peer(request: pytest.FixtureRequest):
     shared = ipc.SharedArrays(LAYOUT)
     in_order, sleeps = request.param
-    wake = ipc.wakeup() if sleeps else None
-    args = (shared.shm.name, in_order, wake)
-    p = ipc.Peer(shared.arrays["control"], _server, args, "the toy", 0.001, in_order, wake=wake)
+    sleeper = _Sleeper() if sleeps else None
+    args = (shared.shm.name, in_order, sleeper)
+    p = ipc.Peer(shared.arrays["control"], _server, args, "the toy", 0.001, in_order, sleeper)
     yield p, shared.arrays["x"], in_order
     p.close()
     shared.close(unlink=True)
@@ -137,7 +177,8 @@ def test_a_sleeping_commander_gets_every_reply_in_turn(peer) -> None:
     """Many commands in a row, some answered late: each reply is the one to its own command."""
     p, x, _ = peer
     for i in range(200):
-        p.sleep = i % 3 != 0  # switched between commands: sleeping where it can, else watching
+        if p.waiter is not None:  # switched between commands: sleeping here, watching there
+            p.waiter.sleep = i % 3 != 0
         x[:] = [float(i), 0.0, 0.0]
         if i % 50 == 0:  # longer than a sleeping side's wait between looks at the server's life
             p.send("slow", 0.12)
@@ -145,5 +186,6 @@ def test_a_sleeping_commander_gets_every_reply_in_turn(peer) -> None:
         p.send("add", 0.5)
         assert p.receive() == i + 0.5
     assert p.row[ipc.SENT] == p.row[ipc.SERVED] == 204
-    if p.wake is not None:
-        assert p.wake.get_value() == 0  # a post for each reply slept for, and only for those
+    if p.waiter is not None:
+        assert p.waiter.wake.get_value() == 0  # a post for each reply slept for, and only those
+        assert p.waiter.sent.count("add") == 200  # the waiter heard of every command

@@ -200,25 +200,32 @@ def test_an_unguarded_script_is_not_run_again(tmp_path: Path) -> None:
 
 
 @pytest.mark.timeout(120)
-def test_a_background_helper_runs_at_idle_priority_and_is_not_waited_for(
+def test_a_helper_that_is_not_waited_for_and_its_start_hook(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
     from p3at_mj.worlds import config_for, generate
 
-    pf = prefetch.WorldPrefetcher(config_for("easy"), background=True)
+    class Noted(prefetch.WorldPrefetcher):
+        pids: list[int] = []  # noqa: RUF012
+
+        def started(self, pid: int) -> None:
+            self.pids.append(pid)
+
+    pf = Noted(config_for("easy"), wait_s=0.0)
     try:
         pf.want([41])
+        assert Noted.pids == [pf._process.pid]  # the hook hears of the helper once it runs
         assert pf.wait_ready(41, timeout=60.0)
-        if hasattr(os, "sched_getscheduler") and hasattr(os, "SCHED_IDLE"):
-            assert os.sched_getscheduler(pf._process.pid) == os.SCHED_IDLE
         world, model = pf.take(41)
         assert world == generate("easy", 41, analyse=False)
         assert model.ngeom > 0
-        # a world said to be in the making: a foreground client would wait for it (here until
-        # the test's timeout), a background one builds it itself
+        # a world said to be in the making: a waiting client would wait for it (here until the
+        # test's timeout), one with wait_s=0 builds it itself
         monkeypatch.setattr(prefetch, "WAIT_LIMIT_S", 1000.0)
         with pf._lock:
             pf._building = 99
         assert pf.take(99) is None
+        pf.want([42])
+        assert Noted.pids == [pf._process.pid]  # started once
     finally:
         pf.close()

@@ -73,26 +73,30 @@ def test_ablations_change_one_shaping_field_of_improved() -> None:
 
 
 @pytest.mark.parametrize("mode", ["follow", "potential"])
-def test_a_prepared_shaping_step_is_the_step_it_would_compute(mode: str) -> None:
-    """prepare() before a step (as the training actor does) changes nothing, resets included."""
+def test_state_terms_asked_before_a_step_are_the_ones_it_would_compute(mode: str) -> None:
+    """state_terms() before a step (as the training actor's idle work does) changes nothing."""
     worlds = [generate("easy", 4), generate("easy", 5)]
 
     def run(prepare: bool) -> list[tuple[float, float]]:
         env = ApfShaping(NavEnv(world=worlds, prefetch_worlds=0), r_ate=0.5, mode=mode)
         rng = np.random.default_rng(1)
-        assert env.prepare() is False  # nothing to prepare before the first reset
+        assert not env.started
+        with pytest.raises(RuntimeError, match="reset"):
+            env.state_terms()  # no state before the first reset
         out = []
         for episode in range(3):
             env.reset(seed=episode)
             for _ in range(20):
                 if prepare:
-                    assert env.prepare() is False
+                    p0, phi = env.state_terms()
+                    assert env.state_terms() == (p0, phi)  # once per state
+                    assert (phi != 0.0) is (mode == "potential")
                 _, reward, term, _, info = env.step(int(rng.integers(5)))
                 out.append((reward, info["apf"]["deviation"]))
                 if term:
                     break
             if prepare:
-                env.prepare()  # prepared, then the episode is reset: the reset's state counts
+                env.state_terms()  # asked, then the episode is reset: the reset's state counts
         return out
 
     assert run(prepare=True) == run(prepare=False)

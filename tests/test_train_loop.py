@@ -175,17 +175,20 @@ def test_the_actor_process_gives_the_same_run(tmp_path: Path) -> None:
     cfg = tiny(apf_rate_start=0.3, n_step=3, record_every=2)
     one = train(cfg, tmp_path / "one", progress=False, actor=False)
     two = train(cfg, tmp_path / "two", progress=False, actor=True)
-    assert one["steps"] == two["steps"] == cfg.total_steps
-    for name in ("curves.csv", "validation.csv"):
-        assert rows(tmp_path / "one" / name) == rows(tmp_path / "two" / name)
-    for name in ("last.pt", "best.pt"):
-        np.testing.assert_array_equal(
-            weights(tmp_path / "one" / name), weights(tmp_path / "two" / name)
-        )
+    # and without the actor's idle work (world helper, sleeping learner, prepared shaping)
+    plain = train(cfg, tmp_path / "plain", progress=False, actor=True, idle_work=False)
+    assert one["steps"] == two["steps"] == plain["steps"] == cfg.total_steps
     topics = ("/step", "/lidar", "/tf", "/world")
     logged = mcap_messages(tmp_path / "one" / "train.mcap", topics)
     assert len(logged) > 100
-    assert logged == mcap_messages(tmp_path / "two" / "train.mcap", topics)
+    for other in ("two", "plain"):
+        for name in ("curves.csv", "validation.csv"):
+            assert rows(tmp_path / "one" / name) == rows(tmp_path / other / name)
+        for name in ("last.pt", "best.pt"):
+            np.testing.assert_array_equal(
+                weights(tmp_path / "one" / name), weights(tmp_path / other / name)
+            )
+        assert logged == mcap_messages(tmp_path / other / "train.mcap", topics)
 
 
 def test_episode_loss_is_the_mean_over_its_updates(tmp_path: Path, monkeypatch) -> None:

@@ -7,7 +7,6 @@ import logging
 import multiprocessing
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from p3at_mj_train import loop
@@ -104,58 +103,3 @@ def test_a_pool_world_met_again_is_not_compiled_again(monkeypatch) -> None:
         for index in range(pool.size):
             env.reset(seed=index, options={"world": pool.world(index)})
     assert len(builds) == len(set(builds)) == pool.size
-
-
-@pytest.mark.timeout(120)
-def test_a_prefetching_pool_hands_out_the_worlds_and_models_it_would_build(monkeypatch) -> None:
-    """The helper's worlds are the pool's own, its models drive alike, and none is built twice."""
-    from p3at_mj import scene
-    from p3at_mj.worlds.io import world_json
-    from p3at_mj.worlds.seeds import pool_seed
-    from p3at_mj_train.envs import WorldPool, episode_seed, make_env, nav_of, reset_episode
-
-    builds: list[str] = []
-    build = scene.build_model
-    monkeypatch.setattr(scene, "build_model", lambda world: builds.append(world.id) or build(world))
-    cfg = TrainConfig(world_pool=50, difficulty="easy", seed=3)
-    pool = WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed, prefetch=4)
-    plain = WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed)
-    try:
-        pool.ahead([9, 7, 9])
-        helper = pool._helper
-        assert helper is not None and helper.background
-        assert pool.helper_busy()  # a new interpreter: nothing built yet
-        assert helper._wanted == [pool_seed(cfg.seed, 9), pool_seed(cfg.seed, 7)]
-        assert helper.wait_ready(pool_seed(cfg.seed, 9), timeout=60.0)
-        world, model = pool.take(9)
-        assert model is not None and world_json(world) == world_json(plain.world(9))
-        assert pool.take(9) == (world, None)  # generated now: not asked for again
-        assert pool.take(7, analyse=True)[1] is None  # analysed worlds are generated here
-        pool.ahead([9, 7])
-        assert helper._wanted == [] and not pool.helper_busy()
-
-        def drive(env) -> list[np.ndarray]:
-            rng = np.random.default_rng(0)
-            out = [env.reset(seed=5, options={"world": world})[0]]
-            out += [env.step(int(rng.integers(5)))[0] for _ in range(30)]
-            return out
-
-        helped, compiled = make_env(cfg, models=scene.ModelCache()), make_env(cfg)
-        nav_of(helped).add_model(world, model)
-        builds.clear()
-        for a, b in zip(drive(helped), drive(compiled), strict=True):
-            np.testing.assert_array_equal(a, b)
-        assert builds == [world.id]  # the compiled env's; the helped one bound the helper's model
-
-        # through reset_episode: an episode's fresh world comes from the helper when it is ready
-        seeds = {e: episode_seed(cfg.seed, e) for e in range(6)}
-        fresh = [e for e in range(1, 6) if seeds[e] % pool.size not in pool._worlds]
-        env = make_env(cfg, models=scene.ModelCache(spares=False))
-        reset_episode(env, cfg, pool, 0, analyse=False)
-        assert fresh and helper.wait_ready(pool_seed(cfg.seed, seeds[fresh[0]] % pool.size), 60.0)
-        builds.clear()
-        reset_episode(env, cfg, pool, fresh[0], analyse=False)
-        assert builds == []
-    finally:
-        pool.close()
-    assert pool._helper is None and helper._process is None

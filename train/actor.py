@@ -7,17 +7,15 @@ actor process; they are built from the same configuration and reset with the sam
 one-process loop, so the run is the same bit for bit (``tests/test_train_loop.py``).
 
 The handover is :mod:`p3at_mj.ipc`'s, as for the vector env: counts in a shared block, so that
-neither side reads a pipe for a plain step. The actor watches its count for the next command. The
-trainer, while the pool's world helper has worlds to build (the actor says so at each reset), sleeps
-on a semaphore the actor posts with each reply (``Peer(wake=...)``), which leaves its core free
-while the env steps; otherwise it watches too, which answers sooner. The helper, a process at idle
-priority, generates and compiles the worlds the next episodes will meet first
-(:class:`~p3at_mj_train.envs.WorldPool` with ``prefetch``) in that time, so that the actor's resets
-only bind them. While the actor waits for the next action, it computes what the APF shaping needs of
-the state the step will start from (:meth:`p3at_mj.apf.ApfShaping.prepare`). A step's action and, on
-most steps, its result travel in the block. Resets, episode ends, recorded steps and errors carry
-whole info dicts and go through the pipe, pickled; so does everything on CPUs that may reorder
-stores.
+neither side reads a pipe for a plain step. The actor watches its count for the next command, and
+the trainer its count for the reply. A step's action and, on most steps, its result travel in the
+block. Resets, episode ends, recorded steps and errors carry whole info dicts and go through the
+pipe, pickled; so does everything on CPUs that may reorder stores.
+
+With ``idle_work`` (the default), the time either process waits does work for the run
+(:mod:`p3at_mj_train.idle_work`): a helper at idle priority builds the pool's next worlds, the
+trainer sleeps rather than watches while the helper has worlds to build, and the actor prepares
+the next step's APF shaping while it waits for the action.
 """
 
 from __future__ import annotations
@@ -28,9 +26,8 @@ from typing import Any
 
 import numpy as np
 
-from p3at_mj.apf import ApfShaping
 from p3at_mj.env import NavEnv
-from p3at_mj.ipc import CONTROL_COLUMNS, STORES_IN_ORDER, Layout, Peer, SharedArrays, serve, wakeup
+from p3at_mj.ipc import CONTROL_COLUMNS, STORES_IN_ORDER, Layout, Peer, SharedArrays, serve
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import (
     nav_of,
@@ -39,6 +36,7 @@ from p3at_mj_train.envs import (
     training_env,
     training_pool,
 )
+from p3at_mj_train.idle_work import IdleWork
 from p3at_mj_train.runner import Reset, Step
 
 
@@ -50,7 +48,6 @@ def _layout(obs_dim: int) -> Layout:
         "obs": ((obs_dim,), np.dtype(np.float32)),
         "reward": ((1,), np.dtype(np.float64)),
         "env_reward": ((1,), np.dtype(np.float64)),
-        "helper_busy": ((1,), np.dtype(np.int64)),
     }
 
 
@@ -60,7 +57,7 @@ def _serve(
     obs_dim: int,
     cfg: TrainConfig,
     in_order: bool,
-    wake: Any,
+    idle_work: IdleWork | None,
     first_episode: int,
 ) -> None:
     """The actor process: build the env and pool, then answer the trainer's commands."""
@@ -68,15 +65,12 @@ def _serve(
     a = shared.arrays
     env = training_env(cfg)
     nav = nav_of(env)
-    pool = training_pool(cfg, prefetch=True)  # its helper takes what the two processes leave idle
-    if pool is not None:  # it starts on the first episodes' worlds while the learner sets up
-        pool.prefetch_from(first_episode)
+    pool = training_pool(cfg)
 
     def handle(cmd: str, arg: Any) -> Any:
         if cmd == "reset":
             episode, recorded = arg
             obs, info = reset_episode(env, cfg, pool, episode, recorded)
-            a["helper_busy"][0] = pool is not None and pool.helper_busy()
             return Reset(obs, info, nav.world if recorded else None)
         if arg is None:  # a plain step: its action and r_ate are in the block
             rate = float(a["r_ate"][0])
@@ -95,9 +89,12 @@ def _serve(
         a["env_reward"][0] = info["apf"]["env_reward"] if "apf" in info else reward
         return None
 
-    prepare = env.prepare if isinstance(env, ApfShaping) else None
     try:
-        serve(conn, a["control"], handle, idle=prepare, in_order=in_order, wake=wake)
+        if idle_work is None:
+            serve(conn, a["control"], handle, in_order=in_order)
+        else:
+            noting, idle, replied = idle_work.serving(env, pool, first_episode, handle)
+            serve(conn, a["control"], noting, idle=idle, in_order=in_order, replied=replied)
     finally:
         if pool is not None:
             pool.close()
@@ -113,21 +110,23 @@ class EnvActor:
         cfg: The training configuration (env, shaping and world pool settings are used).
         first_episode: The episode the run starts (or resumes) at: the pool's helper starts on
             the worlds of the episodes from there.
+        idle_work: Use the time either process waits (:mod:`p3at_mj_train.idle_work`); the run
+            is the same bit for bit without it.
     """
 
     concurrent = True
 
-    def __init__(self, cfg: TrainConfig, first_episode: int = 0) -> None:
+    def __init__(self, cfg: TrainConfig, first_episode: int = 0, idle_work: bool = True) -> None:
         self._nav = nav_of(training_env(cfg))  # only read here: spaces, robot, control period
         obs_dim = int(np.prod(self._nav.observation_space.shape))
         self._shared = SharedArrays(_layout(obs_dim))
         self._a = self._shared.arrays
         self._shaping = cfg.apf_shaping
         in_order = STORES_IN_ORDER  # read here: a test switches the protocol by patching it
-        wake = wakeup()
-        args = (self._shared.shm.name, obs_dim, cfg, in_order, wake, first_episode)
+        work = IdleWork() if idle_work else None
+        args = (self._shared.shm.name, obs_dim, cfg, in_order, work, first_episode)
         self._peer = Peer(
-            self._a["control"], _serve, args, "the training env", in_order=in_order, wake=wake
+            self._a["control"], _serve, args, "the training env", in_order=in_order, waiter=work
         )
         self._proc = self._peer.proc
         self._pending = False
@@ -145,11 +144,8 @@ class EnvActor:
             episode: The episode number.
             recorded: Also return the world.
         """
-        self._peer.sleep = True  # a reset may build its world: milliseconds
         self._peer.send("reset", (episode, recorded))
         reply = self._peer.receive()
-        # the episode's steps: sleep while the pool's helper can use the time, else watch
-        self._peer.sleep = bool(self._a["helper_busy"][0])
         assert isinstance(reply, Reset)
         return reply
 

@@ -14,8 +14,7 @@ validation range, and evaluation uses the test suites.
 from __future__ import annotations
 
 import functools
-from collections.abc import Iterable
-from typing import Any, cast
+from typing import Any, Protocol, cast
 
 import gymnasium as gym
 import numpy as np
@@ -23,9 +22,8 @@ from gymnasium.wrappers import TimeLimit
 
 from p3at_mj.apf import ApfMode, ApfShaping
 from p3at_mj.env import NavEnv
-from p3at_mj.prefetch import WorldPrefetcher
 from p3at_mj.scene import ModelCache
-from p3at_mj.worlds import World, config_for, generate
+from p3at_mj.worlds import World, generate
 from p3at_mj.worlds.seeds import pool_seed
 from p3at_mj_train.config import TrainConfig
 
@@ -101,9 +99,27 @@ def training_env(cfg: TrainConfig) -> gym.Env:
 def episode_seed(seed: int, episode: int) -> int:
     """The reset seed of a training episode, a pure function of the run seed and its index.
 
-    Memoised: a prefetching pool asks for the next episodes' seeds at every reset.
+    Memoised: a pool with a :class:`Prebuilder` names the next episodes' worlds at every reset.
     """
     return int(np.random.SeedSequence([seed, episode]).generate_state(1)[0])
+
+
+class Prebuilder(Protocol):
+    """Builds a pool's worlds ahead of the episodes that meet them (:attr:`WorldPool.prebuilder`).
+
+    What it hands out must be the pool's own world (the same generator and seed) and its model
+    compiled by :func:`p3at_mj.scene.build_model`, so that the runs are the same with or without
+    it.
+    """
+
+    def coming(self, episode: int) -> None:
+        """Episode ``episode`` and the ones after it are the next to reset."""
+
+    def take(self, index: int) -> tuple[World, Any] | None:
+        """Pool world ``index`` and its compiled model, if built; else None (the pool builds it)."""
+
+    def close(self) -> None:
+        """Stop building."""
 
 
 class WorldPool:
@@ -116,78 +132,60 @@ class WorldPool:
     World ``i`` has seed :func:`~p3at_mj.worlds.seeds.pool_seed` ``(seed, i)``: always a training
     seed, never a validation or test one.
 
-    With ``prefetch``, a helper process at idle priority (:class:`p3at_mj.prefetch.WorldPrefetcher`
-    in the ``background``) generates and compiles ahead the worlds that the next episodes will
-    meet for the first time (:meth:`ahead`), in CPU time that the processes beside it leave idle;
-    :meth:`take` hands out its model with the world. A world it has not finished is generated
-    here, as without it. The worlds are the same either way (the same generator and seed).
-
     Args:
         size: Number of distinct worlds.
         difficulty: Generator preset.
         seed: The run seed.
-        prefetch: How many episodes ahead the helper looks (0: no helper).
     """
 
-    def __init__(self, size: int, difficulty: str, seed: int, prefetch: int = 0) -> None:
+    def __init__(self, size: int, difficulty: str, seed: int) -> None:
         self.size = size
         self.difficulty = difficulty
         self.seed = seed
-        self.prefetch = prefetch
+        self.prebuilder: Prebuilder | None = None
+        """Builds worlds ahead, told which episodes come next (:meth:`coming`); None: none."""
         self._worlds: dict[int, World] = {}
-        self._helper: WorldPrefetcher | None = None
-        self._wanted: list[int] = []
 
     def world(self, index: int, analyse: bool = False) -> World:
         """World ``index`` of the pool (generated on first use; analysed when ``analyse``)."""
         world = self._worlds.get(index)
         if world is None or (analyse and not world.reference_path):
-            seed = pool_seed(self.seed, index)
-            world = self._worlds[index] = generate(self.difficulty, seed, analyse=analyse)
+            world = self._worlds[index] = generate(
+                self.difficulty, self.world_seed(index), analyse=analyse
+            )
         return world
+
+    def world_seed(self, index: int) -> int:
+        """The generator seed of world ``index``."""
+        return pool_seed(self.seed, index)
+
+    def generated(self, index: int) -> bool:
+        """Whether world ``index`` has been generated here already."""
+        return index in self._worlds
 
     def episode_index(self, episode: int) -> int:
         """The pool world training episode ``episode`` drives (from its reset seed)."""
         return episode_seed(self.seed, episode) % self.size
 
     def take(self, index: int, analyse: bool = False) -> tuple[World, Any]:
-        """World ``index`` and, where the helper compiled it, its model (else None)."""
-        if self._helper is not None and index not in self._worlds and not analyse:
-            got = self._helper.take(pool_seed(self.seed, index))
+        """World ``index`` and, where the :attr:`prebuilder` compiled it, its model (else None)."""
+        if self.prebuilder is not None and index not in self._worlds and not analyse:
+            got = self.prebuilder.take(index)
             if got is not None:
                 self._worlds[index] = got[0]
                 return got
         return self.world(index, analyse), None
 
-    def ahead(self, indices: Iterable[int]) -> None:
-        """Have the helper build, in order, those of the worlds ``indices`` not generated yet."""
-        if not self.prefetch:
-            return
-        wanted = [pool_seed(self.seed, i) for i in dict.fromkeys(indices) if i not in self._worlds]
-        if wanted == self._wanted:
-            return
-        if self._helper is None:
-            self._helper = WorldPrefetcher(config_for(self.difficulty), background=True)
-        self._wanted = wanted
-        self._helper.want(wanted)
-
-    def prefetch_from(self, episode: int) -> None:
-        """Have the helper build the worlds that the next episodes will meet first.
-
-        The episodes are ``episode`` and the ones after it, as many as the pool looks ahead.
-        """
-        if self.prefetch:
-            self.ahead(self.episode_index(e) for e in range(episode, episode + self.prefetch))
-
-    def helper_busy(self) -> bool:
-        """Whether the helper has worlds left to build for the episodes :meth:`ahead` named."""
-        return self._helper is not None and self._helper.pending() > 0
+    def coming(self, episode: int) -> None:
+        """Tell the :attr:`prebuilder` that episode ``episode`` and those after it are next."""
+        if self.prebuilder is not None:
+            self.prebuilder.coming(episode)
 
     def close(self) -> None:
-        """Stop the helper, if any."""
-        if self._helper is not None:
-            self._helper.close()
-            self._helper = None
+        """Stop the :attr:`prebuilder`, if any."""
+        if self.prebuilder is not None:
+            self.prebuilder.close()
+            self.prebuilder = None
 
 
 def pooled(cfg: TrainConfig) -> bool:
@@ -195,26 +193,11 @@ def pooled(cfg: TrainConfig) -> bool:
     return cfg.world_pool > 0 and cfg.world is None
 
 
-POOL_PREFETCH = 32
-"""How many episodes ahead a prefetching pool's helper builds the worlds they will meet first.
-
-Deep enough for the helper to use long idle spells (a validation, the learner's setup) to get
-ahead; each world waiting holds its model.
-"""
-
-
-def training_pool(cfg: TrainConfig, prefetch: bool = False) -> WorldPool | None:
-    """The run's training world pool; None when a given world or suite replaces it.
-
-    Args:
-        cfg: The configuration.
-        prefetch: Build the worlds of the next :data:`POOL_PREFETCH` episodes ahead, in a helper
-            at idle priority (see :class:`WorldPool`).
-    """
+def training_pool(cfg: TrainConfig) -> WorldPool | None:
+    """The run's training world pool; None when a given world or suite replaces it."""
     if not pooled(cfg):
         return None
-    ahead = POOL_PREFETCH if prefetch else 0
-    return WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed, prefetch=ahead)
+    return WorldPool(cfg.world_pool, cfg.difficulty, cfg.seed)
 
 
 def recorded(cfg: TrainConfig, episode: int) -> bool:
@@ -231,8 +214,8 @@ def reset_episode(
 ) -> tuple[Any, dict[str, Any]]:
     """Reset ``env`` for training episode ``episode``: its seed, and its pool world if any.
 
-    The pool world is analysed (reference path) when ``analyse``; by default when recorded. A
-    prefetching pool is then asked for the worlds of the episodes that follow.
+    The pool world is analysed (reference path) when ``analyse``; by default when recorded. The
+    pool then hears that the episodes after it come next (:meth:`WorldPool.coming`).
     """
     seed = episode_seed(cfg.seed, episode)
     if pool is None:
@@ -241,7 +224,7 @@ def reset_episode(
     world, model = pool.take(pool.episode_index(episode), analyse=analysed)
     if model is not None:
         nav_of(env).add_model(world, model)
-    pool.prefetch_from(episode + 1)
+    pool.coming(episode + 1)
     return env.reset(seed=seed, options={"world": world})
 
 

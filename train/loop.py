@@ -118,6 +118,8 @@ class Trainer:
             learner makes the update that follows the step, rather than here
             (:class:`p3at_mj_train.runner.InProcessRunner`); the run is the same bit for bit,
             faster with two free cores. None: when the machine has two cores or more.
+        idle_work: With the actor, use the time either process waits
+            (:mod:`p3at_mj_train.idle_work`); the run is the same bit for bit without it.
         live: A :class:`p3at_mj.recording.LiveServer` to show the run on while it trains
             (stopped at the end), or None.
     """
@@ -131,6 +133,7 @@ class Trainer:
         progress: bool = True,
         actor: bool | None = None,
         live: Any = None,
+        idle_work: bool = True,
     ) -> None:
         self.cfg = cfg
         self.live = live
@@ -140,6 +143,7 @@ class Trainer:
         self.stop_after_steps = stop_after_steps
         self.progress = progress
         self.use_actor = (os.cpu_count() or 1) >= 2 if actor is None else actor
+        self.idle_work = idle_work
         self.interrupted = False
         self.sums = _EpisodeSums()
 
@@ -200,7 +204,9 @@ class Trainer:
     def _build(self, ckpt: Checkpoint | None) -> None:
         cfg, out = self.cfg, self.out
         first = ckpt.counters.episode if ckpt is not None and ckpt.counters is not None else 0
-        self.runner: EnvRunner = EnvActor(cfg, first) if self.use_actor else InProcessRunner(cfg)
+        self.runner: EnvRunner = (
+            EnvActor(cfg, first, self.idle_work) if self.use_actor else InProcessRunner(cfg)
+        )
         self.nav = self.runner.nav  # spaces, robot frames and control period are read here
         self.obs_dim = int(np.prod(self.nav.observation_space.shape))
         self.n_actions = int(self.nav.action_space.n)
@@ -557,7 +563,7 @@ def train(cfg: TrainConfig, out: str | Path, **options: Any) -> dict[str, Any]:
         cfg: The configuration.
         out: The run directory.
         **options: :class:`Trainer`'s ``resume``, ``stop_after_steps``, ``progress``, ``actor``,
-            ``live``.
+            ``live``, ``idle_work``.
 
     Returns:
         The summary also written to ``summary.json``; ``interrupted`` says whether the run

@@ -3,7 +3,7 @@
 Usage::
 
     .venv/bin/python benchmarks/train_speed.py [--steps 6000] [--preset classic] [--threads 1]
-        [--pool 20] [--rounds 3]
+        [--pool 20] [--rounds 3] [--base REV | --compare-idle-work]
 
 Both learners train on the same ``NavEnv`` settings and the same world pool (so world generation
 is out of the picture), with the same MLP, batch size, replay size, learning-starts, gradient-step
@@ -16,6 +16,13 @@ ratio to one process.
 archive REV`` unpacked into a temporary folder), the same preset, steps and threads, each run in a
 fresh process of its own tree, in alternating rounds; printed: the best of each and the median of
 the rounds' ratios.
+
+``--compare-idle-work`` measures instead the training actor with its idle work
+(:mod:`p3at_mj_train.idle_work`: the idle-priority world helper, the sleeping learner, the
+prepared shaping) against the actor without it, the same preset, steps and threads, in
+alternating rounds (the order swapped every round); printed: each round's steps/s and ratio
+(on / off), then the median of the ratios. The two runs are the same bit for bit; only their
+speed differs.
 """
 
 from __future__ import annotations
@@ -47,12 +54,29 @@ def env_only(cfg, worlds, steps: int) -> float:
     return steps / (time.perf_counter() - t)
 
 
-def ours(cfg, steps: int, actor: bool) -> float:
+def ours(cfg, steps: int, actor: bool, idle_work: bool = True) -> float:
     with tempfile.TemporaryDirectory() as tmp:
         run = cfg.replace(total_steps=steps, val_every=0, checkpoint_every=0)
         t = time.perf_counter()
-        train(run, Path(tmp) / "run", progress=False, actor=actor)
+        train(run, Path(tmp) / "run", progress=False, actor=actor, idle_work=idle_work)
         return steps / (time.perf_counter() - t)
+
+
+def idle_work_rounds(cfg, args: argparse.Namespace) -> None:
+    """The actor with its idle work against without it, alternating rounds; ratios and median."""
+    ratios = []
+    for r in range(args.rounds):
+        order = (True, False) if r % 2 == 0 else (False, True)  # neither always goes first
+        rate = {on: ours(cfg, args.steps, actor=True, idle_work=on) for on in order}
+        ratios.append(rate[True] / rate[False])
+        print(
+            f"round {r + 1}: idle work on {rate[True]:6.0f} steps/s, off {rate[False]:6.0f} "
+            f"steps/s, on / off {ratios[-1]:.3f}"
+        )
+    print(
+        f"preset {args.preset}, {args.steps} steps, torch threads {args.threads}: idle work "
+        f"on / off {float(np.median(ratios)):.3f} (median of {args.rounds} alternating rounds)"
+    )
 
 
 def sb3(cfg, worlds, steps: int) -> float:
@@ -130,7 +154,13 @@ def main() -> None:
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--pool", type=int, default=20, help="training worlds")
     parser.add_argument("--rounds", type=int, default=3, help="rounds of one vs two processes")
-    parser.add_argument("--base", default=None, help="measure against this git revision instead")
+    modes = parser.add_mutually_exclusive_group()
+    modes.add_argument("--base", default=None, help="measure against this git revision instead")
+    modes.add_argument(
+        "--compare-idle-work",
+        action="store_true",
+        help="measure the actor with its idle work against without it instead",
+    )
     args = parser.parse_args()
     if args.base is not None:
         against(args)
@@ -140,6 +170,9 @@ def main() -> None:
     cfg = get_preset(args.preset).replace(
         world_pool=args.pool, learning_starts=1000, torch_threads=args.threads
     )
+    if args.compare_idle_work:
+        idle_work_rounds(cfg, args)
+        return
     pool = WorldPool(args.pool, cfg.difficulty, cfg.seed)
     worlds = [pool.world(i) for i in range(args.pool)]
     print(

@@ -521,7 +521,8 @@ class NavEnv(gym.Env):
             self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, h)
             self._renderer = mujoco.Renderer(self.model, height=h, width=w)
         self._renderer.update_scene(self.data, camera=self.render_camera)
-        return self._renderer.render()
+        frame: NDArray[np.uint8] = self._renderer.render()
+        return frame
 
     def close(self) -> None:
         """Release the renderer and the prefetch helper; the world's data stays for other envs."""

@@ -53,7 +53,7 @@ class ObservationLayout:
     @functools.cached_property
     def size(self) -> int:
         """The observation's length."""
-        return self.previous_action.stop
+        return int(self.previous_action.stop)
 
     @property
     def structure(self) -> dict[str, int]:

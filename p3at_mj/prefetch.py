@@ -145,7 +145,7 @@ class WorldPrefetcher:
         self._process: Any = None
         self._reader: threading.Thread | None = None
         self._closing = threading.Event()
-        self._finalizer: weakref.finalize | None = None
+        self._finalizer: weakref.finalize[..., WorldPrefetcher] | None = None
         self._lock = threading.Condition()
         self._ready: dict[int, tuple[World, Any]] = {}
         self._wanted: list[int] = []

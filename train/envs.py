@@ -45,8 +45,8 @@ def make_env(
 ) -> gym.Env:
     """Build the env of a configuration: ``NavEnv`` in a ``TimeLimit``, optionally APF-shaped.
 
-    The env checker and order-enforcing wrappers of ``gymnasium.make`` are left out (they cost a
-    few microseconds a step and the loop calls the env correctly).
+    The env checker and order-enforcing wrappers of ``gymnasium.make`` are left out (they cost time
+    at every step, and the loop calls the env correctly).
 
     Args:
         cfg: The configuration (control period, speed, observation, episode length).
@@ -125,9 +125,9 @@ class Prebuilder(Protocol):
 class WorldPool:
     """A fixed set of training worlds, generated lazily.
 
-    Worlds are generated without their reference path and metrics (several times cheaper for a
-    medium world; the obstacles are the same), unless an episode asks for them: a recorded one
-    shows the reference path.
+    Worlds are generated without their reference path and metrics (much cheaper, and the
+    obstacles are the same), unless an episode asks for them: a recorded one shows the reference
+    path.
 
     World ``i`` has seed :func:`~p3at_mj.worlds.seeds.pool_seed` ``(seed, i)``: always a training
     seed, never a validation or test one.

@@ -35,7 +35,7 @@ from numpy.typing import NDArray
 from p3at_mj.apf import ApfShaping
 from p3at_mj.ipc import Handler, context
 from p3at_mj.prefetch import WorldPrefetcher
-from p3at_mj.worlds import World, config_for
+from p3at_mj.worlds import World, WorldConfig, config_for
 from p3at_mj_train.envs import WorldPool
 
 POOL_PREFETCH = 32
@@ -66,7 +66,7 @@ class IdlePrefetcher(WorldPrefetcher):
         config: The generator's configuration, as :class:`~p3at_mj.prefetch.WorldPrefetcher`'s.
     """
 
-    def __init__(self, config: Any) -> None:
+    def __init__(self, config: WorldConfig) -> None:
         super().__init__(config, wait_s=0.0)
 
     def started(self, pid: int) -> None:

@@ -35,6 +35,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from performance import add_record_flag, recorded
 from revision import HERE, exported, run_in
 
 from p3at_mj_train.config import get_preset
@@ -161,6 +162,7 @@ def main() -> None:
         action="store_true",
         help="measure the actor with its idle work against without it instead",
     )
+    add_record_flag(parser)
     args = parser.parse_args()
     if args.base is not None:
         against(args)
@@ -199,4 +201,5 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    with recorded(__file__):
+        main()

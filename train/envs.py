@@ -2,7 +2,7 @@
 
 The one place that turns a :class:`~p3at_mj_train.config.TrainConfig` into envs. The training loop
 (``train/loop.py``), the actor process (``train/actor.py``), evaluation (``train/evaluate.py``)
-and the benchmark (``train/bench.py``) all build their envs here, so that the env a policy is
+and the benchmark (``train/bench/``) all build their envs here, so that the env a policy is
 evaluated in is the one it trained in, and the actor process resets exactly as the one-process
 loop would.
 

@@ -386,12 +386,8 @@ def _ablation(
 
 
 def _claims_intro() -> list[str]:
-    """The verdicts' heading and how they are drawn.
-
-    The text names the statistics modules by their paths before they moved under
-    ``train/bench/statistics/``: the committed reports (docs/bench*) hold it, and each rebuilds
-    from its results byte for byte; a new wording goes in with those reports rebuilt.
-    """
+    """The verdicts' heading and how they are drawn (the committed reports in docs/bench* hold
+    this text: a new wording goes in with those reports rebuilt)."""
     return [
         "## Do the paper's claims hold here?",
         "",
@@ -402,7 +398,7 @@ def _claims_intro() -> list[str]:
         "the two presets, paired), 2000 resamples; a per-seed metric (loss, reward, AUC) resamples "
         "seeds. Path length and turning points are compared on the worlds both presets solve; "
         "success, SPL and the BARN score (success x OT / clip(AT, 2 OT, 8 OT)) over every episode "
-        "(`train/inference.py`, `train/comparable.py`). *holds*: significant in the paper's "
+        "(`train/bench/statistics/inference.py`, `comparable.py`). *holds*: significant in the paper's "
         "direction; *does not hold*: significant against it; *no difference*: not significant "
         "(the interval contains 0). The last column says whether the paper's own effect lies "
         "inside our interval.",
@@ -410,7 +406,7 @@ def _claims_intro() -> list[str]:
 
 
 def _speed_lines(labels: Sequence[str], speed: dict[str, Any]) -> list[str]:
-    """The learning-speed table and figure (its module's old path: see :func:`_claims_intro`)."""
+    """The learning-speed table and figure."""
     return [
         "",
         "## Learning speed",
@@ -418,7 +414,8 @@ def _speed_lines(labels: Sequence[str], speed: dict[str, Any]) -> list[str]:
         *_speed_rows(labels, speed),
         "",
         "Steps and seconds to a level: where the isotonic fit of the validation success first "
-        "reaches it; medians over seeds with 95% bootstrap intervals (`train/learning_speed.py`). "
+        "reaches it; medians over seeds with 95% bootstrap intervals "
+        "(`train/bench/statistics/learning_speed.py`). "
         "These replace the paper's episodes to a stable curve (Figures 5 and 6 below).",
         "",
         f"![learning speed]({SPEED_FIGURE})",

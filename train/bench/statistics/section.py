@@ -386,8 +386,10 @@ def _ablation(
 
 
 def _claims_intro() -> list[str]:
-    """The verdicts' heading and how they are drawn (the committed reports in docs/bench* hold
-    this text: a new wording goes in with those reports rebuilt)."""
+    """The verdicts' heading and how they are drawn.
+
+    The committed reports in docs/bench* hold this text: a new wording goes in with them rebuilt.
+    """
     return [
         "## Do the paper's claims hold here?",
         "",
@@ -398,10 +400,10 @@ def _claims_intro() -> list[str]:
         "the two presets, paired), 2000 resamples; a per-seed metric (loss, reward, AUC) resamples "
         "seeds. Path length and turning points are compared on the worlds both presets solve; "
         "success, SPL and the BARN score (success x OT / clip(AT, 2 OT, 8 OT)) over every episode "
-        "(`train/bench/statistics/inference.py`, `comparable.py`). *holds*: significant in the paper's "
-        "direction; *does not hold*: significant against it; *no difference*: not significant "
-        "(the interval contains 0). The last column says whether the paper's own effect lies "
-        "inside our interval.",
+        "(`train/bench/statistics/inference.py`, `comparable.py`). *holds*: significant in the "
+        "paper's direction; *does not hold*: significant against it; *no difference*: not "
+        "significant (the interval contains 0). The last column says whether the paper's own "
+        "effect lies inside our interval.",
     ]
 
 

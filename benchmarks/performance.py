@@ -26,8 +26,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 """This tree's root."""
 
-PAGE = ROOT / "docs" / "performance.md"
-"""The page the figures are recorded in."""
+PAGE_PATH = "docs/performance.md"
+"""The page the figures are recorded in, from the tree's root."""
+
+PAGE = ROOT / PAGE_PATH
+"""The page, as a path."""
 
 
 def add_record_flag(parser: argparse.ArgumentParser) -> None:
@@ -62,7 +65,7 @@ def machine() -> str:
 
 
 def revision() -> str:
-    """This tree's commit, with ``+changes`` when its tracked files differ from it."""
+    """This tree's commit, with ``+changes`` when a tracked file but the page differs from it."""
     try:
         head = subprocess.run(
             ["git", "rev-parse", "--short", "HEAD"],
@@ -72,7 +75,7 @@ def revision() -> str:
             text=True,
         ).stdout.strip()
         dirty = subprocess.run(
-            ["git", "status", "--porcelain", "--untracked-files=no"],
+            ["git", "status", "--porcelain", "--untracked-files=no", "--", ".", f":!{PAGE_PATH}"],
             cwd=ROOT,
             check=True,
             capture_output=True,

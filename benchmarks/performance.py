@@ -1,11 +1,12 @@
 """Record what a benchmark script prints into ``docs/performance.md``, with how it was measured.
 
 Every timing script under ``benchmarks/`` takes ``--record``: the lines it prints go, unchanged,
-into its own section of ``docs/performance.md`` (between ``<!-- begin NAME -->`` and
-``<!-- end NAME -->``), under the command that printed them, the revision, the date and the
-machine. The project's
-measured figures live there and nowhere else: docstrings and help texts say what a mechanism does,
-the page says what it measured, on which machine, so a figure can always be traced and redone.
+into a section of ``docs/performance.md`` of its own (between ``<!-- begin NAME -->`` and
+``<!-- end NAME -->``, NAME the script and its arguments: a run of the same command replaces its
+section, another command gets one of its own), under the command that printed them, the revision,
+the date and the machine. The project's measured figures live there and nowhere else: docstrings
+and help texts say what a mechanism does, the page says what it measured, on which machine, so a
+figure can always be traced and redone.
 """
 
 from __future__ import annotations
@@ -129,7 +130,7 @@ def recorded(script: str, argv: Sequence[str] | None = None) -> Iterator[None]:
     """Inside this block, what the script prints is also recorded when ``--record`` is given.
 
     Args:
-        script: The script's ``__file__``; its file name names the section.
+        script: The script's ``__file__``; its file name and the arguments name the section.
         argv: The script's arguments (default ``sys.argv[1:]``); the script's own parser takes
             ``--record`` too (:func:`add_record_flag`), so that its ``--help`` lists it.
     """
@@ -137,9 +138,10 @@ def recorded(script: str, argv: Sequence[str] | None = None) -> Iterator[None]:
     if "--record" not in argv:
         yield
         return
-    name = Path(script).name
     tee = _Tee(sys.stdout)  # type: ignore[arg-type]
     with contextlib.redirect_stdout(tee):  # type: ignore[type-var]
         yield
-    command = shlex.join(["python", f"benchmarks/{name}", *(a for a in argv if a != "--record")])
+    args = [a for a in argv if a != "--record"]
+    command = shlex.join(["python", f"benchmarks/{Path(script).name}", *args])
+    name = shlex.join([Path(script).name, *args])
     write_section(name, section(name, command, tee.kept.getvalue()))

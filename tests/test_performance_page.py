@@ -52,6 +52,16 @@ def test_recorded_prints_and_writes_the_command_and_machine(
     assert "`python benchmarks/x_speed.py --steps 10`" in text
     assert "rate 1234 steps/s" in text
     assert "cores" in text and "Python 3." in text
+    # another command of the same script gets a section of its own; the same command replaces its
+    monkeypatch.setattr(sys, "argv", ["x_speed.py", "--steps", "20", "--record"])
+    with performance.recorded("/somewhere/benchmarks/x_speed.py"):
+        print("rate 999 steps/s")
+    monkeypatch.setattr(sys, "argv", ["x_speed.py", "--steps", "10", "--record"])
+    with performance.recorded("/somewhere/benchmarks/x_speed.py"):
+        print("rate 1500 steps/s")
+    text = page.read_text()
+    assert "rate 999 steps/s" in text and "rate 1500 steps/s" in text
+    assert "rate 1234 steps/s" not in text
 
 
 def test_without_record_nothing_is_written(performance, tmp_path: Path, monkeypatch):

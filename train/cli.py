@@ -11,10 +11,12 @@ import argparse
 import dataclasses
 import typing
 from collections.abc import Collection
+from pathlib import Path
 from typing import Any
 
 from p3at_mj.cli import Subparsers
 from p3at_mj.errors import InputError
+from p3at_mj.files import folder_lock
 from p3at_mj.recording.cli import add_live_arguments, live_from_args
 from p3at_mj_train.baselines import BASELINES
 from p3at_mj_train.config import (
@@ -158,22 +160,24 @@ def _train_handler(args: argparse.Namespace) -> int:
     out = args.out or f"logs/{args.preset}-s{cfg.seed}"
     from p3at_mj_train.loop import resume_config, train
 
-    if args.resume:
-        cfg = resume_config(out, overrides.get("total_steps"))
-
-    live = live_from_args(args)
-    try:
-        summary = train(
-            cfg,
-            out,
-            resume=args.resume,
-            progress=not args.no_progress,
-            actor=False if args.one_process else None,
-            live=live,
-        )
-    finally:
-        if live is not None:
-            live.close()
+    if args.resume and not Path(out).is_dir():
+        raise InputError(f"--resume: no run directory {out}")
+    with folder_lock(out, "p3at train"):
+        if args.resume:
+            cfg = resume_config(out, overrides.get("total_steps"))
+        live = live_from_args(args)
+        try:
+            summary = train(
+                cfg,
+                out,
+                resume=args.resume,
+                progress=not args.no_progress,
+                actor=False if args.one_process else None,
+                live=live,
+            )
+        finally:
+            if live is not None:
+                live.close()
     return INTERRUPTED_EXIT if summary["interrupted"] else 0
 
 

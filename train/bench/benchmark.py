@@ -21,6 +21,7 @@ from tqdm import tqdm
 from tqdm.contrib.logging import logging_redirect_tqdm
 
 from p3at_mj.errors import InputError
+from p3at_mj.files import folder_lock
 from p3at_mj_train.bench.data import export_results
 from p3at_mj_train.bench.estimate import estimate_seconds, job_wall_s
 from p3at_mj_train.bench.jobs import (
@@ -100,9 +101,15 @@ def bench(
         The report file and every job's result (finished earlier ones marked ``skipped``).
 
     Raises:
-        InputError: On bad options (before any job starts).
+        InputError: On bad options (before any job starts), or another writer holds ``--out``.
     """
     _check_options(opts)
+    with folder_lock(opts.out, "p3at bench"):
+        return _bench(opts, runner)
+
+
+def _bench(opts: BenchOptions, runner: Runner | None) -> tuple[Path, list[JobResult]]:
+    """:func:`bench` in its locked ``--out``."""
     out = Path(opts.out)
     labels, jobs = plan_jobs(
         opts.presets,

@@ -1,0 +1,155 @@
+"""One writer per folder: ``p3at train --out`` and ``p3at bench --out``."""
+
+from __future__ import annotations
+
+import json
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from p3at_mj.cli import main
+from p3at_mj.errors import InputError
+from p3at_mj.files import LOCK_FILE, folder_lock
+from p3at_mj.worlds import generate, save_suite
+
+HOLD = """
+import sys, time
+from p3at_mj.files import folder_lock
+with folder_lock(sys.argv[1], "the holder"):
+    print("held", flush=True)
+    if sys.argv[2] == "sleep":
+        time.sleep(600)
+"""
+
+TINY = [
+    "--max-episode-steps",
+    "60",
+    "--val-worlds",
+    "2",
+    "--world-pool",
+    "3",
+    "--difficulty",
+    "easy",
+    "--learning-starts",
+    "100",
+    "--record-every",
+    "0",
+    "--no-progress",
+]
+
+
+def _hold(folder: Path, mode: str) -> subprocess.Popen[str]:
+    """A process that takes ``folder``'s lock, says so, then sleeps (``sleep``) or ends."""
+    proc = subprocess.Popen(
+        [sys.executable, "-c", HOLD, str(folder), mode], stdout=subprocess.PIPE, text=True
+    )
+    assert proc.stdout is not None and proc.stdout.readline().strip() == "held"
+    return proc
+
+
+def _wait_for_holder(folder: Path, proc: subprocess.Popen[str], timeout_s: float = 300) -> None:
+    """Wait until ``proc`` holds ``folder``'s lock (its pid in the lock file)."""
+    lock = folder / LOCK_FILE
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        assert proc.poll() is None, "the first writer ended before the test could meet it"
+        try:
+            if json.loads(lock.read_text()).get("pid") == proc.pid:
+                return
+        except (OSError, ValueError):
+            pass
+        time.sleep(0.2)
+    raise AssertionError(f"{proc.pid} never took {lock}")
+
+
+def _refusal(capsys: pytest.CaptureFixture[str], command: str) -> str:
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"p3at {command}: error:"), err
+    return err[0]
+
+
+def _can_lock(folder: Path) -> bool:
+    try:
+        with folder_lock(folder, "the test"):
+            return True
+    except InputError:
+        return False
+
+
+def test_a_held_folder_is_refused_naming_its_holder(tmp_path: Path) -> None:
+    proc = _hold(tmp_path / "run", "sleep")
+    try:
+        with pytest.raises(InputError) as refused, folder_lock(tmp_path / "run", "the second"):
+            pytest.fail("a second writer got the lock")
+        message = str(refused.value)
+        assert f"the holder (pid {proc.pid} on {socket.gethostname()})" in message
+        assert str(tmp_path / "run") in message
+    finally:
+        proc.kill()
+        proc.wait()
+    # the system dropped the killed holder's lock: no stale lock is left
+    assert (tmp_path / "run" / LOCK_FILE).exists() and _can_lock(tmp_path / "run")
+
+
+def test_the_lock_is_released_after_a_normal_end(tmp_path: Path) -> None:
+    proc = _hold(tmp_path, "end")
+    assert proc.wait() == 0
+    assert _can_lock(tmp_path)
+
+
+def test_a_second_lock_in_the_same_process_is_refused(tmp_path: Path) -> None:
+    with folder_lock(tmp_path / "a", "the first"):
+        with (
+            pytest.raises(InputError, match="in this process"),
+            folder_lock(tmp_path / "a", "the second"),
+        ):
+            pytest.fail("a second writer in this process got the lock")
+        with folder_lock(tmp_path / "b", "another folder"):
+            pass
+    assert _can_lock(tmp_path / "a")
+
+
+def test_two_trainings_into_one_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "run"
+    argv = ["train", "--out", str(out), "--seed", "3", "--one-process", "--total-steps", "1000000"]
+    first = subprocess.Popen(
+        [sys.executable, "-m", "p3at_mj", *argv, *TINY], stderr=subprocess.DEVNULL
+    )
+    try:
+        _wait_for_holder(out, first)
+        assert main(["train", "--out", str(out), "--seed", "5", "--total-steps", "300", *TINY]) == 2
+        line = _refusal(capsys, "train")
+        assert f"p3at train (pid {first.pid} on {socket.gethostname()})" in line
+        # --resume is refused the same way, before it reads anything
+        assert main(["train", "--out", str(out), "--resume"]) == 2
+        assert "is in use by p3at train" in capsys.readouterr().err
+        assert json.loads((out / "config.json").read_text())["seed"] == 3
+    finally:
+        first.send_signal(signal.SIGKILL)
+        first.wait()
+    assert json.loads((out / "config.json").read_text())["seed"] == 3
+    assert _can_lock(out)
+
+
+def test_two_benchmarks_into_one_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    suite = save_suite("mini", [generate("easy", 1_000_900)], tmp_path / "mini", preview=False)
+    out = tmp_path / "bench"
+    argv = ["bench", "--seeds", "1", "--suite", str(suite), "--total-steps", "300", *TINY]
+    argv += ["--backend", "local", "--jobs", "1", "--no-apf", "--out", str(out)]
+    first = subprocess.Popen(
+        [sys.executable, "-m", "p3at_mj", *argv], stderr=subprocess.DEVNULL, cwd=tmp_path
+    )
+    try:
+        _wait_for_holder(out, first)
+        assert main(argv) == 2
+        line = _refusal(capsys, "bench")
+        assert f"p3at bench (pid {first.pid} on {socket.gethostname()})" in line
+    finally:
+        returncode = first.wait(timeout=600)
+    assert returncode == 0 and (out / "report.md").is_file()
+    assert _can_lock(out)

@@ -14,11 +14,12 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
 
-# Run again to continue an interrupted demo (or re-evaluate a finished one).
+# Run again to continue an interrupted demo (or re-evaluate a finished one: --force replaces
+# logs/demo/eval-test-medium/metrics.json and logs/demo/eval.mcap).
 demo: $(STAMP)
 	if [ -f logs/demo/last.pt ]; then $(BIN)/p3at train --out logs/demo --resume; \
 	else $(BIN)/p3at train --out logs/demo; fi
-	$(BIN)/p3at eval logs/demo --suite test-medium --mcap logs/demo/eval.mcap
+	$(BIN)/p3at eval logs/demo --suite test-medium --mcap logs/demo/eval.mcap --force
 	$(BIN)/p3at log episodes logs/demo/eval.mcap
 
 test: lint

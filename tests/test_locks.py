@@ -1,14 +1,17 @@
-"""One writer per folder: ``p3at train --out`` and ``p3at bench --out``."""
+"""One writer per folder (``p3at train --out``, ``p3at bench --out``) and evaluations that keep
+each other's outputs."""
 
 from __future__ import annotations
 
 import json
+import os
 import signal
 import socket
 import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -153,3 +156,55 @@ def test_two_benchmarks_into_one_folder(tmp_path: Path, capsys: pytest.CaptureFi
         returncode = first.wait(timeout=600)
     assert returncode == 0 and (out / "report.md").is_file()
     assert _can_lock(out)
+
+
+def _metrics(path: Path) -> dict[str, Any]:
+    metrics: dict[str, Any] = json.loads(path.read_text())
+    return metrics
+
+
+def test_planner_evaluations_keep_each_others_outputs(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    argv = ["eval", "apf", "--suite", "test-easy", "--episodes", "1"]
+    assert main(argv) == 0
+    assert main([*argv, "--preset", "paper-classic"]) == 0
+    assert main([*argv, "--speed", "0.5"]) == 0
+    default = tmp_path / "logs" / "apf-test-easy" / "metrics.json"
+    classic = tmp_path / "logs" / "apf-paper-classic-test-easy" / "metrics.json"
+    slow = tmp_path / "logs" / "apf-speed-0.5-test-easy" / "metrics.json"
+    assert _metrics(classic)["config"] != _metrics(default)["config"]
+    assert _metrics(slow)["config"]["speed"] == 0.5
+    # the same evaluation again is refused, in one line naming the file, and leaves it as it was
+    before = default.read_bytes()
+    assert main([*argv, "--seed", "1"]) == 2
+    assert str(Path("logs") / "apf-test-easy" / "metrics.json") in _refusal(capsys, "eval")
+    assert default.read_bytes() == before
+    # an explicit --out that exists is refused too; --force replaces
+    assert main([*argv, "--seed", "1", "--out", str(classic)]) == 2
+    assert main([*argv, "--seed", "1", "--force"]) == 0
+    assert _metrics(default)["seed"] == 1
+
+
+def test_run_evaluations_on_two_suites_keep_both(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    run = tmp_path / "run"
+    assert main(["train", "--out", str(run), "--total-steps", "300", "--one-process", *TINY]) == 0
+    assert _can_lock(run)
+    for suite in ("test-easy", "test-medium"):
+        assert main(["eval", str(run), "--suite", suite, "--episodes", "1"]) == 0
+    easy, medium = (run / f"eval-{s}" / "metrics.json" for s in ("test-easy", "test-medium"))
+    assert _metrics(easy)["suite"] == "test-easy" and _metrics(medium)["suite"] == "test-medium"
+    assert main(["eval", str(run / "last.pt"), "--suite", "test-easy", "--episodes", "1"]) == 0
+    last = _metrics(run / "eval-last-test-easy" / "metrics.json")
+    assert str(last["policy"]).endswith("last.pt")
+    assert main(["eval", str(run), "--suite", "test-easy", "--episodes", "1"]) == 2
+    assert "--force" in _refusal(capsys, "eval")
+    mcap = run / "eval.mcap"
+    for _ in range(2):  # what `make demo` runs, on a finished run too
+        argv = ["eval", str(run), "--suite", "test-easy", "--episodes", "1", "--mcap", str(mcap)]
+        assert main([*argv, "--force"]) == 0
+    assert mcap.is_file() and _metrics(easy)["episodes"] == 1
+    assert not os.path.exists(run / "metrics.json")

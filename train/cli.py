@@ -188,7 +188,8 @@ def _register_eval(subparsers: Subparsers, name: str, help_text: str) -> None:
         description=(
             "Evaluate a run (its best.pt), a checkpoint file or a classical planner greedily "
             "on a world suite and write metrics.json (rates, path length, turning points, SPL, "
-            "time to goal, BARN score; per world and aggregated with 95% bootstrap intervals). "
+            "time to goal, BARN score; per world and aggregated with 95% bootstrap intervals); "
+            "an earlier evaluation's file is replaced only with --force. "
             "Planners: apf and dwa at the preset's control period, apf-best and dwa-best at the "
             "period each did best at on the development suites; map and map-pursuit follow the "
             "A* path of the world's own map (the ceiling, docs/ceiling.md)."
@@ -202,7 +203,15 @@ def _register_eval(subparsers: Subparsers, name: str, help_text: str) -> None:
     p.add_argument("--suite", required=True, help="suite directory or shipped suite name")
     p.add_argument("--episodes", type=int, default=None, help="episodes (default: one per world)")
     p.add_argument("--mcap", default=None, help="record every episode to this MCAP file")
-    p.add_argument("--out", default=None, help="metrics file (default: next to the checkpoint)")
+    p.add_argument(
+        "--out",
+        default=None,
+        help="metrics file (default: RUN/eval-SUITE/metrics.json for a run, "
+        "logs/PLANNER[-PRESET][-FLAG-VALUE...]-SUITE/metrics.json for a planner)",
+    )
+    p.add_argument(
+        "--force", action="store_true", help="replace the metrics file of an earlier evaluation"
+    )
     p.add_argument("--seed", type=int, default=0, help="reset and bootstrap seed")
     p.add_argument(
         "--preset",
@@ -217,7 +226,7 @@ def _register_eval(subparsers: Subparsers, name: str, help_text: str) -> None:
 
 def _eval_handler(args: argparse.Namespace) -> int:
     from p3at_mj_train.baselines import is_baseline
-    from p3at_mj_train.evaluate import run_eval
+    from p3at_mj_train.evaluate import eval_output, run_eval
 
     cfg, overrides = config_from_args(args)
     planner = is_baseline(args.target)
@@ -228,10 +237,12 @@ def _eval_handler(args: argparse.Namespace) -> int:
             f"{', '.join('--' + k.replace('_', '-') for k in overrides)})"
         )
     apf_config = cfg if planner else None
+    texts = config_texts(args)
+    out = eval_output(args.target, args.suite, args.preset, texts, args.out, args.force)
     live = live_from_args(args)
     try:
         run_eval(
-            args.target, args.suite, args.episodes, args.mcap, args.out, args.seed, apf_config, live
+            args.target, args.suite, args.episodes, args.mcap, str(out), args.seed, apf_config, live
         )
     finally:
         if live is not None:

@@ -5,6 +5,7 @@ checkpoint), drives ``K`` episodes round-robin over the suite's worlds with the 
 writes ``metrics.json``: success, collision and timeout rates, path length, turning points, SPL
 against each world's A* reference length and time to goal, per world and aggregated with 95%
 bootstrap confidence intervals, and where it came from (:mod:`p3at_mj_train.provenance`).
+:func:`eval_output` names the file so that no evaluation replaces another.
 ``p3at eval apf --suite DIR`` (or ``dwa``, ``apf-best``, ``dwa-best``) runs a planner through the
 same code. The training loop's validation uses :func:`run_episode` too.
 """
@@ -13,7 +14,8 @@ from __future__ import annotations
 
 import json
 import logging
-from collections.abc import Callable, Sequence
+import re
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -31,7 +33,7 @@ from p3at_mj.worlds.world import World
 from p3at_mj_train.barn import barn_score
 from p3at_mj_train.baselines import baseline_config, baseline_policy, is_baseline
 from p3at_mj_train.checkpoint import Checkpoint, load_checkpoint
-from p3at_mj_train.config import TrainConfig
+from p3at_mj_train.config import DEFAULT_PRESET, TrainConfig
 from p3at_mj_train.envs import make_env, nav_of
 from p3at_mj_train.network import NumpyPolicy, QNetwork
 from p3at_mj_train.provenance import provenance
@@ -263,6 +265,57 @@ def resolve_checkpoint(target: str) -> Path:
     raise InputError(f"no run directory or checkpoint at {target!r}")
 
 
+def eval_output(
+    target: str,
+    suite: str,
+    preset: str = DEFAULT_PRESET,
+    overrides: Mapping[str, str] | None = None,
+    out: str | None = None,
+    force: bool = False,
+) -> Path:
+    """Where ``p3at eval`` writes its metrics, refused when an earlier output is there.
+
+    The default name holds what tells two evaluations apart, so none replaces another:
+    ``RUN/eval-<suite>/metrics.json`` for a run directory or its ``best.pt``,
+    ``RUN/eval-<checkpoint>-<suite>/metrics.json`` for another checkpoint file, and
+    ``logs/<planner>[-<preset>][-<field>-<value>...]-<suite>/metrics.json`` for a planner (the
+    preset when not the default, each configuration flag given).
+
+    Args:
+        target: What ``p3at eval`` evaluates: a run directory, a checkpoint file or a planner.
+        suite: The suite directory or shipped suite name.
+        preset: With a planner: the preset its env comes from.
+        overrides: With a planner: the configuration flags given, field -> its text.
+        out: The file asked for with ``--out``, or None for the default name.
+        force: Replace an existing file.
+
+    Returns:
+        The metrics file.
+
+    Raises:
+        InputError: The file exists and ``force`` is off.
+    """
+    suite_name = Path(suite).name
+    if out is not None:
+        path = Path(out)
+    elif is_baseline(target):
+        parts = [target] + ([preset] if preset != DEFAULT_PRESET else [])
+        for name, text in sorted((overrides or {}).items()):
+            parts += [name.replace("_", "-"), text]
+        label = re.sub(r"[^A-Za-z0-9._-]+", "_", "-".join([*parts, suite_name]))
+        path = Path("logs") / label / "metrics.json"
+    else:
+        ckpt = resolve_checkpoint(target)
+        named = Path(target).is_file() and ckpt.name != "best.pt"
+        folder = f"eval-{ckpt.stem}-{suite_name}" if named else f"eval-{suite_name}"
+        path = ckpt.parent / folder / "metrics.json"
+    if path.exists() and not force:
+        raise InputError(
+            f"{path} holds an earlier evaluation; pass --force to replace it, or --out FILE"
+        )
+    return path
+
+
 def run_eval(
     target: str,
     suite: str,
@@ -282,8 +335,8 @@ def run_eval(
         suite: The suite directory or shipped suite name.
         episodes: Number of episodes (default: one per world).
         mcap: Write every episode to this MCAP file.
-        out: Where to write the metrics (default: ``metrics.json`` next to the checkpoint,
-            ``logs/<baseline>-<suite>/metrics.json`` for a baseline).
+        out: Where to write the metrics, replaced if there (default: :func:`eval_output`'s
+            name with the default preset).
         seed: Reset seed of the first episode and of the bootstrap.
         apf_config: For a baseline: the configuration whose env the planner drives in (control
             period, speed, episode length; a ``-best`` baseline changes the period); the default
@@ -307,13 +360,11 @@ def run_eval(
         env = make_env(cfg, worlds)
         policy = baseline_policy(target, env)
         source = target
-        default_out = Path("logs") / f"{target}-{Path(suite).name}" / "metrics.json"
     else:
         ckpt_path = resolve_checkpoint(target)
         cfg, policy = q_policy(load_checkpoint(ckpt_path))
         env = make_env(cfg, worlds)
         source = str(ckpt_path)
-        default_out = ckpt_path.parent / "metrics.json"
     n = episodes or len(worlds)
     meta = {"policy": source, "suite": suite}
     recorder = _open_recorder(mcap, env, meta, live) if mcap or live else None
@@ -334,7 +385,7 @@ def run_eval(
         **summarize(results, seed),
         "episode_results": [e.to_dict() for e in results],
     }
-    path = Path(out) if out else default_out
+    path = Path(out) if out else eval_output(target, suite, force=True)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(metrics, indent=2) + "\n")
     agg = metrics["aggregate"]

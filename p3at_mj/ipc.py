@@ -145,7 +145,10 @@ def context() -> Any:
 
 
 def _child(target: Callable[..., None], conn: Connection, args: tuple[Any, ...]) -> None:
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the commanding process's to handle
+    # A Ctrl-C or a SIGTERM to the process group is the commanding process's to handle: it stops
+    # cleanly, then closes this one. The processes this one starts inherit the ignoring.
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, signal.SIG_IGN)
     target(conn, *args)
 
 
@@ -155,7 +158,8 @@ class Peer:
     Args:
         row: The control row (:data:`CONTROL_COLUMNS` int64 counts in a shared block, zeroed).
         target: The serving process's function, called as ``target(conn, *args)``; it ends by
-            :func:`serve`. It runs with SIGINT ignored.
+            :func:`serve`. It runs with SIGINT and SIGTERM ignored, as do the processes it
+            starts; :meth:`close` kills it if it does not stop when asked.
         args: Its other arguments (picklable where the platform spawns).
         name: How errors name the serving side, as in "``name`` failed: ...".
         spin_s: How long :meth:`receive` watches the count before it naps.
@@ -229,7 +233,7 @@ class Peer:
         return reply
 
     def close(self) -> None:
-        """Ask the serving process to stop, wait for it (5 s, then terminate), close the pipe."""
+        """Ask the serving process to stop, wait for it (5 s, then kill), close the pipe."""
         close_peers([self])
 
     def _ask_to_close(self) -> None:
@@ -238,8 +242,8 @@ class Peer:
 
     def _finish_close(self, timeout: float) -> None:
         self.proc.join(timeout=timeout)
-        if self.proc.is_alive():
-            self.proc.terminate()
+        if self.proc.is_alive():  # it ignores SIGTERM
+            self.proc.kill()
             self.proc.join(timeout=1.0)
         self.conn.close()
 
@@ -249,7 +253,7 @@ def close_peers(peers: Sequence[Peer], timeout: float = 5.0) -> None:
 
     Args:
         peers: The commanding sides.
-        timeout: Seconds the processes get in all before the ones still running are terminated.
+        timeout: Seconds the processes get in all before the ones still running are killed.
     """
     for peer in peers:
         peer._ask_to_close()

@@ -7,7 +7,9 @@ processes, the calling one included, each stepping its share in a loop.
 
 Actions and results travel through one shared memory block, handed over by :mod:`p3at_mj.ipc`
 (a count written per step, no pipe message; errors and resets through a pipe). While a process
-waits for the others it prepares the next procedural world of its envs.
+waits for the others it prepares the next procedural world of its envs. The worker processes
+ignore SIGINT and SIGTERM: a signal to the whole process group is the calling process's to handle,
+and :meth:`BatchedNavEnv.close` then stops them.
 
 Episodes restart in the step they end (Gymnasium's ``AutoresetMode.SAME_STEP``): the observation
 returned is the new episode's first and the old episode's last is in ``info["final_obs"]`` (an

@@ -324,6 +324,38 @@ def test_an_interrupted_job_continues_from_its_checkpoint(mini_suite: Path, tmp_
     assert not resumable(other)
 
 
+def test_a_job_stopped_in_its_final_validation_is_not_done(
+    mini_suite: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import os
+    import signal
+
+    from p3at_mj_train import loop
+
+    overrides = {"max_episode_steps": 60, "val_worlds": 2, "world_pool": 3, "difficulty": "easy"}
+    overrides |= {"learning_starts": 100, "record_every": 0, "val_every": 300}
+    _, jobs = plan_jobs(["paper-classic"], 1, 300, [str(mini_suite)], tmp_path, overrides)
+    job = jobs[0]
+    real = loop.evaluate
+
+    def ctrl_c_at_the_end(*a: object, **kw: object) -> object:
+        if (Path(job.directory) / "run" / "validation.csv").read_text().count("\n") >= 2:
+            os.kill(os.getpid(), signal.SIGINT)  # the step-0 row is there: the final validation
+        return real(*a, **kw)
+
+    monkeypatch.setattr(loop, "evaluate", ctrl_c_at_the_end)
+    result = run_job(job)
+    assert not result.ok and result.error and "interrupted during validation" in result.error
+    directory = Path(job.directory)
+    assert not (directory / "done.json").exists() and resumable(job)
+
+    monkeypatch.setattr(loop, "evaluate", real)
+    again = run_job(job)
+    assert again.ok and not again.skipped and (directory / "done.json").is_file()
+    validation = (directory / "run" / "validation.csv").read_text().splitlines()
+    assert [line.split(",")[0] for line in validation[1:]] == ["0", "300"]
+
+
 def test_results_are_written_beside_the_report_with_provenance(local_run: Path) -> None:
     import csv
 

@@ -106,6 +106,23 @@ def test_a_dead_worker_is_reported_not_waited_for(worlds):
         venv.close()
 
 
+@pytest.mark.timeout(60)
+def test_workers_leave_sigint_and_sigterm_to_the_calling_process(worlds):
+    venv = BatchedNavEnv(2, workers=2, world=worlds)
+    proc = venv._procs[0]
+    try:
+        venv.reset(seed=0)
+        for sig in (signal.SIGINT, signal.SIGTERM):  # what a signal to the process group sends
+            os.kill(proc.pid, sig)
+        proc.join(timeout=0.5)
+        assert proc.is_alive()
+        _, _, _, _, info = venv.step(np.zeros(2, dtype=int))
+        assert len(info["is_success"]) == 2
+    finally:
+        venv.close()
+    assert not proc.is_alive()  # close stops it all the same
+
+
 def test_bad_arguments_are_refused():
     with pytest.raises(InputError, match="spin_s"):
         BatchedNavEnv(2, spin_s=-1.0)

@@ -16,6 +16,11 @@ With ``idle_work`` (the default), the time either process waits does work for th
 (:mod:`p3at_mj_train.idle_work`): a helper at idle priority builds the pool's next worlds, the
 trainer sleeps rather than watches while the helper has worlds to build, and the actor prepares
 the next step's APF shaping while it waits for the action.
+
+Stops. The actor process, and the helper it starts, ignore SIGINT and SIGTERM (as every
+:class:`p3at_mj.ipc.Peer`'s serving process does): a Ctrl-C or a SIGTERM to the whole process group
+reaches the learner alone, which stops at the episode end, writes ``last.pt`` and then closes the
+actor (:meth:`EnvActor.close`).
 """
 
 from __future__ import annotations

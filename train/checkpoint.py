@@ -180,6 +180,7 @@ def load_checkpoint(path: Path) -> dict[str, Any]:
     core = getattr(np, "_core", None) or np.core
     numpy_types = [core.multiarray._reconstruct, np.ndarray, np.dtype]
     numpy_types += [type(np.dtype(t)) for t in (np.float32, np.float64, np.int64, np.bool_)]
+    numpy_types.append(bytes)  # an empty array (the buffer of a run stopped at step 0) pickles so
     try:
         with torch.serialization.safe_globals(numpy_types):
             ckpt = torch.load(path, map_location="cpu", weights_only=True)

@@ -62,6 +62,9 @@ def lower_priority(pid: int) -> None:
 class IdlePrefetcher(WorldPrefetcher):
     """A world helper at idle priority, whose worlds in the making are never waited for.
 
+    Started by the actor process, it inherits its ignored SIGINT and SIGTERM: a signal to the
+    process group leaves it to the learner, whose stop closes the actor and, with it, the helper.
+
     Args:
         config: The generator's configuration, as :class:`~p3at_mj.prefetch.WorldPrefetcher`'s.
     """

@@ -17,8 +17,15 @@ hold the networks, optimizer, replay buffer, generator states and counters, so `
 exactly as the uninterrupted run would have: same curves, bit for bit (tested).
 
 Ctrl-C (SIGINT). The first one lets the current episode finish (at most ``max_episode_steps``
-decisions, under a second), writes ``last.pt``, closes the logs and exits with status 130; a second
-one aborts at once, leaving the previous checkpoint. SIGTERM is treated like the first SIGINT.
+decisions), writes ``last.pt``, closes the logs and exits with status 130; a second one aborts at
+once, leaving the previous checkpoint (written atomically, never half). SIGTERM is treated like
+the first SIGINT, also when it is sent to the whole process group: the actor's processes ignore
+both and are closed by the stop. A stop is never lost, whatever the run is doing: one during a
+validation (the final one included) abandons that validation, one during a checkpoint write lets
+the write finish; either way the run ends there with ``last.pt``, ``summary.json`` saying
+``"interrupted": true`` and the phase (``"interrupted_in"``: ``training``, ``validation`` or
+``checkpoint``), the resume command logged and in the summary, and status 130. ``--resume`` first
+makes the validation a stop left undone, so the resumed run equals the uninterrupted one.
 
 Outputs in the run directory: ``config.json``, ``last.pt``, ``best.pt``, ``curves.csv`` (one row
 per episode), ``validation.csv`` (one row per validation), ``train.mcap`` (``/train`` scalars every
@@ -31,6 +38,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import shlex
 import time
 from collections import deque
 from dataclasses import dataclass
@@ -60,7 +68,7 @@ from p3at_mj_train.run_files import (
     rewrite_csv,
 )
 from p3at_mj_train.runner import EnvRunner, InProcessRunner
-from p3at_mj_train.signals import StopFlag
+from p3at_mj_train.signals import TRAINING, StopFlag
 
 log = logging.getLogger(__name__)
 
@@ -258,8 +266,8 @@ class Trainer:
         """Set up, train until ``total_steps`` or a stop, and write the summary.
 
         Returns:
-            The summary also written to ``summary.json``; ``interrupted`` says whether the run
-            stopped before ``total_steps``.
+            The summary also written to ``summary.json``; ``interrupted`` says whether a stop
+            ended the run before it had finished (its final validation and checkpoint included).
         """
         self.setup()
         c, cfg = self.c, self.cfg
@@ -268,26 +276,34 @@ class Trainer:
                 self.validate()  # the untrained policy: learning curves start at step 0
             if self.val_env is not None and 0 < c.step < cfg.total_steps and c.step >= c.next_val:
                 self.validate()  # due when the previous session stopped (a stop skips it)
-            obs, world = self.start_episode()
-            while c.step < cfg.total_steps:
-                obs, done, info = self.step(obs, world)
-                if not done:
-                    continue
-                self.end_episode(info)
-                if self.after_episode():
-                    break
-                obs, world = self.start_episode()
+            if not self.stop():
+                self.train_steps()
             self.bar.update(c.step - self.bar.n)
-            if not self.interrupted:  # the end: final validation and checkpoint
-                if self.val_env is not None and c.last_val_step != c.step:
+            if not self.interrupted:  # the end (or a stop before training): validate, save
+                if not self.stop() and self.val_env is not None and c.last_val_step != c.step:
                     self.validate()
                 self.save()
+                if self.stop():
+                    self.stopped()
         except KeyboardInterrupt:
             log.warning("aborted: %s/last.pt is the checkpoint written before", self.out)
             raise
         finally:
             self.close()
         return self.write_summary()
+
+    def train_steps(self) -> None:
+        """Step, learn and end episodes until ``total_steps`` or a stop at an episode end."""
+        c = self.c
+        obs, world = self.start_episode()
+        while c.step < self.cfg.total_steps:
+            obs, done, info = self.step(obs, world)
+            if not done:
+                continue
+            self.end_episode(info)
+            if self.after_episode():
+                return
+            obs, world = self.start_episode()
 
     def start_episode(self) -> tuple[Any, Any]:
         """Reset for episode ``c.episode``: the first observation, and the world (when recorded).
@@ -429,7 +445,7 @@ class Trainer:
         c, cfg, stop = self.c, self.cfg, self.stop
         session_steps = c.step - self.session_start_step
         if self.stop_after_steps is not None and session_steps >= self.stop_after_steps:
-            stop.requested = True
+            stop.request()
         if self.val_env is not None and c.step >= c.next_val and not stop():
             self.validate()
         if stop() or c.step >= c.next_checkpoint:
@@ -437,22 +453,39 @@ class Trainer:
             self.save()
             self.curves.flush()
         if stop():
-            self.interrupted = True
-            log.warning("stopped at step %d; --resume continues from %s", c.step, self.out)
+            self.stopped()
         return self.interrupted
 
+    def resume_command(self) -> str:
+        """The command that continues this run from its ``last.pt``."""
+        return f"p3at train --resume --out {shlex.quote(str(self.out))}"
+
+    def stopped(self) -> None:
+        """End the run at a stop, ``last.pt`` written: mark it interrupted, log how to resume."""
+        self.interrupted = True
+        log.warning(
+            "stopped during %s at step %d; continue with: %s",
+            self.stop.stopped_in or TRAINING,
+            self.c.step,
+            self.resume_command(),
+        )
+
     def validate(self) -> None:
-        """Greedy validation on the fixed worlds (``best.pt`` when better); a stop cuts it short."""
+        """Greedy validation on the fixed worlds (``best.pt`` when better).
+
+        A stop abandons it, leaving no row and no ``best.pt``: the run's next session makes it.
+        """
         c, agent = self.c, self.agent
         assert self.val_env is not None
-        results = evaluate(
-            self.val_env,
-            lambda o, e: agent.greedy(o),
-            self.val_worlds,
-            len(self.val_worlds),
-            seed=0,
-            stop=self.stop,
-        )
+        with self.stop.during("validation"):
+            results = evaluate(
+                self.val_env,
+                lambda o, e: agent.greedy(o),
+                self.val_worlds,
+                len(self.val_worlds),
+                seed=0,
+                stop=self.stop,
+            )
         if results is None:
             return
         score = _validation_score(results)
@@ -474,7 +507,8 @@ class Trainer:
             q = agent.q.state_dict()
             best = Checkpoint(self.cfg, self.obs_dim, self.n_actions, q=q, step=c.step)
             best.validation = row
-            best.save(self.out / "best.pt")
+            with self.stop.during("checkpoint"):
+                best.save(self.out / "best.pt")
         self.val_log.write(row)
         self.val_log.flush()
         self.recorder.log_validation(row, t=c.step * self.nav.dt)
@@ -500,7 +534,8 @@ class Trainer:
             torch_rng=torch.get_rng_state(),
             counters=self.c,
         )
-        ckpt.save(self.out / "last.pt")
+        with self.stop.during("checkpoint"):  # a first signal lets the write finish
+            ckpt.save(self.out / "last.pt")
 
     # --- the end -------------------------------------------------------------------------------
     def close(self) -> None:
@@ -528,6 +563,8 @@ class Trainer:
             "git_commit": git_commit(),
             "versions": versions(),
             "interrupted": self.interrupted,
+            "interrupted_in": self.stop.stopped_in if self.interrupted else None,
+            "resume_command": self.resume_command() if self.interrupted else None,
             "steps": c.step,
             "episodes": c.episode,
             "sessions": c.sessions,
@@ -566,8 +603,8 @@ def train(cfg: TrainConfig, out: str | Path, **options: Any) -> dict[str, Any]:
             ``live``, ``idle_work``.
 
     Returns:
-        The summary also written to ``summary.json``; ``interrupted`` says whether the run
-        stopped before ``total_steps``.
+        The summary also written to ``summary.json``; ``interrupted`` says whether a stop ended
+        the run before it had finished (``interrupted_in``: the phase it came in).
     """
     return Trainer(cfg, out, **options).run()
 

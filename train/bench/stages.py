@@ -5,7 +5,9 @@ evaluates its ``best.pt`` on every test suite (:func:`p3at_mj_train.evaluate.run
 it greedily through the ``paper`` world, keeping the path (:func:`rollout`: Figure 7, Table 2). A
 planner job runs the same evaluation without training. A job is finished when its directory holds
 ``done.json``, written after its last stage; an unfinished one continues its training from its
-last checkpoint (Ctrl-C writes one), or starts again from scratch when it has none. A failure is
+last checkpoint (Ctrl-C writes one), or starts again from scratch when it has none. A training that
+a stop interrupted, in whatever phase (its final validation included), is never done: the job
+fails with the phase in its error, and the next attempt continues the training. A failure is
 written to ``error.json`` and returned, never raised, so one job cannot take the others down.
 """
 
@@ -179,8 +181,11 @@ def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, An
         cfg = TrainConfig.from_dict(job.config)
         # one process per job: the benchmark fills the cores with jobs already
         summary = train(cfg, directory / "run", resume=resume, progress=False, actor=False)
-        if summary.get("interrupted"):
-            raise RuntimeError("training was interrupted")
+        if summary["interrupted"]:  # a stop in any phase, the final validation's included
+            raise RuntimeError(
+                f"training was interrupted during {summary['interrupted_in']} at step "
+                f"{summary['steps']}; running the benchmark again continues it"
+            )
         done = {"steps": summary["steps"], "steps_per_s": summary["steps_per_s"]}
         target = str(directory / "run")
     (directory / "eval").mkdir(exist_ok=True)

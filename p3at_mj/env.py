@@ -95,7 +95,11 @@ class NavEnv(gym.Env):
     ## Starting State
     The robot stands at the world's start pose ``(x, y, yaw)`` at rest. With procedural worlds
     (``world=None``), every reset draws a new world from ``self.np_random``, so ``reset(seed=s)``
-    gives the same world and the same trajectory for the same actions.
+    gives the same world and the same trajectory for the same actions. ``reset(options={"world":
+    w})`` drives one episode on the World ``w`` and leaves the env's own worlds as they were (the
+    next reset without it goes on with them); it is the only option, and ``w`` must be a World:
+    which worlds an env draws from is its configuration (``world`` below, set at
+    ``gymnasium.make``), not a per-episode option, so a suite name or a path there is refused.
 
     ## Episode End
     Terminated when the robot touches an obstacle (a contact of the chassis, whose box covers
@@ -412,12 +416,15 @@ class NavEnv(gym.Env):
 
         Returns:
             The first observation and an info dict with ``world_id``.
+
+        Raises:
+            InputError: ``options`` holds another key, or a ``world`` that is not a World.
         """
         super().reset(seed=seed)
         procedural = False
         prepared: BoundModel | None = None
-        if options and "world" in options:
-            world = options["world"]
+        if options:
+            world = _option_world(options)
         elif not self.worlds:
             world_seed = int(self.np_random.integers(TRAINING_SEED_LIMIT))
             world, prepared = self._procedural(world_seed)
@@ -456,15 +463,19 @@ class NavEnv(gym.Env):
         """Drive one control period with the steering of ``action``.
 
         Args:
-            action: Index into the steering angles.
+            action: Index into the steering angles: an int, a numpy integer or a 0-d integer
+                array (a float, a string or a bool is refused, not rounded or parsed).
 
         Returns:
             ``(obs, reward, terminated, truncated, info)``; ``info`` has ``reward_terms``,
             ``is_success``, ``collision``, ``distance``, ``world_id`` and ``path_length``.
+
+        Raises:
+            InputError: ``action`` is not an integer of the action space.
         """
-        a = int(action)
+        a = action if type(action) is int else _action_index(action, self.action_space)
         if not 0 <= a < len(self._ctrl):
-            raise InputError(f"action must be in 0..{len(self._ctrl) - 1}, got {action!r}")
+            raise InputError(f"action {action!r} is not in the action space {self.action_space}")
         self.data.ctrl[:] = self._ctrl[a]
         mujoco.mj_step(self.model, self.data, nstep=self.n_substeps)
         self.ranges = self._read_ranges()
@@ -535,6 +546,36 @@ class NavEnv(gym.Env):
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
+
+
+def _action_index(action: object, space: spaces.Discrete) -> int:
+    """``action`` as an int when it is an integer: a numpy integer or a 0-d integer array.
+
+    A float, a string or a bool is refused, not rounded or parsed: ``step(2.7)`` is a mistake,
+    not action 2.
+
+    Raises:
+        InputError: ``action`` is not an integer.
+    """
+    if isinstance(action, np.integer) or (
+        isinstance(action, np.ndarray) and action.ndim == 0 and action.dtype.kind in "iu"
+    ):
+        return int(action)
+    raise InputError(f"action {action!r} is not in the action space {space}: expected an integer")
+
+
+def _option_world(options: dict[str, Any]) -> World:
+    """The World of ``reset(options={"world": w})``; any other option or value is refused."""
+    unknown = sorted(set(options) - {"world"}, key=repr)
+    if unknown:
+        raise InputError(f"reset options {unknown}: unknown; NavEnv.reset takes only 'world'")
+    world = options["world"]
+    if not isinstance(world, World):
+        raise InputError(
+            f"reset option 'world' = {world!r}: expected a World; a suite or a path is the env's "
+            "configuration: gymnasium.make(..., world=...)"
+        )
+    return world
 
 
 def _model_cache(choice: ModelCache | str) -> ModelCache:

@@ -178,6 +178,60 @@ def test_bad_arguments_raise_clear_errors():
         e.step(7)
 
 
+@pytest.mark.parametrize(
+    "action", [2.7, 2.0, "1", True, np.float64(1.0), np.bool_(True), np.array([1]), None, -1, 5]
+)
+def test_an_action_outside_the_integer_space_is_refused_naming_it(action):
+    e = NavEnv(world=open_world())
+    e.reset(seed=0)
+    with pytest.raises(InputError) as raised:
+        e.step(action)
+    (line,) = str(raised.value).splitlines()
+    assert repr(action) in line and "Discrete(5)" in line
+    assert e.steps == 0  # nothing was driven
+
+
+def test_numpy_integer_actions_drive_as_the_int_does():
+    trajectories = []
+    for convert in (int, np.int64, np.int32, np.uint8, np.array):
+        e = NavEnv(world=open_world())
+        obs, _ = e.reset(seed=0)
+        rows = [obs]
+        for a in (0, 1, 3, 2, 4, 0):
+            rows.append(e.step(convert(a))[0])
+        trajectories.append(np.stack(rows))
+        e.close()
+    for other in trajectories[1:]:
+        np.testing.assert_array_equal(other, trajectories[0])
+
+
+def test_reset_drives_one_episode_on_an_option_world_then_goes_back():
+    worlds = [open_world(goal=(6.0, 0.0)), open_world(goal=(0.0, 4.0))]
+    e = NavEnv(world=worlds)
+    assert e.reset(seed=0)[1]["distance"] == pytest.approx(6.0, abs=0.05)
+    other = open_world(goal=(3.0, 0.0))
+    assert e.reset(options={"world": other})[1]["distance"] == pytest.approx(3.0, abs=0.05)
+    assert e.world is other
+    assert e.reset()[1]["distance"] == pytest.approx(4.0, abs=0.05)  # the suite goes on
+
+
+@pytest.mark.parametrize(
+    ("options", "named"),
+    [
+        ({"world": "test-hard"}, "'test-hard'"),
+        ({"world": None}, "None"),
+        ({"world": open_world(), "difficulty": "hard"}, "'difficulty'"),
+        ({"seed": 3}, "'seed'"),
+    ],
+)
+def test_reset_refuses_other_options_in_one_line_naming_them(options, named):
+    e = NavEnv(world=open_world())
+    with pytest.raises(InputError) as raised:
+        e.reset(options=options)
+    (line,) = str(raised.value).splitlines()
+    assert named in line
+
+
 def test_observation_options():
     e = NavEnv(observe_distance=False, observe_previous_action=True)
     layout = e.observation_layout

@@ -53,6 +53,56 @@ def test_check_passes_then_fails_on_broken_worlds(suite, tmp_path, capsys) -> No
     assert "world.json" in err and "line" in err
 
 
+def test_check_names_every_broken_world_one_line_each(suite, tmp_path, capsys) -> None:
+    import shutil
+
+    broken = tmp_path / "b"
+    shutil.copytree(suite, broken)
+    first = broken / "medium-0000040" / "world.json"
+    first.write_text(first.read_text()[:100])  # truncated
+    second = broken / "medium-0000041" / "world.json"
+    data = json.loads(second.read_text())
+    data["obstacles"][0].update(x=data["goal"][0], y=data["goal"][1])
+    second.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    assert main(["worlds", "check", str(broken)]) == 1
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 3
+    assert "medium-0000040" in lines[0] and "line" in lines[0]
+    assert "medium-0000041" in lines[1] and "goal" in lines[1]
+    assert "2 problems" in lines[2] and str(broken) in lines[2]
+
+
+def _generate(out, *more: str) -> int:
+    args = ["worlds", "generate", "--suite", "g", "--difficulty", "easy", "--no-preview"]
+    return main([*args, "--out", str(out), *more])
+
+
+def test_generate_refuses_an_existing_suite_and_force_replaces_it_whole(tmp_path, capsys) -> None:
+    assert _generate(tmp_path, "--count", "2", "--seed", "60") == 0
+    before = (tmp_path / "g" / "suite.json").read_text()
+    capsys.readouterr()
+    assert _generate(tmp_path, "--count", "1", "--seed", "70") == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert "'g'" in line and "--force" in line
+    assert (tmp_path / "g" / "suite.json").read_text() == before  # untouched
+    assert _generate(tmp_path, "--count", "1", "--seed", "70", "--force") == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["g"]  # no staging folder left
+    assert sorted(p.name for p in (tmp_path / "g").iterdir()) == ["easy-0000070", "suite.json"]
+    assert [w.seed for w in load_suite(tmp_path / "g")] == [70]
+    assert main(["worlds", "check", str(tmp_path / "g")]) == 0
+
+
+def test_generate_never_replaces_a_folder_that_is_not_a_suite(tmp_path, capsys) -> None:
+    (tmp_path / "g").mkdir()
+    (tmp_path / "g" / "notes.txt").write_text("mine")
+    assert _generate(tmp_path, "--count", "1", "--force") == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert "not a suite" in line
+    assert (tmp_path / "g" / "notes.txt").read_text() == "mine"
+    (tmp_path / "g" / "notes.txt").unlink()
+    assert _generate(tmp_path, "--count", "1") == 0  # an empty folder is filled
+
+
 def test_bad_arguments_exit_2(tmp_path) -> None:
     base = ["worlds", "generate", "--suite", "x", "--out", str(tmp_path)]
     assert main([*base, "--difficulty", "extreme"]) == 2

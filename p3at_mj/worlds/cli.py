@@ -6,6 +6,9 @@ import argparse
 import itertools
 import logging
 import math
+import shutil
+import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import mujoco
@@ -75,6 +78,11 @@ def register(subparsers: Subparsers, name: str, help_text: str) -> None:
         "--out", type=Path, default=DEFAULT_OUT, help=f"output folder (default {DEFAULT_OUT})"
     )
     gen.add_argument("--no-preview", action="store_true", help="skip preview.png")
+    gen.add_argument(
+        "--force",
+        action="store_true",
+        help="replace an existing suite folder whole (without it, an existing suite is refused)",
+    )
     gen.set_defaults(func=cmd_generate)
 
     show = sub.add_parser("show", help="print a table of metrics; draws missing previews")
@@ -110,15 +118,50 @@ def cmd_generate(args: argparse.Namespace) -> int:
     if not args.suite or "/" in args.suite or args.suite in (".", ".."):
         raise InputError(f"--suite {args.suite!r}: expected a plain folder name")
     folder = Path(args.out) / args.suite
-    worlds: list[World] = []
-    for k in tqdm(range(args.count), desc=f"worlds {args.suite}", unit="world"):
-        seed = args.seed + k
-        world = generate(args.difficulty, seed, world_id=f"{args.difficulty}-{seed:07d}")
-        save_world(world, folder / world.id, preview=not args.no_preview)
-        worlds.append(world)
-    write_suite_index(args.suite, worlds, folder)
+    _check_replaceable(folder, args.force)
+    staging = folder.with_name(f".{args.suite}.generating")
+    if staging.exists():  # left by an interrupted run
+        shutil.rmtree(staging)
+    try:
+        worlds: list[World] = []
+        for k in tqdm(range(args.count), desc=f"worlds {args.suite}", unit="world"):
+            seed = args.seed + k
+            world = generate(args.difficulty, seed, world_id=f"{args.difficulty}-{seed:07d}")
+            save_world(world, staging / world.id, preview=not args.no_preview)
+            worlds.append(world)
+        write_suite_index(args.suite, worlds, staging)
+        _replace_folder(staging, folder)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
     log.info("wrote %d worlds to %s", len(worlds), folder)
     return 0
+
+
+def _check_replaceable(folder: Path, force: bool) -> None:
+    """Refuse to generate into ``folder`` unless it is new, empty, or a suite and ``force``."""
+    if not folder.exists() or (folder.is_dir() and not any(folder.iterdir())):
+        return
+    if not (folder / SUITE_FILE).is_file():
+        raise InputError(
+            f"--suite {folder.name!r}: {folder} exists and is not a suite; not replaced"
+        )
+    if not force:
+        raise InputError(
+            f"--suite {folder.name!r}: {folder} already holds a suite; --force replaces it whole"
+        )
+
+
+def _replace_folder(new: Path, folder: Path) -> None:
+    """Put ``new`` in the place of ``folder``, whose old content goes whole."""
+    old = folder.with_name(f".{folder.name}.replaced")
+    if old.exists():
+        shutil.rmtree(old)
+    if folder.exists():
+        folder.rename(old)
+    new.rename(folder)
+    if old.exists():
+        shutil.rmtree(old)
 
 
 def _targets(path: Path) -> tuple[list[Path], bool]:
@@ -253,36 +296,53 @@ def check_world(folder: Path, xml_required: bool = True) -> World:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    """Validate a world or every world of a suite; exit 1 on the first broken one.
+    """Validate a world or every world of a suite; name every broken one, then exit 1.
 
-    A frozen suite (one with ``manifest.json``) is first checked against its manifest: every
-    world's hash, none missing, none extra (:func:`p3at_mj.worlds.frozen.verify_manifest`).
+    Each problem is one line on stderr (a frozen suite's manifest first, then each world, then
+    the suite's index), and the command fails with their count. A frozen suite (one with
+    ``manifest.json``) is checked against its manifest: every world's hash, none missing, none
+    extra (:func:`p3at_mj.worlds.frozen.verify_manifest`).
     """
     path = resolve_suite(args.path)
     frozen = path.is_dir() and is_frozen(path)
+    if args.regenerate and not frozen:
+        raise InputError(f"--regenerate: {path} is not a frozen suite (no manifest.json)")
+    problems: list[str] = []
+    if frozen:
+        _collect(problems, path, lambda: verify_manifest(path, regenerate=args.regenerate))
     try:
-        if frozen:
-            verify_manifest(path, regenerate=args.regenerate)
-        elif args.regenerate:
-            raise InputError(f"--regenerate: {path} is not a frozen suite (no manifest.json)")
         folders, is_suite = _targets(path)
     except FileFormatError as exc:
-        raise CheckFailedError(str(exc)) from None
+        raise CheckFailedError(_summary([*problems, str(exc)], path)) from None
     for folder in folders:
-        try:
-            check_world(folder, xml_required=not frozen)
-        except FileFormatError as exc:
-            raise CheckFailedError(str(exc)) from None
-        except CheckFailedError:
-            raise
-        except P3atError as exc:  # pragma: no cover - other input errors while checking
-            raise CheckFailedError(f"{folder}: {exc}") from None
-        log.debug("ok %s", folder)
+        if _collect(problems, folder, lambda f=folder: check_world(f, xml_required=not frozen)):
+            log.debug("ok %s", folder)
     if is_suite:
-        index = read_suite_index(path)
-        ids = [entry["id"] for entry in index["worlds"]]
+        ids = [entry["id"] for entry in read_suite_index(path)["worlds"]]
         if len(set(ids)) != len(ids):
-            raise CheckFailedError(f"{path / SUITE_FILE}: duplicate world ids")
+            problems.append(f"{path / SUITE_FILE}: duplicate world ids")
+    if problems:
+        raise CheckFailedError(_summary(problems, path))
     what = " (manifest verified)" if frozen else ""
     print(f"ok: {len(folders)} world{'s' if len(folders) != 1 else ''} in {path}{what}")
     return 0
+
+
+def _collect(problems: list[str], where: Path, check: Callable[[], object]) -> bool:
+    """Run ``check``; add what it finds wrong to ``problems``. Whether it passed."""
+    try:
+        check()
+    except (CheckFailedError, FileFormatError) as exc:
+        problems.append(str(exc))
+    except P3atError as exc:  # pragma: no cover - other input errors while checking
+        problems.append(f"{where}: {exc}")
+    else:
+        return True
+    return False
+
+
+def _summary(problems: list[str], path: Path) -> str:
+    """Print each problem on a line of its own; the one line the command then fails with."""
+    for problem in problems:
+        print(f"broken: {problem}", file=sys.stderr)
+    return f"{len(problems)} problem{'s' if len(problems) != 1 else ''} in {path}"

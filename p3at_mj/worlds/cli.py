@@ -9,6 +9,7 @@ import math
 import shutil
 import sys
 from collections.abc import Callable
+from functools import partial
 from pathlib import Path
 
 import mujoco
@@ -309,13 +310,13 @@ def cmd_check(args: argparse.Namespace) -> int:
         raise InputError(f"--regenerate: {path} is not a frozen suite (no manifest.json)")
     problems: list[str] = []
     if frozen:
-        _collect(problems, path, lambda: verify_manifest(path, regenerate=args.regenerate))
+        _collect(problems, path, partial(verify_manifest, path, regenerate=args.regenerate))
     try:
         folders, is_suite = _targets(path)
     except FileFormatError as exc:
         raise CheckFailedError(_summary([*problems, str(exc)], path)) from None
     for folder in folders:
-        if _collect(problems, folder, lambda f=folder: check_world(f, xml_required=not frozen)):
+        if _collect(problems, folder, partial(check_world, folder, xml_required=not frozen)):
             log.debug("ok %s", folder)
     if is_suite:
         ids = [entry["id"] for entry in read_suite_index(path)["worlds"]]

@@ -181,7 +181,6 @@ def build_all(out: str | Path) -> list[Path]:
 
 
 if __name__ == "__main__":  # pragma: no cover
-    from p3at_mj import WORLDS_DIR
+    from p3at_mj.worlds.suites import rebuild_main
 
-    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
-    build_all(sys.argv[1] if len(sys.argv) > 1 else WORLDS_DIR)
+    sys.exit(rebuild_main("p3at_mj.worlds.frozen", "Rebuild the frozen bench suites.", build_all))

@@ -9,18 +9,22 @@
   reference length is within :data:`PAPER_TOLERANCE` of :data:`PAPER_PATH_LENGTH`.
 
 Rebuild them with ``python -m p3at_mj.worlds.suites [OUT]`` (default ``assets/worlds``); the
-result is byte-identical for ``world.json`` and ``suite.json``.
+result is byte-identical for ``world.json`` and ``suite.json``. ``--help`` says so and builds
+nothing (:func:`rebuild_main`, the same command line as ``python -m p3at_mj.worlds.frozen``).
 """
 
 from __future__ import annotations
 
 import logging
 import sys
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 from p3at_mj import WORLDS_DIR
+from p3at_mj.cli import HelpParser
 from p3at_mj.errors import InputError
+from p3at_mj.files import LOG_FORMAT
 from p3at_mj.worlds.generator import generate
 from p3at_mj.worlds.io import save_suite
 from p3at_mj.worlds.seeds import PAPER_SEED_BASE, TEST_SUITE_SIZE, TEST_SUITES
@@ -82,6 +86,43 @@ def build_shipped(out: str | Path) -> list[Path]:
     return folders
 
 
+def rebuild_main(
+    module: str,
+    description: str,
+    build: Callable[[Path], list[Path]],
+    argv: Sequence[str] | None = None,
+) -> int:
+    """The command line of a module that rebuilds shipped suites: ``python -m MODULE [OUT]``.
+
+    Args:
+        module: The module's name, shown in its usage line.
+        description: What it builds, for ``--help``.
+        build: Writes the suites into the folder it is given and returns their folders.
+        argv: The arguments; ``sys.argv[1:]`` when omitted.
+
+    Returns:
+        The exit status (``--help`` and bad arguments exit through argparse, building nothing).
+    """
+    parser = HelpParser(prog=f"python -m {module}", description=description)
+    parser.add_argument(
+        "out",
+        nargs="?",
+        type=Path,
+        default=WORLDS_DIR,
+        help=f"the folder the suites go into (default {WORLDS_DIR})",
+    )
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format=LOG_FORMAT, datefmt="%H:%M:%S")
+    for folder in build(args.out):
+        log.info("wrote %s", folder)
+    return 0
+
+
 if __name__ == "__main__":  # pragma: no cover
-    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
-    build_shipped(sys.argv[1] if len(sys.argv) > 1 else WORLDS_DIR)
+    sys.exit(
+        rebuild_main(
+            "p3at_mj.worlds.suites",
+            "Rebuild the shipped suites (test-easy, test-medium, test-hard, paper).",
+            build_shipped,
+        )
+    )

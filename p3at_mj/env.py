@@ -62,7 +62,7 @@ class NavEnv(gym.Env):
     rate by the paper's eq. 2, ``omega = v tan(delta) / d`` with ``d`` the wheelbase, and a
     skid-steer differential controller turns ``(v, omega)`` into the four wheel speeds: it
     inverts a steady-turn model of the wheels' lateral slip and the servos' give
-    (:mod:`p3at_mj.skid`), so each action turns at the yaw rate it commands (within 0.7 %,
+    (:mod:`p3at_mj.skid`), so each action turns at the yaw rate it commands (how closely:
     ``docs/calibration.md``), and it slows both sides down at the wheel speed limit, keeping the
     turn radius (so the sharpest turns drive slower: at 0.8 m/s the +-30 and +-45 degree actions
     move at about 0.76 and 0.59 m/s, ``action_speeds``). Worlds are fixed, drawn from a suite, or

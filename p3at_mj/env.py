@@ -475,7 +475,10 @@ class NavEnv(gym.Env):
         """
         a = action if type(action) is int else _action_index(action, self.action_space)
         if not 0 <= a < len(self._ctrl):
-            raise InputError(f"action {action!r} is not in the action space {self.action_space}")
+            raise InputError(
+                f"action must be in 0..{len(self._ctrl) - 1} (the action space "
+                f"{self.action_space}), got {action!r}"
+            )
         self.data.ctrl[:] = self._ctrl[a]
         mujoco.mj_step(self.model, self.data, nstep=self.n_substeps)
         self.ranges = self._read_ranges()
@@ -561,7 +564,9 @@ def _action_index(action: object, space: spaces.Discrete) -> int:
         isinstance(action, np.ndarray) and action.ndim == 0 and action.dtype.kind in "iu"
     ):
         return int(action)
-    raise InputError(f"action {action!r} is not in the action space {space}: expected an integer")
+    raise InputError(
+        f"action must be an integer in 0..{space.n - 1} (the action space {space}), got {action!r}"
+    )
 
 
 def _option_world(options: dict[str, Any]) -> World:

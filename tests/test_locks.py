@@ -206,5 +206,11 @@ def test_run_evaluations_on_two_suites_keep_both(
     for _ in range(2):  # what `make demo` runs, on a finished run too
         argv = ["eval", str(run), "--suite", "test-easy", "--episodes", "1", "--mcap", str(mcap)]
         assert main([*argv, "--force"]) == 0
+    # a recording is not replaced without --force either, and is left as it was
+    before = mcap.read_bytes()
+    argv = ["eval", str(run), "--suite", "test-hard", "--episodes", "1", "--mcap", str(mcap)]
+    assert main(argv) == 2
+    assert "--mcap" in _refusal(capsys, "eval") and mcap.read_bytes() == before
+    assert not (run / "eval-test-hard").exists()
     assert mcap.is_file() and _metrics(easy)["episodes"] == 1
     assert not os.path.exists(run / "metrics.json")

@@ -210,7 +210,9 @@ def _register_eval(subparsers: Subparsers, name: str, help_text: str) -> None:
         "logs/PLANNER[-PRESET][-FLAG-VALUE...]-SUITE/metrics.json for a planner)",
     )
     p.add_argument(
-        "--force", action="store_true", help="replace the metrics file of an earlier evaluation"
+        "--force",
+        action="store_true",
+        help="replace the metrics file (and the --mcap file) of an earlier evaluation",
     )
     p.add_argument("--seed", type=int, default=0, help="reset and bootstrap seed")
     p.add_argument(
@@ -239,6 +241,10 @@ def _eval_handler(args: argparse.Namespace) -> int:
     apf_config = cfg if planner else None
     texts = config_texts(args)
     out = eval_output(args.target, args.suite, args.preset, texts, args.out, args.force)
+    if args.mcap is not None and Path(args.mcap).exists() and not args.force:
+        raise InputError(
+            f"--mcap {args.mcap} holds an earlier recording; pass --force to replace it"
+        )
     live = live_from_args(args)
     try:
         run_eval(

@@ -18,6 +18,7 @@ from gymnasium import spaces
 from numpy.typing import NDArray
 
 from p3at_mj.binding import BoundModel, bind
+from p3at_mj.env_checks import action_index, option_world
 from p3at_mj.errors import InputError
 from p3at_mj.observation import ObservationLayout
 from p3at_mj.prefetch import WorldPrefetcher, procedural_world
@@ -25,10 +26,10 @@ from p3at_mj.reward import RewardConfig, reward_terms
 from p3at_mj.robot import DifferentialDrive, RobotParams, refresh_rays, steering_to_omega
 from p3at_mj.scene import (
     CHASE_CAMERA,
-    SHARED_MODELS,
     TOPDOWN_CAMERA,
     ModelCache,
     build_model,
+    named_cache,
 )
 from p3at_mj.worlds import World, config_for
 from p3at_mj.worlds.io import load_worlds
@@ -218,7 +219,7 @@ class NavEnv(gym.Env):
         self.render_size = render_size
         self._requested_period = float(control_period)
 
-        self._models = _model_cache(model_cache)
+        self._models = named_cache(model_cache)
         self._held: tuple[str, BoundModel] | None = None
         self._prepared: tuple[int, World, BoundModel] | None = None
         self.prefetch_worlds = int(prefetch_worlds)
@@ -424,7 +425,7 @@ class NavEnv(gym.Env):
         procedural = False
         prepared: BoundModel | None = None
         if options:
-            world = _option_world(options)
+            world = option_world(options)
         elif not self.worlds:
             world_seed = int(self.np_random.integers(TRAINING_SEED_LIMIT))
             world, prepared = self._procedural(world_seed)
@@ -473,7 +474,7 @@ class NavEnv(gym.Env):
         Raises:
             InputError: ``action`` is not an integer of the action space.
         """
-        a = action if type(action) is int else _action_index(action, self.action_space)
+        a = action if type(action) is int else action_index(action, self.action_space)
         if not 0 <= a < len(self._ctrl):
             raise InputError(
                 f"action must be in 0..{len(self._ctrl) - 1} (the action space "
@@ -549,49 +550,6 @@ class NavEnv(gym.Env):
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
-
-
-def _action_index(action: object, space: spaces.Discrete) -> int:
-    """``action`` as an int when it is an integer: a numpy integer or a 0-d integer array.
-
-    A float, a string or a bool is refused, not rounded or parsed: ``step(2.7)`` is a mistake,
-    not action 2.
-
-    Raises:
-        InputError: ``action`` is not an integer.
-    """
-    if isinstance(action, np.integer) or (
-        isinstance(action, np.ndarray) and action.ndim == 0 and action.dtype.kind in "iu"
-    ):
-        return int(action)
-    raise InputError(
-        f"action must be an integer in 0..{space.n - 1} (the action space {space}), got {action!r}"
-    )
-
-
-def _option_world(options: dict[str, Any]) -> World:
-    """The World of ``reset(options={"world": w})``; any other option or value is refused."""
-    unknown = sorted(set(options) - {"world"}, key=repr)
-    if unknown:
-        raise InputError(f"reset options {unknown}: unknown; NavEnv.reset takes only 'world'")
-    world = options["world"]
-    if not isinstance(world, World):
-        raise InputError(
-            f"reset option 'world' = {world!r}: expected a World; a suite or a path is the env's "
-            "configuration: gymnasium.make(..., world=...)"
-        )
-    return world
-
-
-def _model_cache(choice: ModelCache | str) -> ModelCache:
-    """The cache an env's ``model_cache`` argument names."""
-    if isinstance(choice, ModelCache):
-        return choice
-    if choice == "shared":
-        return SHARED_MODELS
-    if choice == "private":
-        return ModelCache()
-    raise InputError(f"model_cache must be 'shared', 'private' or a ModelCache, got {choice!r}")
 
 
 def make_vector_env(

@@ -19,6 +19,7 @@ from typing import Any
 import mujoco
 
 from p3at_mj import ROBOT_XML
+from p3at_mj.errors import InputError
 from p3at_mj.robot import BASE_LINK, CHASSIS_GEOM, ROOT_JOINT
 from p3at_mj.worlds.geometry import yaw_quat
 from p3at_mj.worlds.io import world_json
@@ -218,3 +219,14 @@ class ModelCache:
 
 SHARED_MODELS = ModelCache()
 """The process's cache, used by every ``NavEnv`` unless it is given its own."""
+
+
+def named_cache(choice: ModelCache | str) -> ModelCache:
+    """The cache an env's ``model_cache`` argument names (``"shared"``, ``"private"``, a cache)."""
+    if isinstance(choice, ModelCache):
+        return choice
+    if choice == "shared":
+        return SHARED_MODELS
+    if choice == "private":
+        return ModelCache()
+    raise InputError(f"model_cache must be 'shared', 'private' or a ModelCache, got {choice!r}")

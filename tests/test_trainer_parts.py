@@ -80,7 +80,7 @@ def test_a_failed_setup_stops_the_actor_and_releases_the_log(monkeypatch, tmp_pa
     def broken(*args: object) -> None:
         raise OSError("disk full")
 
-    monkeypatch.setattr(loop, "_open_train_recorder", broken)
+    monkeypatch.setattr(loop, "open_train_recorder", broken)
     t = Trainer(CFG, tmp_path / "run", progress=False, actor=True)
     with pytest.raises(OSError, match="disk full"):
         t.setup()

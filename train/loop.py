@@ -41,7 +41,6 @@ import os
 import shlex
 import time
 from collections import deque
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -51,7 +50,6 @@ from tqdm import tqdm
 
 from p3at_mj.errors import InputError
 from p3at_mj.files import file_log
-from p3at_mj.recording import Recorder
 from p3at_mj_train.actor import EnvActor
 from p3at_mj_train.checkpoint import Checkpoint, Counters
 from p3at_mj_train.config import TrainConfig, preset_diff
@@ -63,7 +61,9 @@ from p3at_mj_train.run_files import (
     EPISODE_FIELDS,
     VALIDATION_FIELDS,
     CsvLog,
+    EpisodeSums,
     last_row,
+    open_train_recorder,
     resume_config,
     rewrite_csv,
 )
@@ -83,28 +83,6 @@ def linear(start: float, end: float, duration: float, step: int) -> float:
 def _validation_score(results: list[Episode]) -> tuple[float, float]:
     success = float(np.mean([e.outcome == "success" for e in results]))
     return success, float(np.mean([e.reward for e in results]))
-
-
-@dataclass
-class _EpisodeSums:
-    """The running episode's totals and the schedules' values at its last step."""
-
-    length: int = 0
-    reward: float = 0.0
-    shaped: float = 0.0
-    epsilon: float = 0.0
-    r_ate: float = 0.0
-    loss: float = 0.0
-    updates: int = 0
-
-    def add_loss(self, loss: float) -> None:
-        """Count one update's TD loss."""
-        self.loss += float(loss)
-        self.updates += 1
-
-    def mean_loss(self) -> float:
-        """The mean TD loss over the episode's updates (NaN for an episode without one)."""
-        return self.loss / self.updates if self.updates else float("nan")
 
 
 class Trainer:
@@ -153,7 +131,7 @@ class Trainer:
         self.use_actor = (os.cpu_count() or 1) >= 2 if actor is None else actor
         self.idle_work = idle_work
         self.interrupted = False
-        self.sums = _EpisodeSums()
+        self.sums = EpisodeSums()
 
     # --- setup ---------------------------------------------------------------------------------
     def _resumed_checkpoint(self) -> Checkpoint | None:
@@ -229,7 +207,7 @@ class Trainer:
         self.horizon = cfg.schedule_steps or cfg.total_steps
         self.val_worlds = validation_worlds(cfg) if cfg.val_every and cfg.val_worlds else []
         self.val_env = make_env(cfg, self.val_worlds) if self.val_worlds else None
-        self.recorder = _open_train_recorder(out, cfg, self.nav, self.c.sessions, self.live)
+        self.recorder = open_train_recorder(out, cfg, self.nav, self.c.sessions, self.live)
         self.recent: deque[int] = deque(self.c.recent, maxlen=100)
         self.stop = StopFlag()
         self.stop.install()
@@ -426,7 +404,7 @@ class Trainer:
         self.recorder.log_train(scalars | success, t=c.step * self.nav.dt)
         self._show(row)
         c.episode += 1
-        self.sums = _EpisodeSums(epsilon=sums.epsilon, r_ate=sums.r_ate)
+        self.sums = EpisodeSums(epsilon=sums.epsilon, r_ate=sums.r_ate)
 
     def _show(self, row: dict[str, Any]) -> None:
         c = self.c
@@ -607,14 +585,6 @@ def train(cfg: TrainConfig, out: str | Path, **options: Any) -> dict[str, Any]:
         the run before it had finished (``interrupted_in``: the phase it came in).
     """
     return Trainer(cfg, out, **options).run()
-
-
-def _open_train_recorder(
-    out: Path, cfg: TrainConfig, nav: Any, session: int, live: Any = None
-) -> Recorder:
-    name = "train.mcap" if session == 1 else f"train.{session - 1}.mcap"
-    meta = {"config": cfg.to_dict(), "seed": str(cfg.seed), "session": str(session)}
-    return Recorder.for_env(out / name, nav, meta, live=live)
 
 
 __all__ = ["Counters", "StopFlag", "WorldPool", "linear", "reset_episode", "resume_config", "train"]

@@ -3,17 +3,20 @@
 ``curves.csv`` (one row per episode, :data:`EPISODE_FIELDS`) and ``validation.csv`` (one row per
 validation, :data:`VALIDATION_FIELDS`) are written by :class:`CsvLog`; a resumed run first cuts
 them back to its checkpoint (:func:`rewrite_csv`). :func:`resume_config` reads the configuration a
-run was started with.
+run was started with. :class:`EpisodeSums` is an episode's row in the making, and
+:func:`open_train_recorder` names each session's training log.
 """
 
 from __future__ import annotations
 
 import csv
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from p3at_mj.errors import InputError
+from p3at_mj.recording import Recorder
 from p3at_mj_train.checkpoint import load_checkpoint
 from p3at_mj_train.config import TrainConfig
 
@@ -121,3 +124,34 @@ def last_row(path: Path) -> dict[str, str] | None:
     with path.open(newline="") as f:
         rows = list(csv.DictReader(f))
     return rows[-1] if rows else None
+
+
+@dataclass
+class EpisodeSums:
+    """A ``curves.csv`` row in the making: the episode's totals, the schedules at its end."""
+
+    length: int = 0
+    reward: float = 0.0
+    shaped: float = 0.0
+    epsilon: float = 0.0
+    r_ate: float = 0.0
+    loss: float = 0.0
+    updates: int = 0
+
+    def add_loss(self, loss: float) -> None:
+        """Count one update's TD loss."""
+        self.loss += float(loss)
+        self.updates += 1
+
+    def mean_loss(self) -> float:
+        """The mean TD loss over the episode's updates (NaN for an episode without one)."""
+        return self.loss / self.updates if self.updates else float("nan")
+
+
+def open_train_recorder(
+    out: Path, cfg: TrainConfig, nav: Any, session: int, live: Any = None
+) -> Recorder:
+    """The session's training log: ``train.mcap``, then ``train.<k>.mcap`` for resumed sessions."""
+    name = "train.mcap" if session == 1 else f"train.{session - 1}.mcap"
+    meta = {"config": cfg.to_dict(), "seed": str(cfg.seed), "session": str(session)}
+    return Recorder.for_env(out / name, nav, meta, live=live)

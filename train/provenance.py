@@ -1,19 +1,26 @@
 """Where a result came from: code version, package versions, hardware.
 
 Training runs record it in ``summary.json``, evaluations in ``metrics.json``, benchmark reports
-in ``report.json`` and their ``results/meta.json``.
+in ``report.json`` and their ``results/meta.json``. Beside the git commit, :func:`code_revision`
+is a digest of the code and assets this process runs, which a Ray worker compares with the
+driver's before it runs a job; :func:`node` names the machine (and the Ray node) a result came
+from.
 """
 
 from __future__ import annotations
 
+import functools
+import hashlib
 import os
 import platform
 import subprocess
+import sys
 from importlib import metadata as importlib_metadata
 from pathlib import Path
 from typing import Any
 
-from p3at_mj import __version__
+import p3at_mj
+from p3at_mj import ASSETS_DIR, __version__
 
 PACKAGES = ("torch", "numpy", "mujoco", "gymnasium")
 """The packages whose versions are recorded beside Python's and p3at-mj's."""
@@ -72,10 +79,47 @@ def hardware() -> dict[str, Any]:
     }
 
 
+def node() -> dict[str, str]:
+    """The machine this process runs on: its host name and, inside a Ray task, the Ray node id."""
+    out = {"host": platform.node()}
+    ray = sys.modules.get("ray")  # never imported here: only a process that runs Ray has it
+    if ray is not None and ray.is_initialized():
+        out["ray_node"] = str(ray.get_runtime_context().get_node_id())
+    return out
+
+
+@functools.cache
+def code_revision() -> str:
+    """A digest of the code and assets this process imports: ``p3at_mj``, ``p3at_mj_train``, assets.
+
+    The same whether the packages come from a checkout, a wheel or a Ray runtime environment's
+    copy: every file is hashed by its path relative to its package (the assets under
+    ``assets/``), ``__pycache__`` left out.
+    """
+    roots = {
+        "p3at_mj": Path(p3at_mj.__file__).resolve().parent,
+        "p3at_mj_train": Path(__file__).resolve().parent,
+        "assets": ASSETS_DIR.resolve(),
+    }
+    digest = hashlib.sha256()
+    for label, root in roots.items():
+        for path in sorted(root.rglob("*")):
+            rel = path.relative_to(root)
+            if not path.is_file() or "__pycache__" in rel.parts:
+                continue
+            if label != "assets" and root / rel.parts[0] == roots["assets"]:
+                continue  # a wheel's p3at_mj/assets: hashed as the assets
+            digest.update(f"{label}/{rel.as_posix()}\0".encode())
+            digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
 def provenance(wall_s: float | None = None) -> dict[str, Any]:
-    """Commit, versions, hardware and (when given) the wall time in seconds."""
-    out: dict[str, Any] = {"git_commit": git_commit(), "versions": versions()}
+    """Commit, code revision, versions, hardware, node and (when given) the wall time in seconds."""
+    out: dict[str, Any] = {"git_commit": git_commit(), "code_revision": code_revision()}
+    out["versions"] = versions()
     out["hardware"] = hardware()
+    out["node"] = node()
     if wall_s is not None:
         out["wall_s"] = round(float(wall_s), 1)
     return out

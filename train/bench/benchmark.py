@@ -39,6 +39,7 @@ from p3at_mj_train.bench.jobs import (
     plan_jobs,
     suite_key,
 )
+from p3at_mj_train.bench.ray_tasks import RayOptions, check_options, command_args
 from p3at_mj_train.bench.report import write_report
 from p3at_mj_train.bench.runners import import_ray, run_local, run_ray
 from p3at_mj_train.provenance import provenance
@@ -70,6 +71,7 @@ class BenchOptions:
         apf: Include the planners.
         baselines: The planners, one job each.
         progress: Show the progress bar.
+        ray: How the Ray backend uses its cluster (runtime environment, checkpoints, timeout).
     """
 
     presets: list[str] = field(default_factory=lambda: list(DEFAULT_PRESETS))
@@ -85,6 +87,7 @@ class BenchOptions:
     apf: bool = True
     baselines: list[str] = field(default_factory=lambda: list(DEFAULT_BASELINES))
     progress: bool = True
+    ray: RayOptions = field(default_factory=RayOptions)
 
 
 def bench(
@@ -183,13 +186,14 @@ def _check_options(opts: BenchOptions) -> None:
     if opts.address and opts.backend != "ray":
         raise InputError("--address needs --backend ray")
     if opts.backend == "ray":
+        check_options(opts.ray)
         import_ray()
 
 
 def _backend(opts: BenchOptions) -> Runner:
     """The runner of the chosen backend: local processes or Ray tasks, ``opts.jobs`` at once."""
     if opts.backend == "ray":
-        return lambda jobs: run_ray(jobs, opts.jobs, opts.address)
+        return lambda jobs: run_ray(jobs, opts.jobs, opts.address, opts.ray)
     return lambda jobs: run_local(jobs, opts.jobs)
 
 
@@ -224,6 +228,8 @@ def _command_line(opts: BenchOptions) -> list[str]:
     ]
     if opts.address:
         args.append(f"--address {opts.address}")
+    if opts.backend == "ray":
+        args += command_args(opts.ray)
     for item in opts.overrides:
         key, _, value = item.partition("=")
         args.append(f"--{key.strip().replace('_', '-')} {value}")

@@ -23,6 +23,7 @@ from p3at_mj.cli import Subparsers
 from p3at_mj_train.baselines import BASELINES
 from p3at_mj_train.bench.benchmark import BenchOptions, bench
 from p3at_mj_train.bench.data import rebuild
+from p3at_mj_train.bench.ray_tasks import add_ray_flags, ray_options
 from p3at_mj_train.cli import add_config_flags, config_texts
 from p3at_mj_train.config import PRESETS
 
@@ -100,6 +101,7 @@ def register(subparsers: Subparsers, name: str, help_text: str) -> None:
         help=f"planner jobs, comma-separated, from {', '.join(BASELINES)} "
         f"(default {','.join(DEFAULTS.baselines)})",
     )
+    add_ray_flags(p)
     p.add_argument("--no-apf", action="store_true", help="leave out the planners")
     p.add_argument(
         "--out", default=DEFAULTS.out, help=f"benchmark directory (default {DEFAULTS.out})"
@@ -144,6 +146,7 @@ def _handler(args: argparse.Namespace) -> int:
         apf=not args.no_apf,
         baselines=_split([args.baselines]),
         progress=not args.no_progress and sys.stderr.isatty(),
+        ray=ray_options(args),
     )
     _, results = bench(opts)
     return 1 if any(not r.ok for r in results) else 0

@@ -106,6 +106,7 @@ class JobResult:
         error: One line naming the error (failed jobs).
         log: The job's log file.
         skipped: Whether it had finished in an earlier invocation.
+        node: The Ray node it ran on (None on the local backend).
     """
 
     name: str
@@ -114,6 +115,7 @@ class JobResult:
     error: str | None = None
     log: str | None = None
     skipped: bool = False
+    node: str | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready form."""

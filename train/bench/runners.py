@@ -3,22 +3,27 @@
 A runner takes the pending jobs and yields each one's :class:`~p3at_mj_train.bench.jobs.JobResult`
 as it ends. :func:`run_local` runs them in ``spawn`` processes here (``--backend local``),
 :func:`run_ray` as Ray tasks, one CPU each (``--backend ray``, ``ray.init(address=...)``; without
-an address a local Ray instance is started). Either way each job writes its directory under
-``OUT/runs/`` itself (:func:`p3at_mj_train.bench.stages.run_job`), so a Ray cluster needs ``OUT``
-on a filesystem its nodes share, and ``p3at-mj`` installed on them. A worker that dies comes back
-as a failed result, never as an exception.
+an address a local Ray instance is started). A local job writes its directory under ``OUT/runs/``
+itself (:func:`p3at_mj_train.bench.stages.run_job`); a Ray job writes it on its node and sends it
+back (:mod:`p3at_mj_train.bench.ray_tasks`), so the nodes of a cluster share no disk with the
+driver, and need not have ``p3at-mj`` installed. A worker that dies comes back as a failed result,
+never as an exception.
 """
 
 from __future__ import annotations
 
 import multiprocessing
+import signal
+import threading
 from collections.abc import Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
+from types import FrameType
 from typing import Any
 
 from p3at_mj.errors import InputError
 from p3at_mj_train.bench.jobs import Job, JobResult
+from p3at_mj_train.bench.ray_tasks import RayOptions, connect, receive, stop, submit
 from p3at_mj_train.bench.stages import run_job
 
 
@@ -52,14 +57,26 @@ def run_local(jobs: Sequence[Job], workers: int) -> Iterator[JobResult]:
             raise
 
 
-def run_ray(jobs: Sequence[Job], workers: int, address: str | None = None) -> Iterator[JobResult]:
-    """Run jobs as Ray tasks, one CPU each.
+def run_ray(
+    jobs: Sequence[Job],
+    workers: int,
+    address: str | None = None,
+    options: RayOptions | None = None,
+) -> Iterator[JobResult]:
+    """Run jobs as Ray tasks, one CPU each, their results sent back to the driver.
+
+    Each task runs its job in a folder of its own on the node it lands on and returns the job's
+    files, which are filed in the job's directory here
+    (:func:`~p3at_mj_train.bench.ray_tasks.receive`): the nodes need no disk shared with the
+    driver. A Ctrl-C or SIGTERM cancels the queued jobs
+    and waits for the running ones to stop (:func:`~p3at_mj_train.bench.ray_tasks.stop`).
 
     Args:
         jobs: The jobs.
         workers: CPUs of the local Ray instance started when no ``address`` is given.
         address: The cluster to connect to (``ray.init(address=...)``), e.g. ``auto`` or
-            ``ray://host:10001``.
+            ``HOST:6379``.
+        options: The runtime environment, checkpoints, connection timeout.
 
     Yields:
         Each job's result as it ends.
@@ -70,29 +87,43 @@ def run_ray(jobs: Sequence[Job], workers: int, address: str | None = None) -> It
     ray = import_ray()
     if not jobs:
         return
+    options = options or RayOptions()
     started = not ray.is_initialized()
     if started:
-        try:
-            if address:
-                ray.init(address=address, log_to_driver=False)
-            else:
-                ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
-        except (ConnectionError, RuntimeError, ValueError) as exc:
-            raise InputError(f"cannot start or reach Ray at {address or 'local'}: {exc}") from None
+        connect(ray, address, workers, options)
+    previous = _sigterm_interrupts()
     try:
-        task = ray.remote(num_cpus=1, max_retries=0)(run_job)
-        refs = {task.remote(job): job for job in jobs}
-        while refs:
-            ready, _ = ray.wait(list(refs), num_returns=1)
-            for ref in ready:
-                job = refs.pop(ref)
-                try:
-                    yield ray.get(ref)
-                except Exception as exc:  # the task's worker died
-                    yield _crashed(job, exc)
+        refs = submit(ray, jobs, options)
+        try:
+            while refs:
+                ready, _ = ray.wait(list(refs), num_returns=1)
+                for ref in ready:
+                    job = refs.pop(ref)
+                    try:
+                        outcome = ray.get(ref)
+                    except Exception as exc:  # the task's worker died
+                        yield _crashed(job, exc)
+                        continue
+                    yield receive(outcome, job)
+        except KeyboardInterrupt:
+            stop(ray, refs)
+            raise
     finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
         if started:
             ray.shutdown()
+
+
+def _sigterm_interrupts() -> Any:
+    """Make SIGTERM a KeyboardInterrupt here (main thread only); the handler it replaced."""
+    if threading.current_thread() is not threading.main_thread():
+        return None
+
+    def interrupt(signum: int, frame: FrameType | None) -> None:
+        raise KeyboardInterrupt
+
+    return signal.signal(signal.SIGTERM, interrupt)
 
 
 def import_ray() -> Any:

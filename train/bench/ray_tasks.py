@@ -292,7 +292,7 @@ def inputs(jobs: Sequence[Job]) -> dict[str, Parcel]:
     return out
 
 
-def _place_inputs(sources: dict[str, Parcel], folder: Path) -> dict[str, str]:
+def place_inputs(sources: dict[str, Parcel], folder: Path) -> dict[str, str]:
     """Write :func:`inputs`' parcels under ``folder``; the driver's source -> the path here."""
     where: dict[str, str] = {}
     for i, (source, parcel) in enumerate(sources.items()):
@@ -304,9 +304,11 @@ def _place_inputs(sources: dict[str, Parcel], folder: Path) -> dict[str, str]:
 
 
 def node_name() -> str:
-    """This worker's node: host name, IP address and Ray node id."""
+    """This process's node: host name, and in a Ray worker its IP address and Ray node id."""
     import ray
 
+    if not ray.is_initialized():
+        return platform.node()
     ip = ray.util.get_node_ip_address()
     return f"{platform.node()} {ip} {ray.get_runtime_context().get_node_id()[:12]}"
 
@@ -339,7 +341,7 @@ def run_task(
         )
         return TaskOutcome(JobResult(job.name, False, error=error), {}, node)
     with tempfile.TemporaryDirectory(prefix=f"p3at-{job.name}-") as scratch:
-        where = _place_inputs(sources, Path(scratch) / "inputs")
+        where = place_inputs(sources, Path(scratch) / "inputs")
         here = dataclasses.replace(
             job,
             directory=str(Path(scratch) / job.name),
@@ -460,6 +462,7 @@ __all__ = [
     "connect",
     "inputs",
     "node_name",
+    "place_inputs",
     "ray_options",
     "receive",
     "requirements",

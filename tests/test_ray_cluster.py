@@ -1,0 +1,289 @@
+"""``p3at bench --backend ray`` on a two-node cluster whose worker shares no disk with the driver.
+
+The head node has no CPUs, so every job runs on the worker node, which runs in a mount namespace
+of its own (``unshare -m``) with an empty tmpfs over the test's data (the bench folder and its
+suite) and over the project's packages: the results reach the driver only through Ray, and the
+worker imports the project only from the runtime environment. The test starts both nodes with
+ports and temp folders of its own and ends every process it started by its id.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+import p3at_mj
+import p3at_mj_train
+from p3at_mj import ASSETS_DIR
+from p3at_mj.cli import main
+from p3at_mj.worlds import generate, save_suite
+
+pytestmark = pytest.mark.slow
+
+TINY = [
+    "--presets",
+    "paper-classic,paper-improved",
+    "--seeds",
+    "1",
+    "--no-apf",
+    "--total-steps",
+    "300",
+    "--max-episode-steps",
+    "60",
+    "--val-worlds",
+    "2",
+    "--world-pool",
+    "3",
+    "--difficulty",
+    "easy",
+    "--learning-starts",
+    "100",
+    "--record-every",
+    "0",
+    "--no-progress",
+]
+"""Two tiny jobs: one seed of each preset, no planners."""
+
+START_WAIT_S = 180.0
+"""How long a node may take to come up on a loaded machine before the test gives up."""
+
+PACKAGES = (
+    Path(p3at_mj.__file__).resolve().parent,
+    Path(p3at_mj_train.__file__).resolve().parent,
+    ASSETS_DIR.resolve(),
+)
+"""The project's folders the worker node must not see."""
+
+
+def unshare_refusal() -> str | None:
+    """Why a private tmpfs in a new mount namespace cannot be made here (None: it can)."""
+    if shutil.which("unshare") is None:
+        return "no unshare command"
+    with tempfile.TemporaryDirectory() as d:
+        probe = subprocess.run(
+            ["unshare", "-m", "sh", "-c", f"mount -t tmpfs tmpfs {d}"],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+    if probe.returncode != 0:
+        return f"unshare -m with a tmpfs is not permitted: {probe.stderr.strip()}"
+    return None
+
+
+def free_ports(n: int) -> list[int]:
+    """``n`` distinct ports nothing listens on now."""
+    sockets = [socket.socket() for _ in range(n)]
+    try:
+        for s in sockets:
+            s.bind(("", 0))
+        return [s.getsockname()[1] for s in sockets]
+    finally:
+        for s in sockets:
+            s.close()
+
+
+def node_flags(temp_dir: Path) -> list[str]:
+    """The ports and temp folder of one node, all its own."""
+    ports = free_ports(10)
+    return [
+        "--temp-dir",
+        str(temp_dir),
+        "--node-manager-port",
+        str(ports[0]),
+        "--object-manager-port",
+        str(ports[1]),
+        "--dashboard-agent-listen-port",
+        str(ports[2]),
+        "--dashboard-agent-grpc-port",
+        str(ports[3]),
+        "--metrics-export-port",
+        str(ports[4]),
+        "--runtime-env-agent-port",
+        str(ports[5]),
+        "--worker-port-list",
+        ",".join(str(p) for p in ports[6:]),
+        "--disable-usage-stats",
+        "--block",
+    ]
+
+
+def descendants(root: int) -> set[int]:
+    """``root`` and every live process below it, or in its session."""
+    parents: dict[int, int] = {}
+    sessions: dict[int, int] = {}
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        parents[int(entry.name)] = int(fields[1])
+        sessions[int(entry.name)] = int(fields[3])
+    found = {root} & set(parents)
+    grew = True
+    while grew:
+        more = {p for p, parent in parents.items() if parent in found or sessions[p] == root}
+        grew = not more <= found
+        found |= more
+    return found
+
+
+def mentioning(texts: list[str]) -> set[int]:
+    """Live processes whose command line holds one of ``texts`` (our temp folders)."""
+    out = set()
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit() and int(entry.name) != os.getpid():
+            try:
+                cmdline = (entry / "cmdline").read_bytes().decode(errors="replace")
+            except OSError:
+                continue
+            if any(t in cmdline for t in texts):
+                out.add(int(entry.name))
+    return out
+
+
+def end(pids: set[int]) -> None:
+    """SIGTERM each process by its id, then SIGKILL what is left after a grace period."""
+    for sig, grace in ((signal.SIGTERM, 15.0), (signal.SIGKILL, 5.0)):
+        for pid in pids:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, sig)
+        deadline = time.monotonic() + grace
+        while time.monotonic() < deadline:
+            pids = {p for p in pids if Path(f"/proc/{p}").exists() and not _zombie(p)}
+            if not pids:
+                return
+            time.sleep(0.2)
+
+
+def _zombie(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] == "Z"
+    except OSError:
+        return False
+
+
+def wait_started(log: Path, process: subprocess.Popen[bytes]) -> None:
+    """Wait until ``ray start --block`` says the node runs (fail if it exits first)."""
+    deadline = time.monotonic() + START_WAIT_S
+    while time.monotonic() < deadline:
+        if "Ray runtime started" in log.read_text(errors="replace"):
+            return
+        if process.poll() is not None:
+            pytest.fail(f"ray start exited with {process.returncode}:\n{log.read_text()}")
+        time.sleep(0.5)
+    pytest.fail(f"ray start did not come up in {START_WAIT_S:.0f} s:\n{log.read_text()}")
+
+
+@pytest.fixture
+def cluster(tmp_path: Path) -> Iterator[tuple[str, Path]]:
+    """A head without CPUs and a worker node that sees neither ``tmp_path`` nor the project."""
+    refusal = unshare_refusal()
+    if refusal:
+        pytest.skip(refusal)
+    ray_cli = Path(sys.executable).parent / "ray"
+    # short folders: Ray's unix sockets live under them, and a socket path has at most 107 bytes
+    temps = [Path(tempfile.mkdtemp(prefix="p3r", dir="/tmp")) for _ in range(2)]
+    (gcs,) = free_ports(1)
+    started: list[subprocess.Popen[bytes]] = []
+    try:
+        head_log = tmp_path / "head.log"
+        head_cmd = [str(ray_cli), "start", "--head", f"--port={gcs}", "--num-cpus=0"]
+        head_cmd += [f"--ray-client-server-port={free_ports(1)[0]}", "--include-dashboard=false"]
+        head_cmd += node_flags(temps[0])
+        with head_log.open("wb") as out:
+            head = subprocess.Popen(
+                head_cmd, stdout=out, stderr=subprocess.STDOUT, start_new_session=True
+            )
+        started.append(head)
+        wait_started(head_log, head)
+        (tmp_path / "data").mkdir()
+        hide = " && ".join(f"mount -t tmpfs tmpfs {p}" for p in (tmp_path / "data", *PACKAGES))
+        worker_cmd = [str(ray_cli), "start", f"--address=127.0.0.1:{gcs}", "--num-cpus=2"]
+        worker_cmd += node_flags(temps[1])
+        unshare = ["unshare", "-m", "--propagation", "private", "sh", "-c"]
+        worker_log = tmp_path / "worker.log"
+        with worker_log.open("wb") as out:
+            worker = subprocess.Popen(
+                [*unshare, f"{hide} && exec {' '.join(worker_cmd)}"],
+                stdout=out,
+                stderr=subprocess.STDOUT,
+                start_new_session=True,
+            )
+        started.append(worker)
+        wait_started(worker_log, worker)
+        yield f"127.0.0.1:{gcs}", tmp_path / "data"
+    finally:
+        for process in reversed(started):
+            end(descendants(process.pid))
+            process.wait(timeout=30)
+        end(mentioning([str(t) for t in temps]))
+        left = mentioning([str(t) for t in temps])
+        for t in temps:
+            shutil.rmtree(t, ignore_errors=True)
+        assert not left, f"Ray processes left running: {sorted(left)}"
+
+
+def normalised(out: Path) -> str:
+    """``report.md`` without what differs between two runs of the same jobs: the folder, times."""
+    text = (out / "report.md").read_text().replace(str(out), "OUT")
+    text = re.sub(r"--backend \S+( --address \S+)?", "--backend B", text)
+    text = re.sub(r"\| (ok|FAILED) \| \d+ \|", r"| \1 | T |", text)
+    text = re.sub(r"(training steps per second \(IQM over seeds\)): [^.]*\.", r"\1: T.", text)
+    return re.sub(r"Bench wall time this invocation: \d+ s", "Bench wall time: T", text)
+
+
+def without_speed(numbers: dict[str, dict[str, object]]) -> dict[str, dict[str, object]]:
+    """Each preset's numbers less its training speed (steps per second: a wall time)."""
+    return {k: {f: v for f, v in n.items() if f != "steps_per_s"} for k, n in numbers.items()}
+
+
+def test_a_cluster_without_a_shared_disk_gives_the_local_report(
+    cluster: tuple[str, Path], tmp_path: Path
+) -> None:
+    address, data = cluster
+    worlds = [generate("easy", 1_000_900 + i) for i in range(3)]
+    suite = save_suite("mini", worlds, data / "mini", preview=False)
+    ray_out = data / "bench"
+    argv = ["bench", *TINY, "--suite", str(suite), "--backend", "ray", "--address", address]
+    assert main([*argv, "--out", str(ray_out)]) == 0
+
+    meta = json.loads((ray_out / "results" / "meta.json").read_text())
+    jobs = {j["name"]: j for j in meta["jobs"]}
+    assert set(jobs) == {"paper-classic-s0", "paper-improved-s0"}
+    assert all(j["ok"] and j["node"] for j in jobs.values())
+    nodes = {j["node"].split()[-1] for j in jobs.values()}
+    for name in jobs:  # the provenance of each job's evaluation names the node it ran on
+        metrics = json.loads((ray_out / "runs" / name / "eval" / "mini.json").read_text())
+        assert metrics["provenance"]["node"]["ray_node"][:12] in nodes
+    head = json.loads((ray_out / "report.json").read_text())["meta"]["provenance"]["node"]
+    assert "ray_node" not in head or head["ray_node"][:12] not in nodes
+
+    local_out = tmp_path / "local"
+    assert main([*argv[:-4], "--backend", "local", "--jobs", "2", "--out", str(local_out)]) == 0
+    assert normalised(ray_out) == normalised(local_out)
+    ours = json.loads((ray_out / "report.json").read_text())
+    theirs = json.loads((local_out / "report.json").read_text())
+    assert without_speed(ours["presets"]) == without_speed(theirs["presets"])
+    for key in ("statistics", "reference", "failed"):
+        assert ours[key] == theirs[key], key
+
+    # A rerun finds every result on the driver and runs nothing.
+    assert main([*argv, "--out", str(ray_out)]) == 0
+    again = json.loads((ray_out / "results" / "meta.json").read_text())
+    assert all(j["skipped"] for j in again["jobs"])

@@ -30,9 +30,19 @@ import p3at_mj_train
 from p3at_mj import ASSETS_DIR
 from p3at_mj.cli import main
 from p3at_mj.worlds import generate, save_suite
+from p3at_mj_train.bench.jobs import parse_overrides, plan_jobs
+from p3at_mj_train.bench.stages import resumable
 
 pytestmark = pytest.mark.slow
 
+TINY_FIELDS = {
+    "max_episode_steps": "60",
+    "val_worlds": "2",
+    "world_pool": "3",
+    "difficulty": "easy",
+    "learning_starts": "100",
+    "record_every": "0",
+}
 TINY = [
     "--presets",
     "paper-classic,paper-improved",
@@ -41,18 +51,7 @@ TINY = [
     "--no-apf",
     "--total-steps",
     "300",
-    "--max-episode-steps",
-    "60",
-    "--val-worlds",
-    "2",
-    "--world-pool",
-    "3",
-    "--difficulty",
-    "easy",
-    "--learning-starts",
-    "100",
-    "--record-every",
-    "0",
+    *(arg for k, v in TINY_FIELDS.items() for arg in (f"--{k.replace('_', '-')}", v)),
     "--no-progress",
 ]
 """Two tiny jobs: one seed of each preset, no planners."""
@@ -287,3 +286,48 @@ def test_a_cluster_without_a_shared_disk_gives_the_local_report(
     assert main([*argv, "--out", str(ray_out)]) == 0
     again = json.loads((ray_out / "results" / "meta.json").read_text())
     assert all(j["skipped"] for j in again["jobs"])
+
+
+def test_sigterm_cancels_the_queued_jobs_and_brings_the_running_one_back(tmp_path: Path) -> None:
+    """One CPU, two jobs: a SIGTERM while the first trains cancels the second and waits for it."""
+    temp = Path(tempfile.mkdtemp(prefix="p3s", dir="/tmp"))  # short: Ray's sockets go under it
+    out = tmp_path / "bench"
+    flags = ["--presets", "paper-classic", "--seeds", "2", *TINY[4:], "--suite", "test-easy"]
+    flags[flags.index("--total-steps") + 1] = "20000"
+    argv = [sys.executable, "-m", "p3at_mj", "bench", *flags, "--out", str(out)]
+    argv += ["--backend", "ray", "--jobs", "1"]
+    bench = subprocess.Popen(
+        argv, env={**os.environ, "TMPDIR": str(temp)}, stderr=subprocess.PIPE, text=True
+    )
+    try:
+        deadline = time.monotonic() + START_WAIT_S
+        curves = temp.glob("p3at-paper-classic-s0-*/paper-classic-s0/run/curves.csv")
+        while not any(c.read_text().count("\n") >= 2 for c in curves):
+            assert time.monotonic() < deadline and bench.poll() is None, "the job never trained"
+            time.sleep(0.5)
+            curves = temp.glob("p3at-paper-classic-s0-*/paper-classic-s0/run/curves.csv")
+        bench.send_signal(signal.SIGTERM)
+        _, err = bench.communicate(timeout=300)
+    finally:
+        if bench.poll() is None:
+            end(descendants(bench.pid))
+        end(mentioning([str(temp)]))
+        left = mentioning([str(temp)])
+        shutil.rmtree(temp, ignore_errors=True)
+    assert not left, f"Ray processes left running: {sorted(left)}"
+    assert bench.returncode == 130, err
+    assert "stop: 2 unfinished job(s) cancelled" in err
+    assert "waiting for paper-classic-s0, paper-classic-s1 (Ctrl-C again" in err
+    assert "job paper-classic-s0 stopped: RuntimeError: training was interrupted" in err
+    assert "1 job(s) cancelled before they started (paper-classic-s1), 1 sent back" in err
+    # the running job's checkpoint came back: the next invocation continues it
+    _, jobs = plan_jobs(
+        ["paper-classic"],
+        2,
+        20000,
+        ["test-easy"],
+        out / "runs",
+        parse_overrides([f"{k}={v}" for k, v in TINY_FIELDS.items()]),
+        apf=False,
+    )
+    assert resumable(jobs[0]) and not Path(jobs[1].directory).exists()

@@ -29,7 +29,6 @@ import shutil
 import socket
 import tempfile
 import threading
-import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from importlib import metadata as importlib_metadata
@@ -59,9 +58,6 @@ dependencies installed by pip, or whatever the nodes have installed."""
 
 DEFAULT_TIMEOUT_S = 60.0
 """Seconds ``--address`` may take to answer before the bench gives up."""
-
-CANCEL_SETTLE_S = 2.0
-"""Seconds a stop lets cancelled tasks report, to tell the queued ones from the running ones."""
 
 DISTRIBUTION = "p3at-mj"
 """The distribution whose dependencies ``--ray-env pip`` installs on the workers."""
@@ -415,12 +411,18 @@ def stop(ray: Any, refs: dict[Any, Job]) -> dict[str, JobResult]:
     """
     for ref in refs:
         ray.cancel(ref, force=False)
+    log.warning(
+        "stop: %d unfinished job(s) cancelled: the queued ones never start, the running ones stop "
+        "at their next episode end and send back their checkpoints; waiting for %s (Ctrl-C "
+        "again to abandon them)",
+        len(refs),
+        ", ".join(job.name for job in refs.values()),
+    )
     pending = dict(refs)
     came: dict[str, JobResult] = {}
     cancelled: list[str] = []
-
-    def collect(timeout: float | None) -> None:
-        ready, _ = ray.wait(list(pending), num_returns=1, timeout=timeout)
+    while pending:
+        ready, _ = ray.wait(list(pending), num_returns=1)
         for ref in ready:
             job = pending.pop(ref)
             try:
@@ -429,29 +431,16 @@ def stop(ray: Any, refs: dict[Any, Job]) -> dict[str, JobResult]:
                 cancelled.append(job.name)
                 continue
             log.warning("job %s stopped: %s", job.name, came[job.name].error or "finished")
-
-    settle = time.monotonic() + CANCEL_SETTLE_S
-    while pending and time.monotonic() < settle:
-        collect(max(0.0, settle - time.monotonic()))
     log.warning(
-        "stop: %d job(s) cancelled before they started%s",
+        "stop: %d job(s) cancelled before they started%s, %d sent back",
         len(cancelled),
         f" ({', '.join(cancelled)})" if cancelled else "",
+        len(came),
     )
-    if pending:
-        log.warning(
-            "stop: waiting for %d running job(s) to stop at their next episode end and send "
-            "back their checkpoints: %s (Ctrl-C again to abandon them)",
-            len(pending),
-            ", ".join(job.name for job in pending.values()),
-        )
-    while pending:
-        collect(None)
     return came
 
 
 __all__ = [
-    "CANCEL_SETTLE_S",
     "DEFAULT_TIMEOUT_S",
     "RUNTIME_ENVS",
     "RayOptions",

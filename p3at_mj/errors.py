@@ -38,3 +38,21 @@ class CheckFailedError(P3atError):
     """A validation command found a problem (``p3at worlds check`` exits 1 with this)."""
 
     exit_code = 1
+
+
+class WriteError(P3atError):
+    """A file could not be written (a full disk, a read-only folder).
+
+    The message names the file and what was being written; whatever the file held before is intact.
+
+    Attributes:
+        path: The file.
+        what: What was being written (``the checkpoint``, ``a row of curves.csv``).
+    """
+
+    exit_code = 1
+
+    def __init__(self, path: object, what: str, reason: str) -> None:
+        self.path = str(path)
+        self.what = what
+        super().__init__(f"cannot write {what} to {self.path}: {reason}")

@@ -1,7 +1,13 @@
-"""Files every part writes the same way: atomic replacement, folder locks, the log line format."""
+"""Files every part writes the same way: atomic replacement, folder locks, the log line format.
+
+A write that fails (a full disk) raises :class:`~p3at_mj.errors.WriteError` naming the file and
+what was being written, and leaves no temporary file: the file holds what it held before.
+"""
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import fcntl
 import json
 import logging
@@ -12,22 +18,119 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from p3at_mj.errors import InputError
+from p3at_mj.errors import InputError, WriteError
+
+FULL_BELOW_BYTES = 1 << 20
+"""A disk with less space left than this is taken as full when a library's write error does not
+say why it failed (torch, the MCAP writer)."""
 
 LOG_FORMAT = "%(asctime)s %(levelname)s %(name)s: %(message)s"
 """The format of every log line, on the console (``p3at``) and in run and job log files."""
 
 
-def atomic_write(path: Path, write: Callable[[Path], object]) -> None:
+def atomic_write(
+    path: Path,
+    write: Callable[[Path], object],
+    what: str = "",
+    errors: tuple[type[Exception], ...] = (),
+) -> None:
     """Write ``path`` so that readers see the old file or the whole new one, never a part.
+
+    The temporary file is removed whatever stops the write (a full disk, a second Ctrl-C).
 
     Args:
         path: The file to (re)place.
         write: Writes the content to the temporary path it is given (``path`` + ``.tmp``).
+        what: What the file holds, as a failure names it (default: the file's name).
+        errors: Exceptions besides :class:`OSError` by which ``write`` reports a failed write
+            (torch's ``RuntimeError``).
+
+    Raises:
+        WriteError: The file could not be written; ``path`` is as it was.
     """
     tmp = path.with_suffix(path.suffix + ".tmp")
-    write(tmp)
-    os.replace(tmp, path)
+    failures: tuple[type[Exception], ...] = (OSError, *errors)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except failures as exc:
+        _remove(tmp)
+        raise write_error(path, what or path.name, exc) from None
+    except BaseException:
+        _remove(tmp)
+        raise
+
+
+def write_json(path: Path, data: object, what: str = "") -> None:
+    """Write ``data`` as indented JSON to ``path`` atomically (see :func:`atomic_write`)."""
+    text = json.dumps(data, indent=2) + "\n"
+    atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"), what)
+
+
+def write_error(path: Path, what: str, exc: BaseException) -> WriteError:
+    """The one-line error of a failed write of ``what`` to ``path``, from its cause ``exc``."""
+    if isinstance(exc, OSError) and exc.strerror:
+        reason = exc.strerror
+    elif _disk_full(path.parent):  # a library's own error (torch, the MCAP writer) of a full disk
+        reason = os.strerror(errno.ENOSPC)
+    else:
+        reason = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+    return WriteError(path, what, reason)
+
+
+def _disk_full(folder: Path) -> bool:
+    try:
+        stat = os.statvfs(folder)
+    except OSError:
+        return False
+    return stat.f_bavail * stat.f_frsize < FULL_BELOW_BYTES
+
+
+def _remove(path: Path) -> None:
+    with contextlib.suppress(OSError):
+        path.unlink(missing_ok=True)
+
+
+class AppendLog:
+    """A file of whole lines appended one record at a time (a CSV log): never a half record.
+
+    Each :meth:`append` goes to the file at once (no buffer); a write that fails (a full disk)
+    cuts the file back to its end before the record and raises
+    :class:`~p3at_mj.errors.WriteError`.
+
+    Args:
+        path: The file (created if missing).
+        what: What a record is, as a failure names it (``a row of curves.csv``).
+    """
+
+    def __init__(self, path: Path, what: str) -> None:
+        self.path, self.what = path, what
+        try:
+            self._fd = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        except OSError as exc:
+            raise write_error(path, what, exc) from None
+
+    def append(self, data: bytes) -> None:
+        """Write one record whole, or leave the file as it was and raise ``WriteError``."""
+        end = os.lseek(self._fd, 0, os.SEEK_END)
+        view = memoryview(data)
+        try:
+            while view:
+                view = view[os.write(self._fd, view) :]
+        except OSError as exc:
+            with contextlib.suppress(OSError):
+                os.ftruncate(self._fd, end)
+            raise write_error(self.path, self.what, exc) from None
+        except BaseException:
+            with contextlib.suppress(OSError):
+                os.ftruncate(self._fd, end)
+            raise
+
+    def close(self) -> None:
+        """Close the file."""
+        if self._fd >= 0:
+            os.close(self._fd)
+            self._fd = -1
 
 
 def file_log(path: Path) -> logging.FileHandler:

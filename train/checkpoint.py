@@ -22,6 +22,7 @@ import torch
 from p3at_mj.errors import FileFormatError, InputError
 from p3at_mj.files import atomic_write
 from p3at_mj_train.config import TrainConfig
+from p3at_mj_train.network import QNetwork
 
 CHECKPOINT_VERSION = 1
 """Format version of ``last.pt`` / ``best.pt``."""
@@ -136,9 +137,15 @@ class Checkpoint:
         )
 
     def save(self, path: Path) -> None:
-        """Write the checkpoint to ``path`` atomically."""
+        """Write the checkpoint to ``path`` atomically.
+
+        Raises:
+            WriteError: The file could not be written (a full disk: torch reports it as a
+                ``RuntimeError``); the checkpoint there before is intact.
+        """
         data = self.to_dict()
-        atomic_write(path, lambda tmp: torch.save(data, tmp))
+        what = "the checkpoint" if self.resumable else "the best network"
+        atomic_write(path, lambda tmp: torch.save(data, tmp), what, errors=(RuntimeError,))
 
     @classmethod
     def load(cls, path: Path) -> Checkpoint:
@@ -173,7 +180,8 @@ def load_checkpoint(path: Path) -> dict[str, Any]:
 
     Raises:
         FileFormatError: When the file is missing, unreadable, holds other objects, is not a
-            checkpoint, or its configuration is not one of today's (unknown fields, bad values).
+            checkpoint, its configuration is not one of today's (unknown fields, bad values), or
+            its Q network's weights do not fit the network its configuration describes.
     """
     if not path.is_file():
         raise FileFormatError(path, "checkpoint", str(path), "no such checkpoint file")
@@ -190,7 +198,29 @@ def load_checkpoint(path: Path) -> dict[str, Any]:
     if not isinstance(ckpt, dict) or "config" not in ckpt or "obs_dim" not in ckpt:
         raise FileFormatError(path, "checkpoint", path.name, "not a p3at training checkpoint")
     try:
-        TrainConfig.from_dict(ckpt["config"])
+        config = TrainConfig.from_dict(ckpt["config"])
     except InputError as exc:  # a field of another version, or a bad value
         raise FileFormatError(path, "config", path.name, str(exc)) from None
+    _check_weights(path, ckpt, config)
     return ckpt
+
+
+def _check_weights(path: Path, ckpt: dict[str, Any], config: TrainConfig) -> None:
+    """Refuse a checkpoint whose Q weights do not load into the network its config describes.
+
+    Raises:
+        FileFormatError: The weights are missing or of other shapes.
+    """
+    agent = ckpt.get("agent")
+    weights = agent.get("q") if isinstance(agent, dict) else ckpt.get("q")
+    shape = f"obs_dim {ckpt.get('obs_dim')}, hidden {config.hidden}, dueling {config.dueling}"
+    try:
+        if not isinstance(weights, dict):
+            raise TypeError("no weights")
+        net = QNetwork(int(ckpt["obs_dim"]), int(ckpt["n_actions"]), config.hidden, config.dueling)
+        with torch.no_grad():
+            net.load_state_dict(weights)
+    except (RuntimeError, TypeError, ValueError, KeyError, AttributeError) as exc:
+        reason = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+        problem = f"the Q network's weights do not match its configuration ({shape}): {reason}"
+        raise FileFormatError(path, "q", path.name, problem) from None

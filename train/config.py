@@ -217,16 +217,15 @@ class TrainConfig:
             The configuration.
 
         Raises:
-            InputError: On an unknown field or a bad value.
+            InputError: On an unknown field, a value of the wrong type (``"gamma": "high"``) or a
+                bad value.
         """
         names = {f.name for f in dataclasses.fields(cls)}
         values = dict(data)
         unknown = sorted(set(values) - names)
         if unknown:
             raise InputError(f"unknown training configuration field(s): {', '.join(unknown)}")
-        if "hidden" in values:
-            values["hidden"] = tuple(int(w) for w in values["hidden"])
-        return cls(**values)
+        return cls(**{name: checked_value(name, value) for name, value in values.items()})
 
     def replace(self, **changes: Any) -> TrainConfig:
         """A copy with some fields changed (validated again)."""
@@ -373,6 +372,57 @@ def _base_type(annotation: Any) -> tuple[type, bool]:
     if origin is tuple:
         return tuple, optional
     return hint, optional
+
+
+_TYPE_NAMES = {bool: "true or false", int: "an integer", float: "a number", str: "a string"}
+
+
+def checked_value(name: str, value: Any) -> Any:
+    """A field's value read from a file (JSON), checked against the field's type.
+
+    An integer field takes a float of integral value (``2e5``) as that integer, a float field
+    takes an integer, a tuple field a list of integers; nothing else is converted.
+
+    Args:
+        name: The field name.
+        value: The value as the file held it.
+
+    Returns:
+        The value, of the field's type.
+
+    Raises:
+        InputError: The value is of another type (the message names the field and the value).
+    """
+    kind, optional = _base_type(typing.get_type_hints(TrainConfig)[name])
+    if value is None and optional:
+        return None
+    if kind is tuple:
+        if isinstance(value, list | tuple) and all(_is_int(w) for w in value):
+            return tuple(int(w) for w in value)
+        expected = "a list of integers"
+    elif kind is bool:
+        if isinstance(value, bool):
+            return value
+        expected = _TYPE_NAMES[bool]
+    elif kind is int:
+        if _is_int(value):
+            return int(value)
+        expected = _TYPE_NAMES[int]
+    elif kind is float:
+        if isinstance(value, int | float) and not isinstance(value, bool):
+            return value
+        expected = _TYPE_NAMES[float]
+    else:
+        if isinstance(value, kind):
+            return value
+        expected = _TYPE_NAMES.get(kind, kind.__name__)
+    raise InputError(f"bad training configuration: {name} must be {expected}, got {value!r}")
+
+
+def _is_int(value: Any) -> bool:
+    if isinstance(value, bool):
+        return False
+    return isinstance(value, int) or (isinstance(value, float) and value.is_integer())
 
 
 def parse_value(name: str, text: str) -> Any:

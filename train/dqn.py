@@ -8,6 +8,7 @@ it: the network and the numpy backend's forward pass and optimizer in
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -235,8 +236,21 @@ class DQN:
         self.updates = saved.updates
 
     def _update(self, batch: ReplaySamples) -> float:
-        y = self._targets(batch)
-        loss = self._step_torch(batch, y) if self.backend == "torch" else self._step_numpy(batch, y)
+        """One gradient step; an infinite loss when a value leaves float32's range.
+
+        A diverging network's Q values grow until the TD error's square overflows; the update
+        then stops there with the loss ``inf`` (numpy raises instead of warning), for the
+        training loop's guard (:mod:`p3at_mj_train.divergence`). A finite update is unchanged.
+        """
+        try:
+            with np.errstate(over="raise", invalid="raise"):
+                y = self._targets(batch)
+                if self.backend == "torch":
+                    loss = self._step_torch(batch, y)
+                else:
+                    loss = self._step_numpy(batch, y)
+        except FloatingPointError:
+            loss = math.inf
         self.updates += 1
         return loss
 

@@ -12,7 +12,6 @@ same code. The training loop's validation uses :func:`run_episode` too.
 
 from __future__ import annotations
 
-import json
 import logging
 import re
 from collections.abc import Callable, Mapping, Sequence
@@ -27,6 +26,7 @@ from numpy.typing import NDArray
 
 from p3at_mj import trajectory
 from p3at_mj.errors import InputError
+from p3at_mj.files import write_json
 from p3at_mj.recording import LiveServer, Recorder
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj.worlds.world import World
@@ -387,7 +387,7 @@ def run_eval(
     }
     path = Path(out) if out else eval_output(target, suite, force=True)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(metrics, indent=2) + "\n")
+    write_json(path, metrics, "the evaluation's metrics")
     agg = metrics["aggregate"]
     log.info(
         "%s on %s: success %.1f%% [%.1f, %.1f], collision %.1f%%, timeout %.1f%%, SPL %.3f -> %s",

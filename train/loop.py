@@ -35,7 +35,6 @@ session), ``summary.json`` and ``train.log``.
 
 from __future__ import annotations
 
-import json
 import logging
 import os
 import shlex
@@ -49,10 +48,11 @@ import torch
 from tqdm import tqdm
 
 from p3at_mj.errors import InputError
-from p3at_mj.files import file_log
+from p3at_mj.files import file_log, write_json
 from p3at_mj_train.actor import EnvActor
 from p3at_mj_train.checkpoint import Checkpoint, Counters
-from p3at_mj_train.config import TrainConfig, preset_diff
+from p3at_mj_train.config import TrainConfig
+from p3at_mj_train.divergence import DivergedError, check_loss
 from p3at_mj_train.dqn import DQN
 from p3at_mj_train.envs import WorldPool, make_env, recorded, reset_episode, validation_worlds
 from p3at_mj_train.evaluate import OUTCOMES, Episode, evaluate
@@ -64,6 +64,7 @@ from p3at_mj_train.run_files import (
     EpisodeSums,
     last_row,
     open_train_recorder,
+    resume_checkpoint,
     resume_config,
     rewrite_csv,
 )
@@ -141,16 +142,7 @@ class Trainer:
             if last.exists():
                 raise InputError(f"{self.out} already holds a run; use --resume or another --out")
             return None
-        if not last.is_file():
-            raise InputError(f"--resume: no checkpoint {last}")
-        ckpt = Checkpoint.load_resumable(last)
-        ignored = ("total_steps", "schedule_steps")
-        changed = sorted(k for k in preset_diff(ckpt.config, self.cfg) if k not in ignored)
-        if changed:
-            raise InputError(
-                f"--resume: the configuration differs from the saved one in {', '.join(changed)}"
-            )
-        return ckpt
+        return resume_checkpoint(self.out, self.cfg)  # the folder's own run, of this config
 
     def setup(self) -> None:
         """Check a resume, open the run directory and its logs, build the envs and the learner."""
@@ -162,7 +154,7 @@ class Trainer:
         log.info("training %s: seed %d, %d steps (config.json)", out, cfg.seed, cfg.total_steps)
         try:  # until run's own try/finally takes over, release the log file on errors
             torch.set_num_threads(cfg.torch_threads)
-            (out / "config.json").write_text(json.dumps(cfg.to_dict(), indent=2) + "\n")
+            write_json(out / "config.json", cfg.to_dict(), "the configuration")
             self._build(ckpt)
         except BaseException:
             self._close_parts(setup_failed=True)
@@ -172,23 +164,29 @@ class Trainer:
     def _close_parts(self, setup_failed: bool = False) -> None:
         """Restore the signal handlers; close the progress bar, logs, recorder, envs and runner.
 
+        Every part is closed, whichever fails to (a full disk); the first failure is raised.
+
         Args:
             setup_failed: Close only what a failed :meth:`_build` had opened, logging a part that
                 fails to close (the error that stopped the build is the one raised).
         """
+        failed: list[Exception] = []
         for name in ("stop", "bar", "curves", "val_log", "recorder", "runner", "val_env"):
             part = getattr(self, name, None)
-            if part is None:
-                continue
             try:
-                part.restore() if name == "stop" else part.close()
-            except Exception:
-                if not setup_failed:
-                    raise
-                log.warning("closing %s after a failed setup failed", name, exc_info=True)
+                if part is not None:
+                    part.restore() if name == "stop" else part.close()
+            except Exception as exc:
+                failed.append(exc)
+                if setup_failed:
+                    log.warning("closing %s after a failed setup failed", name, exc_info=True)
+        if failed and not setup_failed:
+            raise failed[0]
 
     def _build(self, ckpt: Checkpoint | None) -> None:
         cfg, out = self.cfg, self.out
+        self.stop = StopFlag("setup")  # a stop while the envs start ends the run at step 0
+        self.stop.install()
         first = ckpt.counters.episode if ckpt is not None and ckpt.counters is not None else 0
         self.runner: EnvRunner = (
             EnvActor(cfg, first, self.idle_work) if self.use_actor else InProcessRunner(cfg)
@@ -209,11 +207,10 @@ class Trainer:
         self.val_env = make_env(cfg, self.val_worlds) if self.val_worlds else None
         self.recorder = open_train_recorder(out, cfg, self.nav, self.c.sessions, self.live)
         self.recent: deque[int] = deque(self.c.recent, maxlen=100)
-        self.stop = StopFlag()
-        self.stop.install()
         self.t_session = time.perf_counter()
         self.wall_before = self.c.wall_s
         self.session_start_step = self.c.step
+        self.stop.phase = TRAINING
         self.bar = tqdm(
             total=cfg.total_steps,
             initial=self.c.step,
@@ -266,6 +263,8 @@ class Trainer:
         except KeyboardInterrupt:
             log.warning("aborted: %s/last.pt is the checkpoint written before", self.out)
             raise
+        except DivergedError as exc:
+            raise exc.in_run(self.out) from None
         finally:
             self.close()
         return self.write_summary()
@@ -367,6 +366,7 @@ class Trainer:
                 self._set_learning_rate(c.step)
                 c.last_loss = agent.update()
             self.sums.add_loss(c.last_loss)
+            check_loss(c.last_loss, c.step)
         elif ahead is not None:
             agent.undo(ahead)
         if c.step % cfg.target_update_every == 0:
@@ -558,7 +558,7 @@ class Trainer:
             },
             "last_validation": last_row(out / "validation.csv"),
         }
-        (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+        write_json(out / "summary.json", summary, "the run's summary")
         log.info(
             "%s: %d steps in %.0f s (%.0f steps/s), best validation success %.0f%% at step %d",
             out,

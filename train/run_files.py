@@ -10,15 +10,21 @@ run was started with. :class:`EpisodeSums` is an episode's row in the making, an
 from __future__ import annotations
 
 import csv
-from collections.abc import Callable
+import io
+import json
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from p3at_mj.errors import InputError
+from p3at_mj.errors import FileFormatError, InputError
+from p3at_mj.files import AppendLog, atomic_write, write_error
 from p3at_mj.recording import Recorder
-from p3at_mj_train.checkpoint import load_checkpoint
-from p3at_mj_train.config import TrainConfig
+from p3at_mj_train.checkpoint import Checkpoint
+from p3at_mj_train.config import TrainConfig, preset_diff
+
+RESUME_MAY_CHANGE = ("total_steps", "schedule_steps")
+"""The configuration fields a resumed run may change (a longer run keeps its schedules)."""
 
 EPISODE_FIELDS: tuple[str, ...] = (
     "episode",
@@ -53,19 +59,33 @@ VALIDATION_FIELDS: tuple[str, ...] = (
 def rewrite_csv(
     path: Path, fields: tuple[str, ...], keep: Callable[[dict[str, str]], bool]
 ) -> None:
-    """Drop the rows written after the checkpoint being resumed (they will be written again)."""
+    """Drop the rows written after the checkpoint being resumed (they will be written again).
+
+    The file is replaced atomically: a failed write (a full disk) leaves it as it was.
+    """
     rows: list[dict[str, str]] = []
     if path.exists():
         with path.open(newline="") as f:
             rows = [r for r in csv.DictReader(f) if keep(r)]
-    with path.open("w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=fields)
+    text = _csv_text(fields, rows, header=True)
+    atomic_write(path, lambda tmp: tmp.write_bytes(text), path.name)
+
+
+def _csv_text(fields: tuple[str, ...], rows: Iterable[dict[str, Any]], header: bool) -> bytes:
+    """Rows (and the header) as the bytes ``csv.DictWriter`` writes to a file."""
+    buffer = io.StringIO(newline="")
+    writer = csv.DictWriter(buffer, fieldnames=fields)
+    if header:
         writer.writeheader()
-        writer.writerows(rows)
+    writer.writerows(rows)
+    return buffer.getvalue().encode()
 
 
 class CsvLog:
-    """A CSV log of rows, flushed when asked (``curves.csv``, ``validation.csv``).
+    """A CSV log of rows, each written to the file whole (``curves.csv``, ``validation.csv``).
+
+    A row goes to the file as it is written; a write that fails (a full disk) leaves no part of
+    the row and raises :class:`~p3at_mj.errors.WriteError` naming the file.
 
     Args:
         path: The file.
@@ -74,19 +94,19 @@ class CsvLog:
     """
 
     def __init__(self, path: Path, fields: tuple[str, ...], fresh: bool) -> None:
+        self.fields = fields
         if fresh:
-            with path.open("w", newline="") as f:
-                csv.DictWriter(f, fieldnames=fields).writeheader()
-        self._file = path.open("a", newline="")
-        self._writer = csv.DictWriter(self._file, fieldnames=fields)
+            header = _csv_text(fields, [], header=True)
+            atomic_write(path, lambda tmp: tmp.write_bytes(header), path.name)
+        self._file = AppendLog(path, f"a row of {path.name}")
 
     def write(self, row: dict[str, Any]) -> None:
         """Append a row (floats in their shortest exact form)."""
-        self._writer.writerow({k: _exact(v) for k, v in row.items()})
+        exact = {k: _exact(v) for k, v in row.items()}
+        self._file.append(_csv_text(self.fields, [exact], header=False))
 
     def flush(self) -> None:
-        """Write the rows out to the file."""
-        self._file.flush()
+        """Nothing to do: every row is in the file once :meth:`write` returns."""
 
     def close(self) -> None:
         """Close the file."""
@@ -103,18 +123,61 @@ def resume_config(out: str | Path, total_steps: int | None = None) -> TrainConfi
     """The saved configuration of a run, optionally with a new ``total_steps``.
 
     Raises:
-        InputError: When the run directory holds no checkpoint.
+        InputError: When the run directory holds no checkpoint, or one of another run
+            (:func:`resume_checkpoint`).
+        FileFormatError: When the checkpoint cannot be read.
     """
-    last = Path(out) / "last.pt"
-    if not last.is_file():
-        raise InputError(f"--resume: no checkpoint {last}")
-    cfg = TrainConfig.from_dict(load_checkpoint(last)["config"])
+    cfg = resume_checkpoint(out).config
     if total_steps is None or total_steps == cfg.total_steps:
         return cfg
     # The schedules keep the horizon the run started with, so the curve goes on unchanged.
     return cfg.replace(
         total_steps=total_steps, schedule_steps=cfg.schedule_steps or cfg.total_steps
     )
+
+
+def resume_checkpoint(out: str | Path, cfg: TrainConfig | None = None) -> Checkpoint:
+    """The ``last.pt`` a run in ``out`` continues from, checked to be that run's.
+
+    The folder's ``config.json`` (written when each session starts) names the run it holds; a
+    checkpoint whose configuration or seed differs from it (another run's ``last.pt`` copied in)
+    is refused, and so is one whose configuration differs from ``cfg``, the one the run is
+    continued with. Only :data:`RESUME_MAY_CHANGE` may differ.
+
+    Raises:
+        InputError: No checkpoint, a checkpoint of another run, or of another configuration.
+        FileFormatError: The checkpoint or ``config.json`` cannot be read.
+    """
+    last = Path(out) / "last.pt"
+    if not last.is_file():
+        raise InputError(f"--resume: no checkpoint {last}")
+    ckpt = Checkpoint.load_resumable(last)
+    if cfg is not None:
+        changed = sorted(_differing(ckpt.config, cfg))
+        if changed:
+            raise InputError(
+                f"--resume: the configuration differs from the saved one in {', '.join(changed)}"
+            )
+    saved = Path(out) / "config.json"
+    if not saved.is_file():
+        return ckpt
+    try:
+        folder = TrainConfig.from_dict(json.loads(saved.read_text()))
+    except (OSError, ValueError) as exc:
+        reason = (str(exc).splitlines() or [type(exc).__name__])[0]
+        raise FileFormatError(saved, "config", saved.name, f"cannot be read ({reason})") from None
+    other = _differing(folder, ckpt.config)
+    if other:
+        shown = ", ".join(
+            f"{k} {a!r} in config.json, {b!r} in last.pt" for k, (a, b) in other.items()
+        )
+        raise InputError(f"--resume: {last} is not the checkpoint of the run in {out} ({shown})")
+    return ckpt
+
+
+def _differing(a: TrainConfig, b: TrainConfig) -> dict[str, tuple[Any, Any]]:
+    """The fields two configurations of one run must not differ in, where they do."""
+    return {k: v for k, v in preset_diff(a, b).items() if k not in RESUME_MAY_CHANGE}
 
 
 def last_row(path: Path) -> dict[str, str] | None:
@@ -150,8 +213,36 @@ class EpisodeSums:
 
 def open_train_recorder(
     out: Path, cfg: TrainConfig, nav: Any, session: int, live: Any = None
-) -> Recorder:
+) -> TrainLog:
     """The session's training log: ``train.mcap``, then ``train.<k>.mcap`` for resumed sessions."""
     name = "train.mcap" if session == 1 else f"train.{session - 1}.mcap"
     meta = {"config": cfg.to_dict(), "seed": str(cfg.seed), "session": str(session)}
-    return Recorder.for_env(out / name, nav, meta, live=live)
+    return TrainLog(Recorder.for_env(out / name, nav, meta, live=live), out / name)
+
+
+class TrainLog:
+    """A session's :class:`~p3at_mj.recording.Recorder`, its write failures one clear error.
+
+    Every method is the recorder's; an ``OSError`` or the MCAP writer's ``RuntimeError`` (a full
+    disk) becomes a :class:`~p3at_mj.errors.WriteError` naming the file.
+
+    Args:
+        recorder: The recorder.
+        path: Its file.
+    """
+
+    def __init__(self, recorder: Recorder, path: Path) -> None:
+        self.recorder, self.path = recorder, path
+
+    def __getattr__(self, name: str) -> Any:
+        method = getattr(self.recorder, name)
+        if not callable(method):
+            return method
+
+        def guarded(*args: Any, **kwargs: Any) -> Any:
+            try:
+                return method(*args, **kwargs)
+            except (OSError, RuntimeError) as exc:
+                raise write_error(self.path, "the training log", exc) from None
+
+        return guarded

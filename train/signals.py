@@ -6,7 +6,9 @@ the stop came (:attr:`StopFlag.phase`, set by :meth:`StopFlag.during`), for the 
 
 The processes under the learner (the actor, its world helper, the vector env's workers) ignore
 both signals (:mod:`p3at_mj.ipc`): a signal to the whole process group is the learner's to handle,
-and it closes them once it has stopped.
+and it closes them once it has stopped. A process whose own parent hands the stop on to it (a
+benchmark job, :mod:`p3at_mj_train.bench.workers`) calls :func:`stop_on` first: its flags then
+listen to that one signal, which the parent sends once per stop it gets.
 """
 
 from __future__ import annotations
@@ -23,9 +25,31 @@ log = logging.getLogger(__name__)
 TRAINING = "training"
 """The phase of a run outside its validations and checkpoint writes."""
 
+_STOP_SIGNALS: list[int] = [signal.SIGINT, signal.SIGTERM]
+
+
+def stop_on(signum: int) -> None:
+    """Make every :class:`StopFlag` of this process listen to ``signum`` alone.
+
+    SIGINT and SIGTERM are then ignored here: the parent that sends ``signum`` is the one to
+    handle them (a Ctrl-C or a SIGTERM to the process group reaches it too), so that each stop
+    counts once.
+
+    Args:
+        signum: The signal the parent sends for a stop (a second one aborts).
+    """
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, signal.SIG_IGN)
+    _STOP_SIGNALS[:] = [signum]
+
 
 class StopFlag:
-    """Set by SIGINT/SIGTERM: finish the episode, checkpoint, exit (a second SIGINT aborts).
+    """Set by SIGINT/SIGTERM (or :func:`stop_on`'s signal): finish the episode, checkpoint, exit.
+
+    A second signal aborts.
+
+    Args:
+        phase: The phase the run starts in.
 
     Attributes:
         requested: Whether a stop was requested.
@@ -33,9 +57,9 @@ class StopFlag:
         stopped_in: The phase the run was in when the stop was requested, or None.
     """
 
-    def __init__(self) -> None:
+    def __init__(self, phase: str = TRAINING) -> None:
         self.requested = False
-        self.phase = TRAINING
+        self.phase = phase
         self.stopped_in: str | None = None
         self._previous: dict[int, Any] = {}
 
@@ -71,7 +95,7 @@ class StopFlag:
     def install(self) -> None:
         """Install the handlers (main thread only; elsewhere a no-op)."""
         try:
-            for sig in (signal.SIGINT, signal.SIGTERM):
+            for sig in _STOP_SIGNALS:
                 self._previous[sig] = signal.signal(sig, self._handle)
         except ValueError:
             self._previous.clear()

@@ -153,7 +153,10 @@ def resolve_preset(spec: str) -> tuple[str, TrainConfig]:
             raise InputError(f"preset file {spec!r} must hold a JSON object")
         base = get_preset(str(data.pop("preset"))) if "preset" in data else TrainConfig()
         base = base.replace(**BENCH_VALIDATION)
-        return path.stem, TrainConfig.from_dict({**base.to_dict(), **data})
+        try:
+            return path.stem, TrainConfig.from_dict({**base.to_dict(), **data})
+        except InputError as exc:
+            raise InputError(f"preset file {spec!r}: {exc}") from None
     raise InputError(
         f"unknown preset {spec!r}; choose from {', '.join(PRESETS)} or give a .json config file"
     )

@@ -11,19 +11,22 @@ as a failed result, never as an exception.
 
 from __future__ import annotations
 
-import multiprocessing
 from collections.abc import Iterator, Sequence
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
 from typing import Any
 
 from p3at_mj.errors import InputError
 from p3at_mj_train.bench.jobs import Job, JobResult
 from p3at_mj_train.bench.stages import run_job
+from p3at_mj_train.bench.workers import run_jobs
 
 
 def run_local(jobs: Sequence[Job], workers: int) -> Iterator[JobResult]:
     """Run jobs in parallel processes on this machine (``spawn``: no state shared with us).
+
+    A SIGINT or SIGTERM (to this process or its group) stops them as
+    :mod:`p3at_mj_train.bench.workers` says: no queued job starts, the running ones stop
+    resumable, and :class:`KeyboardInterrupt` is raised once they have.
 
     Args:
         jobs: The jobs.
@@ -32,24 +35,8 @@ def run_local(jobs: Sequence[Job], workers: int) -> Iterator[JobResult]:
     Yields:
         Each job's result as it ends.
     """
-    if not jobs:
-        return
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-        futures = {pool.submit(run_job, job): job for job in jobs}
-        pending = set(futures)
-        try:
-            while pending:
-                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-                for future in finished:
-                    job = futures[future]
-                    try:
-                        yield future.result()
-                    except Exception as exc:  # the worker process died (e.g. killed for memory)
-                        yield _crashed(job, exc)
-        except BaseException:  # Ctrl-C: do not start the queued jobs
-            pool.shutdown(wait=True, cancel_futures=True)
-            raise
+    if jobs:
+        yield from run_jobs(jobs, workers, run_job)
 
 
 def run_ray(jobs: Sequence[Job], workers: int, address: str | None = None) -> Iterator[JobResult]:

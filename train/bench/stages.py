@@ -7,7 +7,9 @@ planner job runs the same evaluation without training. A job is finished when it
 ``done.json``, written after its last stage; an unfinished one continues its training from its
 last checkpoint (Ctrl-C writes one), or starts again from scratch when it has none. A training that
 a stop interrupted, in whatever phase (its final validation included), is never done: the job
-fails with the phase in its error, and the next attempt continues the training. A failure is
+fails with the phase in its error, and the next attempt continues the training; one that a stop
+reached in the evaluation stages keeps its finished training, which the next attempt evaluates
+again (:mod:`p3at_mj_train.bench.workers` passes a benchmark's stops on to its jobs). A failure is
 written to ``error.json`` and returned, never raised, so one job cannot take the others down.
 """
 
@@ -24,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from p3at_mj.files import atomic_write, file_log
+from p3at_mj.files import file_log, write_json
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj_train.baselines import baseline_config, baseline_policy, is_baseline
 from p3at_mj_train.bench.jobs import Job, JobResult, job_done, suite_key
@@ -92,10 +94,6 @@ def rollout(
     }
 
 
-def _write_json(path: Path, data: Any) -> None:
-    atomic_write(path, lambda tmp: tmp.write_text(json.dumps(data, indent=2) + "\n"))
-
-
 def run_job(job: Job) -> JobResult:
     """Run one job to its end; never raises (a failure comes back as a :class:`JobResult`).
 
@@ -127,19 +125,19 @@ def run_job(job: Job) -> JobResult:
         root.setLevel(logging.INFO)
     t0 = time.perf_counter()
     try:
-        _write_json(directory / "job.json", job.to_dict())
+        write_json(directory / "job.json", job.to_dict())
         if resume:
             log.info("job %s: continuing the unfinished training in %s", job.name, directory)
         done = _run_stages(job, directory, resume)
         wall = time.perf_counter() - t0
-        _write_json(directory / "done.json", {"name": job.name, "wall_s": round(wall, 2), **done})
+        write_json(directory / "done.json", {"name": job.name, "wall_s": round(wall, 2), **done})
         log.info("job %s finished in %.0f s", job.name, wall)
         return JobResult(job.name, True, wall_s=wall, log=str(log_path))
     except Exception as exc:  # a job's failure must not take the others down
         wall = time.perf_counter() - t0
         message = f"{type(exc).__name__}: {exc}".splitlines()[0]
         log.error("job %s failed: %s\n%s", job.name, message, traceback.format_exc())
-        _write_json(
+        write_json(
             directory / "error.json",
             {"name": job.name, "error": message, "traceback": traceback.format_exc()},
         )
@@ -180,7 +178,9 @@ def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, An
         assert job.config is not None  # only the APF job has none
         cfg = TrainConfig.from_dict(job.config)
         # one process per job: the benchmark fills the cores with jobs already
-        summary = train(cfg, directory / "run", resume=resume, progress=False, actor=False)
+        summary = (resume and _finished_training(directory / "run", cfg)) or train(
+            cfg, directory / "run", resume=resume, progress=False, actor=False
+        )
         if summary["interrupted"]:  # a stop in any phase, the final validation's included
             raise RuntimeError(
                 f"training was interrupted during {summary['interrupted_in']} at step "
@@ -192,8 +192,21 @@ def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, An
     for suite in job.suites:
         out = str(directory / "eval" / f"{suite_key(suite)}.json")
         run_eval(target, suite, out=out, apf_config=apf_config)
-    _write_json(directory / "paper.json", rollout(target, job.paper_world, apf_config=apf_config))
+    write_json(directory / "paper.json", rollout(target, job.paper_world, apf_config=apf_config))
     return done
+
+
+def _finished_training(run: Path, cfg: TrainConfig) -> dict[str, Any] | None:
+    """The summary of a training an earlier attempt finished (a stop came in its evaluation)."""
+    try:
+        summary = json.loads((run / "summary.json").read_text())
+    except (OSError, ValueError):
+        return None
+    if not isinstance(summary, dict):
+        return None
+    finished = not summary.get("interrupted") and summary.get("steps") == cfg.total_steps
+    same = summary.get("config") == json.loads(json.dumps(cfg.to_dict()))
+    return summary if finished and same and (run / "last.pt").is_file() else None
 
 
 __all__ = [

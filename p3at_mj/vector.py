@@ -301,7 +301,9 @@ class BatchedNavEnv(gym.vector.VectorEnv):
         if self._closed_flag:
             return
         self._closed_flag = True
-        close_peers(self._peers)  # together: each may take up to its timeout
-        for env in self._local_envs:
-            env.close()
-        self._shared.close(unlink=True)
+        try:  # a second Ctrl-C while the workers end still frees the block
+            close_peers(self._peers)  # together: each may take up to its timeout
+            for env in self._local_envs:
+                env.close()
+        finally:
+            self._shared.close(unlink=True)

@@ -130,9 +130,14 @@ class EnvActor:
         in_order = STORES_IN_ORDER  # read here: a test switches the protocol by patching it
         work = IdleWork() if idle_work else None
         args = (self._shared.shm.name, obs_dim, cfg, in_order, work, first_episode)
-        self._peer = Peer(
-            self._a["control"], _serve, args, "the training env", in_order=in_order, waiter=work
-        )
+        try:
+            self._peer = Peer(
+                self._a["control"], _serve, args, "the training env", in_order=in_order, waiter=work
+            )
+        except BaseException:  # a Ctrl-C while the process starts: free the block all the same
+            self._shared.close(unlink=True)
+            self._nav.close()
+            raise
         self._proc = self._peer.proc
         self._pending = False
         self._closed = False
@@ -198,7 +203,9 @@ class EnvActor:
         if self._closed:
             return
         self._closed = True
-        self._peer.close()
-        self._nav.close()
-        self._a = {}
-        self._shared.close(unlink=True)
+        try:  # a second Ctrl-C while the process ends still frees the block
+            self._peer.close()
+            self._nav.close()
+        finally:
+            self._a = {}
+            self._shared.close(unlink=True)

@@ -15,3 +15,16 @@ def recording(tmp_path: Path):
     path = tmp_path / "run.mcap"
     rec, summaries = record(path, log_rays=True)
     return path, rec, summaries
+
+
+@pytest.fixture(scope="module")
+def full_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The uninterrupted run of ``test_train_loop.tiny()`` that stopped and resumed runs equal."""
+    from test_train_loop import tiny
+
+    from p3at_mj_train.loop import train
+
+    out = tmp_path_factory.mktemp("stops") / "full"
+    summary = train(tiny(), out, progress=False, actor=False)
+    assert not summary["interrupted"] and summary["interrupted_in"] is None
+    return out

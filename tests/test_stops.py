@@ -36,15 +36,6 @@ def cli_flags(config: dict[str, Any]) -> list[str]:
     return flags
 
 
-@pytest.fixture(scope="module")
-def full_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The uninterrupted run of ``tiny()`` that the stopped and resumed runs must equal."""
-    out = tmp_path_factory.mktemp("stops") / "full"
-    summary = train(tiny(), out, progress=False, actor=False)
-    assert not summary["interrupted"] and summary["interrupted_in"] is None
-    return out
-
-
 def assert_same_run(run: Path, full: Path) -> None:
     for name in ("curves.csv", "validation.csv"):
         assert rows(run / name) == rows(full / name), name

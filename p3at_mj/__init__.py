@@ -46,8 +46,18 @@ TUNED_ENV_KWARGS: dict[str, object] = {
 TUNED_MAX_EPISODE_STEPS = 250
 """Episode length of :data:`TUNED_ENV_ID`."""
 
+CONTINUOUS_ENV_ID = "P3AT-NavContinuous-v1"
+""":data:`NAV_ENV_ID` driven by continuous velocity commands
+(:class:`p3at_mj.continuous.ContinuousNavEnv`)."""
+
+CONTINUOUS_TUNED_ENV_ID = "P3AT-NavContinuousTuned-v1"
+""":data:`TUNED_ENV_ID` driven by continuous velocity commands: its period, range scale, episode
+length and previous command observed."""
+
 __all__ = [
     "ASSETS_DIR",
+    "CONTINUOUS_ENV_ID",
+    "CONTINUOUS_TUNED_ENV_ID",
     "NAV_ENV_ID",
     "ROBOT_XML",
     "ROOT_DIR",
@@ -63,15 +73,23 @@ __all__ = [
 def _register() -> None:
     import gymnasium
 
-    if NAV_ENV_ID not in gymnasium.registry:
-        gymnasium.register(id=NAV_ENV_ID, entry_point="p3at_mj.env:NavEnv", max_episode_steps=500)
-    if TUNED_ENV_ID not in gymnasium.registry:
-        gymnasium.register(
-            id=TUNED_ENV_ID,
-            entry_point="p3at_mj.env:NavEnv",
-            max_episode_steps=TUNED_MAX_EPISODE_STEPS,
-            kwargs=dict(TUNED_ENV_KWARGS),
-        )
+    for env_id, entry_point in (
+        (NAV_ENV_ID, "p3at_mj.env:NavEnv"),
+        (CONTINUOUS_ENV_ID, "p3at_mj.continuous:ContinuousNavEnv"),
+    ):
+        if env_id not in gymnasium.registry:
+            gymnasium.register(id=env_id, entry_point=entry_point, max_episode_steps=500)
+    for env_id, entry_point in (
+        (TUNED_ENV_ID, "p3at_mj.env:NavEnv"),
+        (CONTINUOUS_TUNED_ENV_ID, "p3at_mj.continuous:ContinuousNavEnv"),
+    ):
+        if env_id not in gymnasium.registry:
+            gymnasium.register(
+                id=env_id,
+                entry_point=entry_point,
+                max_episode_steps=TUNED_MAX_EPISODE_STEPS,
+                kwargs=dict(TUNED_ENV_KWARGS),
+            )
 
 
 _register()

@@ -18,14 +18,14 @@ from gymnasium import spaces
 from numpy.typing import NDArray
 
 from p3at_mj.binding import BoundModel, bind
-from p3at_mj.env_checks import action_index, option_world
+from p3at_mj.env_checks import RENDER_MODES, action_index, check_arguments, option_world
 from p3at_mj.errors import InputError
 from p3at_mj.observation import ObservationLayout
+from p3at_mj.perturb import Applied, Perturbation, reapply
 from p3at_mj.prefetch import WorldPrefetcher, procedural_world
 from p3at_mj.reward import RewardConfig, reward_terms
 from p3at_mj.robot import DifferentialDrive, RobotParams, refresh_rays, steering_to_omega
 from p3at_mj.scene import (
-    CHASE_CAMERA,
     TOPDOWN_CAMERA,
     ModelCache,
     build_model,
@@ -146,6 +146,10 @@ class NavEnv(gym.Env):
       waiting world holds its model and data. Vector envs and training prepare
       worlds their own way and leave it at 0. Off with ``range_noise`` or ``range_dropout``,
       which draw from ``np_random`` during the episode.
+    * ``perturbation`` (None): a :class:`~p3at_mj.perturb.Perturbation` of floor friction, mass,
+      motor gain and lidar mount yaw, applied to the model at every reset and undone at the next
+      (the attribute may change between episodes); an env given one keeps its models to itself
+      (``"shared"`` becomes ``"private"``). None or the nominal one leaves the model as compiled.
 
     ## Version History
     * v1: the constraint solver stops at a tolerance of 1e-5 instead of MuJoCo's default 1e-8
@@ -155,7 +159,7 @@ class NavEnv(gym.Env):
     * v0: first release (eq. 5 reward, eq. 2 steering, chi-compensated skid-steer drive).
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}  # noqa: RUF012
+    metadata = {"render_modes": list(RENDER_MODES), "render_fps": 10}  # noqa: RUF012
 
     def __init__(
         self,
@@ -180,24 +184,9 @@ class NavEnv(gym.Env):
         render_size: tuple[int, int] = (480, 480),
         model_cache: ModelCache | Literal["shared", "private"] = "shared",
         prefetch_worlds: int = 0,
+        perturbation: Perturbation | None = None,
     ) -> None:
-        if suite_order not in ("cycle", "sample"):
-            raise InputError(f"suite_order must be 'cycle' or 'sample', got {suite_order!r}")
-        if control_period <= 0:
-            raise InputError(f"control_period must be positive, got {control_period}")
-        if speed <= 0:
-            raise InputError(f"speed must be positive, got {speed}")
-        if not 0.0 <= range_dropout < 1.0 or range_noise < 0 or latency_steps < 0:
-            raise InputError(
-                "range_noise and latency_steps must be >= 0 and range_dropout in [0, 1); got "
-                f"{range_noise}, {latency_steps}, {range_dropout}"
-            )
-        if prefetch_worlds < 0:
-            raise InputError(f"prefetch_worlds must be >= 0, got {prefetch_worlds}")
-        if render_mode not in (None, *self.metadata["render_modes"]):
-            raise InputError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
-        if render_camera not in (TOPDOWN_CAMERA, CHASE_CAMERA):
-            raise InputError(f"render_camera must be 'topdown' or 'chase', got {render_camera!r}")
+        check_arguments(locals())  # every argument as given, by name
         self.worlds = load_worlds(world)
         self.world_config = config_for(difficulty, **(world_overrides or {}))
         self.suite_order = suite_order
@@ -207,8 +196,6 @@ class NavEnv(gym.Env):
         self.reward_config = reward or RewardConfig()
         self.observe_distance = observe_distance
         self.distance_scale = float(distance_scale)
-        if range_scale <= 0:
-            raise InputError(f"range_scale must be positive, got {range_scale}")
         self.range_scale = float(range_scale)
         self.observe_previous_action = observe_previous_action
         self.range_noise = float(range_noise)
@@ -219,7 +206,11 @@ class NavEnv(gym.Env):
         self.render_size = render_size
         self._requested_period = float(control_period)
 
-        self._models = named_cache(model_cache)
+        self.perturbation = perturbation
+        self._perturbed: Applied | None = None  # what the episode's perturbation changed
+        self._models = named_cache(
+            "private" if perturbation is not None and model_cache == "shared" else model_cache
+        )
         self._held: tuple[str, BoundModel] | None = None
         self._prepared: tuple[int, World, BoundModel] | None = None
         self.prefetch_worlds = int(prefetch_worlds)
@@ -306,12 +297,8 @@ class NavEnv(gym.Env):
             self._held = (key, bound)
         self.world = world
         self.model, self.data, self.ids = bound.model, bound.data, bound.ids
-        self._rays, self._contact, self._xy, self._quat = (
-            bound.rays,
-            bound.contact,
-            bound.xy,
-            bound.quat,
-        )
+        self._rays, self._contact = bound.rays, bound.contact
+        self._xy, self._quat = bound.xy, bound.quat
         self._goal = np.asarray(world.goal, dtype=np.float64)
         if not hasattr(self, "drive"):  # first world: bind what depends on the robot alone
             self._bind_robot()
@@ -395,14 +382,17 @@ class NavEnv(gym.Env):
         if layout.goal_distance is not None:
             obs[layout.goal_distance] = min(distance / self.distance_scale, 1.0)
         if layout.previous_actions:
-            previous = obs[layout.previous_action]
-            previous[:] = 0.0
-            if self._prev_action >= 0:
-                previous[self._prev_action] = 1.0
+            self._mark_previous(obs[layout.previous_action])
         if self.latency_steps:
             self._obs_queue.append(obs.copy())
             return self._obs_queue[0].copy()
         return obs.copy()
+
+    def _mark_previous(self, previous: NDArray[np.float32]) -> None:
+        """Write the previous action into its observation entries: one-hot, zeros at the start."""
+        previous[:] = 0.0
+        if self._prev_action >= 0:
+            previous[self._prev_action] = 1.0
 
     # ------------------------------------------------------------------ API
     def reset(
@@ -439,6 +429,9 @@ class NavEnv(gym.Env):
             self._suite_index += 1
         if world is not self.world or procedural:
             self._load(world, procedural, prepared)
+        self._perturbed = reapply(
+            self.model, self.data, self.ids, self.perturbation, self._perturbed
+        )
         mujoco.mj_resetDataKeyframe(self.model, self.data, self.ids.home_key)
         refresh_rays(self.model, self.data, self.ids)
         self.ranges = self._read_ranges()
@@ -480,7 +473,14 @@ class NavEnv(gym.Env):
                 f"action must be in 0..{len(self._ctrl) - 1} (the action space "
                 f"{self.action_space}), got {action!r}"
             )
-        self.data.ctrl[:] = self._ctrl[a]
+        self._prev_action = a
+        return self._drive(self._ctrl[a])
+
+    def _drive(
+        self, ctrl: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float32], float, bool, bool, dict[str, Any]]:
+        """One control period with the wheel speeds ``ctrl``: the step after its action's check."""
+        self.data.ctrl[:] = ctrl
         mujoco.mj_step(self.model, self.data, nstep=self.n_substeps)
         self.ranges = self._read_ranges()
         x, y, yaw = self._planar()
@@ -492,7 +492,6 @@ class NavEnv(gym.Env):
         collided = bool(self._contact[0] > 0 or self.ranges.min() < self.reward_config.d_o)
         terms = reward_terms(self.reward_config, collided, distance, self._distance)
         self._distance = distance
-        self._prev_action = a
         success = not collided and distance < self.reward_config.d_g  # as eq. 5's goal case
         reward = sum(terms.values())
         info = {

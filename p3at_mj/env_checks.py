@@ -1,4 +1,4 @@
-"""What a client hands :class:`~p3at_mj.env.NavEnv` at a step or a reset, checked.
+"""What a client hands :class:`~p3at_mj.env.NavEnv` when it builds, steps or resets it, checked.
 
 Gymnasium leaves it to the env; these refuse, in one line naming the value, what would otherwise be
 rounded, parsed or ignored (``step(2.7)``, ``reset(options={"world": "test-hard"})``).
@@ -6,13 +6,50 @@ rounded, parsed or ignored (``step(2.7)``, ``reset(options={"world": "test-hard"
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 from gymnasium import spaces
+from numpy.typing import NDArray
 
 from p3at_mj.errors import InputError
+from p3at_mj.scene import CHASE_CAMERA, TOPDOWN_CAMERA
 from p3at_mj.worlds import World
+
+RENDER_MODES: tuple[str, ...] = ("rgb_array",)
+"""The render modes of :class:`~p3at_mj.env.NavEnv` (its ``metadata["render_modes"]``)."""
+
+
+def check_arguments(args: Mapping[str, Any]) -> None:
+    """Refuse a :class:`~p3at_mj.env.NavEnv` argument out of its range, naming it and its value.
+
+    Args:
+        args: The constructor's arguments by name (its ``locals()`` on entry).
+
+    Raises:
+        InputError: An argument is out of its range.
+    """
+    if args["suite_order"] not in ("cycle", "sample"):
+        raise InputError(f"suite_order must be 'cycle' or 'sample', got {args['suite_order']!r}")
+    for name in ("control_period", "speed", "range_scale"):
+        if args[name] <= 0:
+            raise InputError(f"{name} must be positive, got {args[name]}")
+    noise, dropout, latency = args["range_noise"], args["range_dropout"], args["latency_steps"]
+    if not 0.0 <= dropout < 1.0 or noise < 0 or latency < 0:
+        raise InputError(
+            "range_noise and latency_steps must be >= 0 and range_dropout in [0, 1); got "
+            f"{noise}, {latency}, {dropout}"
+        )
+    if args["prefetch_worlds"] < 0:
+        raise InputError(f"prefetch_worlds must be >= 0, got {args['prefetch_worlds']}")
+    if args["render_mode"] not in (None, *RENDER_MODES):
+        raise InputError(f"render_mode must be None or 'rgb_array', got {args['render_mode']!r}")
+    if args["render_camera"] not in (TOPDOWN_CAMERA, CHASE_CAMERA):
+        raise InputError(
+            f"render_camera must be 'topdown' or 'chase', got {args['render_camera']!r}"
+        )
 
 
 def action_index(action: object, space: spaces.Discrete) -> int:
@@ -45,3 +82,27 @@ def option_world(options: dict[str, Any]) -> World:
             "configuration: gymnasium.make(..., world=...)"
         )
     return world
+
+
+def box_action(action: object, space: spaces.Box) -> NDArray[np.float64]:
+    """``action`` as a float64 vector of the Box ``space``'s shape, clipped to its bounds.
+
+    A sequence or an array of numbers of the space's shape is taken; a value beyond the bounds
+    is clipped to them (as Gaussian exploration noise pushes it there). A wrong shape, a string,
+    a bool or a value that is not finite is refused.
+
+    Raises:
+        InputError: ``action`` is not a finite numeric array of the space's shape.
+    """
+    try:
+        values = np.asarray(action)
+        ok = values.dtype.kind in "iuf" and values.shape == space.shape
+    except (TypeError, ValueError):
+        ok = False
+    if not ok or not np.all(np.isfinite(values)):
+        raise InputError(
+            f"action must be {math.prod(space.shape)} finite numbers of shape {space.shape} "
+            f"(the action space {space}), got {action!r}"
+        )
+    clipped: NDArray[np.float64] = np.clip(values.astype(np.float64), space.low, space.high)
+    return clipped

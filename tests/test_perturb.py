@@ -4,27 +4,15 @@ import math
 import mujoco
 import numpy as np
 import pytest
+from test_continuous import open_world
 
 from p3at_mj import skid
 from p3at_mj.env import NavEnv
 from p3at_mj.errors import InputError
 from p3at_mj.perturb import Perturbation
 from p3at_mj.scene import SHARED_MODELS
-from p3at_mj.worlds import World, WorldConfig
 
 TURN = 3  # +45 degrees: a sharp turn, where the servos hold the most scrub torque
-
-
-def open_world() -> World:
-    return World(
-        id="open-perturb",
-        seed=0,
-        config=WorldConfig(difficulty="easy"),
-        arena=(-10.0, -10.0, 10.0, 10.0),
-        obstacles=[],
-        start=(0.0, 0.0, 0.0),
-        goal=(9.0, 9.0),
-    )
 
 
 def drive(env: NavEnv, action: int, steps: int, seed: int = 0) -> list[bytes]:

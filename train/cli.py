@@ -192,13 +192,16 @@ def _register_eval(subparsers: Subparsers, name: str, help_text: str) -> None:
             "an earlier evaluation's file is replaced only with --force. "
             "Planners: apf and dwa at the preset's control period, apf-best and dwa-best at the "
             "period each did best at on the development suites; map and map-pursuit follow the "
-            "A* path of the world's own map (the ceiling, docs/ceiling.md)."
+            "A* path of the world's own map (the ceiling, docs/ceiling.md). A user's policy, "
+            "module:factory (docs/own-policy.md), and a Stable-Baselines3 .zip are evaluated "
+            "the same way; --perturb evaluates any of them over the robustness grid instead."
         ),
     )
     p.add_argument(
         "target",
         metavar="RUN_OR_CHECKPOINT",
-        help=f"run directory, .pt file, or a planner: {', '.join(BASELINES)}",
+        help=f"run directory, .pt file, a planner ({', '.join(BASELINES)}), a user's policy "
+        "factory module:name, or a Stable-Baselines3 .zip",
     )
     p.add_argument("--suite", required=True, help="suite directory or shipped suite name")
     p.add_argument("--episodes", type=int, default=None, help="episodes (default: one per world)")
@@ -221,6 +224,20 @@ def _register_eval(subparsers: Subparsers, name: str, help_text: str) -> None:
         help=f"with a planner: drive in this preset's env (control period, speed, episode length; "
         f"default {DEFAULT_PRESET})",
     )
+    p.add_argument(
+        "--env",
+        default=None,
+        help="with a user's policy or an SB3 .zip: the env it drives (P3AT-NavTuned-v1, "
+        "P3AT-Nav-v1, P3AT-NavContinuousTuned-v1, P3AT-NavContinuous-v1; default: the first "
+        "for a policy, the one whose spaces the model has for a .zip)",
+    )
+    p.add_argument(
+        "--perturb",
+        action="store_true",
+        help="evaluate over the robustness grid (range noise and dropout, latency, lidar mount "
+        "yaw, friction, mass, motor gain) and write robustness.json, .md and .png (default "
+        "folder: the metrics file's, with -perturb appended)",
+    )
     add_config_flags(p, "with a planner: the env's configuration (over --preset)", only=ENV_FIELDS)
     add_live_arguments(p, "the evaluation")
     p.set_defaults(func=_eval_handler)
@@ -229,18 +246,39 @@ def _register_eval(subparsers: Subparsers, name: str, help_text: str) -> None:
 def _eval_handler(args: argparse.Namespace) -> int:
     from p3at_mj_train.baselines import is_baseline
     from p3at_mj_train.evaluate import eval_output, run_eval
+    from p3at_mj_train.policy import is_policy_target, policy_loader, policy_output
 
     cfg, overrides = config_from_args(args)
     planner = is_baseline(args.target)
+    user = is_policy_target(args.target)
     if overrides and not planner:
         raise InputError(
             "configuration flags apply to the planners (eval apf, dwa, ...) only; a checkpoint "
             "is evaluated in the env it was trained in (got "
             f"{', '.join('--' + k.replace('_', '-') for k in overrides)})"
         )
+    if args.env is not None and not user:
+        raise InputError(
+            f"--env {args.env} applies to a user's policy or an SB3 .zip only; a run, a "
+            "checkpoint or a planner drives in its configuration's env"
+        )
     apf_config = cfg if planner else None
     texts = config_texts(args)
-    out = eval_output(args.target, args.suite, args.preset, texts, args.out, args.force)
+    if user:
+        out = policy_output(args.target, args.suite, args.out, args.force or args.perturb)
+    else:
+        out = eval_output(
+            args.target, args.suite, args.preset, texts, args.out, args.force or args.perturb
+        )
+    load = policy_loader(args.target, args.env) if user else None
+    if args.perturb:
+        from p3at_mj_train.robustness import run_sweep, sweep_output
+
+        if args.mcap is not None or args.live:
+            raise InputError("--perturb records no episodes: drop --mcap and --live")
+        folder = sweep_output(out, args.out, args.force)
+        run_sweep(args.target, args.suite, folder, args.episodes, args.seed, apf_config, args.env)
+        return 0
     if args.mcap is not None and Path(args.mcap).exists() and not args.force:
         raise InputError(
             f"--mcap {args.mcap} holds an earlier recording; pass --force to replace it"
@@ -248,7 +286,15 @@ def _eval_handler(args: argparse.Namespace) -> int:
     live = live_from_args(args)
     try:
         run_eval(
-            args.target, args.suite, args.episodes, args.mcap, str(out), args.seed, apf_config, live
+            args.target,
+            args.suite,
+            args.episodes,
+            args.mcap,
+            str(out),
+            args.seed,
+            apf_config,
+            live,
+            load,
         )
     finally:
         if live is not None:

@@ -26,8 +26,10 @@ import torch
 from numpy.typing import NDArray
 
 from p3at_mj import trajectory
+from p3at_mj.env import NavEnv
 from p3at_mj.errors import InputError
 from p3at_mj.recording import LiveServer, Recorder
+from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj.worlds.world import World
 from p3at_mj_train.barn import barn_score
@@ -117,18 +119,32 @@ def run_episode(
         obs, reward, terminated, truncated, info = env.step(action)
         steps += 1
         total += float(info["apf"]["env_reward"]) if "apf" in info else float(reward)
-        if recorder is not None:
-            recorder.log_step(nav.pose, nav.ranges, {**info, "action": action, "reward": reward})
+        if recorder is not None:  # a command's (v, omega) is in info: "action" is an index
+            shown = {"action": action} if isinstance(action, int | np.integer) else {}
+            recorder.log_step(nav.pose, nav.ranges, {**info, **shown, "reward": reward})
         if terminated or truncated:
             break
         if stop is not None and stop():
             return None
+    episode_result = episode_of(nav, info, steps, total)
+    if recorder is not None:
+        recorder.end_episode(episode_result.outcome, steps, total)
+    return episode_result
+
+
+def episode_of(nav: NavEnv, info: Mapping[str, Any], steps: int, total: float) -> Episode:
+    """The :class:`Episode` of an env whose episode just ended.
+
+    Args:
+        nav: The env, at its last step.
+        info: The last step's info.
+        steps: Decisions taken.
+        total: Sum of the eq. 5 rewards.
+    """
     success = bool(info.get("is_success", False))
     outcome = "success" if success else "collision" if info.get("collision") else "timeout"
     length = float(nav.path_length)
     reference = float(nav.world.reference_length)
-    if recorder is not None:
-        recorder.end_episode(outcome, steps, total)
     time_to_goal = steps * float(nav.dt) if success else None
     top_speed = float(np.max(nav.action_speeds))
     return Episode(
@@ -316,6 +332,84 @@ def eval_output(
     return path
 
 
+Evaluation = Callable[[Sequence[World], int, int, Recorder | None], list[Episode]]
+"""How a target drives its episodes: ``(worlds, episodes, seed, recorder) -> episodes``."""
+
+
+@dataclass
+class Target:
+    """What ``p3at eval`` evaluates, loaded: the env it drives in and its policy.
+
+    Attributes:
+        env: The env (its worlds the suite's).
+        policy: The policy.
+        source: What it came from (a checkpoint path, a planner's name), as the metrics say.
+        config: The configuration written into the metrics (the env's settings).
+        evaluation: How its episodes are driven; None: one after another with :func:`evaluate`.
+    """
+
+    env: gym.Env
+    policy: Policy
+    source: str
+    config: dict[str, Any]
+    evaluation: Evaluation | None = None
+
+    def evaluate(
+        self, worlds: Sequence[World], episodes: int, seed: int, recorder: Recorder | None
+    ) -> list[Episode]:
+        """Drive ``episodes`` episodes round-robin over ``worlds`` (see :func:`evaluate`)."""
+        if self.evaluation is not None:
+            return self.evaluation(worlds, episodes, seed, recorder)
+        results = evaluate(self.env, self.policy, worlds, episodes, seed, recorder)
+        assert results is not None  # no stop
+        return results
+
+
+def load_target(
+    target: str,
+    worlds: Sequence[World],
+    apf_config: TrainConfig | None = None,
+    models: ModelCache | None = None,
+) -> Target:
+    """A run, a checkpoint or a planner, with the env it drives in over ``worlds``.
+
+    Args:
+        target: A run directory (its ``best.pt``), a checkpoint file, or a baseline.
+        worlds: The suite's worlds.
+        apf_config: For a baseline: the configuration whose env it drives in (see
+            :func:`run_eval`).
+        models: Where the env keeps its compiled worlds (``make_env``'s ``models``).
+
+    Returns:
+        The loaded target.
+    """
+    if is_baseline(target):
+        cfg = baseline_config(target, apf_config or TrainConfig())
+        env = make_env(cfg, list(worlds), models=models)
+        return Target(env, baseline_policy(target, env), target, cfg.to_dict())
+    ckpt_path = resolve_checkpoint(target)
+    cfg, policy = q_policy(load_checkpoint(ckpt_path))
+    return Target(make_env(cfg, list(worlds), models=models), policy, str(ckpt_path), cfg.to_dict())
+
+
+def suite_worlds(suite: str, episodes: int | None) -> tuple[list[World], int]:
+    """The worlds of ``suite`` and the number of episodes to drive on them (one per world).
+
+    Raises:
+        InputError: ``episodes`` is below 1 or above the number of worlds.
+    """
+    if episodes is not None and episodes < 1:
+        raise InputError(f"--episodes must be at least 1, got {episodes}")
+    worlds = load_worlds(suite)
+    if episodes is not None and episodes > len(worlds):
+        raise InputError(
+            f"--episodes {episodes} exceeds the {len(worlds)} worlds of {suite}: the env is "
+            "deterministic, so a second episode on a world repeats the first and would only "
+            "narrow the confidence intervals falsely"
+        )
+    return worlds, episodes or len(worlds)
+
+
 def run_eval(
     target: str,
     suite: str,
@@ -325,6 +419,7 @@ def run_eval(
     seed: int = 0,
     apf_config: TrainConfig | None = None,
     live: LiveServer | None = None,
+    load: Callable[[list[World]], Target] | None = None,
 ) -> dict[str, Any]:
     """``p3at eval``: evaluate a run, a checkpoint or ``apf`` on a suite and write metrics.json.
 
@@ -342,45 +437,29 @@ def run_eval(
             period, speed, episode length; a ``-best`` baseline changes the period); the default
             preset's when None.
         live: A :class:`p3at_mj.recording.LiveServer` to show the episodes on, or None.
+        load: Loads another kind of target on the suite's worlds (a user's policy,
+            :mod:`p3at_mj_train.policy`); :func:`load_target` when None.
 
     Returns:
         The metrics written.
     """
-    if episodes is not None and episodes < 1:
-        raise InputError(f"--episodes must be at least 1, got {episodes}")
-    worlds = load_worlds(suite)
-    if episodes is not None and episodes > len(worlds):
-        raise InputError(
-            f"--episodes {episodes} exceeds the {len(worlds)} worlds of {suite}: the env is "
-            "deterministic, so a second episode on a world repeats the first and would only "
-            "narrow the confidence intervals falsely"
-        )
-    if is_baseline(target):
-        cfg = baseline_config(target, apf_config or TrainConfig())
-        env = make_env(cfg, worlds)
-        policy = baseline_policy(target, env)
-        source = target
-    else:
-        ckpt_path = resolve_checkpoint(target)
-        cfg, policy = q_policy(load_checkpoint(ckpt_path))
-        env = make_env(cfg, worlds)
-        source = str(ckpt_path)
-    n = episodes or len(worlds)
+    worlds, n = suite_worlds(suite, episodes)
+    loaded = load(worlds) if load is not None else load_target(target, worlds, apf_config)
+    env, source = loaded.env, loaded.source
     meta = {"policy": source, "suite": suite}
     recorder = _open_recorder(mcap, env, meta, live) if mcap or live else None
     try:
-        results = evaluate(env, policy, worlds, n, seed, recorder)
+        results = loaded.evaluate(worlds, n, seed, recorder)
     finally:
         if recorder is not None:
             recorder.close()
         env.close()
-    assert results is not None
     metrics = {
         "policy": source,
         "suite": suite,
         "episodes": n,
         "seed": seed,
-        "config": cfg.to_dict(),
+        "config": loaded.config,
         "provenance": provenance(),
         **summarize(results, seed),
         "episode_results": [e.to_dict() for e in results],

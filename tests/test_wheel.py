@@ -122,3 +122,24 @@ def test_installed_wheel_runs_from_another_folder(venv: Path, tmp_path: Path) ->
     assert summary["versions"]["p3at-mj"] == version
     for command in ([p3at], [python, "-m", "p3at_mj"]):
         assert run([*command, "--version"], tmp_path, env).strip() == f"p3at-mj {version}"
+
+
+def test_installed_wheel_evaluates_a_policy_module_from_its_folder(
+    venv: Path, tmp_path: Path
+) -> None:
+    from test_policy import docs_example
+
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+    (tmp_path / "my_policy.py").write_text(docs_example())
+    p3at = str(venv / "bin" / "p3at")
+    argv = ["eval", "my_policy:make_policy", "--suite", "test-easy", "--episodes", "2"]
+    run([p3at, *argv], tmp_path, env)
+    metrics = json.loads(
+        (tmp_path / "logs" / "my_policy-make_policy-test-easy" / "metrics.json").read_text()
+    )
+    assert metrics["episodes"] == 2
+    probe = (
+        "import gymnasium as gym, p3at_mj\n"
+        "print(gym.make('P3AT-NavContinuous-v1').reset(seed=0)[0].shape)"
+    )
+    assert run([str(venv / "bin" / "python"), "-c", probe], tmp_path, env).strip() == "(11,)"

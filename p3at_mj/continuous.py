@@ -30,8 +30,11 @@ TABLE_SIZE = 9
 """Forward speeds (from 0 to the top speed) and yaw rates (from 0 to the top rate, mirrored) at
 which :class:`CommandTable` solves the drive exactly."""
 
-BISECTIONS = 40
-"""Halvings of the slow-down factor of a command beyond the wheel speed limit."""
+MAX_ITERATIONS = 60
+"""Most steps of the search for the slow-down factor of a command beyond the wheel speed limit."""
+
+TOLERANCE = 1e-12
+"""How far below the limit (a fraction of it) a slowed-down command's peak wheel speed may end."""
 
 
 class CommandTable:
@@ -90,13 +93,24 @@ class CommandTable:
         commands = self._at(v, omega)
         if np.max(np.abs(commands)) <= self.limit:
             return commands
+        # The slow-down s in (0, 1) where the peak wheel speed meets the limit: regula falsi
+        # (Illinois) on peak(s) - limit, bracketed by s = 0 (at rest) and s = 1.
         low, high = 0.0, 1.0
-        for _ in range(BISECTIONS):
-            mid = 0.5 * (low + high)
-            if np.max(np.abs(self._at(mid * v, mid * omega))) > self.limit:
-                high = mid
+        f_low, f_high = -self.limit, float(np.max(np.abs(commands))) - self.limit
+        side = 0
+        for _ in range(MAX_ITERATIONS):
+            mid = (low * f_high - high * f_low) / (f_high - f_low)
+            f_mid = float(np.max(np.abs(self._at(mid * v, mid * omega)))) - self.limit
+            if f_mid > 0:
+                high, f_high = mid, f_mid
+                f_low = 0.5 * f_low if side == -1 else f_low
+                side = -1
             else:
-                low = mid
+                low, f_low = mid, f_mid
+                f_high = 0.5 * f_high if side == 1 else f_high
+                side = 1
+            if -TOLERANCE * self.limit <= f_mid <= 0 or high - low < 1e-15:
+                break
         return self._at(low * v, low * omega)
 
 

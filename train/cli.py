@@ -276,8 +276,8 @@ def _eval_handler(args: argparse.Namespace) -> int:
 
         if args.mcap is not None or args.live:
             raise InputError("--perturb records no episodes: drop --mcap and --live")
-        folder = sweep_output(out, args.out, args.force)
-        run_sweep(args.target, args.suite, folder, args.episodes, args.seed, apf_config, args.env)
+        sweep = sweep_output(out, args.out, args.force)
+        run_sweep(args.target, args.suite, sweep, args.episodes, args.seed, apf_config, args.env)
         return 0
     if args.mcap is not None and Path(args.mcap).exists() and not args.force:
         raise InputError(

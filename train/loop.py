@@ -20,12 +20,15 @@ Ctrl-C (SIGINT). The first one lets the current episode finish (at most ``max_ep
 decisions), writes ``last.pt``, closes the logs and exits with status 130; a second one aborts at
 once, leaving the previous checkpoint (written atomically, never half). SIGTERM is treated like
 the first SIGINT, also when it is sent to the whole process group: the actor's processes ignore
-both and are closed by the stop. A stop is never lost, whatever the run is doing: one during a
-validation (the final one included) abandons that validation, one during a checkpoint write lets
-the write finish; either way the run ends there with ``last.pt``, ``summary.json`` saying
-``"interrupted": true`` and the phase (``"interrupted_in"``: ``training``, ``validation`` or
-``checkpoint``), the resume command logged and in the summary, and status 130. ``--resume`` first
-makes the validation a stop left undone, so the resumed run equals the uninterrupted one.
+both and are closed by the stop. A stop is never lost, whatever the run is doing: one while the
+envs start ends the run at step 0, one during a validation (the final one included) abandons that
+validation, one during a checkpoint write lets the write finish; either way the run ends there
+with ``last.pt``, ``summary.json`` saying ``"interrupted": true`` and the phase
+(``"interrupted_in"``: ``setup``, ``training``, ``validation`` or ``checkpoint``), the resume
+command logged and in the summary, and status 130. ``--resume`` first makes the validation a stop
+left undone, so the resumed run equals the uninterrupted one. A write that fails (a full disk)
+ends the run with :class:`~p3at_mj.errors.WriteError`, a diverging update with
+:class:`~p3at_mj_train.divergence.DivergedError`; ``last.pt`` stays the one written before.
 
 Outputs in the run directory: ``config.json``, ``last.pt``, ``best.pt``, ``curves.csv`` (one row
 per episode), ``validation.csv`` (one row per validation), ``train.mcap`` (``/train`` scalars every

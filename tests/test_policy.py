@@ -2,6 +2,7 @@ import json
 import re
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -221,6 +222,14 @@ def test_an_sb3_zip_from_the_command_line(tmp_path, capsys):
     not_a_model.write_text("no zip")
     assert main(["eval", str(not_a_model), "--suite", SUITE]) == 2
     assert "not a Stable-Baselines3 model" in capsys.readouterr().err
+    damaged = tmp_path / "damaged.zip"
+    with zipfile.ZipFile(damaged, "w") as zf:  # the data of a DQN, no parameters
+        zf.writestr(
+            "data", json.dumps({"policy_class": {"__module__": "stable_baselines3.dqn.policies"}})
+        )
+    assert main(["eval", str(damaged), "--suite", SUITE]) == 2
+    err = capsys.readouterr().err
+    assert "DQN.load failed" in err and len(err.strip().splitlines()) == 1
 
 
 def test_env_is_refused_for_a_run_or_planner(capsys):

@@ -33,7 +33,6 @@ from p3at_mj import (
     NAV_ENV_ID,
     TUNED_ENV_ID,
 )
-from p3at_mj.env import NavEnv
 from p3at_mj.errors import InputError
 from p3at_mj.recording import Recorder
 from p3at_mj.scene import ModelCache
@@ -258,21 +257,13 @@ def _lockstep(
 
 
 def _make_env(env_id: str, worlds: Sequence[World], models: ModelCache | None) -> gym.Env:
-    try:
-        env = gym.make(
-            env_id,
-            world=list(worlds),
-            model_cache=models if models is not None else "shared",
-            disable_env_checker=True,
-        )
-    except gym.error.Error as exc:
-        raise InputError(f"--env {env_id}: {exc}; expected one of {', '.join(ENV_IDS)}") from None
-    if not isinstance(env.unwrapped, NavEnv):
-        env.close()
-        raise InputError(
-            f"--env {env_id} is not a p3at-mj env; expected one of {', '.join(ENV_IDS)}"
-        )
-    return env
+    """The env ``env_id`` (one of :data:`ENV_IDS`) over ``worlds``, from ``gymnasium.make``."""
+    return gym.make(
+        env_id,
+        world=list(worlds),
+        model_cache=models if models is not None else "shared",
+        disable_env_checker=True,
+    )
 
 
 def _config(env_id: str, env: gym.Env) -> dict[str, Any]:
@@ -405,7 +396,13 @@ def sb3_loader(
         path = Path(target)
         if not path.is_file():
             raise InputError(f"no Stable-Baselines3 model at {target!r}")
-        model = sb3_algorithm(path).load(str(path), device="cpu")
+        algorithm = sb3_algorithm(path)
+        try:
+            model = algorithm.load(str(path), device="cpu")
+        except Exception as exc:  # a file of another version or a damaged one: one line
+            raise InputError(
+                f"{target}: {algorithm.__name__}.load failed: {type(exc).__name__}: {exc}"
+            ) from None
         for candidate in [env_id] if env_id else list(ENV_IDS):
             env = _make_env(candidate, worlds, models)
             if _fits(model, env):

@@ -412,48 +412,62 @@ def test_world_module_names_do_not_shadow_each_other():
     assert set(worlds.DIFFICULTY_PRESETS) == set(DIFFICULTIES)
 
 
-def test_the_cylinder_shortcut_never_contradicts_measuring() -> None:
-    """The placer's verdict on a cylinder from its centre and radius alone is measuring's.
+def _near_threshold(rng, placer, world, kind: str, k: int) -> Obstacle | None:
+    """A candidate of ``kind``; for odd ``k``, sized to sit within millimetres of a rule's
+    threshold (the gap to the nearest placed piece, or the clearance of the start)."""
+    cfg = world.config
+    x = float(rng.uniform(world.arena[0], world.arena[2]))
+    y = float(rng.uniform(world.arena[1], world.arena[3]))
+    r = float(rng.uniform(0.15, 1.0))
+    if k % 2:
+        centre = shapely.Point(x, y)
+        if k % 4 == 1:
+            placed = [shapely_footprint(o) for o in placer.placed]
+            target = float(shapely.distance(centre, placed).min()) - cfg.corridor_width
+        else:
+            target = float(shapely.distance(centre, shapely.Point(world.start[:2])))
+            target -= cfg.clearance
+        r = target + float(rng.uniform(-0.004, 0.004))
+        if not 0.1 < r < 1.5:
+            return None
+    if kind == "cylinder":
+        return Obstacle(kind="cylinder", x=x, y=y, yaw=0.0, height=0.6, size=(r,))
+    yaw = float(rng.uniform(-math.pi, math.pi))
+    if kind == "box":
+        return Obstacle(kind="box", x=x, y=y, yaw=yaw, height=0.6, size=(r, 0.4 * r))
+    n = 7
+    angles = np.arange(n) * 2 * math.pi / n
+    radii = r * np.where(np.arange(n) % 3 == 0, 0.4, 1.0)
+    xs, ys = (radii * np.cos(angles)).tolist(), (radii * np.sin(angles)).tolist()
+    verts = tuple(zip(xs, ys, strict=True))
+    return Obstacle(kind="polygon", x=x, y=y, yaw=yaw, height=0.6, vertices=verts)
 
-    Half the candidates are made to sit within millimetres of a rule's threshold (the gap to the
-    nearest placed piece, or the clearance of the start), where the shortcut must give no verdict
-    rather than a wrong one.
+
+def test_the_placer_brackets_never_contradict_measuring() -> None:
+    """The placer's verdicts, mostly from bounds on distances, are those of measuring everything.
+
+    Half the candidates of each kind are sized to sit within millimetres of a rule's threshold,
+    where the bounds must leave the verdict to the exact measure rather than give a wrong one.
     """
-    from p3at_mj.worlds.generator import _Placer
+    from p3at_mj.worlds.placer import Placer
 
     rng = np.random.default_rng(7)
-    decided = undecided = 0
+    verdicts = {True: 0, False: 0}
     for seed in range(3):
         world = generate("hard", seed, analyse=False)
-        cfg = world.config
-        placer = _Placer(cfg, world.arena)
+        placer = Placer(world.config, world.arena)
         placer.protect(*world.start[:2])
         placer.protect(*world.goal)
         for obstacle in world.obstacles:  # the placer's state as the generator left it
             assert placer.fits([obstacle], may_touch_arena=obstacle.role == "wall")
-        start = shapely.Point(world.start[:2])
-        for k in range(400):
-            x = float(rng.uniform(world.arena[0], world.arena[2]))
-            y = float(rng.uniform(world.arena[1], world.arena[3]))
-            r = float(rng.uniform(0.15, 1.0))
-            if k % 2:  # near a threshold: the nearest piece at the gap, or the start at clearance
-                centre = shapely.Point(x, y)
-                if k % 4 == 1:
-                    nearest = float(shapely.distance(centre, placer.shapes).min())
-                    target = nearest - cfg.corridor_width
-                else:
-                    target = float(shapely.distance(centre, start)) - cfg.clearance
-                r = target + float(rng.uniform(-0.004, 0.004))
-                if not 0.05 < r < 1.5:
-                    continue
-            cylinder = Obstacle(kind="cylinder", x=x, y=y, yaw=0.0, height=0.6, size=(r,))
-            verdict = placer._cylinder_verdict(cylinder)
-            if verdict is None:
-                undecided += 1
-                continue
-            decided += 1
-            assert verdict == (placer.measure([cylinder]) is not None), cylinder
-    assert decided > 500 and undecided > 10
+        for kind in ("cylinder", "box", "polygon"):
+            candidates = [_near_threshold(rng, placer, world, kind, k) for k in range(120)]
+            batch = [[c] for c in candidates if c is not None]
+            judged = placer.judge(batch)
+            for (candidate,), verdict in zip(batch, judged.fits, strict=True):
+                assert verdict == placer.measure_all([candidate]), candidate
+                verdicts[verdict] += 1
+    assert verdicts[True] > 20 and verdicts[False] > 200
 
 
 def test_one_resolver_for_a_suite_name_or_path(tmp_path, monkeypatch) -> None:

@@ -19,16 +19,17 @@ import dataclasses
 import itertools
 import logging
 import math
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
-import shapely
 from numpy.typing import NDArray
 
 from p3at_mj.errors import InputError
-from p3at_mj.worlds.geometry import is_convex, shapely_footprint, signed_area, world_outline
+from p3at_mj.worlds.geometry import is_convex, signed_area
 from p3at_mj.worlds.grid import connected, occupancy, reference_path
 from p3at_mj.worlds.metrics import compute_metrics
+from p3at_mj.worlds.placer import Judged, Placer
 from p3at_mj.worlds.world import DIFFICULTIES, Obstacle, World, WorldConfig
 
 log = logging.getLogger(__name__)
@@ -223,157 +224,38 @@ def generate_world(
 
 
 def _r(value: float) -> float:
-    out = round(float(value), DIGITS)
+    """``value`` rounded to :data:`DIGITS` places, as ``round(value, DIGITS)``, to the bit.
+
+    ``round`` finds the nearest decimal of that many places and converts it back; away from a
+    half, the nearest integer ``k`` of ``value * 10**DIGITS`` is that decimal's digits (the
+    product is rounded by far less than the margin kept from a half), and ``k / 10**DIGITS``,
+    a correctly rounded division of two exact numbers, is the double nearest the decimal: the
+    same number for a fraction of the cost. Near a half, ``round`` itself decides.
+    """
+    scaled = float(value) * _SCALE
+    k = math.floor(scaled + 0.5)
+    out = round(float(value), DIGITS) if abs(scaled - k) > 0.4999 else k / _SCALE
     return 0.0 if out == 0 else out
+
+
+_SCALE = 10.0**DIGITS
+
+
+def _uniform(rng: np.random.Generator, low: float, high: float) -> float:
+    """``rng.uniform(low, high)``: the same draw and arithmetic (``low + (high - low) * u``)."""
+    return low + (high - low) * rng.random()
 
 
 def _length(path: list[tuple[float, float]]) -> float:
     return sum(math.dist(a, b) for a, b in itertools.pairwise(path))
 
 
-_INSCRIBED = math.cos(math.pi / 32)
-"""Inradius over radius of a regular polygon of 64 sides, with room to spare (32 sides)."""
-
-
-class _Placer:
-    """Accepts pieces that keep the gap rules against everything placed so far.
-
-    A placed shape whose bounding box lies farther than the gap from a candidate's cannot be
-    closer than the gap to it, so only the shapes whose boxes come near are measured exactly:
-    the verdicts are those of measuring every shape. A candidate's verdict is the conjunction of
-    its pieces' rules, so the rules that need only a bounding box run first, for all pieces, and
-    the shapely shapes are made only for candidates that pass them.
-    """
-
-    def __init__(self, config: WorldConfig, arena: tuple[float, float, float, float]) -> None:
-        self.config = config
-        self.arena = arena
-        self.shapes = np.empty(0, dtype=object)  # shapely geometries, indexed by the near ones
-        # per placed shape (x0, y0, -x1, -y1): a candidate box's distance from each placed box
-        # along the axes is then one subtraction, (x0 - cx1, y0 - cy1, cx0 - x1, cy0 - y1)
-        self.keys = np.empty((0, 4))
-        self.points = np.empty(0, dtype=object)
-        self.point_xy: list[tuple[float, float]] = []
-
-    def protect(self, x: float, y: float) -> None:
-        self.points = np.append(self.points, shapely.Point(x, y))
-        self.point_xy.append((x, y))
-
-    def fits(self, pieces: list[Obstacle], may_touch_arena: bool = False) -> bool:
-        """Whether the pieces keep the rules; if they do, they are placed."""
-        verdict = None
-        if len(pieces) == 1 and pieces[0].kind == "cylinder" and not may_touch_arena:
-            verdict = self._cylinder_verdict(pieces[0])
-            if verdict is False:
-                return False
-        if verdict is None:
-            measured = self.measure(pieces, may_touch_arena)
-            if measured is None:
-                return False
-            shapes, rows = measured
-        else:
-            shapes = [shapely_footprint(pieces[0])]
-            rows = [shapely.bounds(shapes[0]).tolist()]
-        placed = np.empty(len(self.shapes) + len(shapes), dtype=object)
-        placed[: len(self.shapes)] = self.shapes
-        for k, shape in enumerate(shapes, start=len(self.shapes)):
-            placed[k] = shape
-        self.shapes = placed
-        keys = np.asarray(rows, dtype=np.float64)
-        keys[:, 2:] *= -1.0
-        self.keys = np.concatenate([self.keys, keys])
-        return True
-
-    def measure(
-        self, pieces: list[Obstacle], may_touch_arena: bool = False
-    ) -> tuple[list[shapely.Geometry], list[list[float]]] | None:
-        """The rules measured exactly: the pieces' shapes and bounds if they keep them, or None."""
-        cfg = self.config
-        gap = cfg.corridor_width
-        xmin, ymin, xmax, ymax = self.arena
-        shapes: list[shapely.Geometry | NDArray[np.float64]] = []
-        rows = []
-        for piece in pieces:
-            if piece.kind == "cylinder":  # its bounds are those of the buffered polygon
-                shape = shapely_footprint(piece)
-                rows.append(shapely.bounds(shape).tolist())
-                shapes.append(shape)
-            else:  # a polygon's bounds are its outline's extremes, to the bit
-                outline = world_outline(piece)
-                xs, ys = outline.T.tolist()
-                rows.append([min(xs), min(ys), max(xs), max(ys)])
-                shapes.append(outline)
-        for bx0, by0, bx1, by1 in rows:
-            if bx0 < xmin - 1e-9 or by0 < ymin - 1e-9 or bx1 > xmax + 1e-9 or by1 > ymax + 1e-9:
-                return None
-            for edge in (bx0 - xmin, by0 - ymin, xmax - bx1, ymax - by1):
-                if edge < gap and not (may_touch_arena and edge <= 4e-3):
-                    return None
-        made = [
-            s if isinstance(s, shapely.Geometry) else shapely_footprint(p, s)
-            for p, s in zip(pieces, shapes, strict=True)
-        ]
-        for shape, (bx0, by0, bx1, by1) in zip(made, rows, strict=True):
-            near_points = self._near_points(bx0, by0, bx1, by1)
-            if near_points and shapely.distance(shape, self.points).min() < cfg.clearance:
-                return None
-            apart = (self.keys - np.array([bx1, by1, -bx0, -by0])).max(axis=1)
-            near = np.flatnonzero(apart < gap + 1e-6)
-            if len(near):
-                d = shapely.distance(shape, self.shapes[near])
-                if np.any((d > 1e-9) & (d < gap)):
-                    return None
-        return made, rows
-
-    def _near_points(self, x0: float, y0: float, x1: float, y1: float) -> bool:
-        """Whether a protected point may lie closer than the clearance to a shape in this box.
-
-        A shape is no closer to a point than its bounding box is; a box farther than the
-        clearance (with ``1e-9`` to spare for rounding) from every point needs no exact measure.
-        """
-        reach = self.config.clearance + 1e-9
-        for px, py in self.point_xy:
-            dx = max(x0 - px, 0.0, px - x1)
-            dy = max(y0 - py, 0.0, py - y1)
-            if math.hypot(dx, dy) < reach:
-                return True
-        return False
-
-    def _cylinder_verdict(self, piece: Obstacle) -> bool | None:
-        """A clutter cylinder's verdict from its centre and radius, or None when too close to call.
-
-        Its footprint is shapely's 64-gon, whose vertices lie on the circle of radius ``r``, so
-        it holds the circle of radius ``r_in = r cos(pi / 32)`` (a margin for any 32 or more
-        segments): its distance from a shape or point lies within ``[dc - r, dc - r_in]`` of the
-        centre's ``dc``, and its bounds within ``r - r_in`` of the circle's. A rule these ranges
-        decide (with ``1e-9`` to spare for rounding) needs no 64-gon; one they leave open sends
-        the candidate to :meth:`measure`, so the verdict is always that of measuring.
-        """
-        cfg = self.config
-        gap, eps = cfg.corridor_width, 1e-9
-        x, y, (r,) = piece.x, piece.y, piece.size
-        slack = r * (1.0 - _INSCRIBED)
-        decided = True
-        xmin, ymin, xmax, ymax = self.arena
-        for edge in (x - r - xmin, y - r - ymin, xmax - x - r, ymax - y - r):
-            if edge + slack < gap - eps:  # fails for any bounds within the slack of the circle's
-                return False
-            decided &= edge >= gap + eps
-        for point in self.points:
-            dc = math.hypot(x - point.x, y - point.y)
-            if dc - r + slack < cfg.clearance - eps:
-                return False
-            decided &= dc - r >= cfg.clearance + eps
-        bx0, by0, bx1, by1 = x - r, y - r, x + r, y + r
-        apart = (self.keys - np.array([bx1, by1, -bx0, -by0])).max(axis=1)
-        near = np.flatnonzero(apart < gap + 1e-6 + eps)  # a superset of the exact box's near
-        if len(near):
-            dc = shapely.distance(shapely.points(x, y), self.shapes[near])
-            low, high = dc - r, np.maximum(dc - r + slack, 0.0)
-            if np.any((low > 1e-9 + eps) & (high < gap - eps)):
-                return False
-            decided &= bool(np.all((low >= gap + eps) | (high <= 1e-9 - eps)))
-        return True if decided else None
+def _uniform_array(
+    rng: np.random.Generator, low: float, high: float, n: int
+) -> NDArray[np.float64]:
+    """``rng.uniform(low, high, n)``, drawn and computed as :func:`_uniform` draws one."""
+    out: NDArray[np.float64] = low + (high - low) * rng.random(n)
+    return out
 
 
 def _draw(config: WorldConfig, rng: np.random.Generator, world_id: str, seed: int) -> World | None:
@@ -383,7 +265,7 @@ def _draw(config: WorldConfig, rng: np.random.Generator, world_id: str, seed: in
     if start_goal is None:
         return None
     sx, sy, gx, gy = start_goal
-    placer = _Placer(config, arena)
+    placer = Placer(config, arena)
     placer.protect(sx, sy)
     placer.protect(gx, gy)
     obstacles: list[Obstacle] = []
@@ -398,24 +280,15 @@ def _draw(config: WorldConfig, rng: np.random.Generator, world_id: str, seed: in
                 obstacles.extend(pieces)
                 break
     lo, hi = config.obstacle_count
-    u = np.array([gx - sx, gy - sy])
-    u /= np.linalg.norm(u)
-    normal = np.array([-u[1], u[0]])
+    clutter = _Clutter(config, rng, arena, start_goal, placer)
     for _ in range(int(rng.integers(lo, hi + 1))):
         for _ in range(PLACEMENT_TRIES):
-            if rng.random() < config.line_clutter:
-                t = rng.uniform(0.15, 0.85)
-                off = rng.uniform(-config.line_offset, config.line_offset)
-                x = sx + t * (gx - sx) + off * normal[0]
-                y = sy + t * (gy - sy) + off * normal[1]
-            else:
-                x = rng.uniform(arena[0], arena[2])
-                y = rng.uniform(arena[1], arena[3])
-            obstacle = _draw_obstacle(config, rng, x, y)
-            if placer.fits([obstacle]):
+            obstacle = clutter.take()
+            if obstacle is not None:
                 obstacles.append(obstacle)
                 break
-    yaw = math.atan2(gy - sy, gx - sx) + rng.uniform(-math.pi / 2, math.pi / 2)
+    clutter.rewind()
+    yaw = math.atan2(gy - sy, gx - sx) + _uniform(rng, -math.pi / 2, math.pi / 2)
     yaw = math.atan2(math.sin(yaw), math.cos(yaw))
     return World(
         id=world_id,
@@ -428,15 +301,84 @@ def _draw(config: WorldConfig, rng: np.random.Generator, world_id: str, seed: in
     )
 
 
+class _Clutter:
+    """A world's clutter candidates in the order they are drawn, drawn ahead in batches.
+
+    Each try draws its candidate the same way whatever the verdicts on the earlier ones, so the
+    candidates can be drawn before they are judged, and a batch judged at once against the
+    pieces placed by then (:meth:`Placer.judge`); a refusal stays true as pieces are placed, and
+    a candidate that fits is checked against those placed since (:meth:`Placer.recheck`). The
+    stream is then rewound to just after the last candidate taken (:meth:`rewind`), so what
+    follows draws what it drew when each candidate was drawn at its turn.
+    """
+
+    BATCH = 16
+
+    def __init__(
+        self,
+        config: WorldConfig,
+        rng: np.random.Generator,
+        arena: tuple[float, float, float, float],
+        start_goal: tuple[float, float, float, float],
+        placer: Placer,
+    ) -> None:
+        self.config, self.rng, self.arena, self.placer = config, rng, arena, placer
+        self.start_goal = start_goal
+        sx, sy, gx, gy = start_goal
+        u = np.array([gx - sx, gy - sy])
+        u /= np.linalg.norm(u)
+        self.normal = (float(-u[1]), float(u[0]))
+        self._judged: Judged | None = None
+        self._taken = 0
+        self._state: Mapping[str, Any] = {}
+
+    def take(self) -> Obstacle | None:
+        """Judge the next candidate: the obstacle, placed, if it keeps the rules, else None."""
+        judged = self._judged
+        if judged is None or self._taken == len(judged.pieces):
+            self._state = self.rng.bit_generator.state
+            judged = self.placer.judge([[self._draw()] for _ in range(self.BATCH)])
+            self._judged = judged
+            self._taken = 0
+        c = self._taken
+        self._taken += 1
+        if not judged.fits[c]:
+            return None
+        if len(self.placer.placed) > judged.placed and not self.placer.recheck(judged, c):
+            return None
+        self.placer.place(judged, c)
+        return judged.pieces[c][0]
+
+    def rewind(self) -> None:
+        """Leave the stream just after the last candidate taken."""
+        if self._judged is not None and self._taken < len(self._judged.pieces):
+            self.rng.bit_generator.state = self._state
+            for _ in range(self._taken):
+                self._draw()
+
+    def _draw(self) -> Obstacle:
+        config, rng, arena = self.config, self.rng, self.arena
+        sx, sy, gx, gy = self.start_goal
+        if rng.random() < config.line_clutter:
+            t = _uniform(rng, 0.15, 0.85)
+            off = _uniform(rng, -config.line_offset, config.line_offset)
+            x = sx + t * (gx - sx) + off * self.normal[0]
+            y = sy + t * (gy - sy) + off * self.normal[1]
+        else:
+            x = _uniform(rng, arena[0], arena[2])
+            y = _uniform(rng, arena[1], arena[3])
+        return _draw_obstacle(config, rng, x, y)
+
+
 def _draw_start_goal(
     config: WorldConfig, rng: np.random.Generator, arena: tuple[float, float, float, float]
 ) -> tuple[float, float, float, float] | None:
     m = config.clearance
     x0, y0, x1, y1 = arena[0] + m, arena[1] + m, arena[2] - m, arena[3] - m
     for _ in range(200):
-        sx, sy = rng.uniform(x0, x1), rng.uniform(y0, y1)
-        d = rng.uniform(config.min_start_goal, config.max_start_goal)
-        a = rng.uniform(-math.pi, math.pi)
+        sx, sy = _uniform(rng, x0, x1), _uniform(rng, y0, y1)
+        d = _uniform(rng, config.min_start_goal, config.max_start_goal)
+        a = _uniform(rng, -math.pi, math.pi)
         gx, gy = sx + d * math.cos(a), sy + d * math.sin(a)
         if x0 <= gx <= x1 and y0 <= gy <= y1:
             return _r(sx), _r(sy), _r(gx), _r(gy)
@@ -445,16 +387,16 @@ def _draw_start_goal(
 
 def _draw_obstacle(config: WorldConfig, rng: np.random.Generator, x: float, y: float) -> Obstacle:
     kind = ("box", "cylinder", "polygon")[int(rng.integers(3))]
-    r = rng.uniform(*config.obstacle_radius)
-    yaw = rng.uniform(-math.pi, math.pi)
+    r = _uniform(rng, *config.obstacle_radius)
+    yaw = _uniform(rng, -math.pi, math.pi)
     common: dict[str, Any] = dict(x=_r(x), y=_r(y), height=config.obstacle_height)
     if kind == "box":
-        aspect = rng.uniform(0.3, 1.0)
+        aspect = _uniform(rng, 0.3, 1.0)
         hx = r / math.sqrt(1 + aspect * aspect)
         hy = max(0.05, aspect * hx)
         return Obstacle(kind="box", yaw=_r(yaw), size=(_r(hx), _r(hy)), **common)
     if kind == "cylinder":
-        return Obstacle(kind="cylinder", yaw=0.0, size=(_r(r * rng.uniform(0.6, 1.0)),), **common)
+        return Obstacle(kind="cylinder", yaw=0.0, size=(_r(r * _uniform(rng, 0.6, 1.0)),), **common)
     lo, hi = config.polygon_sides
     n = int(rng.integers(lo, hi + 1))
     concave = n >= 4 and rng.random() < config.concave_fraction
@@ -467,11 +409,11 @@ def _polygon(
     """A star-shaped polygon around the origin: on a circle when convex, dented when concave."""
     while True:
         spacing = 2 * math.pi / n
-        angles = np.arange(n) * spacing + rng.uniform(-0.3, 0.3, n) * spacing
+        angles = np.arange(n) * spacing + _uniform_array(rng, -0.3, 0.3, n) * spacing
         if concave:
-            radii = r * rng.uniform(0.55, 1.0, n)
+            radii = r * _uniform_array(rng, 0.55, 1.0, n)
             dents = rng.choice(n, size=max(1, n // 3), replace=False)
-            radii[dents] = r * rng.uniform(0.25, 0.45, len(dents))
+            radii[dents] = r * _uniform_array(rng, 0.25, 0.45, len(dents))
         else:
             radii = np.full(n, r)
         # on Python floats, whose arithmetic is numpy's to the bit and several times cheaper
@@ -528,19 +470,19 @@ def _barrier(
     """A wall across the start-goal line with one door; ends near the arena reach its walls."""
     s, g = np.asarray(start), np.asarray(goal)
     u = (g - s) / np.linalg.norm(g - s)
-    angle = math.atan2(u[1], u[0]) + math.pi / 2 + rng.uniform(-0.5, 0.5)
+    angle = math.atan2(u[1], u[0]) + math.pi / 2 + _uniform(rng, -0.5, 0.5)
     nrm = np.array([math.cos(angle), math.sin(angle)])
-    door = s + rng.uniform(0.3, 0.7) * (g - s) + nrm * rng.uniform(-2.0, 2.0)
+    door = s + _uniform(rng, 0.3, 0.7) * (g - s) + nrm * _uniform(rng, -2.0, 2.0)
     if not (arena[0] < door[0] < arena[2] and arena[1] < door[1] < arena[3]):
         return []
-    width = config.corridor_width * rng.uniform(1.0, 1.5)
+    width = config.corridor_width * _uniform(rng, 1.0, 1.5)
     th = config.wall_thickness
     pieces = []
     for sign in (1.0, -1.0):
         d = sign * nrm
         reach, slope = _exit(door, d, arena)
         inner = width / 2
-        length = rng.uniform(*config.corridor_length)
+        length = _uniform(rng, *config.corridor_length)
         # the wall's side corners must stay inside the arena: shorten by the corner overhang
         overhang = 0.5 * th * slope
         if inner + length > reach - overhang - config.corridor_width:
@@ -562,13 +504,13 @@ def _corridor(
     """Two parallel walls with a passage between them, along or across the start-goal line."""
     s, g = np.asarray(start), np.asarray(goal)
     if rng.random() < 0.6:
-        centre = s + rng.uniform(0.3, 0.7) * (g - s)
-        angle = math.atan2(g[1] - s[1], g[0] - s[0]) + rng.uniform(-0.4, 0.4)
+        centre = s + _uniform(rng, 0.3, 0.7) * (g - s)
+        angle = math.atan2(g[1] - s[1], g[0] - s[0]) + _uniform(rng, -0.4, 0.4)
     else:
-        centre = np.array([rng.uniform(arena[0], arena[2]), rng.uniform(arena[1], arena[3])])
-        angle = rng.uniform(-math.pi, math.pi)
-    length = rng.uniform(*config.corridor_length)
-    width = config.corridor_width * rng.uniform(1.0, 1.4)
+        centre = np.array([_uniform(rng, arena[0], arena[2]), _uniform(rng, arena[1], arena[3])])
+        angle = _uniform(rng, -math.pi, math.pi)
+    length = _uniform(rng, *config.corridor_length)
+    width = config.corridor_width * _uniform(rng, 1.0, 1.4)
     th = config.wall_thickness
     nrm = np.array([-math.sin(angle), math.cos(angle)])
     off = width / 2 + th / 2

@@ -18,6 +18,7 @@ from scipy import ndimage
 
 from p3at_mj.trajectory import path_length
 from p3at_mj.worlds.geometry import local_outline, world_outline
+from p3at_mj.worlds.placer import disks
 from p3at_mj.worlds.world import Obstacle, World
 
 SQRT2 = math.sqrt(2.0)
@@ -210,13 +211,63 @@ def _stamp(
         hit = np.hypot(cx[None, :] - obstacle.x, cy[:, None] - obstacle.y) < obstacle.size[0] + r
         blocked[r0:r1, c0:c1] |= hit
         return
-    rows, cols = _near(cx, cy, obstacle, r)
+    if obstacle.kind == "box":
+        sure, undecided = _box_cells(cx, cy, obstacle, r)
+        blocked[r0:r1, c0:c1] |= sure
+        rows, cols = np.nonzero(undecided)
+    else:
+        rows, cols = _near(cx, cy, obstacle, r)
+        # the polygon holds the disk of its inner radius about its centre (star-shaped) and
+        # lies in that of its outer radius
+        ring = disks(obstacle)
+        centre = np.hypot(cx[cols] - obstacle.x, cy[rows] - obstacle.y)
+        sure = centre < ring.inner + r - BOX_MARGIN
+        blocked[r0 + rows[sure], c0 + cols[sure]] = True
+        open_ = ~sure & (centre < ring.outer + r + BOX_MARGIN)
+        rows, cols = rows[open_], cols[open_]
+    if not len(rows):
+        return
     pts = np.column_stack((cx[cols], cy[rows]))
     inside = _inside(pts, poly)
     if r > 0:
         out = np.flatnonzero(~inside)
         inside[out] = _segment_distance(pts[out], poly) < r
     blocked[r0 + rows[inside], c0 + cols[inside]] = True
+
+
+BOX_MARGIN = 1e-7
+"""Distance (m) from the threshold within which a closed-form test (:func:`_box_cells`, a
+polygon's inner disk) leaves a cell to the exact tests: far above the rounding of the closed
+forms and of the outlines (about 1e-14 m)."""
+
+
+def _box_cells(
+    cx: NDArray[np.float64], cy: NDArray[np.float64], obstacle: Obstacle, r: float
+) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
+    """The cells of a window a box surely blocks, and those left to the exact tests.
+
+    A cell centre's distance to the box is found in the box's own frame in closed form; a cell
+    farther than :data:`BOX_MARGIN` from the inflation radius is decided by it (the exact tests
+    on the outline would decide it the same way), and the rest are left undecided.
+
+    Returns:
+        Per cell of the window, whether it is surely blocked, and whether it is undecided.
+    """
+    hx, hy = obstacle.size
+    c, s = math.cos(obstacle.yaw), math.sin(obstacle.yaw)
+    dx = (cx - obstacle.x)[None, :]
+    dy = (cy - obstacle.y)[:, None]
+    u = np.abs(c * dx + s * dy) - hx
+    v = np.abs(c * dy - s * dx) - hy
+    if r > 0:
+        ex, ey = np.maximum(u, 0.0), np.maximum(v, 0.0)
+        reach = ex * ex + ey * ey
+        sure = reach < (r - BOX_MARGIN) ** 2
+        undecided = (reach < (r + BOX_MARGIN) ** 2) & ~sure
+    else:
+        sure = (u < -BOX_MARGIN) & (v < -BOX_MARGIN)
+        undecided = (u < BOX_MARGIN) & (v < BOX_MARGIN) & ~sure
+    return sure, undecided
 
 
 def astar(

@@ -312,7 +312,7 @@ class _Clutter:
     follows draws what it drew when each candidate was drawn at its turn.
     """
 
-    BATCH = 16
+    BATCH = 32
 
     def __init__(
         self,
@@ -330,14 +330,20 @@ class _Clutter:
         self.normal = (float(-u[1]), float(u[0]))
         self._judged: Judged | None = None
         self._taken = 0
-        self._state: Mapping[str, Any] = {}
+        self._size = 4  # the first batch; each next one twice as large, up to BATCH
+        self._states: list[Mapping[str, Any]] = []  # the stream after each candidate drawn
 
     def take(self) -> Obstacle | None:
         """Judge the next candidate: the obstacle, placed, if it keeps the rules, else None."""
         judged = self._judged
         if judged is None or self._taken == len(judged.pieces):
-            self._state = self.rng.bit_generator.state
-            judged = self.placer.judge([[self._draw()] for _ in range(self.BATCH)])
+            drawn = []
+            self._states = []
+            for _ in range(self._size):
+                drawn.append([self._draw()])
+                self._states.append(self.rng.bit_generator.state)
+            self._size = min(2 * self._size, self.BATCH)
+            judged = self.placer.judge(drawn)
             self._judged = judged
             self._taken = 0
         c = self._taken
@@ -352,9 +358,7 @@ class _Clutter:
     def rewind(self) -> None:
         """Leave the stream just after the last candidate taken."""
         if self._judged is not None and self._taken < len(self._judged.pieces):
-            self.rng.bit_generator.state = self._state
-            for _ in range(self._taken):
-                self._draw()
+            self.rng.bit_generator.state = self._states[self._taken - 1]
 
     def _draw(self) -> Obstacle:
         config, rng, arena = self.config, self.rng, self.arena

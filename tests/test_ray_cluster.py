@@ -24,6 +24,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from test_bench import TINY_OVERRIDES
 
 import p3at_mj
 import p3at_mj_train
@@ -35,14 +36,6 @@ from p3at_mj_train.bench.stages import resumable
 
 pytestmark = pytest.mark.slow
 
-TINY_FIELDS = {
-    "max_episode_steps": "60",
-    "val_worlds": "2",
-    "world_pool": "3",
-    "difficulty": "easy",
-    "learning_starts": "100",
-    "record_every": "0",
-}
 TINY = [
     "--presets",
     "paper-classic,paper-improved",
@@ -51,10 +44,13 @@ TINY = [
     "--no-apf",
     "--total-steps",
     "300",
-    *(arg for k, v in TINY_FIELDS.items() for arg in (f"--{k.replace('_', '-')}", v)),
+    *(arg for k, v in TINY_OVERRIDES.items() for arg in (f"--{k.replace('_', '-')}", v)),
     "--no-progress",
 ]
 """Two tiny jobs: one seed of each preset, no planners."""
+
+QUIET = ("--disable-usage-stats", "--block")
+"""Every node: no usage report sent anywhere, and ``ray start`` stays the node's parent process."""
 
 START_WAIT_S = 180.0
 """How long a node may take to come up on a loaded machine before the test gives up."""
@@ -97,49 +93,37 @@ def free_ports(n: int) -> list[int]:
 
 def node_flags(temp_dir: Path) -> list[str]:
     """The ports and temp folder of one node, all its own."""
-    ports = free_ports(10)
-    return [
-        "--temp-dir",
-        str(temp_dir),
-        "--node-manager-port",
-        str(ports[0]),
-        "--object-manager-port",
-        str(ports[1]),
-        "--dashboard-agent-listen-port",
-        str(ports[2]),
-        "--dashboard-agent-grpc-port",
-        str(ports[3]),
-        "--metrics-export-port",
-        str(ports[4]),
-        "--runtime-env-agent-port",
-        str(ports[5]),
-        "--worker-port-list",
-        ",".join(str(p) for p in ports[6:]),
-        "--disable-usage-stats",
-        "--block",
-    ]
+    services = ("node-manager", "object-manager", "dashboard-agent-listen")
+    services += ("dashboard-agent-grpc", "metrics-export", "runtime-env-agent")
+    ports = free_ports(len(services) + 4)
+    flags = [f"--{service}-port={port}" for service, port in zip(services, ports, strict=False)]
+    workers = ",".join(str(p) for p in ports[len(services) :])
+    return [*flags, f"--worker-port-list={workers}", f"--temp-dir={temp_dir}", *QUIET]
+
+
+def status(pid: int) -> dict[str, str]:
+    """The fields of ``/proc/PID/status`` (empty once the process is gone)."""
+    try:
+        lines = Path(f"/proc/{pid}/status").read_text().splitlines()
+    except OSError:
+        return {}
+    return dict(line.split(":\t", 1) for line in lines if ":\t" in line)
 
 
 def descendants(root: int) -> set[int]:
     """``root`` and every live process below it, or in its session."""
-    parents: dict[int, int] = {}
-    sessions: dict[int, int] = {}
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit():
-            continue
-        try:
-            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        parents[int(entry.name)] = int(fields[1])
-        sessions[int(entry.name)] = int(fields[3])
-    found = {root} & set(parents)
-    grew = True
-    while grew:
-        more = {p for p, parent in parents.items() if parent in found or sessions[p] == root}
-        grew = not more <= found
+    table = {int(e.name): status(int(e.name)) for e in Path("/proc").iterdir() if e.name.isdigit()}
+    found = {root} & set(table)
+    while True:
+        more = {
+            pid
+            for pid, fields in table.items()
+            if fields.get("PPid", "").strip().isdigit()
+            and (int(fields["PPid"]) in found or fields.get("NSsid", "").split()[:1] == [str(root)])
+        }
+        if more <= found:
+            return found
         found |= more
-    return found
 
 
 def mentioning(texts: list[str]) -> set[int]:
@@ -171,10 +155,7 @@ def end(pids: set[int]) -> None:
 
 
 def _zombie(pid: int) -> bool:
-    try:
-        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] == "Z"
-    except OSError:
-        return False
+    return status(pid).get("State", "").startswith("Z")
 
 
 def wait_started(log: Path, process: subprocess.Popen[bytes]) -> None:
@@ -288,46 +269,68 @@ def test_a_cluster_without_a_shared_disk_gives_the_local_report(
     assert all(j["skipped"] for j in again["jobs"])
 
 
-def test_sigterm_cancels_the_queued_jobs_and_brings_the_running_one_back(tmp_path: Path) -> None:
-    """One CPU, two jobs: a SIGTERM while the first trains cancels the second and waits for it."""
-    temp = Path(tempfile.mkdtemp(prefix="p3s", dir="/tmp"))  # short: Ray's sockets go under it
-    out = tmp_path / "bench"
-    flags = ["--presets", "paper-classic", "--seeds", "2", *TINY[4:], "--suite", "test-easy"]
-    flags[flags.index("--total-steps") + 1] = "20000"
-    argv = [sys.executable, "-m", "p3at_mj", "bench", *flags, "--out", str(out)]
-    argv += ["--backend", "ray", "--jobs", "1"]
+def ray_bench(argv: list[str], temp: Path, stop_once: str | None = None) -> tuple[int, str]:
+    """``p3at bench ARGV`` on a local Ray instance under ``temp``: exit status and stderr.
+
+    With ``stop_once``, a glob under ``temp``, SIGTERM goes to the bench once a file matching it
+    holds two lines. Every process left under ``temp`` is ended by its id.
+    """
+    command = [sys.executable, "-m", "p3at_mj", "bench", *argv, "--backend", "ray"]
     bench = subprocess.Popen(
-        argv, env={**os.environ, "TMPDIR": str(temp)}, stderr=subprocess.PIPE, text=True
+        command, env={**os.environ, "TMPDIR": str(temp)}, stderr=subprocess.PIPE, text=True
     )
     try:
         deadline = time.monotonic() + START_WAIT_S
-        curves = temp.glob("p3at-paper-classic-s0-*/paper-classic-s0/run/curves.csv")
-        while not any(c.read_text().count("\n") >= 2 for c in curves):
+        while stop_once and not any(f.read_text().count("\n") >= 2 for f in temp.glob(stop_once)):
             assert time.monotonic() < deadline and bench.poll() is None, "the job never trained"
             time.sleep(0.5)
-            curves = temp.glob("p3at-paper-classic-s0-*/paper-classic-s0/run/curves.csv")
-        bench.send_signal(signal.SIGTERM)
-        _, err = bench.communicate(timeout=300)
+        if stop_once:
+            bench.send_signal(signal.SIGTERM)
+        _, err = bench.communicate(timeout=600)
     finally:
         if bench.poll() is None:
             end(descendants(bench.pid))
         end(mentioning([str(temp)]))
-        left = mentioning([str(temp)])
-        shutil.rmtree(temp, ignore_errors=True)
+    left = mentioning([str(temp)])
     assert not left, f"Ray processes left running: {sorted(left)}"
-    assert bench.returncode == 130, err
-    assert "stop: 2 unfinished job(s) cancelled" in err
-    assert "waiting for paper-classic-s0, paper-classic-s1 (Ctrl-C again" in err
-    assert "job paper-classic-s0 stopped: RuntimeError: training was interrupted" in err
-    assert "1 job(s) cancelled before they started (paper-classic-s1), 1 sent back" in err
-    # the running job's checkpoint came back: the next invocation continues it
-    _, jobs = plan_jobs(
-        ["paper-classic"],
-        2,
-        20000,
-        ["test-easy"],
-        out / "runs",
-        parse_overrides([f"{k}={v}" for k, v in TINY_FIELDS.items()]),
-        apf=False,
-    )
-    assert resumable(jobs[0]) and not Path(jobs[1].directory).exists()
+    return bench.returncode, err
+
+
+def test_sigterm_cancels_the_queued_jobs_and_the_running_one_continues_later(
+    tmp_path: Path,
+) -> None:
+    """One CPU, two jobs: a SIGTERM while the first trains cancels the second and waits for it."""
+    temp = Path(tempfile.mkdtemp(prefix="p3s", dir="/tmp"))  # short: Ray's sockets go under it
+    worlds = [generate("easy", 1_000_900 + i) for i in range(3)]
+    suite = save_suite("mini", worlds, tmp_path / "mini", preview=False)
+    out = tmp_path / "bench"
+    flags = ["--presets", "paper-classic", *TINY[4:], "--suite", str(suite), "--out", str(out)]
+    flags[flags.index("--total-steps") + 1] = "3000"
+    try:
+        training = "p3at-paper-classic-s0-*/paper-classic-s0/run/curves.csv"
+        status, err = ray_bench([*flags, "--seeds", "2", "--jobs", "1"], temp, stop_once=training)
+        assert status == 130, err
+        assert "stop: 2 unfinished job(s) cancelled" in err
+        assert "waiting for paper-classic-s0, paper-classic-s1 (Ctrl-C again" in err
+        assert "job paper-classic-s0 stopped: RuntimeError: training was interrupted" in err
+        assert "1 job(s) cancelled before they started (paper-classic-s1), 1 sent back" in err
+        _, jobs = plan_jobs(
+            ["paper-classic"],
+            2,
+            3000,
+            [str(suite)],
+            out / "runs",
+            parse_overrides([f"{k}={v}" for k, v in TINY_OVERRIDES.items()]),
+            apf=False,
+        )
+        assert resumable(jobs[0]) and not Path(jobs[1].directory).exists()
+        # the next invocation sends the checkpoint to a worker, which continues the training
+        status, err = ray_bench([*flags, "--seeds", "1", "--jobs", "1"], temp)
+        assert status == 0, err
+    finally:
+        shutil.rmtree(temp, ignore_errors=True)
+    job = out / "runs" / "paper-classic-s0"
+    assert "continuing the unfinished training" in (job / "job.log").read_text()
+    summary = json.loads((job / "run" / "summary.json").read_text())
+    assert summary["steps"] == 3000 and summary["sessions"] == 2
+    assert (job / "done.json").is_file() and not (job / "run" / "last.pt").exists()

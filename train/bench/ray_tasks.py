@@ -230,7 +230,7 @@ def _probe(address: str, timeout_s: float) -> None:
     if not sep or not port.isdigit():
         raise InputError(f"--address {address!r}: expected HOST:PORT, ray://HOST:PORT or auto")
     try:
-        socket.create_connection((host, int(port)), timeout=timeout_s).close()
+        socket.create_connection((host.strip("[]"), int(port)), timeout=timeout_s).close()
     except OSError as exc:
         raise InputError(
             f"--address {address}: no Ray cluster there ({exc.strerror or exc}); start one with "

@@ -68,8 +68,8 @@ def run_ray(
     Each task runs its job in a folder of its own on the node it lands on and returns the job's
     files, which are filed in the job's directory here
     (:func:`~p3at_mj_train.bench.ray_tasks.receive`): the nodes need no disk shared with the
-    driver. A Ctrl-C or SIGTERM cancels the queued jobs
-    and waits for the running ones to stop (:func:`~p3at_mj_train.bench.ray_tasks.stop`).
+    driver. A Ctrl-C or SIGTERM (or a caller that stops reading) cancels the queued jobs and waits
+    for the running ones to stop (:func:`~p3at_mj_train.bench.ray_tasks.stop`).
 
     Args:
         jobs: The jobs.
@@ -105,8 +105,9 @@ def run_ray(
                         yield _crashed(job, exc)
                         continue
                     yield receive(outcome, job)
-        except KeyboardInterrupt:
-            stop(ray, refs)
+        except (KeyboardInterrupt, GeneratorExit):
+            if refs:
+                stop(ray, refs)
             raise
     finally:
         if previous is not None:

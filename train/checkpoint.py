@@ -43,6 +43,8 @@ class Counters:
         wall_s: Wall-clock seconds of training in all sessions so far.
         sessions: Number of sessions (1 + number of resumes).
         recent: Outcomes of the last 100 episodes (1 = success).
+        next_early_val: Step at or after which the next early validation runs
+            (:mod:`p3at_mj_train.early_validation`).
     """
 
     step: int = 0
@@ -56,6 +58,7 @@ class Counters:
     wall_s: float = 0.0
     sessions: int = 1
     recent: list[int] = field(default_factory=list)
+    next_early_val: int = 0
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Counters:

@@ -37,7 +37,12 @@ from dataclasses import dataclass
 from typing import Any
 
 from p3at_mj.errors import InputError
-from p3at_mj.worlds.seeds import TEST_SEED_BASE, VALIDATION_SEED_BASE, is_validation_seed
+from p3at_mj.worlds.seeds import (
+    EARLY_VALIDATION_SEED_BASE,
+    TEST_SEED_BASE,
+    VALIDATION_SEED_BASE,
+    is_validation_seed,
+)
 
 _VAL_RANGE = f"{VALIDATION_SEED_BASE}, {TEST_SEED_BASE}"
 
@@ -139,6 +144,15 @@ class TrainConfig:
     val_seed: int = VALIDATION_SEED_BASE
     """Seed of the first validation world: in [500000, 1000000), above the training pool's
     seeds and below the test suites' (>= 1000000)."""
+    val_early_every: int = 0
+    """Environment steps between the early window's extra greedy validations (0 for none): from
+    step 0 while the step is at most val_early_until, one row each in validation-early.csv; they
+    never pick best.pt and leave the training run as it is without them."""
+    val_early_until: int = 30_000
+    """Last step of the early validation window."""
+    val_early_worlds: int = 50
+    """Fixed worlds of each early validation: seeds from 900000 on, in the validation range and
+    apart from the val_worlds ones (those pick best.pt)."""
     checkpoint_every: int = 50_000
     """Environment steps between checkpoints (written at the next episode end)."""
     record_every: int = 0
@@ -182,6 +196,9 @@ class TrainConfig:
             (self.val_worlds >= 0, "val_worlds", "must be >= 0"),
             (self.world_pool >= 0, "world_pool", "must be >= 0"),
             (is_validation_seed(self.val_seed), "val_seed", f"must lie in [{_VAL_RANGE})"),
+            (self.val_early_every >= 0, "val_early_every", "must be >= 0"),
+            (self.val_early_until >= 0, "val_early_until", "must be >= 0"),
+            (self.val_early_worlds >= 1, "val_early_worlds", "must be >= 1"),
             (self.checkpoint_every >= 0, "checkpoint_every", "must be >= 0"),
             (self.record_every >= 0, "record_every", "must be >= 0"),
             (
@@ -196,6 +213,27 @@ class TrainConfig:
                 raise InputError(f"bad training configuration: {name} {rule}, got {value!r}")
         if self.val_worlds and not is_validation_seed(self.val_seed + self.val_worlds - 1):
             raise InputError(f"bad training configuration: validation seeds reach {TEST_SEED_BASE}")
+        self._check_early_seeds()
+
+    def _check_early_seeds(self) -> None:
+        """The early validation worlds stay in the validation range, apart from the regular ones.
+
+        Raises:
+            InputError: When they reach the test seeds or share a seed with the regular worlds.
+        """
+        if not self.val_early_every:
+            return
+        first, end = EARLY_VALIDATION_SEED_BASE, EARLY_VALIDATION_SEED_BASE + self.val_early_worlds
+        if end > TEST_SEED_BASE:
+            raise InputError(
+                f"bad training configuration: val_early_worlds {self.val_early_worlds} reach the "
+                f"test seeds (early validation seeds run from {first} up to {TEST_SEED_BASE})"
+            )
+        if self.val_worlds and self.val_seed < end and first < self.val_seed + self.val_worlds:
+            raise InputError(
+                f"bad training configuration: val_seed {self.val_seed} with val_worlds "
+                f"{self.val_worlds} shares seeds with the early validation worlds ({first} on)"
+            )
 
     @property
     def apf_shaping(self) -> bool:

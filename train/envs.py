@@ -24,7 +24,7 @@ from p3at_mj.apf import ApfMode, ApfShaping
 from p3at_mj.env import NavEnv
 from p3at_mj.scene import ModelCache
 from p3at_mj.worlds import World, generate
-from p3at_mj.worlds.seeds import pool_seed
+from p3at_mj.worlds.seeds import EARLY_VALIDATION_SEED_BASE, pool_seed
 from p3at_mj_train.config import TrainConfig
 
 
@@ -231,3 +231,13 @@ def reset_episode(
 def validation_worlds(cfg: TrainConfig) -> list[World]:
     """The fixed validation worlds: seeds ``val_seed .. val_seed + val_worlds - 1``."""
     return [generate(cfg.difficulty, cfg.val_seed + i) for i in range(cfg.val_worlds)]
+
+
+def early_validation_worlds(cfg: TrainConfig) -> list[World]:
+    """The early window's fixed validation worlds: ``val_early_worlds`` seeds from 900,000.
+
+    They start at :data:`~p3at_mj.worlds.seeds.EARLY_VALIDATION_SEED_BASE`, apart from the
+    worlds of :func:`validation_worlds` (``TrainConfig`` refuses an overlap).
+    """
+    base = EARLY_VALIDATION_SEED_BASE
+    return [generate(cfg.difficulty, base + i) for i in range(cfg.val_early_worlds)]

@@ -123,19 +123,36 @@ def run_episode(
             break
         if stop is not None and stop():
             return None
+    episode_result = finished_episode(env, steps, total, info)
+    if recorder is not None:
+        recorder.end_episode(episode_result.outcome, steps, total)
+    return episode_result
+
+
+def finished_episode(env: gym.Env, steps: int, reward: float, info: dict[str, Any]) -> Episode:
+    """What an episode that just ended produced, read off its env and its last step's info.
+
+    Args:
+        env: The env the episode ran in (not yet reset).
+        steps: Decisions taken.
+        reward: Sum of the eq. 5 rewards (unshaped, unscaled).
+        info: The last step's info.
+
+    Returns:
+        The episode's results.
+    """
+    nav = nav_of(env)
     success = bool(info.get("is_success", False))
     outcome = "success" if success else "collision" if info.get("collision") else "timeout"
     length = float(nav.path_length)
     reference = float(nav.world.reference_length)
-    if recorder is not None:
-        recorder.end_episode(outcome, steps, total)
     time_to_goal = steps * float(nav.dt) if success else None
     top_speed = float(np.max(nav.action_speeds))
     return Episode(
         world_id=str(nav.world.id),
         outcome=outcome,
         steps=steps,
-        reward=total,
+        reward=reward,
         path_length=length,
         reference_length=reference,
         turning_points=int(trajectory.turning_points(nav.path)),

@@ -28,7 +28,8 @@ the write finish; either way the run ends there with ``last.pt``, ``summary.json
 makes the validation a stop left undone, so the resumed run equals the uninterrupted one.
 
 Outputs in the run directory: ``config.json``, ``last.pt``, ``best.pt``, ``curves.csv`` (one row
-per episode), ``validation.csv`` (one row per validation), ``train.mcap`` (``/train`` scalars every
+per episode), ``validation.csv`` (one row per validation), ``validation-early.csv`` (the early
+window's, :mod:`p3at_mj_train.validation`), ``train.mcap`` (``/train`` scalars every
 episode, every ``record_every``-th episode in full; ``train.<k>.mcap`` for the ``k``-th resumed
 session), ``summary.json`` and ``train.log``.
 """
@@ -55,7 +56,7 @@ from p3at_mj_train.checkpoint import Checkpoint, Counters
 from p3at_mj_train.config import TrainConfig, preset_diff
 from p3at_mj_train.dqn import DQN
 from p3at_mj_train.envs import WorldPool, make_env, recorded, reset_episode, validation_worlds
-from p3at_mj_train.evaluate import OUTCOMES, Episode, evaluate
+from p3at_mj_train.evaluate import evaluate
 from p3at_mj_train.provenance import git_commit, versions
 from p3at_mj_train.run_files import (
     EPISODE_FIELDS,
@@ -69,6 +70,7 @@ from p3at_mj_train.run_files import (
 )
 from p3at_mj_train.runner import EnvRunner, InProcessRunner
 from p3at_mj_train.signals import TRAINING, StopFlag
+from p3at_mj_train.validation import early_validation, validation_row, validation_score
 
 log = logging.getLogger(__name__)
 
@@ -78,11 +80,6 @@ def linear(start: float, end: float, duration: float, step: int) -> float:
     if duration <= 0:
         return end
     return start + min(step / duration, 1.0) * (end - start)
-
-
-def _validation_score(results: list[Episode]) -> tuple[float, float]:
-    success = float(np.mean([e.outcome == "success" for e in results]))
-    return success, float(np.mean([e.reward for e in results]))
 
 
 class Trainer:
@@ -176,7 +173,7 @@ class Trainer:
             setup_failed: Close only what a failed :meth:`_build` had opened, logging a part that
                 fails to close (the error that stopped the build is the one raised).
         """
-        for name in ("stop", "bar", "curves", "val_log", "recorder", "runner", "val_env"):
+        for name in ("stop", "bar", "curves", "val_log", "early", "recorder", "runner", "val_env"):
             part = getattr(self, name, None)
             if part is None:
                 continue
@@ -207,6 +204,7 @@ class Trainer:
         self.horizon = cfg.schedule_steps or cfg.total_steps
         self.val_worlds = validation_worlds(cfg) if cfg.val_every and cfg.val_worlds else []
         self.val_env = make_env(cfg, self.val_worlds) if self.val_worlds else None
+        self.early = early_validation(cfg, out, None if ckpt is None else self.c.step)
         self.recorder = open_train_recorder(out, cfg, self.nav, self.c.sessions, self.live)
         self.recent: deque[int] = deque(self.c.recent, maxlen=100)
         self.stop = StopFlag()
@@ -254,6 +252,7 @@ class Trainer:
                 self.validate()  # the untrained policy: learning curves start at step 0
             if self.val_env is not None and 0 < c.step < cfg.total_steps and c.step >= c.next_val:
                 self.validate()  # due when the previous session stopped (a stop skips it)
+            self.validate_early()
             if not self.stop():
                 self.train_steps()
             self.bar.update(c.step - self.bar.n)
@@ -426,6 +425,7 @@ class Trainer:
             stop.request()
         if self.val_env is not None and c.step >= c.next_val and not stop():
             self.validate()
+        self.validate_early()
         if stop() or c.step >= c.next_checkpoint:
             c.next_checkpoint = c.step + (cfg.checkpoint_every or cfg.total_steps)
             self.save()
@@ -466,20 +466,9 @@ class Trainer:
             )
         if results is None:
             return
-        score = _validation_score(results)
+        score = validation_score(results)
         better = score > c.best_score
-        rates = {o: float(np.mean([e.outcome == o for e in results])) for o in OUTCOMES}
-        row = {
-            "step": c.step,
-            "episode": c.episode,
-            "success_rate": rates["success"],
-            "collision_rate": rates["collision"],
-            "timeout_rate": rates["timeout"],
-            "spl": float(np.mean([e.spl for e in results])),
-            "reward": score[1],
-            "best": int(better),
-            "wall_s": round(self.wall_clock(), 3),
-        }
+        row = validation_row(results, c.step, c.episode, better, self.wall_clock())
         if better:
             c.best_score, c.best_step = score, c.step
             q = agent.q.state_dict()
@@ -491,14 +480,19 @@ class Trainer:
         self.val_log.flush()
         self.recorder.log_validation(row, t=c.step * self.nav.dt)
         message = (
-            f"validation @ {c.step}: success {rates['success']:.0%}, "
-            f"collision {rates['collision']:.0%} (best {c.best_score[0]:.0%} @ {c.best_step})"
+            f"validation @ {c.step}: success {row['success_rate']:.0%}, "
+            f"collision {row['collision_rate']:.0%} (best {c.best_score[0]:.0%} @ {c.best_step})"
         )
         if self.progress:
             tqdm.write(message)
         log.log(logging.DEBUG if self.progress else logging.INFO, message)
         c.last_val_step = c.step
         c.next_val = c.step + self.cfg.val_every
+
+    def validate_early(self) -> None:
+        """The early window's validation when due (``validation-early.csv``; never ``best.pt``)."""
+        if self.early is not None:
+            self.early.run(self.agent.policy.q_values, self.c, self.wall_clock, self.stop)
 
     def save(self) -> None:
         """Write ``last.pt``: everything :meth:`setup` needs to go on exactly from here."""

@@ -1,7 +1,8 @@
 """The run directory's files besides checkpoints: the CSV logs and the saved configuration.
 
-``curves.csv`` (one row per episode, :data:`EPISODE_FIELDS`) and ``validation.csv`` (one row per
-validation, :data:`VALIDATION_FIELDS`) are written by :class:`CsvLog`; a resumed run first cuts
+``curves.csv`` (one row per episode, :data:`EPISODE_FIELDS`), ``validation.csv`` (one row per
+validation, :data:`VALIDATION_FIELDS`) and ``validation-early.csv`` (the same columns,
+:data:`EARLY_VALIDATION_FILE`) are written by :class:`CsvLog`; a resumed run first cuts
 them back to its checkpoint (:func:`rewrite_csv`). :func:`resume_config` reads the configuration a
 run was started with. :class:`EpisodeSums` is an episode's row in the making, and
 :func:`open_train_recorder` names each session's training log.
@@ -48,6 +49,10 @@ VALIDATION_FIELDS: tuple[str, ...] = (
     "wall_s",
 )
 """Columns of ``validation.csv``; all but ``wall_s`` are deterministic."""
+
+EARLY_VALIDATION_FILE = "validation-early.csv"
+"""The early window's validation log (:mod:`p3at_mj_train.validation`), columns
+:data:`VALIDATION_FIELDS`."""
 
 
 def rewrite_csv(

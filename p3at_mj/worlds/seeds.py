@@ -9,6 +9,7 @@ range              use                     helper
 =================  ======================  =====================================
 0 .. 499_999       training (fresh draws)  :func:`training_seed`, :func:`is_training_seed`
 500_000 .. 999_999 validation (training)   :func:`is_validation_seed`, ``TrainConfig.val_seed``
+900_000 ..         early validation        :data:`EARLY_VALIDATION_SEED_BASE`
 1_000_000 ..       ``test-easy``           :data:`TEST_SUITES` (+ index)
 1_100_000 ..       ``test-medium``
 1_200_000 ..       ``test-hard``
@@ -31,6 +32,11 @@ VALIDATION_SEED_BASE = 500_000
 
 TEST_SEED_BASE = 1_000_000
 """The smallest seed reserved for evaluation; training and validation seeds are below it."""
+
+EARLY_VALIDATION_SEED_BASE = 900_000
+"""The first seed of the early window's validation worlds (``TrainConfig.val_early_worlds``):
+in the validation range, above the regular validation worlds (``val_seed`` from 500,000), so the
+worlds that pick ``best.pt`` never score the learning-speed curve."""
 
 TEST_SUITES: dict[str, tuple[str, int]] = {
     "test-easy": ("easy", 1_000_000),

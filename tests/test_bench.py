@@ -30,6 +30,8 @@ TINY_OVERRIDES = {
     "difficulty": "easy",
     "learning_starts": "100",
     "record_every": "0",
+    "val_early_every": "100",
+    "val_early_worlds": "3",
 }
 TINY = [
     "--total-steps",
@@ -73,6 +75,7 @@ def test_local_report(local_run: Path) -> None:
         "Figure 7",
         "Table 2",
         "Suites",
+        "Checkpoints: best.pt against last.pt",
         "Runs",
     ):
         assert any(section in h for h in headings), section
@@ -93,7 +96,12 @@ def test_local_report(local_run: Path) -> None:
         job = local_run / "runs" / name
         assert (job / "done.json").is_file() and (job / "paper.json").is_file()
         assert (job / "eval" / "mini.json").is_file()
+        assert (job / "eval-last" / "mini.json").is_file() == (name != "apf")
     assert (local_run / "runs" / "paper-improved-s0" / "run" / "best.pt").is_file()
+    gap = data["checkpoints"]["paper-improved"]["mini"]["success_rate"]
+    assert gap["best"]["n"] == gap["last"]["n"] == gap["gap"]["n"] == 2
+    assert gap["gap"]["mean"] == pytest.approx(gap["last"]["mean"] - gap["best"]["mean"])
+    assert "not evaluated" not in text.split("## Checkpoints", 1)[1]
 
 
 def test_repeat_skips_finished_jobs(local_run: Path, mini_suite: Path) -> None:
@@ -367,9 +375,15 @@ def test_results_are_written_beside_the_report_with_provenance(local_run: Path) 
     assert json.loads((local_run / "report.json").read_text())["meta"]["provenance"] == prov
     with (results / "episodes.csv").open(newline="") as f:
         episodes = list(csv.DictReader(f))
-    assert len(episodes) == (4 + len(DEFAULT_BASELINES)) * 3  # 4 runs, the planners, 3 worlds
+    # 4 runs on best.pt and on last.pt, the planners once, 3 worlds each
+    assert len(episodes) == (4 * 2 + len(DEFAULT_BASELINES)) * 3
     assert {e["job"] for e in episodes} == {p.name for p in (local_run / "runs").iterdir()}
     assert all(e["suite"] == "mini" and e["outcome"] for e in episodes)
+    kinds = {(e["job"], e["checkpoint"]) for e in episodes}
+    assert ("paper-classic-s0", "best.pt") in kinds and ("paper-classic-s0", "last.pt") in kinds
+    assert {c for j, c in kinds if j in DEFAULT_BASELINES} == {""}
+    assert (results / "paper-classic-s0" / "eval-last" / "mini.json").is_file()
+    assert (results / "paper-classic-s0" / "run" / "validation-early.csv").is_file()
     assert not list(results.rglob("*.pt")) and not list(results.rglob("*.mcap"))
     assert (results / "paper-classic-s0" / "run" / "validation.csv").is_file()
 
@@ -456,6 +470,9 @@ def test_committed_reports_rebuild_from_their_committed_results(name: str, tmp_p
     assert main(["bench", "report", str(committed), "--to", str(tmp_path)]) == 0
     for part in ("report.md", "report.json"):
         assert (tmp_path / part).read_text() == (committed / part).read_text(), part
+    # made before the benchmark evaluated last.pt: the table says so rather than show a gap
+    section = (committed / "report.md").read_text().split("## Checkpoints", 1)[1]
+    assert "| not evaluated |" in section.split("\n## ", 1)[0]
 
 
 def test_the_ablation_is_the_shaped_presets_that_vary_only_shaping() -> None:

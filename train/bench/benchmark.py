@@ -34,6 +34,7 @@ from p3at_mj_train.bench.jobs import (
     Job,
     JobResult,
     check_finished_match,
+    describe_protocol,
     job_done,
     parse_overrides,
     plan_jobs,
@@ -137,6 +138,7 @@ def _bench(opts: BenchOptions, runner: Runner | None) -> tuple[Path, list[JobRes
         opts.jobs,
         estimate_seconds(pending, finished, opts.jobs) / 60.0,
     )
+    log.info("%s", describe_protocol(jobs, opts.seeds))
     results = {
         j.name: JobResult(j.name, True, log=str(Path(j.directory) / "job.log"), skipped=True)
         for j in finished

@@ -3,12 +3,12 @@
 A benchmark's ``OUT/runs/`` holds checkpoints, replay buffers and MCAP logs (hundreds of MB). After
 the jobs, :func:`export_results` copies into ``OUT/results/`` only what the report reads, in the
 same layout (``<job>/job.json``, ``done.json``, ``error.json``, ``paper.json``, ``eval/*.json``
-with every episode, ``run/summary.json``, ``run/config.json``, ``run/curves.csv``,
-``run/validation.csv``), plus ``meta.json`` (the command, the jobs' results, provenance) and
-``episodes.csv`` (one row per evaluated episode of every job: the per-episode results in one flat
-table). ``p3at bench report DIR`` (:func:`rebuild`) writes the report again from ``DIR/results``
-alone; committing ``report.md``, ``report.json``, the figures and ``results/`` lets anyone
-recompute a report.
+and ``eval-last/*.json`` with every episode, ``run/summary.json``, ``run/config.json``,
+``run/curves.csv``, ``run/validation.csv``, ``run/validation-early.csv``), plus ``meta.json`` (the
+command, the jobs' results, provenance) and ``episodes.csv`` (one row per evaluated episode of
+every job and checkpoint: the per-episode results in one flat table). ``p3at bench report DIR``
+(:func:`rebuild`) writes the report again from ``DIR/results`` alone; committing ``report.md``,
+``report.json``, the figures and ``results/`` lets anyone recompute a report.
 """
 
 from __future__ import annotations
@@ -21,7 +21,9 @@ from pathlib import Path
 from typing import Any
 
 from p3at_mj.errors import FileFormatError, InputError
+from p3at_mj_train.bench.jobs import LAST_EVAL_DIR
 from p3at_mj_train.bench.report import write_report
+from p3at_mj_train.run_files import EARLY_VALIDATION_FILE
 
 RESULTS_DIR = "results"
 """The folder of the committed data inside a benchmark directory."""
@@ -42,8 +44,9 @@ JOB_FILES = (
     "run/config.json",
     "run/curves.csv",
     "run/validation.csv",
+    f"run/{EARLY_VALIDATION_FILE}",
 )
-"""The files of a job directory that a report reads (plus ``eval/*.json``)."""
+"""The files of a job directory that a report reads (plus ``eval/*.json``, ``eval-last/*.json``)."""
 
 EPISODE_FIELDS = (
     "job",
@@ -58,8 +61,10 @@ EPISODE_FIELDS = (
     "spl",
     "time_to_goal",
     "barn_score",
+    "checkpoint",
 )
-"""Columns of :data:`EPISODES_FILE`."""
+"""Columns of :data:`EPISODES_FILE`; ``checkpoint`` is ``best.pt`` or ``last.pt`` for a trained
+run, empty for a planner."""
 
 
 def _strings(value: Any) -> bool:
@@ -103,14 +108,19 @@ def export_results(out: Path, meta: dict[str, Any]) -> Path:
             if (job / name).is_file():
                 (dest / job.name / name).parent.mkdir(parents=True, exist_ok=True)
                 shutil.copy2(job / name, dest / job.name / name)
-        for f in sorted((job / "eval").glob("*.json")):
-            (dest / job.name / "eval").mkdir(parents=True, exist_ok=True)
-            shutil.copy2(f, dest / job.name / "eval" / f.name)
-            episodes = json.loads(f.read_text(encoding="utf-8")).get("episode_results", [])
-            rows += [
-                {"job": job.name, "suite": f.stem} | {k: e.get(k) for k in EPISODE_FIELDS[2:]}
-                for e in episodes
-            ]
+        trained = (job / "run").is_dir()
+        folders = (("eval", "best.pt" if trained else ""), (LAST_EVAL_DIR, "last.pt"))
+        for folder, checkpoint in folders:
+            for f in sorted((job / folder).glob("*.json")):
+                (dest / job.name / folder).mkdir(parents=True, exist_ok=True)
+                shutil.copy2(f, dest / job.name / folder / f.name)
+                episodes = json.loads(f.read_text(encoding="utf-8")).get("episode_results", [])
+                rows += [
+                    {"job": job.name, "suite": f.stem}
+                    | {k: e.get(k) for k in EPISODE_FIELDS[2:-1]}
+                    | {"checkpoint": checkpoint}
+                    for e in episodes
+                ]
     with (dest / EPISODES_FILE).open("w", newline="", encoding="utf-8") as fh:
         writer = csv.DictWriter(fh, fieldnames=EPISODE_FIELDS)
         writer.writeheader()

@@ -1,8 +1,9 @@
 """How long a benchmark's pending jobs will take, logged before they start.
 
 A job of a preset that already finished jobs in this benchmark takes their median wall time; any
-other job takes its simulated time (training steps, plus every validation and evaluation episode
-at half its step limit, times the control period) over :data:`SIM_SECONDS_PER_S`, a rate fitted to
+other job takes its simulated time (training steps, plus every validation episode, the early
+window's included, and every evaluation episode, of ``best.pt`` and ``last.pt``, at half its step
+limit, times the control period) over :data:`SIM_SECONDS_PER_S`, a rate fitted to
 the committed runs (docs/performance.md gives the measurements).
 """
 
@@ -33,6 +34,15 @@ def job_wall_s(job: Job) -> float | None:
     return None
 
 
+def validation_episodes(cfg: TrainConfig) -> int:
+    """The validation episodes of a training run: the regular ones and the early window's."""
+    episodes = cfg.total_steps // cfg.val_every * cfg.val_worlds if cfg.val_every > 0 else 0
+    if cfg.val_early_every > 0:
+        window = min(cfg.val_early_until, cfg.total_steps)
+        episodes += (window // cfg.val_early_every + 1) * cfg.val_early_worlds
+    return episodes
+
+
 def estimate_seconds(pending: Sequence[Job], finished: Sequence[Job], workers: int) -> float:
     """How long the pending jobs will take, roughly, before they start.
 
@@ -61,8 +71,9 @@ def estimate_seconds(pending: Sequence[Job], finished: Sequence[Job], workers: i
             with contextlib.suppress(P3atError):
                 worlds += len(read_suite_index(resolve_suite(suite))["worlds"])
         episodes = worlds
-        if job.seed is not None and cfg.val_every > 0:
-            episodes += cfg.total_steps // cfg.val_every * cfg.val_worlds
+        if job.seed is not None:
+            episodes += worlds - 1  # last.pt on the suites too (the paper world: best.pt only)
+            episodes += validation_episodes(cfg)
         train_steps = 0 if job.seed is None else cfg.total_steps
         steps = train_steps + episodes * cfg.max_episode_steps / 2
         times.append(steps * cfg.control_period / SIM_SECONDS_PER_S)
@@ -75,4 +86,5 @@ __all__ = [
     "SIM_SECONDS_PER_S",
     "estimate_seconds",
     "job_wall_s",
+    "validation_episodes",
 ]

@@ -12,6 +12,7 @@ Job directory ``OUT/runs/<preset>-s<seed>/`` (``OUT/runs/apf/`` for the planner)
     job.log       everything the job logged
     run/          the training run (p3at_mj_train.loop: summary.json, curves.csv, best.pt, ...)
     eval/<suite>.json   metrics of best.pt on each suite (p3at_mj_train.evaluate.run_eval)
+    eval-last/<suite>.json   metrics of last.pt, the network at the end of training, likewise
     paper.json    the greedy episode in the paper world: metrics and the driven path
     done.json     the finish marker: wall time and steps per second
     error.json    only for a failed job: the error and its traceback
@@ -41,9 +42,10 @@ from p3at_mj_train.config import (
 DEFAULT_PRESETS = ("paper-classic", "paper-improved")
 """The presets compared by default: Table 1 without and with APF shaping."""
 
-DEFAULT_SEEDS = 10
-"""Seeds per preset by default: with 3 per arm the seed level of the two-level bootstrap is thin
-(docs/benchmark.md, the A/A check), 10 is the least a verdict is drawn from."""
+DEFAULT_SEEDS = 30
+"""Seeds per preset by default, chosen from the power table of docs/benchmark.md (Protocol;
+``benchmarks/power.py``): the fewest of 5, 10, ..., 30 seeds whose test of the primary metric has
+80% power against the paper's effect at the per-seed spread of the committed ``classic`` runs."""
 
 DEFAULT_TOTAL_STEPS = 200_000
 """Training steps per job by default (docs/benchmark.md, Budget, says how long the default
@@ -52,10 +54,21 @@ benchmark takes)."""
 DEFAULT_SUITES = ("bench-easy", "bench-medium", "bench-hard")
 """The frozen suites every job is evaluated on by default (200 worlds each, never tuned on)."""
 
-BENCH_VALIDATION: dict[str, int] = {"val_every": 5_000, "val_worlds": 25}
-"""The learning-speed protocol of a benchmark job (a preset file's or ``--FIELD`` value wins): a
+BENCH_VALIDATION: dict[str, int] = {
+    "val_every": 5_000,
+    "val_worlds": 25,
+    "val_early_every": 1_000,
+    "val_early_until": 30_000,
+    "val_early_worlds": 50,
+}
+"""The validation protocol of a benchmark job (a preset file's or ``--FIELD`` value wins): a
 validation every 5000 steps (40 points over the default budget, plus step 0 and the end) on 25 fixed
-validation worlds."""
+validation worlds, which picks ``best.pt``; and the early window's, the primary metric's curve:
+every 1000 steps from step 0 to 30,000 on 50 other validation worlds (``validation-early.csv``,
+docs/benchmark.md, Protocol)."""
+
+LAST_EVAL_DIR = "eval-last"
+"""The folder of a trained job's suite metrics on ``last.pt`` (``eval/`` holds ``best.pt``'s)."""
 
 DEFAULT_PAPER_WORLD = "paper"
 """The world of Figure 7 and Table 2."""
@@ -275,6 +288,24 @@ def plan_jobs(
     return labels, jobs
 
 
+def describe_protocol(jobs: Sequence[Job], seeds: int) -> str:
+    """The plan's line on the protocol: seeds, the early validation, the checkpoints evaluated."""
+    trained = [j for j in jobs if j.seed is not None and j.config is not None]
+    chosen = " (the default, from the power table in docs/benchmark.md)"
+    text = f"protocol: {seeds} seeds per preset{chosen if seeds == DEFAULT_SEEDS else ''}"
+    if not trained:
+        return text
+    cfg = TrainConfig.from_dict(trained[0].config or {})
+    if cfg.val_early_every:
+        text += (
+            f"; primary metric's curve: validation every {cfg.val_early_every} steps from 0 to "
+            f"{cfg.val_early_until} on {cfg.val_early_worlds} worlds (validation-early.csv)"
+        )
+    else:
+        text += "; no early validation (val_early_every 0)"
+    return text + "; suites evaluated on best.pt and last.pt"
+
+
 def job_done(job: Job) -> bool:
     """Whether a job finished in an earlier invocation (its ``done.json`` exists)."""
     return (Path(job.directory) / "done.json").is_file()
@@ -324,11 +355,13 @@ __all__ = [
     "DEFAULT_SEEDS",
     "DEFAULT_SUITES",
     "DEFAULT_TOTAL_STEPS",
+    "LAST_EVAL_DIR",
     "Job",
     "JobResult",
     "check_finished_match",
     "check_paper_world",
     "check_suite",
+    "describe_protocol",
     "job_done",
     "parse_overrides",
     "plan_jobs",

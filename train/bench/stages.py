@@ -1,8 +1,9 @@
 """One job of a benchmark, run to its end in a worker: train, evaluate, drive the paper world.
 
 :func:`run_job` trains the job's preset with its seed (:func:`p3at_mj_train.loop.train`),
-evaluates its ``best.pt`` on every test suite (:func:`p3at_mj_train.evaluate.run_eval`) and drives
-it greedily through the ``paper`` world, keeping the path (:func:`rollout`: Figure 7, Table 2). A
+evaluates its ``best.pt`` and its ``last.pt`` on every test suite
+(:func:`p3at_mj_train.evaluate.run_eval`; ``eval/`` and ``eval-last/``) and drives ``best.pt``
+greedily through the ``paper`` world, keeping the path (:func:`rollout`: Figure 7, Table 2). A
 planner job runs the same evaluation without training. A job is finished when its directory holds
 ``done.json``, written after its last stage; an unfinished one continues its training from its
 last checkpoint (Ctrl-C writes one), or starts again from scratch when it has none. A training that
@@ -27,7 +28,7 @@ import numpy as np
 from p3at_mj.files import atomic_write, file_log
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj_train.baselines import baseline_config, baseline_policy, is_baseline
-from p3at_mj_train.bench.jobs import Job, JobResult, job_done, suite_key
+from p3at_mj_train.bench.jobs import LAST_EVAL_DIR, Job, JobResult, job_done, suite_key
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import make_env, nav_of
 
@@ -192,6 +193,11 @@ def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, An
     for suite in job.suites:
         out = str(directory / "eval" / f"{suite_key(suite)}.json")
         run_eval(target, suite, out=out, apf_config=apf_config)
+    if job.seed is not None:  # the network training ended with, beside the one validation chose
+        (directory / LAST_EVAL_DIR).mkdir(exist_ok=True)
+        for suite in job.suites:
+            out = str(directory / LAST_EVAL_DIR / f"{suite_key(suite)}.json")
+            run_eval(str(directory / "run" / "last.pt"), suite, out=out)
     _write_json(directory / "paper.json", rollout(target, job.paper_world, apf_config=apf_config))
     return done
 

@@ -13,7 +13,8 @@
   the statistics section (:mod:`p3at_mj_train.bench.statistics.section`).
 
 Each preset's scores over seeds (interquartile means with percentile-bootstrap intervals) are
-:mod:`~p3at_mj_train.bench.report.scores`'s, the markdown one function per section
+:mod:`~p3at_mj_train.bench.report.scores`'s, ``best.pt`` against ``last.pt``
+:mod:`~p3at_mj_train.bench.report.checkpoints`'s, the markdown one function per section
 :mod:`~p3at_mj_train.bench.report.sections`'s, the figures :mod:`p3at_mj_train.bench.figures`'s.
 The paper's claims are judged against the *baseline*, the first preset without APF shaping (the
 first preset if all shape), in the statistics section.
@@ -37,6 +38,7 @@ from p3at_mj_train.bench.figures import (
     paths_figure,
     suites_figure,
 )
+from p3at_mj_train.bench.report.checkpoints import checkpoint_numbers
 from p3at_mj_train.bench.report.scores import (
     PAPER,
     apf_numbers,
@@ -104,6 +106,7 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
         "failed": failed,
         "figures": list(FIGURES),
         "stability_rule": {"window": STABLE_WINDOW, "band": STABLE_BAND},
+        "checkpoints": checkpoint_numbers(jobs, suites),
     }
     planners = {
         name: load_job(runs / name) for name in BASELINES if (runs / name / "done.json").is_file()

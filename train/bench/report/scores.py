@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 
 from p3at_mj import trajectory
 from p3at_mj.worlds.world import World
+from p3at_mj_train.bench.jobs import LAST_EVAL_DIR
 from p3at_mj_train.bench.statistics.curves import stable_episode
 from p3at_mj_train.config import SHAPING_FIELDS, TrainConfig, preset_diff
 from p3at_mj_train.stats import bootstrap_ci, iqm
@@ -68,25 +69,30 @@ def _read_curves(path: Path) -> dict[str, NDArray[np.float64]]:
     return out
 
 
+def _read_evals(folder: Path) -> dict[str, Any]:
+    """Suite -> the metrics of each readable ``<suite>.json`` in a folder (empty without one)."""
+    evals = {}
+    for f in sorted(folder.glob("*.json")) if folder.is_dir() else []:
+        data = _read_json(f)
+        if data is not None:
+            evals[f.stem] = data
+    return evals
+
+
 def load_job(directory: Path) -> dict[str, Any]:
     """Everything a finished job wrote that the report uses.
 
     Returns:
-        ``{"job", "done", "summary", "curves", "eval": {suite: metrics}, "paper"}`` (missing
-        parts empty or None).
+        ``{"job", "done", "summary", "curves", "eval": {suite: metrics}, "eval_last": {suite:
+        metrics of last.pt}, "paper"}`` (missing parts empty or None).
     """
-    evals = {}
-    if (directory / "eval").is_dir():
-        for f in sorted((directory / "eval").glob("*.json")):
-            data = _read_json(f)
-            if data is not None:
-                evals[f.stem] = data
     return {
         "job": _read_json(directory / "job.json"),
         "done": _read_json(directory / "done.json"),
         "summary": _read_json(directory / "run" / "summary.json"),
         "curves": _read_curves(directory / "run" / "curves.csv"),
-        "eval": evals,
+        "eval": _read_evals(directory / "eval"),
+        "eval_last": _read_evals(directory / LAST_EVAL_DIR),
         "paper": _read_json(directory / "paper.json"),
     }
 

@@ -12,6 +12,14 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from p3at_mj.reward import RewardConfig
+from p3at_mj.robot import NUM_RAYS
+from p3at_mj_train.bench.report.checkpoints import (
+    CHECKPOINT_TEXT,
+    NOT_EVALUATED,
+    NOT_EVALUATED_TEXT,
+    checkpoint_table,
+)
 from p3at_mj_train.bench.report.scores import PAPER, changes
 from p3at_mj_train.bench.statistics.curves import STABLE_BAND, STABLE_WINDOW
 from p3at_mj_train.config import TrainConfig, preset_diff
@@ -106,6 +114,7 @@ def markdown(r: ReportInputs) -> list[str]:
         _figure6_section,
         _paths_section,
         _suites_section,
+        _checkpoints_section,
         _runs_section,
     )
     return [line for section in sections for line in section(r)]
@@ -244,7 +253,8 @@ def _paths_section(r: ReportInputs) -> list[str]:
         *([note, ""] if (note := _out_of_distribution(r)) else []),
         f"In the `{meta['paper_world']}` world (A* reference: {_fmt(ref['length'], 'f3')} m, "
         f"{_fmt(ref['turning_points'], 'int')} turning points; paper: {PAPER['path_length']} m "
-        "for every method). Path length and turning points over the seeds that reach the goal.",
+        "for every method). Path length and turning points over the seeds that reach the goal; "
+        "a collision is the rule under *Suites*.",
         "",
     ]
     rows = []
@@ -296,6 +306,27 @@ def _paths_section(r: ReportInputs) -> list[str]:
     return md
 
 
+def scoring_rules() -> str:
+    """How an episode is scored: the collision rule, success, SPL and how far to trust it."""
+    rules = RewardConfig()
+    return " ".join(
+        [
+            "How an episode is scored. *Collision*: the chassis touches an obstacle, or any of",
+            f"the {NUM_RAYS} rays reads less than d_o = {rules.d_o:g} m from the lidar at the",
+            "robot's centre, so a pass that comes that close counts as a collision though",
+            "nothing touched. *Success*: the goal comes within",
+            f"d_g = {rules.d_g:g} m first. *SPL* (Anderson et al. 2018):",
+            "success x l / max(p, l), with p the driven path and l the world's A* reference",
+            "length (on the grid inflated by the robot's radius, string-pulled, to the goal",
+            "itself); a failure scores 0. It leans optimistic: a success ends within d_g of the",
+            "goal while the reference runs to it, so a path up to d_g shorter than its",
+            "reference scores 1, and it weighs length alone, not time (the BARN score counts",
+            "time). It also leans the other way: the reference's corners are sharp, and a robot",
+            "that turns on arcs cannot follow them, so even a faultless run scores below 1.",
+        ]
+    )
+
+
 def _suites_section(r: ReportInputs) -> list[str]:
     """Every method on every suite, planners included, and the SPL performance profiles."""
     return [
@@ -303,8 +334,25 @@ def _suites_section(r: ReportInputs) -> list[str]:
         "",
         "![success per suite](suites.png)",
         "",
+        scoring_rules(),
+        "",
         *r.statistics["suites"],
         "",
+    ]
+
+
+def _checkpoints_section(r: ReportInputs) -> list[str]:
+    """Each preset's suites on ``best.pt`` and on ``last.pt``, and the gap."""
+    header, rows = checkpoint_table(r.data["checkpoints"], r.labels, r.suites)
+    missing = any(NOT_EVALUATED in row for row in rows)
+    return [
+        "## Checkpoints: best.pt against last.pt",
+        "",
+        CHECKPOINT_TEXT,
+        "",
+        *_table(header, rows),
+        "",
+        *([NOT_EVALUATED_TEXT, ""] if missing else []),
     ]
 
 

@@ -76,6 +76,7 @@ def test_local_report(local_run: Path) -> None:
         "Table 2",
         "Suites",
         "Checkpoints: best.pt against last.pt",
+        "The DQN presets against the planners",
         "Runs",
     ):
         assert any(section in h for h in headings), section

@@ -15,6 +15,7 @@ from p3at_mj_train.bench.report.checkpoints import (
     checkpoint_numbers,
     checkpoint_table,
 )
+from p3at_mj_train.bench.report.planners import planner_comparisons, planner_table
 from p3at_mj_train.bench.report.sections import scoring_rules
 
 
@@ -76,3 +77,34 @@ def test_the_plan_states_the_protocol(tmp_path: Path) -> None:
     _, off = plan_jobs(["classic"], 2, 1_000, [str(suite)], tmp_path / "r", {"val_early_every": 0})
     line = describe_protocol(off, 2)
     assert line.startswith("protocol: 2 seeds per preset;") and "no early validation" in line
+
+
+def planner_job(outcomes: list[str], spl: float = 0.8) -> dict[str, object]:
+    episodes = [
+        {"world_id": f"w{i}", "outcome": o, "spl": spl if o == "success" else 0.0}
+        for i, o in enumerate(outcomes)
+    ]
+    return {"eval": {"s": {"episode_results": episodes}}}
+
+
+def test_presets_are_tested_against_planners_as_methods_of_one_seed() -> None:
+    good = ["success"] * 18 + ["collision"] * 2
+    half = ["success", "collision"] * 10
+    presets = {"dqn": [planner_job(good), planner_job(good[::-1]), planner_job(good)]}
+    planners = {"weak": planner_job(half), "same": planner_job(good)}
+    out = planner_comparisons(presets, planners, ["s"], seed=0)
+    tests = out["tests"]
+    assert out["family"] == len(tests) == 4  # 1 preset x 2 planners x 1 suite x 2 metrics
+    weak = tests["dqn-weak-s-success"]
+    assert weak["difference"] == pytest.approx(0.9 - 0.5)
+    assert weak["low"] > 0 and weak["verdict"] == "better" and weak["p_holm"] >= weak["p"]
+    assert tests["dqn-same-s-success"]["verdict"] == "no difference shown"
+    # each test has its own generator: another planner leaves this interval as it was
+    alone = planner_comparisons(presets, {"weak": planners["weak"]}, ["s"], seed=0)["tests"]
+    assert (alone["dqn-weak-s-success"]["low"], alone["dqn-weak-s-success"]["high"]) == (
+        weak["low"],
+        weak["high"],
+    )
+    header, rows = planner_table(out)
+    assert header[4] == "preset - planner" and rows[0][:4] == ["dqn", "weak", "s", "success"]
+    assert rows[0][4].startswith("+40.0% [")

@@ -45,7 +45,8 @@ DEFAULT_PRESETS = ("paper-classic", "paper-improved")
 DEFAULT_SEEDS = 30
 """Seeds per preset by default, chosen from the power table of docs/benchmark.md (Protocol;
 ``benchmarks/power.py``): the fewest of 5, 10, ..., 30 seeds whose test of the primary metric has
-80% power against the paper's effect at the per-seed spread of the committed ``classic`` runs."""
+80% power against the paper's effect at the per-seed spread of the committed ``classic`` and
+``improved`` runs."""
 
 DEFAULT_TOTAL_STEPS = 200_000
 """Training steps per job by default (docs/benchmark.md, Budget, says how long the default

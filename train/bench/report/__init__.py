@@ -14,7 +14,8 @@
 
 Each preset's scores over seeds (interquartile means with percentile-bootstrap intervals) are
 :mod:`~p3at_mj_train.bench.report.scores`'s, ``best.pt`` against ``last.pt``
-:mod:`~p3at_mj_train.bench.report.checkpoints`'s, the markdown one function per section
+:mod:`~p3at_mj_train.bench.report.checkpoints`'s, the presets against the planners
+:mod:`~p3at_mj_train.bench.report.planners`'s, the markdown one function per section
 :mod:`~p3at_mj_train.bench.report.sections`'s, the figures :mod:`p3at_mj_train.bench.figures`'s.
 The paper's claims are judged against the *baseline*, the first preset without APF shaping (the
 first preset if all shape), in the statistics section.
@@ -39,6 +40,7 @@ from p3at_mj_train.bench.figures import (
     suites_figure,
 )
 from p3at_mj_train.bench.report.checkpoints import checkpoint_numbers
+from p3at_mj_train.bench.report.planners import planner_comparisons
 from p3at_mj_train.bench.report.scores import (
     PAPER,
     apf_numbers,
@@ -111,6 +113,7 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
     planners = {
         name: load_job(runs / name) for name in BASELINES if (runs / name / "done.json").is_file()
     }
+    data["planners"] = planner_comparisons(jobs, planners, suites, BOOTSTRAP_SEED)
     paper = {"avg_loss": PAPER["avg_loss"]["change"], "avg_reward": PAPER["avg_reward_change"]}
     ablation = pick_ablation(configs, labels)
     data["statistics"], statistics_md = statistics_section(

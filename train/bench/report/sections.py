@@ -20,6 +20,7 @@ from p3at_mj_train.bench.report.checkpoints import (
     NOT_EVALUATED_TEXT,
     checkpoint_table,
 )
+from p3at_mj_train.bench.report.planners import PLANNER_TEXT, planner_table
 from p3at_mj_train.bench.report.scores import PAPER, changes
 from p3at_mj_train.bench.statistics.curves import STABLE_BAND, STABLE_WINDOW
 from p3at_mj_train.config import TrainConfig, preset_diff
@@ -115,6 +116,7 @@ def markdown(r: ReportInputs) -> list[str]:
         _paths_section,
         _suites_section,
         _checkpoints_section,
+        _planners_section,
         _runs_section,
     )
     return [line for section in sections for line in section(r)]
@@ -353,6 +355,22 @@ def _checkpoints_section(r: ReportInputs) -> list[str]:
         *_table(header, rows),
         "",
         *([NOT_EVALUATED_TEXT, ""] if missing else []),
+    ]
+
+
+def _planners_section(r: ReportInputs) -> list[str]:
+    """The DQN presets against the planners, one family of tests."""
+    numbers = r.data["planners"]
+    if not numbers["tests"]:
+        return []
+    header, rows = planner_table(numbers)
+    return [
+        "## The DQN presets against the planners",
+        "",
+        PLANNER_TEXT + f" The family holds {numbers['family']} tests.",
+        "",
+        *_table(header, rows),
+        "",
     ]
 
 

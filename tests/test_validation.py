@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from test_train_loop import rows, tiny
 
 from p3at_mj.errors import InputError
 from p3at_mj.worlds.seeds import EARLY_VALIDATION_SEED_BASE, is_validation_seed
@@ -18,31 +19,7 @@ from p3at_mj_train.loop import train
 from p3at_mj_train.run_files import EARLY_VALIDATION_FILE, VALIDATION_FIELDS
 from p3at_mj_train.validation import evaluate_batched
 
-TINY = dict(
-    total_steps=900,
-    world_pool=3,
-    difficulty="easy",
-    max_episode_steps=60,
-    val_every=300,
-    val_worlds=2,
-    checkpoint_every=300,
-    learning_starts=150,
-    buffer_size=2_000,
-    batch_size=16,
-    hidden=(16, 16),
-    target_update_every=100,
-)
-
 EARLY = dict(val_early_every=100, val_early_until=500, val_early_worlds=3)
-
-
-def tiny(**changes: object) -> TrainConfig:
-    return TrainConfig(**{**TINY, **changes})
-
-
-def rows(path: Path) -> list[dict[str, str]]:
-    with path.open(newline="") as f:
-        return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(f)]
 
 
 def q_weights(path: Path) -> list[np.ndarray]:

@@ -73,6 +73,7 @@ EPISODES = [
 
 
 def record(path: Path, **kwargs) -> tuple[Recorder, list]:
+    kwargs.setdefault("time_origin_ns", 0)  # simulated time from 0: times the tests can state
     worlds = {"test-0001": make_world("test-0001"), "test-0002": make_world("test-0002", 0.5)}
     summaries = []
     with Recorder(

@@ -28,15 +28,14 @@ from recordings import make_world, pose_at, ranges_at
 from p3at_mj.recording import JSON_TOPICS, PROTO_TOPICS, EpisodeSummary, Recorder
 from p3at_mj.recording.encoding import (
     DRIVEN_COLOR,
+    DrivenPath,
     StepEncoder,
     clear_paths,
     dumps,
     end_line,
     episode_line,
-    path_piece,
     timestamp_field,
     varint,
-    whole_path,
 )
 from p3at_mj.recording.recorder import default_robot
 
@@ -154,17 +153,23 @@ def driven_line(update: SceneUpdate, eid: str, xs, ys, t_ns: int) -> None:
 
 @pytest.mark.parametrize("t_ns", TIMES)
 def test_path_messages_parse_to_the_messages_the_protobuf_api_builds(t_ns: int):
-    xs, ys = [1.0, 1.5, 2.25], [0.0, -0.5, 0.75]
-    piece = SceneUpdate()
-    driven_line(piece, "path/3/00002", xs, ys, t_ns)
-    assert SceneUpdate.FromString(path_piece("path/3/00002", xs, ys, t_ns)) == piece
+    xs, ys = [1.0, 1.5, 0.0, 2.25], [0.0, -0.5, 3.0, 0.75]
+    path = DrivenPath(3, xs[0], ys[0])
+    for x, y in zip(xs[1:], ys[1:], strict=True):
+        path.add(x, y)
     whole = SceneUpdate()
     driven_line(whole, "path/3", xs, ys, t_ns)
-    stamped(whole.deletions.add(type=SceneEntityDeletion.ALL), t_ns)
-    assert SceneUpdate.FromString(whole_path(3, xs, ys, t_ns)) == whole
+    assert SceneUpdate.FromString(path.message(t_ns)) == whole
+    part = SceneUpdate()
+    driven_line(part, "path/3", xs[:2], ys[:2], t_ns)
+    assert SceneUpdate.FromString(path.message(t_ns, 2)) == part
     clear = SceneUpdate()
     stamped(clear.deletions.add(type=SceneEntityDeletion.ALL), t_ns)
     assert SceneUpdate.FromString(clear_paths(t_ns)) == clear
+    start = SceneUpdate()
+    stamped(start.deletions.add(type=SceneEntityDeletion.ALL), t_ns)
+    driven_line(start, "path/3", xs[:1], ys[:1], t_ns)
+    assert SceneUpdate.FromString(path.message(t_ns, 1, clear=True)) == start
 
 
 @pytest.mark.parametrize("t_ns", TIMES)
@@ -202,7 +207,7 @@ def test_every_protobuf_message_of_a_log_is_what_the_official_encoder_writes(tmp
             stamp = decoded.timestamp if channel.topic in ("/tf", "/lidar", "/episode") else None
             if stamp is not None:
                 assert stamp.seconds * 10**9 + stamp.nanos == message.log_time
-            by_hand = channel.topic == "/lidar" or (
+            by_hand = channel.topic in ("/lidar", "/path") or (
                 channel.topic == "/tf" and decoded.child_frame_id == "base_link"
             )
             if not by_hand:
@@ -238,7 +243,8 @@ def test_json_messages_follow_their_schemas(tmp_path: Path):
             assert json.loads(schema.data) == JSON_TOPICS[channel.topic]
             decoded = json.loads(message.data)
             jsonschema.validate(decoded, JSON_TOPICS[channel.topic])
-            assert decoded["t"] == pytest.approx(message.log_time * 1e-9)
+            sim = (message.log_time - rec.time_origin_ns) * 1e-9
+            assert decoded["t"] == pytest.approx(sim)
             counts[channel.topic] += 1
     assert counts == {"/step": 5, "/train": 1, "/validation": 1}
     steps = []

@@ -96,7 +96,7 @@ class SpyChannel:
 
 
 def spy_on_step_writes(rec: Recorder, hook) -> dict:
-    f = rec._file
+    f = rec._out.file
     original = {}
     for topic in ("/tf", "/lidar", "/rays", "/step"):
         original[topic] = f.channels.get(topic) or f.channel(topic)
@@ -147,7 +147,7 @@ def test_ctrl_c_during_write_is_raised_after_it(tmp_path: Path):
         for i in range(STEP_BATCH):  # the last step writes the batch
             rec.log_step(pose_at(i), ranges_at(i), {})
     assert len(calls) == 3 * STEP_BATCH  # the whole batch (/tf, /lidar, /step) was written first
-    rec._file.channels.update(original)
+    rec._out.file.channels.update(original)
     rec.close()
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
     s = read_summary(path)

@@ -84,7 +84,7 @@ def drive(rec: Recorder, stop: threading.Event) -> None:
 def test_client_receives_and_decodes_tf_lidar_and_the_scene(tmp_path: Path):
     server = LiveServer(port=0)  # a free port on loopback
     assert server.url.startswith("ws://127.0.0.1:") and not server.active
-    rec = Recorder(tmp_path / "live.mcap", live=server)
+    rec = Recorder(tmp_path / "live.mcap", live=server, time_origin_ns=0)
     rec.begin_episode(make_world(), 0)  # before any client: the scene is resent on subscribe
     stop = threading.Event()
     worker = threading.Thread(target=drive, args=(rec, stop))
@@ -119,7 +119,7 @@ def test_no_client_no_message_built(monkeypatch):
         raise AssertionError("a message was built with nobody to receive it")
 
     monkeypatch.setattr(rec._encoder, "step", refuse)
-    monkeypatch.setattr("p3at_mj.recording.recorder.whole_path", refuse)
+    monkeypatch.setattr("p3at_mj.recording.encoding.DrivenPath.message", refuse)
     rec.begin_episode(make_world(), 0)
     for i in range(20):
         rec.log_step(pose_at(i), ranges_at(i), {"reward": 1.0})
@@ -178,8 +178,8 @@ def test_training_shows_on_the_live_view_and_records_only_its_own_episodes(tmp_p
 
 
 def test_live_view_gets_steps_at_its_rate_with_the_whole_path(monkeypatch, tmp_path: Path):
-    """Per-step topics at most ``max_rate_hz`` (wall clock) to the viewer, each with the path
-    driven since the last, so the drawn path has no gaps; the file gets every step."""
+    """Per-step topics at most ``max_rate_hz`` (wall clock) to the viewer, each with the whole
+    path driven so far, so the drawn path reaches the chassis; the file gets every step."""
     from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 
     clock = [100.0]
@@ -205,13 +205,12 @@ def test_live_view_gets_steps_at_its_rate_with_the_whole_path(monkeypatch, tmp_p
     rec.log_step(pose_at(41), ranges_at(41), {})
     assert count("/lidar") == 2 and count("/tf") == 2 and count("/path") == 2
     assert count("/rays") == 0  # off by default
-    # the two path pieces the viewer got join up and cover every step driven
+    # each path the viewer got runs from the start to the step sent with it: no gap
     pieces = [SceneUpdate.FromString(d).entities[0] for t, d in sent if t == "/path"]
     points = [[(p.x, p.y) for p in e.lines[0].points] for e in pieces]
-    assert len({e.id for e in pieces}) == 2
-    assert points[0][-1] == points[1][0]
-    drawn = points[0] + points[1][1:]  # from the start pose, then every step's
-    assert drawn[1:] == [tuple(pose_at(i)[:2]) for i in range(42)]
+    assert {e.id for e in pieces} == {"path/0"}
+    assert points[0] == [tuple(make_world().start[:2]), tuple(pose_at(0)[:2])]
+    assert points[1][1:] == [tuple(pose_at(i)[:2]) for i in range(42)]
     rec.close()
     summary = read_summary(tmp_path / "rate.mcap")
     lidar = next(c for c in summary.channels if c.topic == "/lidar")

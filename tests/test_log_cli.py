@@ -64,7 +64,7 @@ def test_info_matches_file(log_file: Path, capsys):
     assert next(c.count for c in summary.channels if c.topic == "/lidar") == steps
     assert f"messages:    {summary.message_count}" in out
     gaps = len(RUNS) - 1  # each episode starts one control period after the previous one
-    assert f"({(steps + gaps) * 0.1:.3f} s of sim time)" in out
+    assert f"({(steps + gaps) * 0.1:.3f} s of sim time, log time from 20" in out  # the date
     assert "episodes:    3 (collision 1, success 1, timeout 1)" in out
     assert "attachments: w-0001/world.json, w-0002/world.json" in out
     assert "metadata:    run: git_commit, seed" in out
@@ -151,6 +151,18 @@ def test_truncated_file(log_file: Path, tmp_path: Path, capsys, caplog):
     assert main(["log", "episodes", str(cut)]) == 0
     rows = capsys.readouterr().out.splitlines()[2:]
     assert len(rows) == len(recovered.episodes) > 0
+
+
+def test_damaged_file_is_reported_corrupt(log_file: Path, tmp_path: Path, capsys, caplog):
+    data = bytearray(log_file.read_bytes())
+    data[len(data) // 2 : len(data) // 2 + 64] = b"\xff" * 64
+    bad = tmp_path / "damaged.mcap"
+    bad.write_bytes(bytes(data))
+    assert main(["log", "info", str(bad)]) == 0
+    first = capsys.readouterr().out.splitlines()[0]
+    assert "CORRUPT" in first and "TRUNCATED" not in first
+    (record,) = [r for r in caplog.records if str(bad) in r.message]
+    assert "corrupt" in record.message and "truncated" not in record.message
 
 
 def test_a_reader_bug_is_not_reported_as_a_truncated_file(log_file, monkeypatch):

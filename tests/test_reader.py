@@ -1,4 +1,4 @@
-"""Reading recordings back: missing, foreign, truncated and killed files."""
+"""Reading recordings back: missing, foreign, truncated, killed and damaged files."""
 
 from __future__ import annotations
 
@@ -33,6 +33,32 @@ def test_read_errors(tmp_path: Path):
     assert 0 < partial.message_count < read_summary(path).message_count
 
 
+def damage(path: Path, out: Path) -> Path:
+    """A copy of a closed file with bytes in the middle of its data overwritten."""
+    data = bytearray(path.read_bytes())
+    middle = len(data) // 2
+    data[middle : middle + 64] = b"\xff" * 64
+    out.write_bytes(bytes(data))
+    return out
+
+
+def test_a_damaged_closed_file_is_corrupt_not_truncated(tmp_path: Path):
+    path = tmp_path / "whole.mcap"
+    record(path, chunk_size=2048)
+    bad = damage(path, tmp_path / "damaged.mcap")
+    with pytest.raises(FileFormatError, match="corrupt MCAP file"):
+        read_summary(bad, allow_truncated=False)
+    summary = read_summary(bad)
+    assert summary.corrupt and not summary.truncated and not summary.complete
+    assert summary.closed and summary.error
+    assert 0 < summary.read_bytes < summary.size_bytes
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(path.read_bytes()[:-300])
+    assert read_summary(cut).truncated and not read_summary(cut).corrupt
+    whole = read_summary(path)
+    assert whole.complete and not whole.truncated and not whole.corrupt
+
+
 def test_incomplete_episode_recomputed_from_tf(tmp_path: Path):
     path = tmp_path / "inc.mcap"
     rec = Recorder(path, chunk_size=1024)
@@ -40,7 +66,7 @@ def test_incomplete_episode_recomputed_from_tf(tmp_path: Path):
     rec.begin_episode(world, 0)
     for i in range(40):
         rec.log_step(pose_at(i), ranges_at(i), {})
-    rec._file.flush()  # what a kill leaves after a timed flush: no end line, no footer
+    rec._out.file.flush()  # what a kill leaves after a timed flush: no end line, no footer
     data = path.read_bytes()
     rec.close()
     cut = tmp_path / "killed.mcap"

@@ -69,8 +69,8 @@ def test_message_counts(recording):
     assert counts["/world"] == 2  # the second episode reuses the first world
     assert counts["/episode"] == 2 * len(EPISODES)
     assert counts["/train"] == len(EPISODES)
-    # clear at begin + one chunk per 10 steps + the whole path at the end
-    assert counts["/path"] == sum(1 + s // 10 + 1 for s in steps)
+    # the start point (clearing the last episode's), the whole path so far each step, at the end
+    assert counts["/path"] == sum(1 + s + 1 for s in steps)
 
 
 def test_decoded_fields_and_clock(recording):

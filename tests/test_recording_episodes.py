@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import json
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
+from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
 from foxglove_schemas_protobuf.Log_pb2 import Log
 from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 from recordings import EPISODES, info_at, make_world, pose_at, ranges_at, raw_messages
@@ -15,19 +17,52 @@ from p3at_mj.recording import Recorder, read_summary
 from p3at_mj.trajectory import path_length, turning_points
 
 
-def test_path_chunks_are_linear_in_size(recording):
+def test_every_path_message_holds_the_path_from_the_start_to_the_chassis(recording):
+    """After a seek a viewer shows the last /path message: it must be the whole path so far."""
     path, _, _ = recording
-    updates = [SceneUpdate.FromString(m.data) for m in raw_messages(path, "/path")]
+    poses = {}
+    for m in raw_messages(path, "/tf"):
+        tf = FrameTransform.FromString(m.data)
+        if tf.child_frame_id == "base_link":
+            poses[m.log_time] = (tf.translation.x, tf.translation.y)
+    updates = [(m.log_time, SceneUpdate.FromString(m.data)) for m in raw_messages(path, "/path")]
     first = EPISODES[0][1]
-    ep0 = updates[: 1 + first // 10 + 1]
-    chunk_points = [len(u.entities[0].lines[0].points) for u in ep0[1:-1]]
-    assert chunk_points == [11, 11]  # start pose + 10 poses, then the last point + 10 new
-    assert len({u.entities[0].id for u in ep0[1:]}) == len(ep0) - 1  # each chunk a new entity
-    final = ep0[-1]
-    assert final.deletions[0].type == 1
+    ep0 = updates[: first + 2]
+    assert ep0[0][1].deletions[0].type == 1  # the start clears the last episode's path
+    assert {u.entities[0].id for _, u in ep0} == {"path/0"}  # one entity, replaced each time
+    for k, (t_ns, update) in enumerate(ep0[:-1]):
+        pts = [(p.x, p.y) for p in update.entities[0].lines[0].points]
+        assert len(pts) == k + 1
+        np.testing.assert_allclose(pts[0], make_world().start[:2])
+        np.testing.assert_allclose(pts[-1], poses[t_ns])  # joined to the chassis
+    final = ep0[-1][1]
     pts = np.array([[p.x, p.y] for p in final.entities[0].lines[0].points])
     assert len(pts) == first + 1
-    np.testing.assert_allclose(pts[0], make_world().start[:2])
+    np.testing.assert_allclose(pts[-1], pose_at(first - 1)[:2])
+    second = updates[first + 2][1]
+    assert second.deletions[0].type == 1 and second.entities[0].id == "path/1"
+
+
+def test_log_time_is_the_wall_clock_at_the_start_plus_simulated_time(tmp_path: Path):
+    path = tmp_path / "wall.mcap"
+    before = time.time_ns()
+    with Recorder(path, dt=0.1) as rec:
+        rec.begin_episode(make_world(), 0)
+        for i in range(5):
+            rec.log_step(pose_at(i), ranges_at(i), {})
+        rec.end_episode("timeout", 5, 0.0)
+        rec.log_train({"episode": 0}, t=2.0)
+    origin = rec.time_origin_ns
+    assert before <= origin <= time.time_ns()
+    times = [m.log_time - origin for m in raw_messages(path, "/lidar")]
+    assert times == [k * 100_000_000 for k in range(1, 6)]
+    train = raw_messages(path, "/train")
+    assert train[0].log_time == origin + 2 * 10**9
+    assert json.loads(train[0].data)["t"] == pytest.approx(2.0)
+    back = read_summary(path)
+    assert back.time_origin_ns == origin
+    assert back.metadata["p3at.recorder"]["time_origin_ns"] == str(origin)
+    assert back.episodes[0].start_s == 0.0 and back.episodes[0].end_s == pytest.approx(0.5)
 
 
 def test_episode_logs_and_summaries(recording):
@@ -51,7 +86,7 @@ def test_episode_logs_and_summaries(recording):
 
 def test_scalar_only_episodes_advance_clock(tmp_path: Path):
     path = tmp_path / "train.mcap"
-    with Recorder(path, dt=0.05) as rec:
+    with Recorder(path, dt=0.05, time_origin_ns=0) as rec:
         for k in range(3):
             rec.begin_episode(make_world(), k)
             summary = rec.end_episode("timeout", steps=100, reward=-1.0)
@@ -66,7 +101,7 @@ def test_scalar_only_episodes_advance_clock(tmp_path: Path):
 
 def test_explicit_time_never_goes_back(tmp_path: Path):
     path = tmp_path / "t.mcap"
-    with Recorder(path) as rec:
+    with Recorder(path, time_origin_ns=0) as rec:
         rec.begin_episode(make_world(), 0)
         for t in (0.02, 0.04, 0.03, 0.10):
             rec.log_step(pose_at(0), ranges_at(0), {}, t=t)

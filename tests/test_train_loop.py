@@ -170,9 +170,11 @@ def mcap_messages(path: Path, topics: tuple[str, ...]) -> list[tuple[str, int, b
         ]
 
 
-def test_the_actor_process_gives_the_same_run(tmp_path: Path) -> None:
+def test_the_actor_process_gives_the_same_run(tmp_path: Path, monkeypatch) -> None:
     # shaping on, n-step returns, recorded episodes: everything that crosses the process line
     cfg = tiny(apf_rate_start=0.3, n_step=3, record_every=2)
+    # the logs count simulated time from one start, so that they compare byte for byte
+    monkeypatch.setattr("p3at_mj_train.run_files.run_start_ns", lambda: 1_800_000_000 * 10**9)
     one = train(cfg, tmp_path / "one", progress=False, actor=False)
     two = train(cfg, tmp_path / "two", progress=False, actor=True)
     # and without the actor's idle work (world helper, sleeping learner, prepared shaping)

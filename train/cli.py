@@ -17,7 +17,12 @@ from typing import Any
 from p3at_mj.cli import Subparsers
 from p3at_mj.errors import InputError
 from p3at_mj.files import folder_lock
-from p3at_mj.recording.cli import add_live_arguments, live_from_args
+from p3at_mj.recording.cli import (
+    add_live_arguments,
+    add_log_time_argument,
+    live_from_args,
+    time_origin_from_args,
+)
 from p3at_mj_train.baselines import BASELINES
 from p3at_mj_train.config import (
     DEFAULT_PRESET,
@@ -222,7 +227,8 @@ def _register_eval(subparsers: Subparsers, name: str, help_text: str) -> None:
         f"default {DEFAULT_PRESET})",
     )
     add_config_flags(p, "with a planner: the env's configuration (over --preset)", only=ENV_FIELDS)
-    add_live_arguments(p, "the evaluation")
+    add_live_arguments(p, "the evaluation", speed=1.0)
+    add_log_time_argument(p)
     p.set_defaults(func=_eval_handler)
 
 
@@ -248,7 +254,15 @@ def _eval_handler(args: argparse.Namespace) -> int:
     live = live_from_args(args)
     try:
         run_eval(
-            args.target, args.suite, args.episodes, args.mcap, str(out), args.seed, apf_config, live
+            args.target,
+            args.suite,
+            args.episodes,
+            args.mcap,
+            str(out),
+            args.seed,
+            apf_config,
+            live,
+            time_origin_ns=time_origin_from_args(args),
         )
     finally:
         if live is not None:

@@ -141,8 +141,9 @@ class TrainConfig:
     seeds and below the test suites' (>= 1000000)."""
     checkpoint_every: int = 50_000
     """Environment steps between checkpoints (written at the next episode end)."""
-    record_every: int = 0
-    """Record every Nth training episode in full in the MCAP log (0: scalars only)."""
+    record_every: int = 50
+    """Record every Nth training episode, and each validation's episodes on its first two worlds,
+    in full in the MCAP log (0: scalars only)."""
 
     def __post_init__(self) -> None:
         checks: list[tuple[bool, str, str]] = [

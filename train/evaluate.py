@@ -18,7 +18,7 @@ import re
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import gymnasium as gym
 import numpy as np
@@ -83,12 +83,25 @@ class Episode:
         return dict(self.__dict__)
 
 
+class EpisodeRecorder(Protocol):
+    """What :func:`run_episode` logs an episode to: a :class:`~p3at_mj.recording.Recorder`."""
+
+    def begin_episode(self, world: World, episode: int) -> object:
+        """Start episode ``episode`` in ``world``."""
+
+    def log_step(self, pose: Any, ranges: Any, step_info: Mapping[str, Any]) -> object:
+        """Log one step."""
+
+    def end_episode(self, outcome: str, steps: int, reward: float) -> object:
+        """End the episode."""
+
+
 def run_episode(
     env: gym.Env,
     policy: Policy,
     seed: int,
     world: World | None = None,
-    recorder: Recorder | None = None,
+    recorder: EpisodeRecorder | None = None,
     episode: int = 0,
     stop: Callable[[], bool] | None = None,
 ) -> Episode | None:
@@ -99,7 +112,8 @@ def run_episode(
         policy: The policy.
         seed: Reset seed.
         world: A :class:`~p3at_mj.worlds.World` to drive in (``reset`` option), or None.
-        recorder: A :class:`p3at_mj.recording.Recorder` to log the episode to, or None.
+        recorder: A :class:`p3at_mj.recording.Recorder` (or a view of one) to log the episode
+            to, or None.
         episode: Episode number for the recorder.
         stop: Polled every step; when it returns True the episode is abandoned.
 
@@ -151,7 +165,7 @@ def evaluate(
     worlds: Sequence[World],
     episodes: int,
     seed: int = 0,
-    recorder: Recorder | None = None,
+    recorder: EpisodeRecorder | None = None,
     stop: Callable[[], bool] | None = None,
 ) -> list[Episode] | None:
     """Run ``episodes`` episodes round-robin over ``worlds``.
@@ -325,6 +339,7 @@ def run_eval(
     seed: int = 0,
     apf_config: TrainConfig | None = None,
     live: LiveServer | None = None,
+    time_origin_ns: int | None = None,
 ) -> dict[str, Any]:
     """``p3at eval``: evaluate a run, a checkpoint or ``apf`` on a suite and write metrics.json.
 
@@ -342,6 +357,8 @@ def run_eval(
             period, speed, episode length; a ``-best`` baseline changes the period); the default
             preset's when None.
         live: A :class:`p3at_mj.recording.LiveServer` to show the episodes on, or None.
+        time_origin_ns: The recording's log time of simulated time 0 (``None``: the wall clock
+            at the start; 0: simulated time).
 
     Returns:
         The metrics written.
@@ -367,7 +384,7 @@ def run_eval(
         source = str(ckpt_path)
     n = episodes or len(worlds)
     meta = {"policy": source, "suite": suite}
-    recorder = _open_recorder(mcap, env, meta, live) if mcap or live else None
+    recorder = _open_recorder(mcap, env, meta, live, time_origin_ns) if mcap or live else None
     try:
         results = evaluate(env, policy, worlds, n, seed, recorder)
     finally:
@@ -405,8 +422,13 @@ def run_eval(
 
 
 def _open_recorder(
-    path: str | None, env: gym.Env, metadata: dict[str, Any], live: LiveServer | None
+    path: str | None,
+    env: gym.Env,
+    metadata: dict[str, Any],
+    live: LiveServer | None,
+    time_origin_ns: int | None,
 ) -> Recorder:
     """A :class:`p3at_mj.recording.Recorder` for ``env``'s robot: the file and/or the live view."""
     meta = {k: str(v) for k, v in metadata.items()}
-    return Recorder.for_env(None if path is None else Path(path), env, meta, live=live)
+    path_or_none = None if path is None else Path(path)
+    return Recorder.for_env(path_or_none, env, meta, live=live, time_origin_ns=time_origin_ns)

@@ -28,9 +28,9 @@ the write finish; either way the run ends there with ``last.pt``, ``summary.json
 makes the validation a stop left undone, so the resumed run equals the uninterrupted one.
 
 Outputs in the run directory: ``config.json``, ``last.pt``, ``best.pt``, ``curves.csv`` (one row
-per episode), ``validation.csv`` (one row per validation), ``train.mcap`` (``/train`` scalars every
-episode, every ``record_every``-th episode in full; ``train.<k>.mcap`` for the ``k``-th resumed
-session), ``summary.json`` and ``train.log``.
+per episode), ``validation.csv`` (one row per validation), ``train.mcap`` (``/train`` scalars of
+every episode; every ``record_every``-th episode and each validation's first worlds in full;
+``train.<k>.mcap`` for the ``k``-th resumed session), ``summary.json`` and ``train.log``.
 """
 
 from __future__ import annotations
@@ -399,9 +399,7 @@ class Trainer:
         self.curves.flush()
         if self.recording:
             self.recorder.end_episode(outcome, sums.length, sums.reward)
-        scalars = {k: v for k, v in row.items() if k not in ("world_id", "outcome")}
-        success = {"success": int(outcome == "success")}
-        self.recorder.log_train(scalars | success, t=c.step * self.nav.dt)
+        self.recorder.log_episode(row, recorded(self.cfg, c.episode), t=c.step * self.nav.dt)
         self._show(row)
         c.episode += 1
         self.sums = EpisodeSums(epsilon=sums.epsilon, r_ate=sums.r_ate)
@@ -462,6 +460,7 @@ class Trainer:
                 self.val_worlds,
                 len(self.val_worlds),
                 seed=0,
+                recorder=self.recorder.validation(c.step),
                 stop=self.stop,
             )
         if results is None:

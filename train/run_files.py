@@ -3,20 +3,25 @@
 ``curves.csv`` (one row per episode, :data:`EPISODE_FIELDS`) and ``validation.csv`` (one row per
 validation, :data:`VALIDATION_FIELDS`) are written by :class:`CsvLog`; a resumed run first cuts
 them back to its checkpoint (:func:`rewrite_csv`). :func:`resume_config` reads the configuration a
-run was started with. :class:`EpisodeSums` is an episode's row in the making, and
-:func:`open_train_recorder` names each session's training log.
+run was started with. :class:`EpisodeSums` is an episode's row in the making;
+:func:`open_train_recorder` names each session's training log (:class:`TrainRecorder`) and
+gives it the run's time origin; :class:`ValidationRecording` is the log's view of a validation,
+which records the episodes on its first worlds in full.
 """
 
 from __future__ import annotations
 
 import csv
-from collections.abc import Callable
+import time
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from p3at_mj.errors import InputError
 from p3at_mj.recording import Recorder
+from p3at_mj.recording.reader import read_time_origin
+from p3at_mj.worlds.world import World
 from p3at_mj_train.checkpoint import load_checkpoint
 from p3at_mj_train.config import TrainConfig
 
@@ -148,10 +153,94 @@ class EpisodeSums:
         return self.loss / self.updates if self.updates else float("nan")
 
 
+def run_start_ns() -> int:
+    """The wall clock (ns since the epoch) a new run's logs count simulated time from."""
+    return time.time_ns()
+
+
 def open_train_recorder(
     out: Path, cfg: TrainConfig, nav: Any, session: int, live: Any = None
-) -> Recorder:
-    """The session's training log: ``train.mcap``, then ``train.<k>.mcap`` for resumed sessions."""
+) -> TrainRecorder:
+    """The session's training log: ``train.mcap``, then ``train.<k>.mcap`` for resumed sessions.
+
+    Its log time is the run's start on the wall clock plus simulated time (``env steps x control
+    period``): a resumed session takes the first session's start from ``train.mcap``, so that all
+    of a run's logs share one timeline.
+    """
     name = "train.mcap" if session == 1 else f"train.{session - 1}.mcap"
     meta = {"config": cfg.to_dict(), "seed": str(cfg.seed), "session": str(session)}
-    return Recorder.for_env(out / name, nav, meta, live=live)
+    origin = None if session == 1 else read_time_origin(out / "train.mcap")
+    origin_ns = run_start_ns() if origin is None else origin
+    rec = TrainRecorder.for_env(out / name, nav, meta, live=live, time_origin_ns=origin_ns)
+    rec.validation_worlds = VALIDATION_RECORDED if cfg.record_every > 0 else 0
+    return rec
+
+
+class TrainRecorder(Recorder):
+    """A training run's log: a :class:`~p3at_mj.recording.Recorder` with the run's messages.
+
+    :attr:`validation_worlds` is how many of the first validation worlds each validation
+    records in full (none unless set).
+    """
+
+    validation_worlds = 0
+
+    def log_episode(self, row: Mapping[str, Any], recorded: bool, t: float) -> None:
+        """An episode's ``/train`` message: its ``curves.csv`` row's numbers and two flags.
+
+        Args:
+            row: The episode's ``curves.csv`` row.
+            recorded: Whether the log holds the episode in full.
+            t: Simulated time (s) of the episode's end.
+        """
+        scalars = {k: v for k, v in row.items() if k not in ("world_id", "outcome")}
+        flags = {"success": int(row["outcome"] == "success"), "recorded": int(recorded)}
+        self.log_train(scalars | flags, t=t)
+
+    def validation(self, step: int) -> ValidationRecording:
+        """The log's view for the validation at env step ``step`` (:class:`ValidationRecording`)."""
+        return ValidationRecording(self, step, self.validation_worlds)
+
+
+VALIDATION_RECORDED = 2
+"""Validation worlds (the first ones, the same at every validation) whose episodes the training
+log records in full."""
+
+
+class ValidationRecording:
+    """The training log's view for one validation: the episodes on its first worlds, labelled.
+
+    Their ``/episode`` lines read ``kind=validation step=<env steps>``, so that a viewer's log
+    search finds the agent's greedy drive on the same world at every validation. The episodes
+    take simulated time on the log's clock (the ``/train`` messages after them are stamped no
+    earlier); they do not touch the run.
+
+    Args:
+        recorder: The training log.
+        step: The env steps at the validation.
+        worlds: How many of the first validation worlds are recorded.
+    """
+
+    def __init__(self, recorder: Recorder, step: int, worlds: int) -> None:
+        self.recorder = recorder
+        self.step = step
+        self.worlds = worlds
+        self._on = False
+
+    def begin_episode(self, world: World, episode: int) -> None:
+        """Start validation episode ``episode``: recorded when it is on one of the first worlds."""
+        self._on = episode < self.worlds
+        if self._on:
+            label = {"kind": "validation", "step": self.step}
+            self.recorder.begin_episode(world, episode, label=label)
+
+    def log_step(self, pose: Any, ranges: Any, step_info: Mapping[str, Any]) -> None:
+        """Log a step of a recorded episode."""
+        if self._on:
+            self.recorder.log_step(pose, ranges, step_info)
+
+    def end_episode(self, outcome: str, steps: int, reward: float) -> None:
+        """End a recorded episode."""
+        if self._on:
+            self.recorder.end_episode(outcome, steps, reward)
+            self._on = False

@@ -8,7 +8,9 @@ in order to list them together. A file whose writer was killed is read up to its
 record; both actions say that it was truncated and what they recovered.
 
 :func:`add_live_arguments` and :func:`live_from_args` give ``p3at train`` and ``p3at eval``
-their ``--live`` view (:class:`~p3at_mj.recording.sinks.LiveServer`).
+their ``--live`` view (:class:`~p3at_mj.recording.sinks.LiveServer`): its port, which episodes,
+at what rate and pace, waiting for a viewer and holding until it leaves.
+:func:`add_log_time_argument` gives ``p3at eval`` its ``--sim-time``.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import logging
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import asdict
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
@@ -103,26 +106,34 @@ def _outcomes(episodes: Sequence[EpisodeSummary]) -> str:
 def _read_all(args: argparse.Namespace) -> list[LogSummary]:
     summaries = [read_summary(f) for f in args.files]
     for s in summaries:
-        if s.truncated:
+        if not s.complete:
             log.warning("%s", truncation_note(s))
     return summaries
 
 
 def truncation_note(summary: LogSummary) -> str:
-    """What a truncated file lost and what was recovered from it, in one line.
+    """What a file read short of its footer lost and what was recovered from it, in one line.
 
     Args:
-        summary: What :func:`~p3at_mj.recording.read_summary` found in a file without footer.
+        summary: What :func:`~p3at_mj.recording.read_summary` found in a truncated file (its
+            writer did not close it) or a corrupt one (closed, then damaged).
 
     Returns:
         The line.
     """
     s = summary
     done = sum(e.outcome != "incomplete" for e in s.episodes)
+    what = (
+        "corrupt (its writer closed it, but a record cannot be read: the file was damaged "
+        "after it was written)"
+        if s.corrupt
+        else "truncated (the writer did not close it)"
+    )
+    end = (s.end_ns - s.time_origin_ns) * 1e-9
     return (
-        f"{s.path}: truncated (the writer did not close it): recovered {s.message_count} messages"
-        f" and {done} complete episodes up to {s.end_ns * 1e-9:.3f} s of sim time, from the first"
-        f" {s.read_bytes} of {s.size_bytes} bytes (the rest: {s.error})"
+        f"{s.path}: {what}: recovered {s.message_count} messages and {done} complete episodes"
+        f" up to {end:.3f} s of sim time, from the first {s.read_bytes} of {s.size_bytes} bytes"
+        f" (the rest: {s.error})"
     )
 
 
@@ -136,12 +147,18 @@ def info_lines(summary: LogSummary) -> list[str]:
         The lines to print.
     """
     s = summary
-    start, end = s.start_ns * 1e-9, s.end_ns * 1e-9
-    state = "complete" if s.complete else "TRUNCATED"
+    start = (s.start_ns - s.time_origin_ns) * 1e-9
+    end = (s.end_ns - s.time_origin_ns) * 1e-9
+    state = "complete" if s.complete else "CORRUPT" if s.corrupt else "TRUNCATED"
+    origin = ""
+    if s.time_origin_ns:
+        when = datetime.fromtimestamp(s.time_origin_ns * 1e-9, tz=UTC)
+        origin = f", log time from {when.isoformat(timespec='seconds')}"
     lines = [
         f"file:        {s.path} ({_size(s.size_bytes)}, {state})",
-        *([f"recovered:   {truncation_note(s)}"] if s.truncated else []),
+        *([f"recovered:   {truncation_note(s)}"] if not s.complete else []),
         f"time:        {start:.3f} s .. {end:.3f} s ({end - start:.3f} s of sim time"
+        + origin
         + ("" if s.time_ordered else ", log time DECREASES somewhere")
         + ")",
         f"messages:    {s.message_count}",
@@ -214,12 +231,13 @@ def _merge(episodes: Sequence[EpisodeSummary]) -> list[EpisodeSummary]:
     ]
 
 
-def add_live_arguments(parser: Any, what: str) -> None:
-    """Add ``--live``, ``--live-port``, ``--live-every`` and ``--live-rate`` to a parser.
+def add_live_arguments(parser: Any, what: str, speed: float | None = None) -> None:
+    """Add the ``--live`` options (port, episodes, rate, pace, waiting, holding) to a parser.
 
     Args:
         parser: An ``argparse`` parser.
         what: What is shown (``training``, ``the evaluation``), for the help text.
+        speed: The default ``--live-speed`` (``None``: unpaced).
     """
     parser.add_argument(
         "--live",
@@ -248,13 +266,70 @@ def add_live_arguments(parser: Any, what: str) -> None:
         help=f"with --live, send at most HZ steps a second (default {DEFAULT_RATE_HZ:g}; "
         "the log file gets every step)",
     )
+    shown = "as fast as it runs" if speed is None else f"{speed:g}"
+    parser.add_argument(
+        "--live-speed",
+        type=float,
+        default=speed,
+        metavar="X",
+        help="with --live, show X seconds of simulated time per second while a viewer is "
+        f"connected (1: real time; 0: as fast as it runs; default {shown})",
+    )
+    parser.add_argument(
+        "--live-wait",
+        action="store_true",
+        help="with --live, wait for a viewer to connect before starting",
+    )
+    parser.add_argument(
+        "--live-hold",
+        action="store_true",
+        help="with --live, keep the server up at the end until the viewer disconnects",
+    )
 
 
 def live_from_args(args: Any) -> LiveServer | None:
-    """The server the ``--live`` arguments ask for (started), or None without ``--live``."""
+    """The server the ``--live`` arguments ask for (started), or None without ``--live``.
+
+    With ``--live-wait`` it returns once a viewer has subscribed.
+
+    Raises:
+        InputError: A port outside 0..65535, or a negative ``--live-speed``.
+    """
     if not getattr(args, "live", False):
         return None
     if not 0 <= args.live_port <= 65535:
         raise InputError(f"--live-port must be 0..65535, got {args.live_port}")
     rate = getattr(args, "live_rate", DEFAULT_RATE_HZ)
-    return LiveServer(port=args.live_port, every=args.live_every, max_rate_hz=rate)
+    speed = getattr(args, "live_speed", None)
+    if speed is not None and speed < 0:
+        raise InputError(f"--live-speed must be 0 or more, got {speed}")
+    server = LiveServer(
+        port=args.live_port,
+        every=args.live_every,
+        max_rate_hz=rate,
+        speed=speed or None,
+        hold=getattr(args, "live_hold", False),
+    )
+    if getattr(args, "live_wait", False):
+        try:
+            server.wait_for_viewer()
+        except BaseException:
+            server.hold = False
+            server.close()
+            raise
+    return server
+
+
+def add_log_time_argument(parser: Any) -> None:
+    """Add ``--sim-time``: log times from 0 instead of the wall clock at the run's start."""
+    parser.add_argument(
+        "--sim-time",
+        action="store_true",
+        help="stamp the log with simulated time from 0 (default: the wall clock at the start "
+        "plus simulated time, so that a viewer shows the date of the run)",
+    )
+
+
+def time_origin_from_args(args: Any) -> int | None:
+    """The recorder's ``time_origin_ns`` the arguments ask for (``None``: the wall clock)."""
+    return 0 if getattr(args, "sim_time", False) else None

@@ -15,7 +15,7 @@ import functools
 import json
 import math
 import struct
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -27,6 +27,7 @@ from foxglove_schemas_protobuf.LaserScan_pb2 import LaserScan
 from foxglove_schemas_protobuf.LinePrimitive_pb2 import LinePrimitive
 from foxglove_schemas_protobuf.Log_pb2 import Log
 from foxglove_schemas_protobuf.Pose_pb2 import Pose
+from foxglove_schemas_protobuf.SceneEntity_pb2 import SceneEntity
 from foxglove_schemas_protobuf.SceneEntityDeletion_pb2 import SceneEntityDeletion
 from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 from numpy.typing import NDArray
@@ -177,9 +178,20 @@ def episode_line(text: str, t_ns: int, level: int = Log.INFO) -> bytes:
     return serialized(msg)
 
 
-def end_line(summary: EpisodeSummary, t_ns: int) -> bytes:
-    """The ``/episode`` end line of an episode: INFO for a success, else WARNING."""
-    fields = {
+def end_line(
+    summary: EpisodeSummary, t_ns: int, label: Mapping[str, object] | None = None
+) -> bytes:
+    """The ``/episode`` end line of an episode: INFO for a success, else WARNING.
+
+    Args:
+        summary: What the episode did.
+        t_ns: Log time (ns).
+        label: Fields that follow the summary's (those of the episode's start line).
+
+    Returns:
+        The serialised ``foxglove.Log``.
+    """
+    fields: dict[str, object] = {
         "episode": summary.episode,
         "world": summary.world,
         "outcome": summary.outcome,
@@ -189,39 +201,73 @@ def end_line(summary: EpisodeSummary, t_ns: int) -> bytes:
         "turning_points": summary.turning_points,
         "t0": summary.start_s,
         "duration": summary.end_s - summary.start_s,
+        **(label or {}),
     }
     level = Log.INFO if summary.outcome == "success" else Log.WARNING
     return episode_line(format_tokens("end", fields), t_ns, level)
 
 
-def _path_update(eid: str, xs: Iterable[float], ys: Iterable[float], t_ns: int) -> SceneUpdate:
-    update = SceneUpdate()
-    entity = update.entities.add(id=eid, frame_id=WORLD_FRAME)
-    set_time(entity.timestamp, t_ns)
-    line = entity.lines.add(type=LinePrimitive.LINE_STRIP, thickness=0.04)
-    line.pose.orientation.w = 1.0
-    set_color(line.color, DRIVEN_COLOR)
-    for px, py in zip(xs, ys, strict=True):
-        p = line.points.add()
-        p.x, p.y, p.z = px, py, 0.02
-    return update
+PATH_Z = 0.02
+"""Height (m) the driven path is drawn at, just above the floor."""
+
+_POINT = struct.Struct("<BBBdBdBd")
+"""A ``LinePrimitive`` point (field 5): tag, length, then x, y, z as fixed doubles."""
 
 
-def path_piece(eid: str, xs: Iterable[float], ys: Iterable[float], t_ns: int) -> bytes:
-    """A ``/path`` update adding one piece of the driven path as the line entity ``eid``."""
-    return serialized(_path_update(eid, xs, ys, t_ns))
+class DrivenPath:
+    """An episode's driven path as one ``/path`` line entity, serialised as it grows.
 
+    Every message carries the whole path so far as the entity ``path/<episode>``, which replaces
+    the one before. A viewer that seeks shows the last message of each topic before that moment,
+    so the path it draws then runs from the episode's start to the chassis. Each point is
+    serialised once, when it is added; a message is a timestamp and prepared fields around the
+    points serialised so far (O(N) bytes copied, no protobuf object built).
 
-def whole_path(episode: int, xs: Iterable[float], ys: Iterable[float], t_ns: int) -> bytes:
-    """The ``/path`` update of an episode's end: every piece deleted, the path as one entity."""
-    update = _path_update(f"path/{episode}", xs, ys, t_ns)
-    deletion = update.deletions.add(type=SceneEntityDeletion.ALL)
-    set_time(deletion.timestamp, t_ns)
-    return serialized(update)
+    Args:
+        episode: The episode number (the entity's id).
+        x: The start position (m), the path's first point.
+        y: The start position (m).
+    """
+
+    def __init__(self, episode: int, x: float, y: float) -> None:
+        self.eid = f"path/{episode}"
+        entity = SceneEntity(frame_id=WORLD_FRAME, id=self.eid)
+        line = LinePrimitive(type=LinePrimitive.LINE_STRIP, thickness=0.04)
+        line.pose.orientation.w = 1.0
+        set_color(line.color, DRIVEN_COLOR)
+        self._entity_fields = serialized(entity)
+        self._line_fields = serialized(line)
+        self._points = bytearray()
+        self.count = 0
+        self.add(x, y)
+
+    def add(self, x: float, y: float) -> None:
+        """Append a point (m)."""
+        self._points += _POINT.pack(0x2A, 27, 0x09, x, 0x11, y, 0x19, PATH_Z)
+        self.count += 1
+
+    def message(self, t_ns: int, points: int | None = None, *, clear: bool = False) -> bytes:
+        """The ``/path`` update of the path's first ``points`` points (all when ``None``).
+
+        Args:
+            t_ns: The entity's timestamp (ns).
+            points: How many of the points added so far it holds.
+            clear: Delete every entity on the topic first (an episode's start).
+
+        Returns:
+            The serialised ``foxglove.SceneUpdate``.
+        """
+        n = self.count if points is None else points
+        line = self._line_fields + memoryview(self._points)[: _POINT.size * n]
+        entity = b"".join(
+            (timestamp_field(t_ns), self._entity_fields, b"\x5a", varint(len(line)), line)
+        )
+        head = clear_paths(t_ns) if clear else b""
+        return b"".join((head, b"\x12", varint(len(entity)), entity))
 
 
 def clear_paths(t_ns: int) -> bytes:
-    """The ``/path`` update of an episode's start: every entity on the topic deleted."""
+    """The ``/path`` update that deletes every entity on the topic (an episode's start)."""
     clear = SceneUpdate()
     set_time(clear.deletions.add(type=SceneEntityDeletion.ALL).timestamp, t_ns)
     return serialized(clear)

@@ -1,8 +1,8 @@
 """What a recorder keeps between messages: the clock, the open episode, the steps of a batch.
 
-:class:`Clock` is the simulated time every message is stamped with; :class:`Episode` the poses
-of the episode being recorded and the ``/path`` pieces already sent; :class:`KeptSteps` the
-steps waiting to be written to the file together (:data:`STEP_BATCH`).
+:class:`Clock` is the time every message is stamped with: a time origin plus simulated time;
+:class:`Episode` the poses of the episode being recorded and its driven path; :class:`KeptSteps`
+the steps waiting to be written to the file together (:data:`STEP_BATCH`).
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
-from p3at_mj.recording.encoding import path_piece
+from p3at_mj.recording.encoding import DrivenPath
 from p3at_mj.worlds.world import World
 
 STEP_BATCH = 32
@@ -30,17 +30,31 @@ seconds: the file's messages and their order are the same.
 
 
 class Clock:
-    """The simulated time of a recording (ns), which never goes backwards.
+    """The time of a recording (ns since the Unix epoch), which never goes backwards.
+
+    Log time is ``origin_ns`` plus simulated time: with the wall clock at the start of a run
+    as the origin, a viewer's timeline shows the date and time of day the run was made, and logs
+    of one run line up; with origin 0 it is simulated time from 0.
 
     Args:
         dt: Control period (s): the advance of a step logged without a time.
+        origin_ns: The log time of simulated time 0 (ns since the epoch).
     """
 
-    def __init__(self, dt: float) -> None:
+    def __init__(self, dt: float, origin_ns: int = 0) -> None:
         self.dt_ns = round(dt * 1e9)
-        self.t_ns = 0
+        self.origin_ns = int(origin_ns)
+        self.t_ns = self.origin_ns
         self.pose_ns: int | None = None
         """Time of the last pose logged."""
+
+    def sim_s(self, t_ns: int) -> float:
+        """The simulated time (s) of log time ``t_ns``."""
+        return (t_ns - self.origin_ns) * 1e-9
+
+    def at(self, t: float) -> int:
+        """The log time (ns) of simulated time ``t`` (s)."""
+        return self.origin_ns + round(t * 1e9)
 
     def episode_start(self) -> int:
         """An episode's start: one control period after the last pose, if that is now."""
@@ -64,24 +78,9 @@ class Clock:
         return self.t_ns
 
 
-class PathChunk(NamedTuple):
-    """A ``/path`` piece to build: an episode's points ``lo:hi``, the piece's ``number``."""
-
-    episode: Episode
-    lo: int
-    hi: int
-    number: int
-
-    def encode(self, t_ns: int) -> bytes:
-        """The piece as its own line entity ``path/<episode>/<number>``."""
-        ep = self.episode
-        eid = f"path/{ep.index}/{self.number:05d}"
-        return path_piece(eid, ep.xs[self.lo : self.hi], ep.ys[self.lo : self.hi], t_ns)
-
-
 @dataclass
 class Episode:
-    """An episode being recorded: its world, its poses so far, the path pieces sent."""
+    """An episode being recorded: its world, its poses so far, its driven path."""
 
     index: int
     world: World
@@ -92,39 +91,29 @@ class Episode:
     steps: int = 0
     reward_sum: float = 0.0
     yaw: float = 0.0
-    chunk_start: int = 0
-    chunks: int = 0
-    live_start: int = 0
-    live_chunks: int = 0
+    label: dict[str, object] = field(default_factory=dict)
+    path: DrivenPath = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.path = DrivenPath(self.index, self.xs[-1], self.ys[-1])
 
     def add(self, x: float, y: float, yaw: float, reward: object) -> None:
         """One step's pose, and its reward when it is a number."""
         self.xs.append(x)
         self.ys.append(y)
+        self.path.add(x, y)
         self.yaw = yaw
         self.steps += 1
         if isinstance(reward, (int, float, np.number)) and not isinstance(reward, bool):
             self.reward_sum += float(reward)
 
-    def take_chunk(self) -> PathChunk:
-        """The file's next ``/path`` piece: the points since the last piece, to the latest."""
-        chunk = PathChunk(self, self.chunk_start, len(self.xs), self.chunks)
-        self.chunk_start = len(self.xs) - 1
-        self.chunks += 1
-        return chunk
-
-    def live_piece(self, t_ns: int) -> bytes:
-        """The path since the last piece a live viewer got, as an entity of the live view's."""
-        lo = self.live_start
-        eid = f"path/{self.index}/live{self.live_chunks:05d}"
-        piece = path_piece(eid, self.xs[lo:], self.ys[lo:], t_ns)
-        self.live_start = len(self.xs) - 1
-        self.live_chunks += 1
-        return piece
-
 
 class KeptStep(NamedTuple):
-    """A step waiting for its batch (:data:`STEP_BATCH`): its numbers and its ``/step`` JSON."""
+    """A step waiting for its batch (:data:`STEP_BATCH`): its numbers and its ``/step`` JSON.
+
+    ``path`` is the episode's driven path and ``points`` how many of its points the step's
+    ``/path`` message holds (``None``: the step has none).
+    """
 
     t_ns: int
     x: float
@@ -132,7 +121,8 @@ class KeptStep(NamedTuple):
     yaw: float
     ranges: NDArray[np.float64]
     step: bytes
-    path: PathChunk | None
+    path: DrivenPath
+    points: int | None
 
 
 @dataclass

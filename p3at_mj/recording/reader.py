@@ -4,7 +4,14 @@
 :class:`~p3at_mj.recording.schemas.EpisodeSummary` per episode, taken from the ``/episode`` end
 lines or, for an episode with no end line, recomputed from ``/tf``). A file whose writer was
 killed ends inside a record, without the summary section: it is read up to its last complete
-record, and the summary says so.
+record, and the summary says it is truncated. A file that ends as its writer closed it (the MCAP
+magic at its end) but holds a record that cannot be read is damaged instead (``corrupt``): the
+bytes were changed after it was written, and ``mcap recover`` or a copy of the file is the fix,
+not waiting for a writer.
+
+Times: a recorder's log time is a time origin (the wall clock at the run's start, written as
+``time_origin_ns`` in the ``p3at.recorder`` record) plus simulated time; the episode times here
+are simulated time.
 """
 
 from __future__ import annotations
@@ -33,6 +40,9 @@ from p3at_mj.recording.schemas import (
 from p3at_mj.trajectory import path_length as _path_length
 from p3at_mj.trajectory import turning_points as _turning_points
 
+MCAP_MAGIC = b"\x89MCAP0\r\n"
+"""The bytes an MCAP file begins and, once its writer has closed it, ends with."""
+
 
 @dataclass
 class ChannelSummary:
@@ -58,7 +68,7 @@ class LogSummary:
     Attributes:
         path: The file.
         size_bytes: Its size.
-        complete: Whether it ends with a footer (was closed properly).
+        complete: Whether every record was read, through the footer.
         channels: Channels in order of registration.
         message_count: Messages in all channels.
         start_ns: Earliest log time (ns); 0 for no message.
@@ -67,8 +77,11 @@ class LogSummary:
         metadata: Metadata record name -> key/value pairs.
         attachments: Attachment names.
         episodes: Episodes in order of their end (or start, for incomplete ones).
-        error: For a file that was not closed, what stopped the scan.
+        error: For a file that was not read to its footer, what stopped the scan.
         read_bytes: Bytes up to the end of the last complete record read.
+        closed: Whether the file ends with the MCAP magic, as a writer leaves it at close.
+        time_origin_ns: The log time of simulated time 0 (the ``p3at.recorder`` record's
+            ``time_origin_ns``; 0 for logs without one).
     """
 
     path: Path
@@ -84,11 +97,18 @@ class LogSummary:
     episodes: list[EpisodeSummary] = field(default_factory=list)
     error: str | None = None
     read_bytes: int = 0
+    closed: bool = True
+    time_origin_ns: int = 0
 
     @property
     def truncated(self) -> bool:
         """Whether the file ends before its footer (the writer was killed)."""
-        return not self.complete
+        return not self.complete and not self.closed
+
+    @property
+    def corrupt(self) -> bool:
+        """Whether a closed file holds a record that cannot be read (damaged after writing)."""
+        return not self.complete and self.closed
 
 
 def _opt_float(fields: Mapping[str, str], key: str) -> float | None:
@@ -108,6 +128,7 @@ class _EpisodeScan:
 
     def __init__(self) -> None:
         self.episodes: list[EpisodeSummary] = []
+        self.origin_ns = 0
         self.open: dict[str, str] | None = None
         self.open_ns = 0
         self.last_ns = 0
@@ -121,7 +142,7 @@ class _EpisodeScan:
             self.open, self.open_ns, self.last_ns = fields, t_ns, t_ns
             self.xs, self.ys = [], []
             if kind == "continue" and "t0" in fields:
-                self.open_ns = round(float(fields["t0"]) * 1e9)
+                self.open_ns = self.origin_ns + round(float(fields["t0"]) * 1e9)
         elif kind == "end":
             t0 = _opt_float(fields, "t0")
             self.episodes.append(
@@ -133,11 +154,15 @@ class _EpisodeScan:
                     reward=_opt_float(fields, "reward"),
                     path_length=_opt_float(fields, "path_length"),
                     turning_points=_opt_int(fields, "turning_points"),
-                    start_s=t0 if t0 is not None else self.open_ns * 1e-9,
-                    end_s=t_ns * 1e-9,
+                    start_s=t0 if t0 is not None else self.sim_s(self.open_ns),
+                    end_s=self.sim_s(t_ns),
                 )
             )
             self.open = None
+
+    def sim_s(self, t_ns: int) -> float:
+        """The simulated time (s) of log time ``t_ns``."""
+        return (t_ns - self.origin_ns) * 1e-9
 
     def pose(self, data: bytes, t_ns: int) -> None:
         if self.open is None:
@@ -164,8 +189,8 @@ class _EpisodeScan:
                 reward=None,
                 path_length=_path_length(xy) if len(xy) >= 2 else None,
                 turning_points=_turning_points(xy) if len(xy) >= 2 else None,
-                start_s=self.open_ns * 1e-9,
-                end_s=self.last_ns * 1e-9,
+                start_s=self.sim_s(self.open_ns),
+                end_s=self.sim_s(self.last_ns),
             )
         )
 
@@ -217,6 +242,9 @@ class _Scan:
             self.schemas[record.id] = record.name
         elif isinstance(record, Metadata):
             self.metadata[record.name] = dict(record.metadata)
+            origin = record.metadata.get("time_origin_ns")
+            if record.name == "p3at.recorder" and origin is not None and origin.isdigit():
+                self.episodes.origin_ns = int(origin)
         elif isinstance(record, Attachment):
             self.attachments.append(record.name)
         elif isinstance(record, Header):
@@ -251,12 +279,13 @@ def read_summary(path: str | Path, *, allow_truncated: bool = True) -> LogSummar
 
     A file that ends before its footer (a killed writer) is read up to its last complete record:
     :attr:`LogSummary.complete` is then false, :attr:`LogSummary.error` says what stopped the
-    scan and :attr:`LogSummary.read_bytes` how far it got.
+    scan and :attr:`LogSummary.read_bytes` how far it got. A file that was closed but holds an
+    unreadable record is read the same way and is :attr:`LogSummary.corrupt`, not truncated.
 
     Args:
         path: The file.
-        allow_truncated: Summarise the readable part of a file that was not closed instead of
-            raising.
+        allow_truncated: Summarise the readable part of a file that cannot be read to its
+            footer (truncated or corrupt) instead of raising.
 
     Returns:
         The summary.
@@ -264,7 +293,7 @@ def read_summary(path: str | Path, *, allow_truncated: bool = True) -> LogSummar
     Raises:
         InputError: The file does not exist.
         FileFormatError: The file is not MCAP, its header is unreadable, or (with
-            ``allow_truncated=False``) it ends before its footer.
+            ``allow_truncated=False``) it cannot be read to its footer.
     """
     p = Path(path)
     if not p.is_file():
@@ -272,10 +301,10 @@ def read_summary(path: str | Path, *, allow_truncated: bool = True) -> LogSummar
     scan = _Scan()
     with p.open("rb") as stream:
         problem = scan.walk(p, stream)
+        closed = _ends_with_magic(stream)
     if problem is not None and not allow_truncated:
-        raise FileFormatError(
-            p, f"record after message {scan.count}", problem, "truncated MCAP file (not closed)"
-        )
+        what = "corrupt MCAP file (closed, but damaged)" if closed else "truncated MCAP file"
+        raise FileFormatError(p, f"record after message {scan.count}", problem, what)
     scan.episodes.flush()
     return LogSummary(
         path=p,
@@ -291,4 +320,38 @@ def read_summary(path: str | Path, *, allow_truncated: bool = True) -> LogSummar
         episodes=scan.episodes.episodes,
         error=problem,
         read_bytes=scan.read_bytes,
+        closed=closed,
+        time_origin_ns=scan.episodes.origin_ns,
     )
+
+
+def read_time_origin(path: str | Path) -> int | None:
+    """The ``time_origin_ns`` of a recording's ``p3at.recorder`` record (``None``: none found).
+
+    Reads the file's first records only (each file begins with its metadata), so it is quick on
+    a large log, and works on a truncated one.
+    """
+    p = Path(path)
+    if not p.is_file():
+        return None
+    with p.open("rb") as stream:
+        try:
+            for record in StreamReader(stream, record_size_limit=1 << 32).records:
+                if isinstance(record, Metadata) and record.name == "p3at.recorder":
+                    origin = record.metadata.get("time_origin_ns", "")
+                    return int(origin) if origin.isdigit() else None
+                if not isinstance(record, (Header, Metadata, Schema, Channel)):
+                    return None
+        except Exception:  # a damaged start: no origin to be had
+            return None
+    return None
+
+
+def _ends_with_magic(stream: IO[bytes]) -> bool:
+    """Whether the file ends with the MCAP magic (its writer wrote the footer and closed it)."""
+    stream.seek(0, 2)
+    size = stream.tell()
+    if size < 2 * len(MCAP_MAGIC):
+        return False
+    stream.seek(size - len(MCAP_MAGIC))
+    return stream.read() == MCAP_MAGIC

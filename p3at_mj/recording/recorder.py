@@ -1,14 +1,17 @@
 """Writing a recording: :class:`Recorder`, to an MCAP file, to a live viewer, or both.
 
-One simulation clock (:class:`~p3at_mj.recording.episode.Clock`) gives every message its log
-time, publish time and header timestamp, in nanoseconds of simulated time. Log time never
-decreases, within a file or across rotated files, and each frame's pose is strictly later than
-the one before: an episode starts one control period after the previous one ended, so that the
-viewer, which keys transforms by time, keeps both the last pose of an episode and the first of
-the next.
+One clock (:class:`~p3at_mj.recording.episode.Clock`) gives every message its log time, publish
+time and header timestamp: the run's start on the wall clock plus simulated time, so that a
+viewer shows the date a run was made (``time_origin_ns=0``: simulated time from 0). Log time
+never decreases, within a file or across rotated files, and each frame's pose is strictly later
+than the one before: an episode starts one control period after the previous one ended, so that
+the viewer, which keys transforms by time, keeps both the last pose of an episode and the first
+of the next. Each episode's transforms come before its scene, so that every frame the scene and
+the scan use exists when a viewer reads them.
 
 The topics, their schemas and the ``/episode`` lines are :mod:`p3at_mj.recording.schemas`'s; the
-bytes come from :mod:`p3at_mj.recording.encoding` and go to :mod:`p3at_mj.recording.sinks`.
+bytes come from :mod:`p3at_mj.recording.encoding` and go through
+:mod:`p3at_mj.recording.outputs` to :mod:`p3at_mj.recording.sinks`.
 
 Robustness
 ----------
@@ -34,42 +37,32 @@ from __future__ import annotations
 import functools
 import json
 import logging
+import time
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, Self
 
 import numpy as np
 from numpy.typing import NDArray
 
 from p3at_mj import __version__
 from p3at_mj.errors import InputError
-from p3at_mj.recording.encoding import (
-    Batch,
-    StepEncoder,
-    clear_paths,
-    dumps,
-    end_line,
-    episode_line,
-    serialized,
-    whole_path,
-)
-from p3at_mj.recording.episode import Clock, Episode, KeptStep, KeptSteps
-from p3at_mj.recording.foxglove_scene import build_scene
+from p3at_mj.recording.encoding import Batch, StepEncoder, dumps, end_line, episode_line
+from p3at_mj.recording.episode import Clock, Episode, KeptStep
 from p3at_mj.recording.guard import SIGINT_GUARD, WriteGuard
+from p3at_mj.recording.outputs import Outputs
 from p3at_mj.recording.rotation import FileParts, metadata_records
 from p3at_mj.recording.schemas import (
     RECORDING_FORMAT_VERSION,
     TOPIC_EPISODE,
     TOPIC_PATH,
     TOPIC_STEP,
-    TOPIC_TF,
     TOPIC_TRAIN,
     TOPIC_VALIDATION,
-    TOPIC_WORLD,
     EpisodeSummary,
     format_tokens,
 )
-from p3at_mj.recording.sinks import LiveServer, McapSink
+from p3at_mj.recording.sinks import LiveServer
 from p3at_mj.robot import RobotParams, load_robot_model
 from p3at_mj.trajectory import path_length as _path_length
 from p3at_mj.trajectory import turning_points as _turning_points
@@ -110,7 +103,8 @@ class Recorder:
         max_bytes: Start a new file once the current one holds about this many bytes.
         flush_every_s: Write the chunk in progress out after this many wall-clock seconds, so
             that a killed process leaves its log up to then (``None``: only when full).
-        path_every: Steps per ``/path`` chunk.
+        path_every: Steps between ``/path`` messages, each the whole path driven so far (1:
+            every step, so that the path reaches the chassis at every moment).
         log_rays: Whether to write ``/rays`` each step: the rays as lines from the lidar to
             their hits. Off by default: it is a large part of the recorder's time per step, and
             the shipped layouts colour the ``/lidar`` scan by range instead.
@@ -120,6 +114,8 @@ class Recorder:
             box drawn for it; the model in ``assets/p3at.xml`` when omitted.
         live: A :class:`~p3at_mj.recording.sinks.LiveServer` that gets every message as well
             while a client is subscribed; the recorder stops it at :meth:`close`.
+        time_origin_ns: Log time of simulated time 0 (ns since the epoch; written to the
+            ``p3at.recorder`` record): the wall clock now when omitted, 0 for simulated time.
 
     Raises:
         InputError: A bad argument, or neither a file nor a live server.
@@ -136,11 +132,12 @@ class Recorder:
         rotate_every_s: float | None = None,
         max_bytes: int | None = None,
         flush_every_s: float | None = 2.0,
-        path_every: int = 10,
+        path_every: int = 1,
         log_rays: bool = False,
         chunk_size: int = 1 << 20,
         robot: RobotParams | None = None,
         live: LiveServer | None = None,
+        time_origin_ns: int | None = None,
     ) -> None:
         for name, value in (
             ("dt", dt),
@@ -161,25 +158,23 @@ class Recorder:
         self.path_every = int(path_every)
         self.log_rays = log_rays
         self.live = live
-        self._clock = Clock(self.dt)
+        origin = time.time_ns() if time_origin_ns is None else int(time_origin_ns)
+        self._clock = Clock(self.dt, origin)
         self._encoder = StepEncoder(self.robot, self.ray_angles, self.max_range)
-        self._kept = KeptSteps(None if flush_every_s is None else 0.5 * flush_every_s)
         self._guard = WriteGuard(self.close)
-        self._live_world: str | None = None
         self._episode: Episode | None = None
-        self._closed = False
         self._warned_closed = False
         self._calls = 0
-        self._parts: FileParts | None = None
-        self._file: McapSink | None = None
+        parts = None
         if path is not None:
             recorder = {
                 "format": RECORDING_FORMAT_VERSION,
                 "p3at_mj": __version__,
                 "dt": repr(self.dt),
                 "ray_angles": json.dumps(self.ray_angles.tolist()),
+                "time_origin_ns": str(origin),
             }
-            self._parts = FileParts(
+            parts = FileParts(
                 Path(path),
                 metadata_records(metadata or {}),
                 recorder,
@@ -188,7 +183,9 @@ class Recorder:
                 rotate_every_s=rotate_every_s,
                 max_bytes=max_bytes,
             )
-            self._file = self._parts.open_next()
+        wait = None if flush_every_s is None else 0.5 * flush_every_s
+        self._out = Outputs(parts, live, self._encoder, self._guard, self.robot, wait, log_rays)
+        if parts is not None:
             SIGINT_GUARD.acquire()
 
     # ---------------------------------------------------------------- public API
@@ -200,7 +197,7 @@ class Recorder:
         env: Any,
         metadata: dict[str, Any] | None = None,
         **kwargs: Any,
-    ) -> Recorder:
+    ) -> Self:
         """A recorder set up for a :class:`~p3at_mj.env.NavEnv` (or a wrapper of it).
 
         The ray angles, control period, lidar range and the robot come from the env's compiled
@@ -229,17 +226,23 @@ class Recorder:
     @property
     def paths(self) -> list[Path]:
         """The files written so far, in order (none without a file)."""
-        return [] if self._parts is None else self._parts.paths
+        parts = self._out.parts
+        return [] if parts is None else parts.paths
 
     @property
     def closed(self) -> bool:
         """Whether :meth:`close` has run."""
-        return self._closed
+        return self._out.closed
 
     @property
     def time_ns(self) -> int:
-        """The current clock (ns of simulated time)."""
+        """The current clock (ns of log time: the time origin plus simulated time)."""
         return self._clock.t_ns
+
+    @property
+    def time_origin_ns(self) -> int:
+        """The log time of simulated time 0 (ns since the epoch)."""
+        return self._clock.origin_ns
 
     def wants_episode(self, episode: int, to_file: bool) -> bool:
         """Whether to record episode ``episode``: for the file, or for a live client now.
@@ -251,10 +254,10 @@ class Recorder:
         Returns:
             True when the episode should be given to :meth:`begin_episode` and :meth:`log_step`.
         """
-        if self._closed:
+        if self.closed:
             return False
         live = self.live is not None and self.live.wants_episode(episode)
-        return live or (to_file and self._file is not None)
+        return live or (to_file and self._out.file is not None)
 
     def begin_episode(
         self,
@@ -263,8 +266,9 @@ class Recorder:
         pose: tuple[float, float, float] | None = None,
         *,
         to_file: bool = True,
+        label: Mapping[str, object] | None = None,
     ) -> None:
-        """Start an episode: scene (if the world changed), attachment, start line, start pose.
+        """Start an episode: start line, start pose, scene (if the world changed), attachment.
 
         An episode still open is first ended with outcome ``aborted``. The episode starts one
         control period after the last pose logged, so that no frame has two poses at one time.
@@ -275,25 +279,29 @@ class Recorder:
             pose: The robot's initial ``(x, y, yaw)``; ``world.start`` when omitted. It is the
                 first point of the driven path.
             to_file: Whether the file records it (else only a live client sees it).
+            label: Fields added to the episode's start and end lines (e.g. ``kind=validation``,
+                ``step=50000``), so that a viewer's log search finds it.
         """
         if self._check_closed():
             return
         if self._episode is not None:
             ep = self._episode
             self.end_episode("aborted", steps=ep.steps, reward=ep.reward_sum)
-        to_file = to_file and self._file is not None
+        to_file = to_file and self._out.file is not None
         if to_file:
             self._maybe_rotate()
         x, y, yaw = (float(v) for v in (pose if pose is not None else world.start))
         t_ns = self._clock.episode_start()
-        ep = Episode(int(episode), world, t_ns, xs=[x], ys=[y], to_file=to_file, yaw=yaw)
+        ep = Episode(int(episode), world, t_ns, [x], [y], to_file, yaw=yaw, label=dict(label or {}))
         self._episode = ep
         live = self._live_for(ep)
-        self._send_world(world, t_ns, to_file=to_file, live=live)
-        line = format_tokens("start", {"episode": ep.index, "world": world.id})
-        batch = [(TOPIC_EPISODE, episode_line(line, t_ns)), (TOPIC_PATH, clear_paths(t_ns))]
-        batch += self._encoder.pose(x, y, yaw, t_ns)
+        if not (to_file or live):  # nobody to receive it: no message is built
+            return
+        line = format_tokens("start", {"episode": ep.index, "world": world.id, **ep.label})
+        batch = [(TOPIC_EPISODE, episode_line(line, t_ns)), *self._encoder.pose(x, y, yaw, t_ns)]
         self._write(batch, t_ns, to_file, live=live)
+        self._out.send_world(world, t_ns, to_file=to_file, live=live)
+        self._write([(TOPIC_PATH, ep.path.message(t_ns, clear=True))], t_ns, to_file, live=live)
 
     def log_step(
         self,
@@ -302,11 +310,12 @@ class Recorder:
         step_info: Mapping[str, Any] | None = None,
         t: float | None = None,
     ) -> None:
-        """Record one control step: ``/tf``, ``/lidar``, ``/rays``, ``/step`` (and ``/path``).
+        """Record one control step: ``/tf``, ``/lidar``, ``/rays``, ``/step`` and ``/path``.
 
         With no file recording the episode and no live client subscribed, only the clock and the
         episode's path advance: no message is built. A live client gets the step's messages at
-        most the server's ``max_rate_hz`` times a second, each with the path driven since the last.
+        most the server's ``max_rate_hz`` times a second, each with the whole path so far, and
+        the server's ``speed`` paces the episodes it is shown.
 
         Args:
             pose: ``(x, y, yaw)`` of ``base_link`` after the step (m, m, rad).
@@ -320,7 +329,7 @@ class Recorder:
             RuntimeError: No episode was begun.
         """
         ep = self._episode
-        if self._closed:
+        if self.closed:
             self._check_closed()
             return
         if ep is None:
@@ -329,24 +338,24 @@ class Recorder:
         x, y, yaw = float(pose[0]), float(pose[1]), float(pose[2])
         info = step_info or {}
         ep.add(x, y, yaw, info.get("reward"))
-        live_step = self._live_for(ep) and self.live.step_due()  # type: ignore[union-attr]
+        live = self._live_for(ep)
+        if live:
+            self.live.pace(t_ns)  # type: ignore[union-attr]
+        live_step = live and self.live.step_due()  # type: ignore[union-attr]
         if not (ep.to_file or live_step):
             return
         n = ep.steps
+        sim = self._clock.sim_s(t_ns)
         # encoded now: the caller may change what ``info`` holds afterwards
-        step = dumps(
-            {"episode": ep.index, "step": n, "t": t_ns * 1e-9, "x": x, "y": y, "yaw": yaw, **info}
-        )
+        step = dumps({"episode": ep.index, "step": n, "t": sim, "x": x, "y": y, "yaw": yaw, **info})
         if ep.to_file:
-            path = ep.take_chunk() if n % self.path_every == 0 else None
-            kept = KeptStep(t_ns, x, y, yaw, np.array(ranges, dtype="<f8"), step, path)
-            if self._kept.keep(kept):
-                self._write_steps()
-                if self._parts is not None and self._parts.rotates:  # a part from the latest pose
-                    self._maybe_rotate()
-        if live_step:  # with the path driven since the last step the viewer got: no gaps
+            points = ep.path.count if n % self.path_every == 0 else None
+            kept = KeptStep(t_ns, x, y, yaw, np.array(ranges, dtype="<f8"), step, ep.path, points)
+            if self._out.keep(kept) and self._out.rotates:  # a part from the latest pose
+                self._maybe_rotate()
+        if live_step:  # with the whole path so far: no gap to the chassis
             batch = self._encoder.step(x, y, yaw, ranges, t_ns, self.log_rays)
-            batch += [(TOPIC_STEP, step), (TOPIC_PATH, ep.live_piece(t_ns))]
+            batch += [(TOPIC_STEP, step), (TOPIC_PATH, ep.path.message(t_ns))]
             self._write(batch, t_ns, to_file=False)
 
     def end_episode(
@@ -358,7 +367,7 @@ class Recorder:
         path_length: float | None = None,
         turning_points: int | None = None,
     ) -> EpisodeSummary | None:
-        """End the episode: final ``/path`` (the whole path, one entity) and the end line.
+        """End the episode: final ``/path`` (the whole path) and the end line.
 
         Path length and turning points come from the logged poses (the start pose and every
         :meth:`log_step` pose) unless given. When no step was logged (a training run recording
@@ -379,13 +388,14 @@ class Recorder:
             RuntimeError: No episode was begun.
         """
         ep = self._episode
-        if self._closed:
+        if self.closed:
             self._check_closed()
             return None
         if ep is None:
             raise RuntimeError("Recorder.end_episode called outside an episode")
         clock = self._clock
         t_ns = clock.reach(ep.start_ns + int(steps) * clock.dt_ns) if ep.steps == 0 else clock.t_ns
+        live = self._live_for(ep)
         batch: Batch = []
         if ep.steps > 0:
             xy = np.column_stack([ep.xs, ep.ys])
@@ -393,8 +403,8 @@ class Recorder:
                 path_length = _path_length(xy)
             if turning_points is None:
                 turning_points = _turning_points(xy)
-            if ep.to_file or self._live_for(ep):
-                batch.append((TOPIC_PATH, whole_path(ep.index, ep.xs, ep.ys, t_ns)))
+            if ep.to_file or live:
+                batch.append((TOPIC_PATH, ep.path.message(t_ns)))
         summary = EpisodeSummary(
             episode=ep.index,
             world=ep.world.id,
@@ -403,13 +413,13 @@ class Recorder:
             reward=float(reward),
             path_length=None if path_length is None else float(path_length),
             turning_points=None if turning_points is None else int(turning_points),
-            start_s=ep.start_ns * 1e-9,
-            end_s=t_ns * 1e-9,
+            start_s=clock.sim_s(ep.start_ns),
+            end_s=clock.sim_s(t_ns),
         )
         self._episode = None
-        batch.append((TOPIC_EPISODE, end_line(summary, t_ns)))
+        batch.append((TOPIC_EPISODE, end_line(summary, t_ns, ep.label)))
         # the end goes with the episode's steps: the next begin_episode checks for a new part
-        self._write(batch, t_ns, ep.to_file, rotate=False, live=self._live_for(ep))
+        self._write(batch, t_ns, ep.to_file, rotate=False, live=live)
         return summary
 
     def log_train(self, scalars: Mapping[str, Any], t: float | None = None) -> None:
@@ -418,7 +428,7 @@ class Recorder:
         Args:
             scalars: Name -> value (episode, step, reward, loss, success_rate_100, epsilon,
                 r_ate, ...); any JSON-able value.
-            t: Absolute clock time (s), e.g. ``env_steps * dt``; the current clock when omitted.
+            t: Simulated time (s), e.g. ``env_steps * dt``; the current clock when omitted.
                 The clock never goes backwards.
         """
         self._log_json(TOPIC_TRAIN, scalars, t)
@@ -428,7 +438,7 @@ class Recorder:
 
         Args:
             results: Name -> value (step, success_rate, collision_rate, spl, ...).
-            t: Absolute clock time (s), as for :meth:`log_train`.
+            t: Simulated time (s), as for :meth:`log_train`.
         """
         self._log_json(TOPIC_VALIDATION, results, t)
 
@@ -438,7 +448,7 @@ class Recorder:
         Idempotent. Safe to call from a signal handler: a close that arrives while a message is
         being written happens right after that write.
         """
-        if self._closed:
+        if self.closed:
             return
         if self._guard.busy:
             self._guard.close_pending = True
@@ -448,9 +458,12 @@ class Recorder:
             if ep is not None:
                 self.end_episode("interrupted", steps=ep.steps, reward=ep.reward_sum)
         finally:
-            if not self._closed:
-                self._closed = True
-                self._close_sinks()
+            if not self.closed:
+                self._out.closed = True
+                try:
+                    self._out.close()
+                finally:
+                    SIGINT_GUARD.raise_pending()
 
     def __enter__(self) -> Recorder:
         return self
@@ -460,80 +473,35 @@ class Recorder:
 
     # ---------------------------------------------------------------- internals
 
-    def _close_sinks(self) -> None:
-        try:
-            if self._file is not None:
-                with self._guard.closing():
-                    try:
-                        if self._kept.steps:  # none wait after end_episode; this is for errors
-                            self._emit_steps()
-                    finally:
-                        self._file.close()
-        finally:
-            if self.live is not None:
-                self.live.close()
-        SIGINT_GUARD.raise_pending()
-
     def _maybe_rotate(self) -> None:
         """Start the next file when it is due; an open episode continues in it."""
-        f, parts = self._file, self._parts
-        if f is None or parts is None or self._closed:  # closed by a handler during a write
+        out = self._out
+        if not out.next_part_due():
             return
-        if not parts.due(f):
-            return
-        with self._guard:
-            f.close()
-            self._file = parts.open_next()
+        out.next_part()
         ep = self._episode
-        if self._closed or ep is None or not ep.to_file:
+        if self.closed or ep is None or not ep.to_file:
             return
         t_ns = self._clock.t_ns
-        line = format_tokens(
-            "continue", {"episode": ep.index, "world": ep.world.id, "t0": ep.start_ns * 1e-9}
-        )
-        self._send_world(ep.world, t_ns, to_file=True, live=False)
-        batch = [(TOPIC_EPISODE, episode_line(line, t_ns))]
+        t0 = self._clock.sim_s(ep.start_ns)
+        fields = {"episode": ep.index, "world": ep.world.id, "t0": t0, **ep.label}
+        batch = [(TOPIC_EPISODE, episode_line(format_tokens("continue", fields), t_ns))]
         batch += self._encoder.pose(ep.xs[-1], ep.ys[-1], ep.yaw, t_ns)
-        ep.chunk_start = len(ep.xs) - 1
         self._write(batch, t_ns, to_file=True, rotate=False, live=False)
-
-    def _send_world(self, world: World, t_ns: int, *, to_file: bool, live: bool) -> None:
-        """``/world`` (and the world's attachment) to each sink that does not hold it yet."""
-        f = self._file if to_file else None
-        server = self.live if live else None
-        need_file = f is not None and f.scene_world != world.id
-        need_live = server is not None and (self._live_world != world.id or server.rejoined)
-        if not (need_file or need_live or (f is not None and world.id not in f.attached)):
-            return
-        scene = build_scene(world, t_ns, robot=self.robot)
-        batch = [(TOPIC_WORLD, serialized(scene))]
-        if need_live and server is not None:
-            server.rejoined = False
-            self._live_world = world.id
-            server.write([*batch, (TOPIC_TF, self._encoder.lidar_tf(t_ns))], t_ns)
-        if f is None:
-            return
-        with self._guard:
-            if need_file:
-                f.write(batch, t_ns)
-                f.scene_world = world.id
-            if world.id not in f.attached:
-                f.attached.add(world.id)
-                data = json.dumps(world.to_dict(), separators=(",", ":")).encode()
-                f.attach(f"{world.id}/world.json", "application/json", data, t_ns)
+        out.send_world(ep.world, t_ns, to_file=True, live=False)
+        path = [(TOPIC_PATH, ep.path.message(t_ns, clear=True))]
+        self._write(path, t_ns, to_file=True, rotate=False, live=False)
 
     def _log_json(self, topic: str, values: Mapping[str, Any], t: float | None) -> None:
         if self._check_closed():
             return
-        t_ns = self._clock.t_ns if t is None else self._clock.reach(round(t * 1e9))
-        if self._file is None and not self._live_on():
+        clock = self._clock
+        t_ns = clock.t_ns if t is None else clock.reach(clock.at(t))
+        if self._out.file is None and not self._out.live_on():
             return
-        payload = {"t": t_ns * 1e-9}
+        payload = {"t": clock.sim_s(t_ns)}
         payload.update(values)
         self._write([(topic, dumps(payload))], t_ns, to_file=True)
-
-    def _live_on(self) -> bool:
-        return self.live is not None and self.live.active
 
     def _live_for(self, ep: Episode) -> bool:
         """Whether a subscribed live client is shown episode ``ep`` (every ``--live-every``-th)."""
@@ -544,49 +512,27 @@ class Recorder:
     ) -> None:
         """Write a batch to the file (when ``to_file``) and to subscribed live clients.
 
-        The file first gets the kept steps (:class:`KeptSteps`), so that it keeps log order.
+        The file first gets the kept steps, so that it keeps log order.
         """
-        if to_file and self._file is not None:
+        out = self._out
+        if to_file and out.file is not None:
             self._calls += 1
-            self._write_steps()
-            rotates = self._parts is not None and self._parts.rotates
-            if rotate and (self._calls & 31) == 0 and rotates:
+            out.write_steps()
+            if rotate and (self._calls & 31) == 0 and out.rotates:
                 self._maybe_rotate()
-            if self._closed:  # closed by a signal handler while the batch was being built
-                return
-            with self._guard:
-                self._file.write(batch, t_ns)
-        server = self.live
-        if live and server is not None and server.active and not self._closed:
-            if server.rejoined and self._episode is not None:
-                self._send_world(self._episode.world, t_ns, to_file=False, live=True)
-            server.write(batch, t_ns)
-
-    def _write_steps(self) -> None:
-        """Serialise and write the steps :meth:`log_step` kept (:class:`KeptSteps`)."""
-        if self._file is None or not self._kept.steps:
-            return
-        with self._guard:
-            self._emit_steps()
-
-    def _emit_steps(self) -> None:
-        """The kept steps' messages into the file (the caller holds the write guard)."""
-        f = self._file
-        assert f is not None
-        for kept in self._kept.take():
-            t_ns = kept.t_ns
-            batch = self._encoder.step(kept.x, kept.y, kept.yaw, kept.ranges, t_ns, self.log_rays)
-            batch.append((TOPIC_STEP, kept.step))
-            if kept.path is not None:
-                batch.append((TOPIC_PATH, kept.path.encode(t_ns)))
-            f.write(batch, t_ns)
+            out.to_file(batch, t_ns)
+        if live:
+            ep = self._episode
+            out.to_live(batch, t_ns, None if ep is None else ep.world)
 
     def _check_closed(self) -> bool:
-        if self._closed and not self._warned_closed:
+        closed = self.closed
+        if closed and not self._warned_closed:
             self._warned_closed = True
-            name = None if self._parts is None else self._parts.base_path
+            parts = self._out.parts
+            name = None if parts is None else parts.base_path
             log.warning("recorder %s is closed; further messages are dropped", name)
-        return self._closed
+        return closed
 
 
 def _check_angles(ray_angles: NDArray[np.float64] | Sequence[float]) -> NDArray[np.float64]:

@@ -142,6 +142,7 @@ TRAIN_SCHEMA: dict[str, Any] = {
         "loss": {"type": "number", "description": "mean TD loss of the episode's updates"},
         "success_rate_100": {"type": "number", "description": "success over 100 episodes"},
         "success": {"type": "integer", "description": "1 when the episode reached the goal"},
+        "recorded": {"type": "integer", "description": "1 when the log holds the episode in full"},
         "wall_s": {"type": "number"},
     },
 }

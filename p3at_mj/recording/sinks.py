@@ -21,9 +21,14 @@ transform) with the next message, because those are otherwise only sent when the
 
 A viewer draws a few dozen frames a second, while an evaluation runs thousands of steps a
 second: the per-step messages (``/tf``, ``/lidar``, ``/rays``, ``/step``) go to the live view at
-most ``max_rate_hz`` times a (wall-clock) second, the latest step each time, with the path
-driven since the last one sent (so the drawn path has no gaps). Everything else (the scene,
-episode lines, training scalars) is sent in full; the MCAP file always gets every step.
+most ``max_rate_hz`` times a (wall-clock) second, the latest step each time, with the whole
+path driven so far. Everything else (the scene, episode lines, training scalars) is sent in
+full; the MCAP file always gets every step.
+
+So that a person can follow it, the server can pace the episodes it shows (``speed``: 1 is real
+time, simulated seconds per wall-clock second; only while a client is subscribed, so a run with
+no viewer is not slowed), :meth:`LiveServer.wait_for_viewer` holds a run back until a viewer
+subscribes, and with ``hold`` the server stays up after the run until the viewer disconnects.
 """
 
 from __future__ import annotations
@@ -200,10 +205,13 @@ class LiveServer:
         host: Interface to listen on (loopback by default: nothing is exposed to the network).
         every: A training run sends every ``every``-th episode while a client is subscribed.
         max_rate_hz: Most steps sent per wall-clock second (``None``: every step).
+        speed: Simulated seconds shown per wall-clock second while a client is subscribed (1:
+            real time; ``None``: as fast as the run goes).
+        hold: At :meth:`close`, wait until the subscribed viewer disconnects.
 
     Raises:
-        InputError: ``every`` is below 1, ``max_rate_hz`` is not positive, or the server cannot
-            listen on the port.
+        InputError: ``every`` is below 1, ``max_rate_hz`` or ``speed`` is not positive, or the
+            server cannot listen on the port.
     """
 
     def __init__(
@@ -212,11 +220,18 @@ class LiveServer:
         host: str = "127.0.0.1",
         every: int = 1,
         max_rate_hz: float | None = DEFAULT_RATE_HZ,
+        speed: float | None = None,
+        hold: bool = False,
     ) -> None:
         if every < 1:
             raise InputError(f"--live-every must be at least 1, got {every}")
         if max_rate_hz is not None and not max_rate_hz > 0:
             raise InputError(f"--live-rate must be positive, got {max_rate_hz}")
+        if speed is not None and not speed > 0:
+            raise InputError(f"--live-speed must be positive, got {speed}")
+        self.speed = speed
+        self.hold = hold
+        self._anchor: tuple[float, int] | None = None
         foxglove = sdk()
         from foxglove.websocket import ServerListener, WebSocketServer
 
@@ -281,14 +296,49 @@ class LiveServer:
         self._next_step = now + self._period
         return True
 
+    def pace(self, t_ns: int) -> None:
+        """Sleep until log time ``t_ns`` is due at ``speed`` (while a client is subscribed).
+
+        The pace is anchored at the first step shown, and anchored anew after a pause (no client)
+        or when the run falls more than a second behind it, so that it never races to catch up.
+        """
+        if self.speed is None or not self.active:
+            self._anchor = None
+            return
+        now = time.monotonic()
+        if self._anchor is None or t_ns < self._anchor[1]:
+            self._anchor = (now, t_ns)
+            return
+        wall, sim = self._anchor
+        delay = wall + (t_ns - sim) * 1e-9 / self.speed - now
+        if delay > 0:
+            time.sleep(delay)
+        elif delay < -1.0:
+            self._anchor = (now, t_ns)
+
+    def wait_for_viewer(self, poll_s: float = 0.1) -> None:
+        """Block until a client subscribes (Ctrl-C stops the wait)."""
+        if not self.active:
+            log.info("waiting for a viewer on %s (Foxglove: Open connection)", self.url)
+        while not self.active:
+            time.sleep(poll_s)
+
     def write(self, batch: Batch, t_ns: int) -> None:
         """Send messages of one log time to the subscribed clients."""
         channels = self._channels
         for topic, data in batch:
             channels[topic].log(data, t_ns)
 
-    def close(self) -> None:
-        """Stop the server (idempotent)."""
-        server, self._server = self._server, None
-        if server is not None:
-            server.stop()
+    def close(self, poll_s: float = 0.2) -> None:
+        """Stop the server (idempotent); with ``hold``, once the subscribed viewer has left."""
+        if self._server is None:
+            return
+        try:
+            if self.hold and self.active:
+                log.info("the run is over; %s stays up until the viewer disconnects", self.url)
+                while self.active:
+                    time.sleep(poll_s)
+        finally:
+            server, self._server = self._server, None
+            if server is not None:
+                server.stop()

@@ -239,3 +239,96 @@ def test_live_every_holds_for_episodes_the_file_records_too(monkeypatch, tmp_pat
     assert shown == [0, 2]
     episodes = read_summary(tmp_path / "every.mcap").episodes
     assert [e.episode for e in episodes] == [0, 1, 2, 3]  # the file keeps every episode
+
+
+class FakeClock:
+    """``time.monotonic`` and ``time.sleep`` of the sinks module: sleeping moves the clock."""
+
+    def __init__(self, monkeypatch, on_sleep=None) -> None:
+        self.now = 50.0
+        self.sleeps: list[float] = []
+        self.on_sleep = on_sleep
+        monkeypatch.setattr("p3at_mj.recording.sinks.time.monotonic", lambda: self.now)
+        monkeypatch.setattr("p3at_mj.recording.sinks.time.sleep", self.sleep)
+
+    def sleep(self, seconds: float) -> None:
+        self.sleeps.append(seconds)
+        self.now += seconds
+        if self.on_sleep is not None:
+            self.on_sleep()
+
+
+def test_live_speed_paces_the_shown_steps_to_simulated_time(monkeypatch):
+    clock = FakeClock(monkeypatch)
+    server = LiveServer(port=0, speed=2.0)
+    server.pace(0)  # no viewer: never paced
+    assert clock.sleeps == []
+    server._subscriptions = 1
+    for k in range(5):  # 0.2 s steps at twice real time: 0.1 s apart
+        server.pace(k * 200_000_000)
+    assert clock.sleeps == pytest.approx([0.1] * 4)
+    clock.now += 0.05  # the run took 0.05 s of its own: the sleep makes up the rest
+    server.pace(5 * 200_000_000)
+    assert clock.sleeps[-1] == pytest.approx(0.05)
+    clock.now += 10.0  # far behind (a slow step): anchored anew, no racing to catch up
+    server.pace(6 * 200_000_000)
+    server.pace(7 * 200_000_000)
+    assert len(clock.sleeps) == 6 and clock.sleeps[-1] == pytest.approx(0.1)
+    server.close()
+
+
+def test_a_recorder_paces_the_episodes_a_viewer_is_shown(monkeypatch, tmp_path: Path):
+    clock = FakeClock(monkeypatch)
+    server = LiveServer(port=0, speed=1.0)
+    monkeypatch.setattr(server, "write", lambda batch, t_ns: None)
+    server._subscriptions = 1
+    rec = Recorder(tmp_path / "paced.mcap", live=server, dt=0.25)
+    rec.begin_episode(make_world(), 0)
+    for i in range(9):
+        rec.log_step(pose_at(i), ranges_at(i), {})
+    rec.end_episode("timeout", 9, 0.0)
+    rec.close()
+    assert sum(clock.sleeps) == pytest.approx(8 * 0.25)  # real time from the first step on
+
+
+def test_wait_for_a_viewer_and_hold_until_it_leaves(monkeypatch):
+    server = LiveServer(port=0, hold=True)
+
+    def viewer_comes() -> None:
+        server._subscriptions = 3  # after the first poll: one client, three channels
+
+    clock = FakeClock(monkeypatch, on_sleep=viewer_comes)
+    server.wait_for_viewer()
+    assert server.active and len(clock.sleeps) == 1
+
+    def viewer_leaves() -> None:
+        server._subscriptions -= 1  # a channel a poll, as the unsubscriptions come in
+
+    clock.on_sleep = viewer_leaves
+    server.close()
+    assert len(clock.sleeps) == 1 + 3 and not server.active
+    assert server._server is None
+    server.close()  # idempotent, and no wait without a viewer
+    assert len(clock.sleeps) == 4
+
+
+def test_live_arguments_of_eval_and_train(monkeypatch):
+    import argparse
+
+    from p3at_mj.recording.cli import add_live_arguments, live_from_args
+
+    for what, speed in (("the evaluation", 1.0), ("training", None)):
+        parser = argparse.ArgumentParser()
+        add_live_arguments(parser, what, speed=speed)
+        assert parser.parse_args([]).live_speed == speed
+    args = parser.parse_args(["--live", "--live-port", "0", "--live-speed", "-1"])
+    with pytest.raises(InputError, match="live-speed"):
+        live_from_args(args)
+    waited = []
+    monkeypatch.setattr(LiveServer, "wait_for_viewer", lambda self: waited.append(self))
+    args = parser.parse_args(["--live", "--live-port", "0", "--live-speed", "0", "--live-wait"])
+    server = live_from_args(args)
+    assert server is not None and waited == [server] and server.speed is None  # 0: unpaced
+    server.close()
+    with pytest.raises(InputError, match="live-speed"):
+        LiveServer(port=0, speed=0.0)

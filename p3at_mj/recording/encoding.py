@@ -258,12 +258,21 @@ class DrivenPath:
             The serialised ``foxglove.SceneUpdate``.
         """
         n = self.count if points is None else points
-        line = self._line_fields + memoryview(self._points)[: _POINT.size * n]
-        entity = b"".join(
-            (timestamp_field(t_ns), self._entity_fields, b"\x5a", varint(len(line)), line)
+        stamp = timestamp_field(t_ns)
+        line_size = len(self._line_fields) + _POINT.size * n
+        line_head = b"\x5a" + varint(line_size)  # SceneEntity field 11: lines
+        entity_size = len(stamp) + len(self._entity_fields) + len(line_head) + line_size
+        return b"".join(  # one copy of the points
+            (
+                clear_paths(t_ns) if clear else b"",
+                b"\x12" + varint(entity_size),  # SceneUpdate field 2: entities
+                stamp,
+                self._entity_fields,
+                line_head,
+                self._line_fields,
+                memoryview(self._points)[: _POINT.size * n],
+            )
         )
-        head = clear_paths(t_ns) if clear else b""
-        return b"".join((head, b"\x12", varint(len(entity)), entity))
 
 
 def clear_paths(t_ns: int) -> bytes:

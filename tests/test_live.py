@@ -84,7 +84,7 @@ def drive(rec: Recorder, stop: threading.Event) -> None:
 def test_client_receives_and_decodes_tf_lidar_and_the_scene(tmp_path: Path):
     server = LiveServer(port=0)  # a free port on loopback
     assert server.url.startswith("ws://127.0.0.1:") and not server.active
-    rec = Recorder(tmp_path / "live.mcap", live=server)
+    rec = Recorder(tmp_path / "live.mcap", live=server, time_origin_ns=0)
     rec.begin_episode(make_world(), 0)  # before any client: the scene is resent on subscribe
     stop = threading.Event()
     worker = threading.Thread(target=drive, args=(rec, stop))
@@ -119,7 +119,7 @@ def test_no_client_no_message_built(monkeypatch):
         raise AssertionError("a message was built with nobody to receive it")
 
     monkeypatch.setattr(rec._encoder, "step", refuse)
-    monkeypatch.setattr("p3at_mj.recording.recorder.whole_path", refuse)
+    monkeypatch.setattr("p3at_mj.recording.encoding.DrivenPath.message", refuse)
     rec.begin_episode(make_world(), 0)
     for i in range(20):
         rec.log_step(pose_at(i), ranges_at(i), {"reward": 1.0})
@@ -178,8 +178,8 @@ def test_training_shows_on_the_live_view_and_records_only_its_own_episodes(tmp_p
 
 
 def test_live_view_gets_steps_at_its_rate_with_the_whole_path(monkeypatch, tmp_path: Path):
-    """Per-step topics at most ``max_rate_hz`` (wall clock) to the viewer, each with the path
-    driven since the last, so the drawn path has no gaps; the file gets every step."""
+    """Per-step topics at most ``max_rate_hz`` (wall clock) to the viewer, each with the whole
+    path driven so far, so the drawn path reaches the chassis; the file gets every step."""
     from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 
     clock = [100.0]
@@ -205,13 +205,12 @@ def test_live_view_gets_steps_at_its_rate_with_the_whole_path(monkeypatch, tmp_p
     rec.log_step(pose_at(41), ranges_at(41), {})
     assert count("/lidar") == 2 and count("/tf") == 2 and count("/path") == 2
     assert count("/rays") == 0  # off by default
-    # the two path pieces the viewer got join up and cover every step driven
+    # each path the viewer got runs from the start to the step sent with it: no gap
     pieces = [SceneUpdate.FromString(d).entities[0] for t, d in sent if t == "/path"]
     points = [[(p.x, p.y) for p in e.lines[0].points] for e in pieces]
-    assert len({e.id for e in pieces}) == 2
-    assert points[0][-1] == points[1][0]
-    drawn = points[0] + points[1][1:]  # from the start pose, then every step's
-    assert drawn[1:] == [tuple(pose_at(i)[:2]) for i in range(42)]
+    assert {e.id for e in pieces} == {"path/0"}
+    assert points[0] == [tuple(make_world().start[:2]), tuple(pose_at(0)[:2])]
+    assert points[1][1:] == [tuple(pose_at(i)[:2]) for i in range(42)]
     rec.close()
     summary = read_summary(tmp_path / "rate.mcap")
     lidar = next(c for c in summary.channels if c.topic == "/lidar")
@@ -240,3 +239,96 @@ def test_live_every_holds_for_episodes_the_file_records_too(monkeypatch, tmp_pat
     assert shown == [0, 2]
     episodes = read_summary(tmp_path / "every.mcap").episodes
     assert [e.episode for e in episodes] == [0, 1, 2, 3]  # the file keeps every episode
+
+
+class FakeClock:
+    """``time.monotonic`` and ``time.sleep`` of the sinks module: sleeping moves the clock."""
+
+    def __init__(self, monkeypatch, on_sleep=None) -> None:
+        self.now = 50.0
+        self.sleeps: list[float] = []
+        self.on_sleep = on_sleep
+        monkeypatch.setattr("p3at_mj.recording.sinks.time.monotonic", lambda: self.now)
+        monkeypatch.setattr("p3at_mj.recording.sinks.time.sleep", self.sleep)
+
+    def sleep(self, seconds: float) -> None:
+        self.sleeps.append(seconds)
+        self.now += seconds
+        if self.on_sleep is not None:
+            self.on_sleep()
+
+
+def test_live_speed_paces_the_shown_steps_to_simulated_time(monkeypatch):
+    clock = FakeClock(monkeypatch)
+    server = LiveServer(port=0, speed=2.0)
+    server.pace(0)  # no viewer: never paced
+    assert clock.sleeps == []
+    server._subscriptions = 1
+    for k in range(5):  # 0.2 s steps at twice real time: 0.1 s apart
+        server.pace(k * 200_000_000)
+    assert clock.sleeps == pytest.approx([0.1] * 4)
+    clock.now += 0.05  # the run took 0.05 s of its own: the sleep makes up the rest
+    server.pace(5 * 200_000_000)
+    assert clock.sleeps[-1] == pytest.approx(0.05)
+    clock.now += 10.0  # far behind (a slow step): anchored anew, no racing to catch up
+    server.pace(6 * 200_000_000)
+    server.pace(7 * 200_000_000)
+    assert len(clock.sleeps) == 6 and clock.sleeps[-1] == pytest.approx(0.1)
+    server.close()
+
+
+def test_a_recorder_paces_the_episodes_a_viewer_is_shown(monkeypatch, tmp_path: Path):
+    clock = FakeClock(monkeypatch)
+    server = LiveServer(port=0, speed=1.0)
+    monkeypatch.setattr(server, "write", lambda batch, t_ns: None)
+    server._subscriptions = 1
+    rec = Recorder(tmp_path / "paced.mcap", live=server, dt=0.25)
+    rec.begin_episode(make_world(), 0)
+    for i in range(9):
+        rec.log_step(pose_at(i), ranges_at(i), {})
+    rec.end_episode("timeout", 9, 0.0)
+    rec.close()
+    assert sum(clock.sleeps) == pytest.approx(8 * 0.25)  # real time from the first step on
+
+
+def test_wait_for_a_viewer_and_hold_until_it_leaves(monkeypatch):
+    server = LiveServer(port=0, hold=True)
+
+    def viewer_comes() -> None:
+        server._subscriptions = 3  # after the first poll: one client, three channels
+
+    clock = FakeClock(monkeypatch, on_sleep=viewer_comes)
+    server.wait_for_viewer()
+    assert server.active and len(clock.sleeps) == 1
+
+    def viewer_leaves() -> None:
+        server._subscriptions -= 1  # a channel a poll, as the unsubscriptions come in
+
+    clock.on_sleep = viewer_leaves
+    server.close()
+    assert len(clock.sleeps) == 1 + 3 and not server.active
+    assert server._server is None
+    server.close()  # idempotent, and no wait without a viewer
+    assert len(clock.sleeps) == 4
+
+
+def test_live_arguments_of_eval_and_train(monkeypatch):
+    import argparse
+
+    from p3at_mj.recording.cli import add_live_arguments, live_from_args
+
+    for what, speed in (("the evaluation", 1.0), ("training", None)):
+        parser = argparse.ArgumentParser()
+        add_live_arguments(parser, what, speed=speed)
+        assert parser.parse_args([]).live_speed == speed
+    args = parser.parse_args(["--live", "--live-port", "0", "--live-speed", "-1"])
+    with pytest.raises(InputError, match="live-speed"):
+        live_from_args(args)
+    waited = []
+    monkeypatch.setattr(LiveServer, "wait_for_viewer", lambda self: waited.append(self))
+    args = parser.parse_args(["--live", "--live-port", "0", "--live-speed", "0", "--live-wait"])
+    server = live_from_args(args)
+    assert server is not None and waited == [server] and server.speed is None  # 0: unpaced
+    server.close()
+    with pytest.raises(InputError, match="live-speed"):
+        LiveServer(port=0, speed=0.0)

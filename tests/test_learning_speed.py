@@ -7,11 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from p3at_mj.errors import FileFormatError
+from p3at_mj.errors import FileFormatError, InputError
 from p3at_mj_train.bench.statistics.learning_speed import (
     ValidationCurve,
     area_under_curve,
     crossing,
+    early_area,
     isotonic,
     median_ci,
     on_grid,
@@ -120,3 +121,40 @@ def test_a_run_validated_once_has_no_area() -> None:
     once = ValidationCurve(np.array([0.0]), np.array([0.5]), np.array([0.4]), np.array([1.0]))
     speed = summarize_speed([once], np.random.default_rng(0), samples=50)
     assert math.isnan(speed["auc"]["per_seed"][0]) and math.isnan(speed["auc"]["mean"])
+
+
+def curve_of(steps: list[float], success: list[float]) -> ValidationCurve:
+    x = np.asarray(steps, dtype=float)
+    return ValidationCurve(x, np.asarray(success, dtype=float), np.zeros(len(x)), x / 100.0)
+
+
+def test_early_area_is_the_window_mean_of_the_trapezoid() -> None:
+    # a ramp 0 -> 1 over [0, 10k] then flat: area over [0, 20k] is 5k + 10k = 15k, mean 0.75
+    ramp = curve_of([0, 10_000, 20_000, 30_000], [0.0, 1.0, 1.0, 1.0])
+    assert early_area(ramp, 20_000) == pytest.approx(0.75)
+    # cut between validations: over [0, 5k] the ramp averages 0.25 (interpolated at 5k)
+    assert early_area(ramp, 5_000) == pytest.approx(0.25)
+    # a curve ending early is held at its last value: [0, 10k] ramp, then 1.0 to 40k
+    assert early_area(ramp, 40_000) == pytest.approx((5_000 + 30_000) / 40_000)
+    # a first validation after step 0 is held back to step 0
+    late = curve_of([5_000, 10_000], [0.4, 0.4])
+    assert early_area(late, 10_000) == pytest.approx(0.4)
+
+
+def test_early_area_sees_a_faster_learner_and_the_full_area_barely_does() -> None:
+    rng = np.random.default_rng(3)
+    steps = np.arange(0, 200_001, 1_000, dtype=float)
+    slow = curve_of(list(steps), list(1.0 - np.exp(-steps / 6_000)))
+    fast = curve_of(list(steps), list(1.0 - np.exp(-steps * 1.35 / 6_000)))
+    early_gain = early_area(fast, 30_000) - early_area(slow, 30_000)
+    full_gain = area_under_curve(fast.steps, fast.success) - area_under_curve(
+        slow.steps, slow.success
+    )
+    assert early_gain > 4 * full_gain > 0
+    noisy = noisy_curve(rng)
+    assert 0.0 <= early_area(noisy, 30_000) <= 1.0
+
+
+def test_early_area_refuses_a_window_that_is_not_positive() -> None:
+    with pytest.raises(InputError, match="until"):
+        early_area(curve_of([0, 1], [0.0, 1.0]), 0)

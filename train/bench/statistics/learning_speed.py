@@ -36,7 +36,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from p3at_mj.errors import FileFormatError
+from p3at_mj.errors import FileFormatError, InputError
 
 LEVELS: tuple[float, ...] = (0.8, 0.9)
 """Validation success levels that steps (and seconds) are counted to."""
@@ -140,6 +140,34 @@ def area_under_curve(steps: ArrayLike, values: ArrayLike) -> float:
     if len(x) < 2 or x[-1] <= x[0]:
         return math.nan
     return float(np.sum((y[1:] + y[:-1]) * np.diff(x)) / 2.0 / (x[-1] - x[0]))
+
+
+def early_area(curve: ValidationCurve, until: int) -> float:
+    """The mean validation success over the early window of steps ``[0, until]``.
+
+    The area under the success curve over ``[0, until]`` by the trapezoid rule on the validation
+    points, divided by ``until``: a value in [0, 1], the average success over the window, which a
+    run that learns sooner makes larger. The value at step 0 is the curve's first validation (a
+    run validates its untrained policy at step 0; a curve whose first validation comes later is
+    held at that first value back to step 0). A curve that ends before ``until`` is held at its
+    last value to ``until``; one that runs past it is cut there, linearly interpolated between
+    the two validations around ``until``.
+
+    Args:
+        curve: One run's validation curve (``validation-early.csv`` or ``validation.csv``).
+        until: The window's end in environment steps, positive.
+
+    Raises:
+        InputError: ``until`` is not positive.
+    """
+    if until <= 0:
+        raise InputError(f"early_area: until = {until!r}: must be a positive number of steps")
+    x = np.asarray(curve.steps, dtype=np.float64)
+    y = np.asarray(curve.success, dtype=np.float64)
+    inside = (x > 0) & (x < until)
+    grid = np.concatenate([[0.0], x[inside], [float(until)]])
+    values = np.interp(grid, x, y)  # holds the first value before x[0], the last after x[-1]
+    return float(np.sum((values[1:] + values[:-1]) * np.diff(grid)) / 2.0 / until)
 
 
 def median_ci(

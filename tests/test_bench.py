@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import re
+import subprocess
 import sys
 from pathlib import Path
 
@@ -83,11 +84,11 @@ def test_local_report(local_run: Path) -> None:
     assert set(data["presets"]) == {"paper-classic", "paper-improved"}
     assert data["presets"]["paper-classic"]["seeds"] == [0, 1]
     claims = data["statistics"]["verdicts"]["paper-improved"]["claims"]
-    assert {"val_success_auc", "avg_loss", "avg_reward"} <= {c["name"] for c in claims}
+    assert {PRIMARY_METRIC, "avg_loss", "avg_reward"} <= {c["name"] for c in claims}
     assert data["apf"]["suites"]["mini"]["success_rate"] is not None
     assert data["reference"]["length"] == pytest.approx(28.6, abs=0.2)
     text = (local_run / "report.md").read_text()
-    assert "| **val_success_auc** (primary) |" in text
+    assert f"| **{PRIMARY_METRIC}** (primary) |" in text
     assert not re.search(r"claim (unsettled|holds|does not hold)", text)  # the old judgement
     for name in ("paper-classic-s0", "paper-classic-s1", "paper-improved-s1", "apf"):
         job = local_run / "runs" / name
@@ -484,3 +485,58 @@ def test_the_committed_ablation_report_has_its_table() -> None:
         "improved-literal",
         "improved-potential",
     ]
+
+
+def test_an_alias_runs_the_same_preset_on_seeds_of_its_own(
+    mini_suite: Path, tmp_path: Path
+) -> None:
+    suites = [str(mini_suite)]
+    labels, jobs = plan_jobs(
+        ["classic", "classic@1", "classic@2"], 3, 500, suites, tmp_path, apf=False
+    )
+    assert labels == ["classic", "classic@1", "classic@2"]
+    seeds = {lb: [j.seed for j in jobs if j.preset == lb] for lb in labels}
+    assert seeds == {
+        "classic": [0, 1, 2],
+        "classic@1": [1000, 1001, 1002],
+        "classic@2": [2000, 2001, 2002],
+    }
+    assert next(j.name for j in jobs if j.preset == "classic@1") == "classic@1-s1000"
+    configs = {
+        lb: [{**j.config, "seed": 0} for j in jobs if j.preset == lb and j.config] for lb in labels
+    }
+    assert configs["classic"] == configs["classic@1"] == configs["classic@2"]
+    with pytest.raises(InputError, match="PRESET@N"):
+        plan_jobs(["classic@aa"], 1, 500, suites, tmp_path, apf=False)
+    with pytest.raises(InputError, match="at most 1000 seeds"):
+        plan_jobs(["classic", "classic@1"], 1001, 500, suites, tmp_path, apf=False)
+
+
+@pytest.fixture(scope="module")
+def aa_run(mini_suite: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("aa") / "bench"
+    presets = "paper-classic,paper-classic@1"
+    assert main(args(mini_suite, out, "--presets", presets, "--no-apf", "--jobs", "2")) == 0
+    return out
+
+
+def test_an_aa_pair_gets_the_whole_report_and_the_verifier_agrees(aa_run: Path) -> None:
+    data = json.loads((aa_run / "report.json").read_text())
+    assert data["baseline"] == "paper-classic"
+    assert data["presets"]["paper-classic@1"]["seeds"] == [1000, 1001]
+    claims = data["statistics"]["verdicts"]["paper-classic@1"]["claims"]
+    assert claims[0]["name"] == PRIMARY_METRIC
+    assert {c["verdict"] for c in claims} <= {"equivalent", "inconclusive", "not tested"}
+    script = Path(__file__).resolve().parents[1] / "benchmarks" / "verify_report.py"
+    source = script.read_text()
+    assert "import p3at" not in source and "from p3at" not in source  # independent of the project
+    run = subprocess.run([sys.executable, str(script), str(aa_run)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert f"paper-classic@1 vs paper-classic: {PRIMARY_METRIC}" in run.stdout
+    # a report whose verdict or number was changed by hand fails the check
+    tampered = json.loads((aa_run / "report.json").read_text())
+    first = tampered["statistics"]["verdicts"]["paper-classic@1"]["claims"][0]
+    first["verdict"], first["point"] = "faster", first["point"] + 0.01
+    (aa_run / "report.json").write_text(json.dumps(tampered))
+    run = subprocess.run([sys.executable, str(script), str(aa_run)], capture_output=True, text=True)
+    assert run.returncode == 1 and "DISAGREES" in run.stdout

@@ -1,4 +1,4 @@
-"""The statistics of the difference: coverage at the benchmark's sizes, the A/A test, Holm, PoI."""
+"""The statistics of the difference: coverage at the benchmark's sizes, verdicts, Holm, PoI."""
 
 from __future__ import annotations
 
@@ -7,19 +7,22 @@ import math
 import numpy as np
 import pytest
 
+from p3at_mj_train.bench.statistics.family import judge_family
 from p3at_mj_train.bench.statistics.inference import (
+    VERDICTS,
     Claim,
-    Difference,
     crossed_means,
     difference,
     draw_counts,
     holm,
+    judge,
     mean_ci,
     performance_profile,
     probability_of_improvement,
+    verdict_of,
     verdict_table,
-    verdicts,
 )
+from p3at_mj_train.bench.statistics.permutation import TwoSample, two_sample
 
 SEEDS, WORLDS = 10, 200
 """The benchmark's real sizes: 10 seeds per preset, 200 worlds per frozen suite."""
@@ -76,43 +79,6 @@ def test_two_level_interval_covers_the_population_mean_about_95_percent() -> Non
     assert seed_only / reps < 0.85, seed_only / reps
 
 
-def test_aa_two_presets_differing_only_in_name_show_no_difference() -> None:
-    """A/A on synthetic per-episode data: the same population, disjoint seeds, shared worlds.
-
-    A real training A/A (two presets alike but for the name, trained on disjoint seeds) costs two
-    full benchmarks; the per-episode data here stand in for it, drawn the way a real cell is.
-    """
-    rng = np.random.default_rng(14)
-    p = rng.beta(WORLD_A, WORLD_B, size=WORLDS)  # the shared suite
-
-    def preset() -> np.ndarray:  # a fresh set of seeds of the same method
-        q = rng.uniform(*SKILL, size=SEEDS)
-        return (rng.random((SEEDS, WORLDS)) < q[:, None] * p[None, :]).astype(float)
-
-    a, b = preset(), preset()
-    claims = [
-        Claim("success", "A succeeds more often", None, +1),
-        Claim("success_rel", "A succeeds 10% more often", 0.10, +1, relative=True),
-        Claim("poi", "unused", None, +1),
-    ]
-    diffs = {
-        "success": difference(a, b, rng, samples=1000),
-        "success_rel": difference(a, b, rng, relative=True, samples=1000),
-        "poi": difference(a.mean(axis=1), b.mean(axis=1), rng, samples=1000),
-    }
-    out = verdicts(claims, diffs, primary="success")
-    assert [v.verdict for v in out] == ["no difference"] * 3
-    poi = probability_of_improvement(a, b, rng, samples=500)
-    assert poi.contains(0.5)
-
-    # and the rate over many A/A pairs stays near the level (the test can fail: see below)
-    false_alarms = 0
-    for _ in range(100):
-        d = difference(preset(), preset(), rng, samples=400)
-        false_alarms += d.p_value < 0.05
-    assert false_alarms <= 12
-
-
 def test_a_real_difference_is_found_and_the_direction_decides() -> None:
     rng = np.random.default_rng(5)
     a = population_draw(rng)
@@ -122,22 +88,38 @@ def test_a_real_difference_is_found_and_the_direction_decides() -> None:
     assert len(d.per_world) == WORLDS and min(d.per_world) >= 0
     rel = difference(a, b, rng, relative=True, samples=1000)
     assert rel.low < 1 / 0.7 - 1 < rel.high  # A / B - 1 with B = 0.7 A
-    claims = [
-        Claim("higher", "A is higher", 0.43, +1, relative=True),
-        Claim("lower", "A is lower", -0.2, -1, relative=True),
-    ]
-    out = verdicts(claims, {"higher": rel, "lower": rel}, primary="higher")
-    assert [v.verdict for v in out] == ["holds", "does not hold"]
-    assert out[0].paper_inside is True and out[1].paper_inside is False
+
+
+def test_verdicts_read_the_direction_equivalence_and_inconclusive() -> None:
+    rng = np.random.default_rng(5)
+    a, b = rng.normal(1.3, 0.1, 10), rng.normal(1.0, 0.1, 10)
+    test = two_sample(a, b, rng, relative=True, margin=0.05, samples=999)
+    higher = Claim("higher", "A is higher", 0.3, +1, relative=True, margin=0.05)
+    lower = Claim("lower", "A is lower", -0.2, -1, relative=True, better="faster", worse="slower")
+    assert judge(higher, test, test.p_value) == "better"
+    assert judge(lower, test, test.p_value) == "slower"
+    out = [verdict_of(higher, test, test.p_value, True, "primary")]
+    assert out[0].paper_inside is True
+    # the same data, no difference between the arms: within +-5% (TOST), or too few to tell
+    c, d = rng.normal(1.0, 0.02, 10), rng.normal(1.0, 0.02, 10)
+    same = two_sample(c, d, rng, relative=True, margin=0.05, samples=999)
+    assert judge(higher, same, same.p_value) == "equivalent"
+    few = two_sample(a[:3], b[:3] * 0 + a[3:6], rng, relative=True, margin=0.001, samples=999)
+    assert judge(higher, few, few.p_value) == "inconclusive"
+    assert judge(higher, None, math.nan) == "not tested"
+    out.append(verdict_of(higher, same, same.p_value, False, "secondary"))
     table = verdict_table(out)
-    assert "**higher** (primary)" in table and "does not hold" in table and "+43.0%" in table
+    assert "**higher** (primary)" in table and "equivalent within ±5.0%" in table
+    assert "+30.0%" in table and "no difference" not in table
+    assert {v.verdict for v in out} <= set(VERDICTS)
 
 
 def test_relative_difference_against_a_zero_baseline_is_nan() -> None:
     d = difference([[1.0, 0.0]], [[0.0, 0.0]], np.random.default_rng(0), relative=True)
     assert math.isnan(d.point) and math.isnan(d.p_value)
-    (v,) = verdicts([Claim("x", "t", 0.1, +1, relative=True)], {"x": d}, primary="x")
-    assert v.verdict == "no difference" and v.paper_inside is None
+    t = two_sample([1.0, 2.0], [0.0, 0.0], np.random.default_rng(0), relative=True)
+    v = verdict_of(Claim("x", "t", 0.1, +1, relative=True), t, t.p_value, True, "primary")
+    assert math.isnan(t.point) and v.verdict == "not tested" and v.paper_inside is None
 
 
 def test_difference_rejects_mismatched_worlds_and_bad_scores() -> None:
@@ -154,14 +136,40 @@ def test_holm_adjusts_step_down() -> None:
     assert adj["c"] == pytest.approx(0.06)  # 2 x 0.03
     assert adj["b"] == pytest.approx(0.06)  # max(0.04, 0.06): non-decreasing
     assert math.isnan(adj["d"])
-    # Holm keeps a secondary claim that would pass alone from passing in a family of three
-    claims = [Claim(n, n, None, +1) for n in ("p", "a", "b", "c")]
-    diffs = {
-        n: Difference(1.0, 0.5, 1.5, p, False, [])
-        for n, p in zip("pabc", (0.04, 0.01, 0.04, 0.03), strict=True)
+
+
+def _test(p: float) -> TwoSample:
+    """A test result with a positive difference and the given p-value (no margin)."""
+    return TwoSample(
+        1.0, 0.5, 1.5, p, 0.0, 10, True, math.nan, None, 3.0, 18.0, p, False, 10, 10, 99
+    )
+
+
+def test_the_family_is_corrected_across_presets_and_claims() -> None:
+    from p3at_mj_train.bench.statistics.inference import PRIMARY_METRIC
+
+    claims = [Claim(PRIMARY_METRIC, "faster", None, +1, better="faster")] + [
+        Claim(n, n, None, +1) for n in ("a", "b")
+    ]
+    # two presets against one baseline: 2 primary tests, 4 secondary tests
+    tests = {
+        "x": {PRIMARY_METRIC: _test(0.03), "a": _test(0.02), "b": _test(0.04)},
+        "y": {PRIMARY_METRIC: _test(0.02), "a": _test(0.02), "b": None},
     }
-    out = {v.name: v.verdict for v in verdicts(claims, diffs, primary="p")}
-    assert out == {"p": "holds", "a": "holds", "b": "no difference", "c": "no difference"}
+    out = {
+        k: {v.name: (v.verdict, v.p_adjusted) for v in rows}
+        for k, rows in judge_family(tests, claims).items()
+    }
+    # primary {0.03, 0.02}: Holm 0.04, 0.04; secondary {0.02, 0.02, 0.04}: 0.06 each
+    assert out["x"][PRIMARY_METRIC] == ("faster", pytest.approx(0.04))
+    assert out["y"][PRIMARY_METRIC] == ("faster", pytest.approx(0.04))
+    # each secondary claim would pass alone; in the family of three none does
+    assert out["x"]["a"] == ("inconclusive", pytest.approx(0.06))
+    assert out["y"]["a"] == ("inconclusive", pytest.approx(0.06))
+    assert out["x"]["b"] == ("inconclusive", pytest.approx(0.06))
+    assert out["y"]["b"][0] == "not tested"
+    alone = judge_family({"x": tests["x"]}, claims)
+    assert [v.verdict for v in alone["x"]] == ["faster", "better", "better"]
 
 
 def test_probability_of_improvement_on_known_cases() -> None:
@@ -181,3 +189,29 @@ def test_performance_profile_fractions_and_bands() -> None:
     np.testing.assert_allclose(frac, [1.0, 6 / 11, 0.0])
     assert lo[0] == hi[0] == 1.0 and lo[2] == hi[2] == 0.0
     assert lo[1] < frac[1] < hi[1]
+
+
+def test_each_claim_draws_its_own_stream_so_other_presets_change_nothing() -> None:
+    from p3at_mj_train.bench.statistics.family import claim_tests
+    from p3at_mj_train.bench.statistics.permutation import claim_rng
+
+    rng = np.random.default_rng(8)
+
+    def arm(label: str, shift: float) -> dict:
+        per_seed = lambda m: {"per_seed": list(rng.normal(m, 0.1, 10))}  # noqa: E731
+        return {
+            "label": label,
+            "jobs": [{"eval": {}} for _ in range(10)],  # no suites: path claims not tested
+            "early": list(rng.normal(0.6 + shift, 0.03, 10)),
+            "numbers": {"avg_loss": per_seed(1.0 - shift), "avg_reward": per_seed(1.0)},
+        }
+
+    base, a, c = arm("base", 0.0), arm("a", 0.05), arm("c", -0.02)
+    alone, _ = claim_tests(a, base, [], seed=0)
+    claim_tests(c, base, [], seed=0)  # another preset's tests in between
+    again, _ = claim_tests(a, base, [], seed=0)
+    assert alone == again and alone["path_length"] is None
+    other_seed, _ = claim_tests(a, base, [], seed=1)
+    assert other_seed["avg_loss"].low != alone["avg_loss"].low  # the report's seed does matter
+    draws = [claim_rng(0, "a", "base", name).random() for name in ("avg_loss", "avg_reward")]
+    assert draws[0] != draws[1] and claim_rng(0, "a", "base", "avg_loss").random() == draws[0]

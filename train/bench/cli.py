@@ -65,7 +65,8 @@ def register(subparsers: Subparsers, name: str, help_text: str) -> None:
         "--presets",
         default=",".join(DEFAULTS.presets),
         help="comma-separated preset names or .json config files "
-        f"(default {','.join(DEFAULTS.presets)}; presets: {', '.join(PRESETS)})",
+        f"(default {','.join(DEFAULTS.presets)}; presets: {', '.join(PRESETS)}); PRESET@N runs "
+        "PRESET again under that label on seeds from N*1000 (an A/A pair: classic,classic@1)",
     )
     p.add_argument("--seeds", type=int, default=DEFAULTS.seeds, help="seeds 0..K-1 per preset")
     p.add_argument(

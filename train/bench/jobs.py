@@ -57,6 +57,10 @@ BENCH_VALIDATION: dict[str, int] = {"val_every": 5_000, "val_worlds": 25}
 validation every 5000 steps (40 points over the default budget, plus step 0 and the end) on 25 fixed
 validation worlds."""
 
+ALIAS_SEED_BLOCK = 1000
+"""Seeds of an alias ``PRESET@N``: ``N * ALIAS_SEED_BLOCK`` on, so they never meet ``PRESET``'s own
+(``0 .. seeds - 1``) or another alias's; ``--seeds`` may not exceed it when an alias is planned."""
+
 DEFAULT_PAPER_WORLD = "paper"
 """The world of Figure 7 and Table 2."""
 
@@ -128,8 +132,33 @@ def suite_key(suite: str) -> str:
 # --- planning -------------------------------------------------------------------------------------
 
 
+def split_alias(spec: str) -> tuple[str, int]:
+    """``PRESET@N`` as ``(PRESET, N)``; a spec without ``@`` is its own preset, block 0.
+
+    An alias runs the same preset under another label on seeds of its own
+    (:func:`preset_seeds`): ``--presets classic,classic@1`` is an A/A pair.
+
+    Raises:
+        InputError: When what follows the last ``@`` is not a positive integer.
+    """
+    base, sep, block = spec.rpartition("@")
+    if not sep:
+        return spec, 0
+    if not block.isdigit() or int(block) < 1 or not base:
+        raise InputError(f"preset alias {spec!r}: expected PRESET@N with N a positive integer")
+    return base, int(block)
+
+
+def preset_seeds(label: str, seeds: int) -> list[int]:
+    """The training seeds of a preset label: ``0 .. seeds - 1``, shifted by an alias's block."""
+    block = split_alias(label)[1]
+    return [block * ALIAS_SEED_BLOCK + s for s in range(seeds)]
+
+
 def resolve_preset(spec: str) -> tuple[str, TrainConfig]:
     """A preset name, or a JSON file of configuration fields, as ``(label, config)``.
+
+    ``SPEC@N`` is the preset ``SPEC`` under the label ``LABEL@N`` (:func:`split_alias`).
 
     A JSON file holds :class:`~p3at_mj_train.config.TrainConfig` fields and optionally ``"preset"``,
     the preset they override (default: the ``improved`` defaults); its label is the file's stem.
@@ -137,8 +166,12 @@ def resolve_preset(spec: str) -> tuple[str, TrainConfig]:
     file's fields replace both.
 
     Raises:
-        InputError: For an unknown preset or an unreadable or invalid file.
+        InputError: For an unknown preset, a malformed alias, or an unreadable or invalid file.
     """
+    aliased, block = split_alias(spec)
+    if block:
+        label, config = resolve_preset(aliased)
+        return f"{label}@{block}", config
     if spec in PRESETS:
         return spec, get_preset(spec).replace(**BENCH_VALIDATION)
     path = Path(spec)
@@ -221,7 +254,8 @@ def plan_jobs(
 
     Args:
         presets: Preset names or JSON config files.
-        seeds: Seeds per preset (seeds ``0 .. seeds - 1``).
+        seeds: Seeds per preset (seeds ``0 .. seeds - 1``; an alias ``PRESET@N`` its own,
+            :func:`preset_seeds`).
         total_steps: Training steps per job.
         suites: Suites to evaluate on.
         out: The benchmark directory.
@@ -253,6 +287,8 @@ def plan_jobs(
     unknown = [b for b in baselines if b not in BASELINES]
     if unknown:
         raise InputError(f"--baselines: unknown {unknown[0]!r}; expected {', '.join(BASELINES)}")
+    if seeds > ALIAS_SEED_BLOCK and any(split_alias(p)[1] for p in presets):
+        raise InputError(f"--seeds {seeds}: a preset alias takes at most {ALIAS_SEED_BLOCK} seeds")
     labels: list[str] = []
     jobs: list[Job] = []
     for spec in presets:
@@ -260,7 +296,7 @@ def plan_jobs(
         if label in labels or label in BASELINES:
             raise InputError(f"preset {label!r} is given twice (or is named like a planner)")
         labels.append(label)
-        for seed in range(seeds):
+        for seed in preset_seeds(label, seeds):
             cfg = base.replace(**(overrides or {}), total_steps=total_steps, seed=seed)
             name = f"{label}-s{seed}"
             jobs.append(
@@ -316,6 +352,7 @@ def check_finished_match(job: Job) -> None:
 
 
 __all__ = [
+    "ALIAS_SEED_BLOCK",
     "APF_JOB",
     "BENCH_VALIDATION",
     "DEFAULT_BASELINES",
@@ -332,6 +369,8 @@ __all__ = [
     "job_done",
     "parse_overrides",
     "plan_jobs",
+    "preset_seeds",
     "resolve_preset",
+    "split_alias",
     "suite_key",
 ]

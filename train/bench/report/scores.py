@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 
 from p3at_mj import trajectory
 from p3at_mj.worlds.world import World
+from p3at_mj_train.bench.jobs import preset_seeds
 from p3at_mj_train.bench.statistics.curves import stable_episode
 from p3at_mj_train.config import SHAPING_FIELDS, TrainConfig, preset_diff
 from p3at_mj_train.stats import bootstrap_ci, iqm
@@ -249,7 +250,7 @@ def finished_jobs(
     jobs: dict[str, list[dict[str, Any]]] = {label: [] for label in labels}
     configs: dict[str, dict[str, Any]] = {}
     for label in labels:
-        for seed in range(int(meta["seeds"])):
+        for seed in preset_seeds(label, int(meta["seeds"])):
             name = f"{label}-s{seed}"
             d = runs / name
             if name in results and results[name]["ok"] and (d / "done.json").is_file():

@@ -25,15 +25,19 @@ intervals here resample both.
 - **Performance profiles** (:func:`performance_profile`): the fraction of (seed, world) cells with
   a score above each threshold tau, with pointwise two-level bootstrap bands (Agarwal et al. 2021,
   section 4.1).
-- **Verdicts** (:func:`verdicts`): one claim is primary, named before the data are seen
-  (:data:`PRIMARY_METRIC`) and tested at level ``alpha`` alone; the others form one family with
-  Holm's step-down correction (Holm 1979, "A simple sequentially rejective multiple test
-  procedure"). The p-value of a difference is read off its bootstrap distribution (the smallest
-  level at which the percentile interval excludes zero), so a verdict and its interval agree.
-  A claim *holds* when the difference is significant in the paper's direction, *does not hold*
-  when significant the other way, and otherwise there is *no difference* at this level; a claim
-  without data (no validation curves, say) is *not tested*, never silently dropped. Each verdict
-  also says whether the paper's effect size lies inside our interval.
+- **Verdicts** (:func:`judge`): a claim's test is
+  :func:`p3at_mj_train.bench.statistics.permutation.two_sample` (per-seed metrics) or
+  :func:`p3at_mj_train.bench.statistics.twolevel.crossed_difference` (suite metrics), its p-value
+  adjusted over the claim's family (:mod:`p3at_mj_train.bench.statistics.family`, Holm 1979, "A
+  simple sequentially rejective multiple test procedure"). A significant difference reads
+  *faster* / *better* in the paper's direction, *slower* / *worse* against it; otherwise
+  *equivalent* when TOST puts it within the claim's smallest effect of interest, else
+  *inconclusive*; a claim without data is *not tested*, never silently dropped. Each verdict
+  also says whether the paper's effect size lies inside the interval.
+
+The bootstrap intervals above (:func:`mean_ci`, :func:`difference`) describe; they are not the
+tests the verdicts use: with 10 seeds a percentile bootstrap's level is off in both directions
+(:mod:`p3at_mj_train.bench.statistics.calibration`).
 
 All randomness comes from a :class:`numpy.random.Generator` passed in.
 """
@@ -48,21 +52,19 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from p3at_mj_train.bench.statistics.permutation import ALPHA, TwoSample
 from p3at_mj_train.stats import percentile_interval
 
 SAMPLES = 2000
 """Bootstrap resamples."""
 
-ALPHA = 0.05
-"""Significance level of every verdict (the intervals are ``1 - ALPHA``)."""
+PRIMARY_METRIC = "early_success_auc"
+"""The primary metric, named in advance: the mean validation success over the early window
+(:func:`p3at_mj_train.bench.statistics.learning_speed.early_success_auc`), the paper's central
+claim being learning speed."""
 
-PRIMARY_METRIC = "val_success_auc"
-"""The primary metric, named in advance: the area under the validation-success curve over
-environment steps (:mod:`p3at_mj_train.bench.statistics.learning_speed`), the paper's central
-claim being learning speed. Every other claim is secondary and Holm-corrected."""
-
-VERDICTS = ("holds", "does not hold", "no difference", "not tested")
-"""What a verdict can say."""
+VERDICTS = ("faster", "slower", "better", "worse", "equivalent", "inconclusive", "not tested")
+"""What a verdict can say (:func:`judge`)."""
 
 
 def score_matrix(values: ArrayLike, name: str = "scores") -> NDArray[np.float64]:
@@ -167,10 +169,6 @@ class Difference:
     def interval(self) -> Interval:
         """The point and interval alone."""
         return Interval(self.point, self.low, self.high)
-
-
-NOT_TESTED = Difference(math.nan, math.nan, math.nan, math.nan, False, [])
-"""The difference of a claim that has no data (e.g. no validation curves): judged "not tested"."""
 
 
 def _check_pair(a: ArrayLike, b: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -311,12 +309,16 @@ class Claim:
     """A claim of the paper, tested as a difference of a metric between two methods.
 
     Attributes:
-        name: Short name (``loss``, ``reward``, ``val_success_auc``, ...).
+        name: Short name (``early_success_auc``, ``avg_loss``, ...).
         text: What the paper says, in words.
         paper_effect: The paper's effect on the scale of the difference (relative: -0.3687 for a
             36.87% lower loss), or None where it states none.
         direction: +1 when the paper says A is higher, -1 lower.
         relative: Whether the difference is relative to B.
+        margin: The smallest effect of interest, on the difference's scale: within ``+-margin``
+            the two methods count as equivalent (TOST).
+        better: The verdict when A differs in the paper's direction (``faster``, ``better``).
+        worse: The verdict when A differs against it (``slower``, ``worse``).
     """
 
     name: str
@@ -324,105 +326,114 @@ class Claim:
     paper_effect: float | None
     direction: int
     relative: bool = False
+    margin: float | None = None
+    better: str = "better"
+    worse: str = "worse"
 
 
 @dataclass(frozen=True)
 class Verdict:
-    """A claim's verdict with the numbers behind it."""
+    """A claim's verdict: its test, the family's adjusted p-value, and the words.
+
+    ``verdict`` is one of :data:`VERDICTS`; ``equivalent`` is within ``+-test.margin``.
+    """
 
     name: str
     text: str
     primary: bool
-    point: float
-    low: float
-    high: float
-    p_value: float
+    family: str
+    test: TwoSample
     p_adjusted: float
     verdict: str
     paper_effect: float | None
     paper_inside: bool | None
-    relative: bool
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready form."""
-        return asdict(self)
+        """JSON-ready form: the test's fields beside the verdict's own."""
+        own = {k: v for k, v in asdict(self).items() if k != "test"}
+        return {**self.test.to_dict(), **own}
 
 
-def verdicts(
-    claims: Sequence[Claim],
-    differences: Mapping[str, Difference],
-    primary: str = PRIMARY_METRIC,
-    alpha: float = ALPHA,
-) -> list[Verdict]:
-    """Judge every claim: the primary one at ``alpha``, the rest Holm-corrected at ``alpha``.
+def judge(claim: Claim, test: TwoSample | None, p_adjusted: float, alpha: float = ALPHA) -> str:
+    """A claim's verdict from its test and its family-adjusted p-value.
 
-    Args:
-        claims: The claims, each with a difference under its name in ``differences``.
-        differences: Name -> difference of A (the method the paper favours) minus B.
-        primary: The name of the primary claim (not in the Holm family); may be absent.
-        alpha: Significance level.
-
-    Returns:
-        One verdict per claim, in order.
-
-    Raises:
-        KeyError: A claim has no difference.
+    Significant (adjusted p below ``alpha``): ``claim.better`` when the difference lies in the
+    paper's direction, else ``claim.worse``. Otherwise ``equivalent`` when TOST puts it within
+    ``+-margin`` at ``alpha``, else ``inconclusive``: a test that did not reject is never read as
+    "no difference". No test: ``not tested``.
     """
-    secondary = {c.name: differences[c.name].p_value for c in claims if c.name != primary}
-    adjusted = holm(secondary)
-    out = []
-    for claim in claims:
-        d = differences[claim.name]
-        p_adj = d.p_value if claim.name == primary else adjusted[claim.name]
-        # the direction is the side of zero the interval lies on, not the point's sign
-        side = 1 if d.low > 0.0 else -1 if d.high < 0.0 else 0
-        if d is NOT_TESTED:
-            verdict = "not tested"
-        elif math.isnan(p_adj) or p_adj >= alpha or side == 0:
-            verdict = "no difference"
-        elif side == claim.direction:
-            verdict = "holds"
-        else:
-            verdict = "does not hold"
-        inside = None
-        if claim.paper_effect is not None and not math.isnan(d.low):
-            inside = bool(d.low <= claim.paper_effect <= d.high)
-        out.append(
-            Verdict(
-                claim.name,
-                claim.text,
-                claim.name == primary,
-                d.point,
-                d.low,
-                d.high,
-                d.p_value,
-                p_adj,
-                verdict,
-                claim.paper_effect,
-                inside,
-                claim.relative,
-            )
-        )
-    return out
+    if test is None or math.isnan(test.point) or math.isnan(p_adjusted):
+        return "not tested"
+    if p_adjusted < alpha:
+        return claim.better if math.copysign(1, test.point) == claim.direction else claim.worse
+    if not math.isnan(test.tost_p) and test.tost_p < alpha:
+        return "equivalent"
+    return "inconclusive"
+
+
+def verdict_of(
+    claim: Claim, test: TwoSample | None, p_adjusted: float, primary: bool, family: str
+) -> Verdict:
+    """The :class:`Verdict` of a claim (``test`` None: not tested, NaN throughout)."""
+    t = test or UNTESTED
+    inside = None
+    if claim.paper_effect is not None and not math.isnan(t.low):
+        inside = bool(t.low <= claim.paper_effect <= t.high)
+    p_adj = p_adjusted if test is not None else math.nan
+    verdict = judge(claim, test, p_adjusted)
+    return Verdict(
+        claim.name, claim.text, primary, family, t, p_adj, verdict, claim.paper_effect, inside
+    )
+
+
+UNTESTED = TwoSample(*(math.nan,) * 5, 0, False, math.nan, None, *(math.nan,) * 3, False, 0, 0, 0)
+"""The test of a claim without data."""
+
+
+def shown(value: float, relative: bool) -> str:
+    """A difference as the report prints it: percent when relative, 3 digits otherwise."""
+    if math.isnan(value):
+        return "n/a"
+    return f"{100 * value:+.1f}%" if relative else f"{value:+.3g}"
+
+
+def verdict_words(v: Verdict) -> str:
+    """The verdict as the report reads it (``equivalent within +-X``)."""
+    margin = v.test.margin
+    if v.verdict == "equivalent" and margin is not None:
+        return f"equivalent within ±{shown(margin, v.test.relative).lstrip('+')}"
+    return v.verdict
+
+
+def p_text(p: float) -> str:
+    """A p-value to four decimals, or in exponent form below 0.0001 (``n/a`` for NaN)."""
+    if math.isnan(p):
+        return "n/a"
+    return f"{p:.4f}" if p >= 1e-4 else f"{p:.1e}"
+
+
+def p_shown(p: float, mc_se: float, exact: bool) -> str:
+    """A p-value with its Monte Carlo standard error (none when every split was enumerated)."""
+    if math.isnan(p) or exact:
+        return p_text(p)
+    return f"{p_text(p)} ± {mc_se:.4f}"
 
 
 def verdict_table(rows: Sequence[Verdict]) -> str:
-    """A markdown table of verdicts: claim, difference with interval, p-values, paper inside.
-
-    Relative differences are shown in percent, absolute ones as numbers.
-    """
-    head = "| claim | A - B [95% interval] | p | p (Holm) | verdict | paper's effect inside? |"
-    lines = [head, "| --- | --- | --- | --- | --- | --- |"]
+    """A markdown table of verdicts: difference and interval, p-values, TOST, Welch, verdict."""
+    head = (
+        "| claim | A - B [95% interval] | p (permutation) | p (Holm) | TOST p | Welch p "
+        "| verdict | paper's effect inside? |"
+    )
+    lines = [head, "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in rows:
-
-        def fmt(v: float, pct: bool = r.relative) -> str:
-            return "n/a" if math.isnan(v) else (f"{100 * v:+.1f}%" if pct else f"{v:+.3g}")
-
-        paper = "no effect stated" if r.paper_effect is None else fmt(r.paper_effect)
+        t, rel = r.test, r.test.relative
+        paper = "no effect stated" if r.paper_effect is None else shown(r.paper_effect, rel)
         inside = "-" if r.paper_inside is None else ("yes" if r.paper_inside else "no")
         name = f"**{r.name}** (primary)" if r.primary else r.name
         lines.append(
-            f"| {name} | {fmt(r.point)} [{fmt(r.low)}, {fmt(r.high)}] | {r.p_value:.3f} | "
-            f"{r.p_adjusted:.3f} | {r.verdict} | {inside} ({paper}) |"
+            f"| {name} | {shown(t.point, rel)} [{shown(t.low, rel)}, {shown(t.high, rel)}] | "
+            f"{p_shown(t.p_value, t.p_mc_se, t.exact)} | {p_text(r.p_adjusted)} | "
+            f"{p_text(t.tost_p)} | {p_text(t.welch_p)} | {verdict_words(r)} | {inside} ({paper}) |"
         )
     return "\n".join(lines)

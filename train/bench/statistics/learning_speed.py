@@ -16,7 +16,11 @@ episodes are fooled by late dips. Two measures that behave:
 - **Area under the curve** (:func:`area_under_curve`): the trapezoidal mean of the raw success
   curve over the steps validated, in [0, 1]: the average success over training, noise averaging
   out. A run validates its untrained policy at step 0 and its final one at ``total_steps``, so
-  every run of a benchmark covers the same range. It is the primary metric of the benchmark
+  every run of a benchmark covers the same range. Over the whole run it mostly measures the
+  plateau a run reaches early.
+- **Early area** (:func:`early_area`, :func:`early_success_auc`): the same mean over an early
+  window ``[0, until]`` where learning happens, read from the run's dense early validations
+  (``validation-early.csv``) when it has them: the primary metric of the benchmark
   (:data:`p3at_mj_train.bench.statistics.inference.PRIMARY_METRIC`).
 
 Across seeds, :func:`summarize_speed` gives the median steps (and seconds) to 80% and 90% with a
@@ -40,6 +44,13 @@ from p3at_mj.errors import FileFormatError, InputError
 
 LEVELS: tuple[float, ...] = (0.8, 0.9)
 """Validation success levels that steps (and seconds) are counted to."""
+
+EARLY_FILE = "validation-early.csv"
+"""A run's dense validations over its early window (the columns of ``validation.csv``)."""
+
+EARLY_UNTIL = 30_000
+"""The early window's end, in steps, for a run without :data:`EARLY_FILE` (or whose
+configuration names no ``val_early_until``)."""
 
 
 @dataclass(frozen=True)
@@ -168,6 +179,27 @@ def early_area(curve: ValidationCurve, until: int) -> float:
     grid = np.concatenate([[0.0], x[inside], [float(until)]])
     values = np.interp(grid, x, y)  # holds the first value before x[0], the last after x[-1]
     return float(np.sum((values[1:] + values[:-1]) * np.diff(grid)) / 2.0 / until)
+
+
+def early_success_auc(run: Path, config: dict[str, Any] | None) -> float:
+    """A run's primary metric: :func:`early_area` of its validation success.
+
+    Read from ``run/validation-early.csv`` over ``[0, val_early_until]`` (the run's configuration)
+    when the run wrote one, else from ``run/validation.csv`` over ``[0, EARLY_UNTIL]``.
+
+    Returns:
+        The mean success over the window; NaN for a run that wrote neither file.
+
+    Raises:
+        FileFormatError: A validation file that cannot be read (:func:`read_validation`).
+    """
+    early = run / EARLY_FILE
+    until = int((config or {}).get("val_early_until") or EARLY_UNTIL)
+    if early.is_file():
+        return early_area(read_validation(early), until)
+    if (run / "validation.csv").is_file():
+        return early_area(read_validation(run / "validation.csv"), EARLY_UNTIL)
+    return math.nan
 
 
 def median_ci(

@@ -1,48 +1,68 @@
 """The benchmark report's statistics of the difference: verdicts, learning speed, profiles.
 
 :func:`statistics_section` is called by :func:`p3at_mj_train.bench.report.write_report` with the
-jobs it loaded. For every preset against the baseline it judges a fixed list of claims
-(:func:`claims_for`) with :mod:`p3at_mj_train.bench.statistics.inference`: the primary metric
-(:data:`~p3at_mj_train.bench.statistics.inference.PRIMARY_METRIC`, the area under the
-validation-success curve) at 5%, the others Holm-corrected; each claim's difference has a
-two-level bootstrap interval and says whether the paper's effect size lies inside it. It also
-writes the learning-speed figure (:data:`SPEED_FIGURE`: validation success and SPL against
-environment steps and against wall-clock seconds, mean and 95% band over seeds) and the
-performance profiles of SPL per suite (:data:`PROFILE_FIGURE`), baselines included.
+jobs it loaded. Every preset is compared with the baseline on the family of claims named in
+advance (:mod:`p3at_mj_train.bench.statistics.family`: learning speed, the primary, then loss,
+reward, path length and turning points), Holm-corrected across every preset compared; success,
+SPL and the BARN score per suite are described with calibrated two-level intervals. Each claim's
+numbers come from its own generator (:func:`~p3at_mj_train.bench.statistics.permutation.
+claim_rng`), so adding a preset changes no other preset's intervals. It also writes the
+learning-speed figure (:data:`SPEED_FIGURE`: validation success and SPL against environment steps
+and against wall-clock seconds, mean and 95% band over seeds) and the performance profiles of SPL
+per suite (:data:`PROFILE_FIGURE`), baselines included.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from p3at_mj_train.bench.figures import COLOURS, figure
-from p3at_mj_train.bench.statistics.comparable import episode_differences, runs_matrix
+from p3at_mj_train.bench.statistics.comparable import runs_matrix
 from p3at_mj_train.bench.statistics.curves import curve_band
+from p3at_mj_train.bench.statistics.family import (
+    DESCRIBED,
+    SMALLEST_EFFECTS,
+    claim_tests,
+    descriptive,
+    early_per_seed,
+    family_claims,
+    family_sizes,
+    judge_family,
+    suite_runs,
+)
 from p3at_mj_train.bench.statistics.inference import (
-    ALPHA,
-    NOT_TESTED,
     PRIMARY_METRIC,
-    Claim,
-    Difference,
-    difference,
     holm,
     mean_ci,
+    p_shown,
+    p_text,
     performance_profile,
     probability_of_improvement,
+    verdict_of,
     verdict_table,
-    verdicts,
+    verdict_words,
 )
+from p3at_mj_train.bench.statistics.inference import shown as shown_diff
 from p3at_mj_train.bench.statistics.learning_speed import (
+    EARLY_FILE,
+    EARLY_UNTIL,
     ValidationCurve,
     on_grid,
     read_validation,
     summarize_speed,
+)
+from p3at_mj_train.bench.statistics.permutation import (
+    BOOTSTRAP,
+    EXACT_LIMIT,
+    RANDOM_SPLITS,
+    TwoSample,
+    claim_rng,
+    two_sample,
 )
 
 SPEED_FIGURE = "learning_speed.png"
@@ -51,34 +71,8 @@ SPEED_FIGURE = "learning_speed.png"
 PROFILE_FIGURE = "profiles.png"
 """Performance profiles of SPL per suite."""
 
-SUITE_CLAIMS: tuple[tuple[str, str, int], ...] = (
-    ("success", "reaches the goal more often", +1),
-    ("spl", "has a higher SPL", +1),
-    ("barn_score", "has a higher BARN score", +1),
-    ("path_length", "drives shorter paths on the worlds both solve", -1),
-    ("turning_points", "turns fewer times on the worlds both solve", -1),
-)
-"""Per-suite claims: metric, text, the direction the paper implies."""
-
 TAUS = np.linspace(0.0, 1.0, 51)
 """Thresholds of the SPL performance profiles."""
-
-
-def claims_for(suites: Sequence[str], paper: Mapping[str, float]) -> list[Claim]:
-    """The claims checked, primary first: learning speed, loss, reward, then per suite.
-
-    Args:
-        suites: Suite keys.
-        paper: The paper's relative effects: ``avg_loss`` (-0.3687) and ``avg_reward`` (+0.1296).
-    """
-    out = [
-        Claim(PRIMARY_METRIC, "learns faster (area under the validation-success curve)", None, +1),
-        Claim("avg_loss", "has a lower average TD loss", paper["avg_loss"], -1, True),
-        Claim("avg_reward", "has a higher average episode reward", paper["avg_reward"], +1, True),
-    ]
-    for suite in suites:
-        out += [Claim(f"{suite}:{m}", f"{text} on {suite}", None, d) for m, text, d in SUITE_CLAIMS]
-    return out
 
 
 def _curves(runs: Path, label: str, jobs: Sequence[dict[str, Any]]) -> list[ValidationCurve]:
@@ -90,52 +84,6 @@ def _curves(runs: Path, label: str, jobs: Sequence[dict[str, Any]]) -> list[Vali
     return out
 
 
-def _per_seed(values: Sequence[float | None]) -> list[float]:
-    return [float(v) for v in values if v is not None and math.isfinite(float(v))]
-
-
-def _differences(
-    a: dict[str, Any], b: dict[str, Any], suites: Sequence[str], rng: np.random.Generator
-) -> tuple[dict[str, Difference], dict[str, Any]]:
-    """Every claim's difference of preset ``a`` against ``b``.
-
-    The primary claim is always there (NaN without data, judged "not tested"); secondary claims
-    without data are left out.
-    """
-    diffs: dict[str, Difference] = {}
-    auc_a = (
-        [area for area in a["speed"]["auc"]["per_seed"] if math.isfinite(area)]
-        if a["speed"]
-        else []
-    )
-    auc_b = (
-        [area for area in b["speed"]["auc"]["per_seed"] if math.isfinite(area)]
-        if b["speed"]
-        else []
-    )
-    if auc_a and auc_b:
-        diffs[PRIMARY_METRIC] = difference(auc_a, auc_b, rng)
-    else:  # no validation curves: the primary claim is reported as not tested, not dropped
-        diffs[PRIMARY_METRIC] = NOT_TESTED
-    for key in ("avg_loss", "avg_reward"):
-        xa, xb = _per_seed(a["numbers"][key]["per_seed"]), _per_seed(b["numbers"][key]["per_seed"])
-        if xa and xb:
-            diffs[key] = difference(xa, xb, rng, relative=True)
-    poi: dict[str, Any] = {}
-    for suite in suites:
-        ra = [j["eval"][suite]["episode_results"] for j in a["jobs"] if suite in j["eval"]]
-        rb = [j["eval"][suite]["episode_results"] for j in b["jobs"] if suite in j["eval"]]
-        if not ra or not rb:
-            continue
-        for metric, (d, n, ma, mb) in episode_differences(ra, rb, rng).items():
-            if n:
-                diffs[f"{suite}:{metric}"] = d
-            if metric == "spl":
-                p = probability_of_improvement(ma, mb, rng)
-                poi[suite] = {"point": p.point, "ci95": [p.low, p.high]}
-    return diffs, poi
-
-
 def _speed_rows(labels: Sequence[str], speed: dict[str, Any]) -> list[str]:
     def cell(entry: dict[str, Any], scale: float, unit: str) -> str:
         med, (lo, hi) = entry["median"], entry["ci95"]
@@ -145,18 +93,20 @@ def _speed_rows(labels: Sequence[str], speed: dict[str, Any]) -> list[str]:
         return f"{med / scale:.0f} [{lo / scale:.0f}, {hi_s}] {unit}"
 
     rows = [
-        "| preset | AUC of success [95%] | steps to 80% | seconds to 80% | steps to 90% "
-        "| seeds at 90% |",
-        "| --- | --- | --- | --- | --- | --- |",
+        f"| preset | {PRIMARY_METRIC} (mean) | AUC of success [95%] | steps to 80% "
+        "| seconds to 80% | steps to 90% | seeds at 90% |",
+        "| --- | --- | --- | --- | --- | --- | --- |",
     ]
     for label in labels:
         s = speed.get(label)
         if not s or not math.isfinite(s["auc"]["mean"]):
-            rows.append(f"| {label} | no validation data | - | - | - | - |")
+            rows.append(f"| {label} | no validation data | - | - | - | - | - |")
             continue
-        auc = s["auc"]
+        auc, early = s["auc"], [e for e in s["early"]["per_seed"] if math.isfinite(e)]
+        early_cell = f"{np.mean(early):.3f} ({len(early)} seeds)" if early else "-"
         rows.append(
-            f"| {label} | {auc['mean']:.3f} [{auc['ci95'][0]:.3f}, {auc['ci95'][1]:.3f}] | "
+            f"| {label} | {early_cell} | "
+            f"{auc['mean']:.3f} [{auc['ci95'][0]:.3f}, {auc['ci95'][1]:.3f}] | "
             f"{cell(s['to_80']['steps'], 1000, 'k')} | {cell(s['to_80']['seconds'], 1, 's')} | "
             f"{cell(s['to_90']['steps'], 1000, 'k')} | {s['to_90']['reached']:.0%} |"
         )
@@ -212,7 +162,7 @@ def _profile_figure(path: Path, profiles: dict[str, dict[str, Any]]) -> None:
 
 
 def _suite_table(
-    methods: dict[str, list[dict[str, Any]]], suites: Sequence[str], rng: np.random.Generator
+    methods: dict[str, list[dict[str, Any]]], suites: Sequence[str], seed: int
 ) -> tuple[dict[str, Any], list[str]]:
     """Success, collision, SPL and BARN score of every method on every suite (two-level CIs)."""
     metrics = ("success", "collision", "spl", "barn_score")
@@ -223,11 +173,16 @@ def _suite_table(
     data: dict[str, Any] = {}
     for label, js in methods.items():
         for suite in suites:
-            episodes = [j["eval"][suite]["episode_results"] for j in js if suite in j["eval"]]
+            episodes = suite_runs(js, suite)
             if not episodes:
                 continue
             worlds = [e["world_id"] for e in episodes[0]]
-            cells = {m: mean_ci(runs_matrix(episodes, m, worlds), rng) for m in metrics}
+            cells = {
+                m: mean_ci(
+                    runs_matrix(episodes, m, worlds), claim_rng(seed, "suite", label, suite, m)
+                )
+                for m in metrics
+            }
             data.setdefault(label, {})[suite] = {
                 m: {"mean": c.point, "ci95": [c.low, c.high]} for m, c in cells.items()
             }
@@ -237,17 +192,18 @@ def _suite_table(
 
 
 def _profiles(
-    methods: dict[str, list[dict[str, Any]]], suites: Sequence[str], rng: np.random.Generator
+    methods: dict[str, list[dict[str, Any]]], suites: Sequence[str], seed: int
 ) -> dict[str, dict[str, Any]]:
     """SPL profiles per suite for every method."""
     out: dict[str, dict[str, Any]] = {}
     for suite in suites:
         out[suite] = {}
         for label, js in methods.items():
-            episodes = [j["eval"][suite]["episode_results"] for j in js if suite in j["eval"]]
+            episodes = suite_runs(js, suite)
             if not episodes:
                 continue
             worlds = [e["world_id"] for e in episodes[0]]
+            rng = claim_rng(seed, "profile", label, suite)
             frac, lo, hi = performance_profile(runs_matrix(episodes, "spl", worlds), TAUS, rng)
             out[suite][label] = {"fraction": frac.tolist(), "low": lo.tolist(), "high": hi.tolist()}
     return out
@@ -275,8 +231,8 @@ def statistics_section(
         numbers: Label -> :func:`p3at_mj_train.bench.report.preset_numbers`.
         baseline: The baseline preset (None: no comparisons).
         suites: Suite keys.
-        paper: The paper's relative effects (:func:`claims_for`).
-        seed: Seed of every bootstrap of the section.
+        paper: The paper's relative effects (:func:`family_claims`).
+        seed: The report's seed: every claim, table and figure derives its own stream from it.
         ablation: ``(reference, {variant: what it changes})``: shaping variants compared with
             the shaped preset they vary (:func:`_ablation`), or None.
 
@@ -285,16 +241,22 @@ def statistics_section(
         places: ``claims`` (the verdicts, then the ablations), ``speed`` (learning speed),
         ``suites`` (every method on every suite, and the performance profiles).
     """
-    rng = np.random.default_rng(seed)
     labels = list(jobs)
     curves = {label: _curves(runs, label, jobs[label]) for label in labels}
-    speed = {label: summarize_speed(c, rng) if c else None for label, c in curves.items()}
-    _speed_figure(out / SPEED_FIGURE, curves, rng)
+    early = {label: early_per_seed(runs, label, jobs[label]) for label in labels}
+    speed = {
+        label: summarize_speed(c, claim_rng(seed, "speed", label))
+        | {"early": {"per_seed": early[label]}}
+        if c
+        else None
+        for label, c in curves.items()
+    }
+    _speed_figure(out / SPEED_FIGURE, curves, claim_rng(seed, "speed figure"))
     methods = {label: js for label, js in jobs.items() if js}
     methods |= {name: [job] for name, job in planners.items()}
-    profiles = _profiles(methods, suites, rng)
+    profiles = _profiles(methods, suites, seed)
     _profile_figure(out / PROFILE_FIGURE, profiles)
-    per_suite, suite_rows = _suite_table(methods, suites, rng)
+    per_suite, suite_rows = _suite_table(methods, suites, seed)
     md = {
         "claims": _claims_intro(),
         "speed": _speed_lines(labels, speed),
@@ -312,71 +274,89 @@ def statistics_section(
             "No comparison: a baseline and another preset with finished runs are needed."
         ]
         return data, md
-    _judge(labels, baseline, jobs, numbers, speed, suites, paper, rng, data, md["claims"])
+    arms = {
+        label: {
+            "label": label,
+            "jobs": jobs[label],
+            "early": early[label],
+            "numbers": numbers[label],
+        }
+        for label in labels
+        if jobs[label]
+    }
+    _judge(arms, baseline, suites, paper, seed, data, md["claims"])
     if ablation is not None and jobs.get(ablation[0]):
-        _ablation(ablation, jobs, numbers, speed, suites, rng, data, md["claims"])
+        _ablation(ablation, arms, suites, seed, data, md["claims"])
     return data, md
 
 
 def _ablation(
     ablation: tuple[str, dict[str, str]],
-    jobs: dict[str, list[dict[str, Any]]],
-    numbers: dict[str, dict[str, Any]],
-    speed: dict[str, Any],
+    arms: dict[str, dict[str, Any]],
     suites: Sequence[str],
-    rng: np.random.Generator,
+    seed: int,
     data: dict[str, Any],
     md: list[str],
 ) -> None:
     """Each shaping variant against the preset it varies: what the changed field does.
 
-    One family: the variants' primary-metric differences, Holm-corrected together; SPL on each
-    suite is shown with its interval, not judged.
+    One family of its own: the variants' primary-metric tests, Holm-corrected together; SPL on
+    each suite is described with its two-level interval, not judged.
     """
     reference, variants = ablation
-    ref = {"speed": speed[reference], "numbers": numbers[reference], "jobs": jobs[reference]}
-    diffs: dict[str, dict[str, Difference]] = {}
+    ref = arms[reference]
+    claim = family_claims({"avg_loss": 0.0, "avg_reward": 0.0})[0]
+    tests: dict[str, TwoSample | None] = {}
+    spl: dict[str, dict[str, TwoSample]] = {}
     for label in variants:
-        if jobs.get(label):
-            own = {"speed": speed[label], "numbers": numbers[label], "jobs": jobs[label]}
-            diffs[label] = _differences(own, ref, suites, rng)[0]
-    primary = {k: d[PRIMARY_METRIC] for k, d in diffs.items()}
-    tested = {k: d.p_value for k, d in primary.items() if d is not NOT_TESTED}
-    adjusted = holm(tested)
+        if label not in arms:
+            continue
+        own = arms[label]
+        xa = [v for v in own["early"] if math.isfinite(v)]
+        xb = [v for v in ref["early"] if math.isfinite(v)]
+        rng = claim_rng(seed, "ablation", label, reference, PRIMARY_METRIC)
+        tests[label] = (
+            two_sample(xa, xb, rng, margin=claim.margin) if min(len(xa), len(xb)) >= 2 else None
+        )
+        spl[label] = {
+            k.split(":")[0]: t
+            for k, t in descriptive(own, ref, suites, seed).items()
+            if k.endswith(":spl")
+        }
+    adjusted = holm({k: t.p_value for k, t in tests.items() if t is not None})
     rows, table = {}, []
-    for label, d in diffs.items():
-        auc = d[PRIMARY_METRIC]
-        p_adj = adjusted.get(label, math.nan)
-        if math.isnan(p_adj):
-            verdict = "not tested"
-        elif p_adj >= ALPHA:
-            verdict = "no difference"
-        else:
-            verdict = "learns faster" if auc.point > 0 else "learns slower"
-        spl = {k.split(":")[0]: d[k].interval for k in d if k.endswith(":spl")}
+    shown = [s for s in suites if any(s in cells for cells in spl.values())]
+    for label, test in tests.items():
+        v = verdict_of(claim, test, adjusted.get(label, math.nan), True, "ablation")
         rows[label] = {
             "changes": variants[label],
-            "auc": asdict(auc.interval) | {"p": auc.p_value, "p_holm": p_adj},
-            "verdict": verdict,
-            "spl": {k: asdict(v) for k, v in spl.items()},
+            "test": v.to_dict(),
+            "spl": {k: t.to_dict() for k, t in spl[label].items()},
         }
-        cells = [f"{v.point:+.3f} [{v.low:+.3f}, {v.high:+.3f}]" for v in spl.values()]
+        cells = [
+            f"{spl[label][s].point:+.3f} [{spl[label][s].low:+.3f}, {spl[label][s].high:+.3f}]"
+            if s in spl[label]
+            else "-"
+            for s in shown
+        ]
         table.append(
-            f"| {label} | {variants[label]} | {auc.point:+.3f} [{auc.low:+.3f}, {auc.high:+.3f}] "
-            f"| {auc.p_value:.3f} | {p_adj:.3f} | {verdict} | " + " | ".join(cells) + " |"
+            f"| {label} | {variants[label]} | {shown_diff(v.test.point, False)} "
+            f"[{shown_diff(v.test.low, False)}, {shown_diff(v.test.high, False)}] "
+            f"| {p_shown(v.test.p_value, v.test.p_mc_se, v.test.exact)} | {p_text(v.p_adjusted)} "
+            f"| {verdict_words(v)} | " + " | ".join(cells) + " |"
         )
     data["ablation"] = {"reference": reference, "variants": rows}
-    shown = [s for s in suites if any(f"{s}:spl" in d for d in diffs.values())]
     md.extend(
         [
             "",
             f"## Ablations: each shaping variant against {reference}",
             "",
             f"What one shaping field does: each variant minus {reference}, in the primary metric "
-            f"(`{PRIMARY_METRIC}`; the variants' tests Holm-corrected together, at 5%) and in SPL "
-            "on each suite (two-level interval, paired by world; not judged).",
+            f"(`{PRIMARY_METRIC}`; permutation tests over seed labels, the variants' tests a Holm "
+            "family of their own, at 5%) and in SPL on each suite (two-level interval, paired by "
+            "world; described, not judged).",
             "",
-            "| variant | changes | AUC difference [95%] | p | p (Holm) | verdict | "
+            "| variant | changes | difference [95%] | p | p (Holm) | verdict | "
             + " | ".join(f"SPL on {s} [95%]" for s in shown)
             + " |",
             "| --- | --- | --- | --- | --- | --- | " + " | ".join("---" for _ in shown) + " |",
@@ -386,24 +366,42 @@ def _ablation(
 
 
 def _claims_intro() -> list[str]:
-    """The verdicts' heading and how they are drawn.
+    """The verdicts' heading, the family and how its tests are drawn.
 
     The committed reports in docs/bench* hold this text: a new wording goes in with them rebuilt.
     """
+    m = SMALLEST_EFFECTS
     return [
         "## Do the paper's claims hold here?",
         "",
-        f"Primary metric, named before the runs: `{PRIMARY_METRIC}`, the area under the validation-"
-        "success curve over environment steps (from the untrained policy at step 0 to the end of "
-        "training), tested at 5%; every other claim is secondary, with Holm's correction over the "
-        "family. Intervals: 95% two-level bootstrap (seeds and worlds resampled; worlds shared by "
-        "the two presets, paired), 2000 resamples; a per-seed metric (loss, reward, AUC) resamples "
-        "seeds. Path length and turning points are compared on the worlds both presets solve; "
-        "success, SPL and the BARN score (success x OT / clip(AT, 2 OT, 8 OT)) over every episode "
-        "(`train/bench/statistics/inference.py`, `comparable.py`). *holds*: significant in the "
-        "paper's direction; *does not hold*: significant against it; *no difference*: not "
-        "significant (the interval contains 0). The last column says whether the paper's own "
-        "effect lies inside our interval.",
+        f"The family, named before the runs, for every preset against the baseline: the primary "
+        f"claim, learning speed (`{PRIMARY_METRIC}`: the mean validation success over steps "
+        f"0 to `val_early_until`, from `{EARLY_FILE}` where a run wrote one, else from "
+        f"`validation.csv` over 0 to {EARLY_UNTIL}), and the secondary claims: average TD loss "
+        "and average episode reward (relative to the baseline, as the paper states them), path "
+        "length and turning points (on the worlds every run of both presets solved, all suites "
+        "together). Holm's correction runs over the primary claims of every preset compared "
+        "with the baseline, and separately over all their secondary claims; both at 5%. "
+        "p-values: permutation tests of Welch's t over the seed labels (a path metric: each "
+        "run's mean over those worlds, the worlds paired), every split enumerated where there "
+        f"are at most {EXACT_LIMIT:,} (10 seeds against 10: 184,756), otherwise "
+        f"{RANDOM_SPLITS:,} random splits with the p-value's Monte Carlo standard error after "
+        "it; splits tied with the observed one count half. Intervals: 95% bootstrap-t "
+        f"(symmetric, {BOOTSTRAP:,} resamples of each preset's seeds; a suite metric's standard "
+        "error adds the method x world term, so the interval holds for worlds drawn like these). "
+        "Welch's p is printed beside as a check. TOST: two one-sided tests at 5% against the "
+        f"smallest effect of interest, ±{m[PRIMARY_METRIC]} for learning speed, "
+        f"±{100 * m['avg_loss']:.0f}% for the loss, ±{100 * m['avg_reward']:.0f}% for the reward, "
+        f"±{m['path_length']} m of path and ±{m['turning_points']} turning points. A verdict "
+        "reads *faster* / *better* (significant after Holm in the paper's direction), *slower* "
+        "/ *worse* (significant against it), *equivalent within ±X* (not significant, and TOST "
+        "puts the difference within the margin) or *inconclusive* (neither: the data cannot "
+        "tell). Each test draws from its own random stream, derived from the report's seed and "
+        "the names of the two presets and the claim "
+        "(`train/bench/statistics/permutation.py`, `twolevel.py`, `family.py`). Success, SPL and "
+        "the BARN score (success x OT / clip(AT, 2 OT, 8 OT)) per suite are described below each "
+        "table with their intervals, outside the family. The last column says whether the "
+        "paper's own effect lies inside our interval.",
     ]
 
 
@@ -441,35 +439,106 @@ def _suite_lines(suite_rows: list[str]) -> list[str]:
 
 
 def _judge(
-    labels: Sequence[str],
+    arms: dict[str, dict[str, Any]],
     baseline: str,
-    jobs: dict[str, list[dict[str, Any]]],
-    numbers: dict[str, dict[str, Any]],
-    speed: dict[str, Any],
     suites: Sequence[str],
     paper: Mapping[str, float],
-    rng: np.random.Generator,
+    seed: int,
     data: dict[str, Any],
     md: list[str],
 ) -> None:
-    """Each preset's verdicts against the baseline, added to ``data["verdicts"]`` and ``md``."""
-    b = {"speed": speed[baseline], "numbers": numbers[baseline], "jobs": jobs[baseline]}
-    for label in labels:
-        if label == baseline or not jobs[label]:
+    """Every preset's verdicts against the baseline, added to ``data["verdicts"]`` and ``md``."""
+    b = arms[baseline]
+    claims = family_claims(paper)
+    tests, worlds, described, poi = {}, {}, {}, {}
+    for label, a in arms.items():
+        if label == baseline:
             continue
-        a = {"speed": speed[label], "numbers": numbers[label], "jobs": jobs[label]}
-        diffs, poi = _differences(a, b, suites, rng)
-        claims = [c for c in claims_for(suites, paper) if c.name in diffs]
-        judged = verdicts(claims, diffs)
+        tests[label], worlds[label] = claim_tests(a, b, suites, seed)
+        described[label] = descriptive(a, b, suites, seed)
+        poi[label] = _improvement(a, b, suites, seed)
+    judged = judge_family(tests, claims)
+    data["family"] = {
+        "claims": [c.name for c in claims],
+        "primary": PRIMARY_METRIC,
+        "sizes": family_sizes(judged),
+        "alpha": 0.05,
+        "smallest_effects": dict(SMALLEST_EFFECTS),
+        "exact_limit": EXACT_LIMIT,
+        "random_splits": RANDOM_SPLITS,
+        "bootstrap": BOOTSTRAP,
+        "seed": seed,
+    }
+    sizes = data["family"]["sizes"]
+    md.extend(
+        [
+            "",
+            f"Family: {sizes['primary']} primary and {sizes['secondary']} secondary tests "
+            f"over {len(judged)} preset(s) against {baseline}.",
+        ]
+    )
+    for label, rows in judged.items():
         data["verdicts"][label] = {
             "baseline": baseline,
-            "claims": [v.to_dict() for v in judged],
-            "per_world": {k: d.per_world for k, d in diffs.items() if ":" in k},
-            "probability_of_improvement_spl": poi,
+            "claims": [v.to_dict() for v in rows],
+            "path_worlds": worlds[label],
+            "described": {k: t.to_dict() for k, t in described[label].items()},
+            "probability_of_improvement_spl": poi[label],
         }
-        md.extend(["", f"### {label} against {baseline}", "", verdict_table(judged), ""])
-        for suite, p in poi.items():
+        md.extend(["", f"### {label} against {baseline}", "", verdict_table(rows), ""])
+        counts = sorted(set(worlds[label].values()))
+        where = (
+            f"{counts[0]} worlds"
+            if len(counts) == 1
+            else ", ".join(f"{n} worlds ({k})" for k, n in worlds[label].items())
+        )
+        md.extend(
+            [
+                f"Path length and turning points: {where} that every run of both solved.",
+                "",
+                f"Described, not judged ({label} minus {baseline}, two-level interval):",
+                "",
+                *_described_table(described[label], suites),
+                "",
+            ]
+        )
+        for suite, p in poi[label].items():
             md.append(
                 f"- P({label} > {baseline}) in SPL on {suite}: {p['point']:.2f} "
                 f"[{p['ci95'][0]:.2f}, {p['ci95'][1]:.2f}]"
             )
+
+
+def _described_table(described: Mapping[str, TwoSample], suites: Sequence[str]) -> list[str]:
+    """Success, SPL and BARN score per suite, A minus B with the two-level interval."""
+    rows = [
+        "| suite | " + " | ".join(f"{m} A - B [95%]" for m in DESCRIBED) + " |",
+        "| --- | " + " | ".join("---" for _ in DESCRIBED) + " |",
+    ]
+    for suite in suites:
+        cells = [described.get(f"{suite}:{m}") for m in DESCRIBED]
+        if all(c is None for c in cells):
+            continue
+        shown = [
+            "-" if c is None else f"{c.point:+.3f} [{c.low:+.3f}, {c.high:+.3f}]" for c in cells
+        ]
+        rows.append(f"| {suite} | " + " | ".join(shown) + " |")
+    return rows if len(rows) > 2 else []
+
+
+def _improvement(
+    a: Mapping[str, Any], b: Mapping[str, Any], suites: Sequence[str], seed: int
+) -> dict[str, Any]:
+    """P(A > B) in SPL per suite (descriptive), each suite its own stream."""
+    out: dict[str, Any] = {}
+    for suite in suites:
+        ra, rb = suite_runs(a["jobs"], suite), suite_runs(b["jobs"], suite)
+        if not ra or not rb:
+            continue
+        worlds = [e["world_id"] for e in ra[0]]
+        rng = claim_rng(seed, a["label"], b["label"], f"{suite}:poi")
+        p = probability_of_improvement(
+            runs_matrix(ra, "spl", worlds), runs_matrix(rb, "spl", worlds), rng
+        )
+        out[suite] = {"point": p.point, "ci95": [p.low, p.high]}
+    return out

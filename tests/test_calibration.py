@@ -1,0 +1,101 @@
+"""Calibration of the verdicts' tests: false positives and coverage on simulated benchmarks.
+
+The two-level checks draw binary outcomes with seed and world effects in the regimes the committed
+reports show (:data:`p3at_mj_train.bench.statistics.calibration.REGIMES`); the per-seed checks draw
+10 runs against 10 from normal and skewed populations. ``benchmarks/calibration.py`` runs the same
+simulations on the percentile bootstrap the reports used before, which fails them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from p3at_mj_train.bench.statistics.calibration import (
+    REGIMES,
+    Regime,
+    coverage,
+    draw_cell,
+    false_positive_rate,
+    logit_params,
+    population_difference,
+)
+from p3at_mj_train.bench.statistics.permutation import claim_rng, permutation_p, two_sample
+from p3at_mj_train.bench.statistics.twolevel import crossed_difference, world_term
+
+
+def test_a_regime_has_the_success_and_seed_spread_it_names() -> None:
+    rng = np.random.default_rng(0)
+    for regime in (Regime(0.30, 0.15), Regime(0.98, 0.02)):
+        cells = [draw_cell(rng, regime, rng.normal(0, 1.5, 200), 10) for _ in range(300)]
+        success = np.mean([c.mean() for c in cells])
+        spread = np.sqrt(np.mean([c.mean(axis=1).var(ddof=1) for c in cells]))
+        assert success == pytest.approx(regime.success, abs=0.01)
+        assert spread == pytest.approx(regime.seed_sd, rel=0.15)
+    assert logit_params(0.5, 0.05)[0] == pytest.approx(0.0, abs=1e-6)  # symmetric population
+    assert population_difference(Regime(0.5, 0.05), 0.3) > 0
+
+
+def _permutation(
+    a: np.ndarray, b: np.ndarray, rng: np.random.Generator
+) -> tuple[float, float, float]:
+    t = crossed_difference(a, b, rng, samples=99, splits=999)
+    return t.p_value, t.low, t.high
+
+
+def _interval(a: np.ndarray, b: np.ndarray, rng: np.random.Generator) -> tuple[float, float, float]:
+    t = crossed_difference(a, b, rng, samples=999, splits=99)
+    return t.p_value, t.low, t.high
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("regime", REGIMES, ids=lambda r: f"{r.success}-{r.seed_sd}")
+def test_the_two_level_difference_is_calibrated(regime: Regime) -> None:
+    """10 seeds x 200 worlds a side: A/A false positives 4-6% at 5%, coverage 93-97%."""
+    name = f"{regime.success}-{regime.seed_sd}"
+    fp = false_positive_rate(_permutation, regime, claim_rng(1, "fp", name), 2000)
+    assert 0.04 <= fp <= 0.06, fp
+    cov = coverage(_interval, regime, claim_rng(1, "coverage", name), 1000, delta=0.3)
+    assert 0.93 <= cov <= 0.97, cov
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("population", ["normal", "lognormal"])
+def test_per_seed_tests_hold_their_level_and_cover(population: str) -> None:
+    """10 runs against 10: the permutation test's false positives and the bootstrap-t coverage."""
+    rng = claim_rng(2, population)
+
+    def draw(n: int = 10) -> np.ndarray:
+        return rng.normal(0.0, 1.0, n) if population == "normal" else rng.lognormal(0.0, 0.5, n)
+
+    rejections = np.mean(
+        [permutation_p(draw(), draw(), rng, splits=999)[0] < 0.05 for _ in range(2000)]
+    )
+    assert 0.04 <= rejections <= 0.06, rejections
+    shift, covered = 0.4, 0
+    for _ in range(1000):
+        t = two_sample(draw() + shift, draw(), rng, samples=999, splits=99)
+        covered += t.low <= shift <= t.high
+    assert 0.93 <= covered / 1000 <= 0.97, covered / 1000
+
+
+def test_the_world_term_sees_a_method_by_world_interaction_and_only_it() -> None:
+    rng = np.random.default_rng(4)
+    worlds = rng.normal(0.0, 1.0, 400)
+    noise = lambda: rng.normal(0.0, 0.5, (10, 400))  # noqa: E731
+    alike = world_term(worlds + noise(), worlds + noise())
+    interaction = rng.normal(0.0, 0.3, 400)  # sigma2_wm = 0.09
+    differ = world_term(worlds + interaction + noise(), worlds + noise())
+    assert alike < 0.01 / 400 and differ == pytest.approx(0.09 / 400, rel=0.35)
+
+
+def test_exact_enumeration_and_random_splits_agree() -> None:
+    rng = np.random.default_rng(7)
+    a, b = rng.normal(0.8, 1.0, 8), rng.normal(0.0, 1.0, 8)
+    exact, se0, splits, is_exact = permutation_p(a, b, rng)
+    assert is_exact and se0 == 0.0 and splits == 12_870  # C(16, 8)
+    approx, se, _, is_random = permutation_p(a, b, rng, splits=40_000)
+    assert not is_random and abs(approx - exact) < 4 * se
+    # ties: two values only, every split of the same counts ties with the observed one
+    p, *_ = permutation_p([0.0, 0.0, 1.0], [0.0, 1.0, 1.0], rng)
+    assert 0.5 < p <= 1.0

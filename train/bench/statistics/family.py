@@ -44,15 +44,22 @@ from p3at_mj_train.bench.statistics.learning_speed import early_success_auc
 from p3at_mj_train.bench.statistics.permutation import TwoSample, claim_rng, two_sample
 from p3at_mj_train.bench.statistics.twolevel import crossed_difference
 
+PAPER_EARLY_EFFECT = 0.026
+"""The paper's speed-up (its classic curve stable after about 270 episodes, the APF one after 200:
+1.35x) in the primary metric's units: the mean early validation success gained by running the
+committed classic curves of ``docs/bench-ours`` 1.35x faster in time (+0.0258, ``python
+benchmarks/power.py --other improved`` at the revision that fixed it, before the reruns)."""
+
 SMALLEST_EFFECTS: dict[str, float] = {
-    PRIMARY_METRIC: 0.05,
+    PRIMARY_METRIC: 0.025,
     "avg_loss": 0.10,
     "avg_reward": 0.05,
     "path_length": 0.5,
     "turning_points": 0.5,
 }
 """The smallest effect of interest of each claim, on its difference's scale, fixed before the
-runs: 5 points of mean early validation success; 10% of the baseline's average loss and 5% of its
+runs: 2.5 points of mean early validation success (just under the paper's own effect,
+:data:`PAPER_EARLY_EFFECT`, so that "equivalent" rules the paper's speed-up out); 10% of the baseline's average loss and 5% of its
 average reward (relative claims); half a metre of path; half a turning point. Within it a
 difference counts as equivalent."""
 
@@ -77,7 +84,7 @@ def family_claims(paper: Mapping[str, float]) -> list[Claim]:
         Claim(
             PRIMARY_METRIC,
             "learns faster (mean validation success over the early window)",
-            None,
+            PAPER_EARLY_EFFECT,
             +1,
             margin=m[PRIMARY_METRIC],
             better="faster",

@@ -29,7 +29,7 @@ import numpy as np
 
 PRIMARY = "early_success_auc"
 MARGINS = {
-    PRIMARY: 0.05,
+    PRIMARY: 0.025,
     "avg_loss": 0.10,
     "avg_reward": 0.05,
     "path_length": 0.5,

@@ -27,10 +27,10 @@ from performance import add_record_flag, recorded
 from p3at_mj_train.checkpoint import Checkpoint
 from p3at_mj_train.config import get_preset
 from p3at_mj_train.envs import early_validation_worlds, make_env
-from p3at_mj_train.evaluate import evaluate
+from p3at_mj_train.evaluate import evaluate, evaluate_batched
 from p3at_mj_train.loop import train
 from p3at_mj_train.network import NumpyPolicy, QNetwork
-from p3at_mj_train.validation import evaluate_batched, greedy_batch
+from p3at_mj_train.validation import greedy_batch
 
 
 def main() -> None:

@@ -14,10 +14,9 @@ from p3at_mj.errors import InputError
 from p3at_mj.worlds.seeds import EARLY_VALIDATION_SEED_BASE, is_validation_seed
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import early_validation_worlds, make_env, validation_worlds
-from p3at_mj_train.evaluate import evaluate
+from p3at_mj_train.evaluate import evaluate, evaluate_batched
 from p3at_mj_train.loop import train
 from p3at_mj_train.run_files import EARLY_VALIDATION_FILE, VALIDATION_FIELDS
-from p3at_mj_train.validation import evaluate_batched
 
 EARLY = dict(val_early_every=100, val_early_until=500, val_early_worlds=3)
 
@@ -121,8 +120,10 @@ def test_batched_validation_drives_each_world_as_the_sequential_one() -> None:
     assert [e.to_dict() for e in batched] == [e.to_dict() for e in sequential]
     assert len({e.steps for e in batched}) > 1  # episodes of different lengths ran side by side
     assert evaluate_batched(envs, steering, worlds, stop=lambda: True) is None
-    with pytest.raises(ValueError, match="2 envs for 3 worlds"):
-        evaluate_batched(envs[:2], steering, worlds)
+    # a later chunk of the same evaluation: episodes 1 and 2, their worlds and reset seeds
+    chunk = evaluate_batched(envs[:2], steering, worlds, first=1)
+    assert chunk is not None
+    assert [e.to_dict() for e in chunk] == [e.to_dict() for e in sequential[1:3]]
 
 
 def test_early_worlds_are_validation_worlds_apart_from_the_regular_ones() -> None:

@@ -207,6 +207,63 @@ def evaluate(
     return results
 
 
+BatchPolicy = Callable[[NDArray[np.float32]], Any]
+"""A policy over a batch: observations ``(n, obs_dim)`` -> ``n`` actions, one per row."""
+
+
+def evaluate_batched(
+    envs: Sequence[gym.Env],
+    policy: BatchPolicy,
+    worlds: Sequence[World],
+    seed: int = 0,
+    stop: Callable[[], bool] | None = None,
+    first: int = 0,
+    action: Callable[[Any], Any] = int,
+) -> list[Episode] | None:
+    """Episodes ``first .. first + len(envs) - 1``, stepped together, one env each.
+
+    Episode ``k`` drives world ``k`` (round-robin over ``worlds``) from reset seed ``seed + k``, as
+    in :func:`evaluate`, so the episodes are the ones :func:`evaluate` drives one after another;
+    each step asks ``policy`` once for the actions of every episode still running.
+
+    Args:
+        envs: One env per episode (:func:`p3at_mj_train.envs.make_env`, or ``gymnasium.make``).
+        policy: The batched policy.
+        worlds: The worlds, in order.
+        seed: Reset seed of episode 0.
+        stop: Polled every step; when it returns True the evaluation is abandoned.
+        first: The index of the first env's episode.
+        action: Turns one row of the policy's answer into the env's action (checks it, say).
+
+    Returns:
+        One :class:`Episode` per env, in order; None when stopped.
+    """
+    episodes = [first + i for i in range(len(envs))]
+    obs = [
+        env.reset(seed=seed + k, options={"world": worlds[k % len(worlds)]})[0]
+        for env, k in zip(envs, episodes, strict=True)
+    ]
+    steps = [0] * len(envs)
+    totals = [0.0] * len(envs)
+    results: list[Episode | None] = [None] * len(envs)
+    running = list(range(len(envs)))
+    while running:
+        if stop is not None and stop():
+            return None
+        answer = policy(np.stack([obs[i] for i in running]))
+        still = []
+        for i, row in zip(running, answer, strict=True):
+            obs[i], reward, terminated, truncated, info = envs[i].step(action(row))
+            steps[i] += 1
+            totals[i] += float(info["apf"]["env_reward"]) if "apf" in info else float(reward)
+            if terminated or truncated:
+                results[i] = episode_of(nav_of(envs[i]), info, steps[i], totals[i])
+            else:
+                still.append(i)
+        running = still
+    return [r for r in results if r is not None]
+
+
 def _stat(values: Sequence[float], rng: np.random.Generator | None) -> dict[str, Any]:
     out: dict[str, Any] = {
         "mean": float(np.mean(values)) if len(values) else None,

@@ -18,7 +18,6 @@ import re
 import sys
 import zipfile
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
@@ -38,7 +37,14 @@ from p3at_mj.recording import Recorder
 from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.world import World
 from p3at_mj_train.envs import nav_of
-from p3at_mj_train.evaluate import Episode, Evaluation, Target, episode_of, eval_output, evaluate
+from p3at_mj_train.evaluate import (
+    Episode,
+    Evaluation,
+    Target,
+    eval_output,
+    evaluate,
+    evaluate_batched,
+)
 
 ENV_IDS: tuple[str, ...] = (TUNED_ENV_ID, NAV_ENV_ID, CONTINUOUS_TUNED_ENV_ID, CONTINUOUS_ENV_ID)
 """The envs a user's policy may drive (``--env``); the first, the presets' env, by default."""
@@ -192,28 +198,6 @@ def _row(actions: Any, i: int, k: int, source: str) -> Any:
     return rows[i]
 
 
-@dataclass
-class _Running:
-    """One episode of a batch driven in lockstep."""
-
-    env: gym.Env
-    index: int
-    obs: Any = None
-    steps: int = 0
-    total: float = 0.0
-
-    def world(self, worlds: Sequence[World]) -> World:
-        """The world of this episode (round-robin over the suite)."""
-        return worlds[self.index % len(worlds)]
-
-    def step(self, action: Any) -> dict[str, Any] | None:
-        """Step with ``action``; the last info when the episode ended, else None."""
-        self.obs, reward, terminated, truncated, info = self.env.step(action)
-        self.steps += 1
-        self.total += float(reward)
-        return info if terminated or truncated else None
-
-
 def _lockstep(
     policy: Any, make: Callable[[], gym.Env], first: gym.Env, source: str, sequential: Evaluation
 ) -> Evaluation:
@@ -228,30 +212,31 @@ def _lockstep(
         if recorder is not None:  # one episode after another, so that the recording is too
             return sequential(worlds, episodes, seed, recorder)
         envs = [first] + [make() for _ in range(min(size, episodes) - 1)]
-        results: dict[int, Episode] = {}
+        results: list[Episode] = []
+
+        def rows(batch: NDArray[np.float32]) -> list[Any]:
+            answer = policy(batch)
+            return [_row(answer, j, len(batch), source) for j in range(len(batch))]
+
         try:
             for start in range(0, episodes, size):
-                batch = list(range(start, min(start + size, episodes)))
+                n = min(size, episodes - start)
                 if callable(reset):
                     reset()
-                running = [_Running(env, i) for env, i in zip(envs, batch, strict=False)]
-                for r in running:
-                    r.obs, _ = r.env.reset(seed=seed + r.index, options={"world": r.world(worlds)})
-                while running:
-                    actions = policy(np.stack([r.obs for r in running]))
-                    still = []
-                    for j, r in enumerate(running):
-                        action = _row(actions, j, len(running), source)
-                        info = r.step(checked_action(action, space, source))
-                        if info is None:
-                            still.append(r)
-                        else:
-                            results[r.index] = episode_of(nav_of(r.env), info, r.steps, r.total)
-                    running = still
+                chunk = evaluate_batched(
+                    envs[:n],
+                    rows,
+                    worlds,
+                    seed,
+                    first=start,
+                    action=lambda a: checked_action(a, space, source),
+                )
+                assert chunk is not None  # no stop is polled
+                results.extend(chunk)
         finally:
             for env in envs[1:]:
                 env.close()
-        return [results[i] for i in range(episodes)]
+        return results
 
     return run
 

@@ -12,7 +12,8 @@ made by :func:`validation_row`):
   (:data:`~p3at_mj_train.run_files.EARLY_VALIDATION_FILE`). It is the benchmark's learning-speed
   curve: dense where learning happens, and it never picks ``best.pt``.
 
-The early validation drives all its worlds at once (:func:`evaluate_batched`): one env per world,
+The early validation drives all its worlds at once
+(:func:`~p3at_mj_train.evaluate.evaluate_batched`): one env per world,
 stepped in lockstep, with one forward pass of the Q-network per step for every episode still
 running. It reads the network and nothing else of the learner: no generator, no replay buffer, no
 counter but its own ``next_early_val``, so a run with it trains exactly as one without it (tested,
@@ -29,20 +30,15 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from p3at_mj.worlds.world import World
 from p3at_mj_train.checkpoint import Counters
 from p3at_mj_train.config import TrainConfig
-from p3at_mj_train.envs import early_validation_worlds, make_env, nav_of
-from p3at_mj_train.evaluate import OUTCOMES, Episode, episode_of
+from p3at_mj_train.envs import early_validation_worlds, make_env
+from p3at_mj_train.evaluate import OUTCOMES, BatchPolicy, Episode, evaluate_batched
 from p3at_mj_train.run_files import EARLY_VALIDATION_FILE, VALIDATION_FIELDS, CsvLog, rewrite_csv
 from p3at_mj_train.signals import StopFlag
-
-BatchPolicy = Callable[[NDArray[np.float32]], NDArray[np.int64]]
-"""A greedy policy over a batch: observations ``(n, obs_dim)`` -> ``n`` actions."""
 
 
 def validation_score(results: Sequence[Episode]) -> tuple[float, float]:
@@ -78,56 +74,6 @@ def validation_row(
         "best": int(best),
         "wall_s": round(wall_s, 3),
     }
-
-
-def evaluate_batched(
-    envs: Sequence[gym.Env],
-    policy: BatchPolicy,
-    worlds: Sequence[World],
-    seed: int = 0,
-    stop: Callable[[], bool] | None = None,
-) -> list[Episode] | None:
-    """One greedy episode per world, every world at once.
-
-    Env ``i`` drives world ``i`` from reset seed ``seed + i`` (as
-    :func:`p3at_mj_train.evaluate.evaluate` does); each step asks ``policy`` once for the actions
-    of every episode still running, and steps their envs.
-
-    Args:
-        envs: One env per world (:func:`p3at_mj_train.envs.make_env`).
-        policy: The batched policy.
-        worlds: The worlds.
-        seed: Reset seed of world 0.
-        stop: Polled every step; when it returns True the evaluation is abandoned.
-
-    Returns:
-        One :class:`~p3at_mj_train.evaluate.Episode` per world, in order; None when stopped.
-    """
-    if len(envs) != len(worlds):
-        raise ValueError(f"evaluate_batched: {len(envs)} envs for {len(worlds)} worlds")
-    obs = [
-        env.reset(seed=seed + i, options={"world": world})[0]
-        for i, (env, world) in enumerate(zip(envs, worlds, strict=True))
-    ]
-    steps = [0] * len(envs)
-    totals = [0.0] * len(envs)
-    results: list[Episode | None] = [None] * len(envs)
-    running = list(range(len(envs)))
-    while running:
-        if stop is not None and stop():
-            return None
-        actions = policy(np.stack([obs[i] for i in running]))
-        still = []
-        for i, action in zip(running, actions, strict=True):
-            obs[i], reward, terminated, truncated, info = envs[i].step(int(action))
-            steps[i] += 1
-            totals[i] += float(info["apf"]["env_reward"]) if "apf" in info else float(reward)
-            if terminated or truncated:
-                results[i] = episode_of(nav_of(envs[i]), info, steps[i], totals[i])
-            else:
-                still.append(i)
-        running = still
-    return [r for r in results if r is not None]
 
 
 def greedy_batch(q_values: Callable[[NDArray[np.float32]], NDArray[np.float32]]) -> BatchPolicy:
@@ -197,10 +143,8 @@ def early_validation(cfg: TrainConfig, out: Path, resumed_at: int | None) -> Ear
 
 
 __all__ = [
-    "BatchPolicy",
     "EarlyValidation",
     "early_validation",
-    "evaluate_batched",
     "greedy_batch",
     "validation_row",
     "validation_score",

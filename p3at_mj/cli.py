@@ -32,6 +32,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "train": ("p3at_mj_train.cli", "train a DQN (classic or improved) headless"),
     "eval": ("p3at_mj_train.cli", "evaluate a trained policy or a planner (APF, DWA) on a suite"),
     "bench": ("p3at_mj_train.bench.cli", "compare presets over seeds and write a report"),
+    "failures": ("p3at_mj_train.cli", "classify the failed episodes of evaluation logs (MCAP)"),
 }
 
 

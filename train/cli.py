@@ -34,17 +34,19 @@ INTERRUPTED_EXIT = 130
 
 
 def register(subparsers: Subparsers, name: str, help_text: str) -> None:
-    """Add the ``train`` or ``eval`` parser.
+    """Add the ``train``, ``eval`` or ``failures`` parser.
 
     Args:
         subparsers: The ``p3at`` subparsers action.
-        name: ``train`` or ``eval``.
+        name: ``train``, ``eval`` or ``failures``.
         help_text: One-line help.
     """
     if name == "train":
         _register_train(subparsers, name, help_text)
     elif name == "eval":
         _register_eval(subparsers, name, help_text)
+    elif name == "failures":
+        _register_failures(subparsers, name, help_text)
     else:  # pragma: no cover - a wiring mistake in SUBCOMMANDS
         raise ValueError(f"p3at_mj_train.cli cannot register {name!r}")
 
@@ -253,4 +255,32 @@ def _eval_handler(args: argparse.Namespace) -> int:
     finally:
         if live is not None:
             live.close()
+    return 0
+
+
+def _register_failures(subparsers: Subparsers, name: str, help_text: str) -> None:
+    p = subparsers.add_parser(
+        name,
+        help=help_text,
+        description=(
+            "Classify every failed episode of one or more evaluation logs (p3at eval --mcap): "
+            "a collision by what it hit (arena wall, inner wall, obstacle shape) and its bearing "
+            "from the heading, a timeout by whether it circled in a pocket, in the open or not "
+            "at all; with each episode's goal distance at the end and its world's tortuosity "
+            "(A* length over the straight line). Writes OUT/failures.json, OUT/failures.md and, "
+            "with --gallery N, top-down pictures of typical failures in OUT/gallery."
+        ),
+    )
+    p.add_argument("logs", metavar="MCAP", nargs="+", help="evaluation logs (p3at eval --mcap)")
+    p.add_argument("--out", required=True, help="folder for failures.json, failures.md, gallery/")
+    p.add_argument(
+        "--gallery", type=int, default=0, help="pictures of typical failures, one per class"
+    )
+    p.set_defaults(func=_failures_handler)
+
+
+def _failures_handler(args: argparse.Namespace) -> int:
+    from p3at_mj_train.failure_report import run
+
+    run(args.logs, args.out, args.gallery)
     return 0

@@ -42,6 +42,7 @@ from p3at_mj_train.envs import (
     training_pool,
 )
 from p3at_mj_train.idle_work import IdleWork
+from p3at_mj_train.memory import agent_obs_dim
 from p3at_mj_train.runner import Reset, Step
 
 
@@ -123,7 +124,7 @@ class EnvActor:
 
     def __init__(self, cfg: TrainConfig, first_episode: int = 0, idle_work: bool = True) -> None:
         self._nav = nav_of(training_env(cfg))  # only read here: spaces, robot, control period
-        obs_dim = int(np.prod(self._nav.observation_space.shape))
+        obs_dim = agent_obs_dim(int(np.prod(self._nav.observation_space.shape)), cfg.history)
         self._shared = SharedArrays(_layout(obs_dim))
         self._a = self._shared.arrays
         self._shaping = cfg.apf_shaping

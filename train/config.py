@@ -81,6 +81,11 @@ class TrainConfig:
     field (NavEnv's ``range_scale``)."""
     reward_scale: float = 0.1
     """Factor applied to every reward before it is stored (eq. 5 spans -100..20)."""
+    history: int = 1
+    """Observations the agent sees at each decision: the current one and history - 1 earlier
+    ones (its memory, p3at_mj_train.memory; the env's observation is unchanged); 1: none."""
+    history_stride: int = 1
+    """Decisions between two observations of the agent's history."""
 
     # --- APF shaping (eq. 6) ---------------------------------------------------------------
     apf_rate_start: float = 0.3
@@ -155,6 +160,8 @@ class TrainConfig:
             (self.max_episode_steps >= 1, "max_episode_steps", "must be >= 1"),
             (self.reward_scale > 0, "reward_scale", "must be > 0"),
             (self.range_scale > 0, "range_scale", "must be > 0"),
+            (self.history >= 1, "history", "must be >= 1"),
+            (self.history_stride >= 1, "history_stride", "must be >= 1"),
             (0.0 <= self.apf_rate_start <= 1.0, "apf_rate_start", "must lie in [0, 1]"),
             (0.0 <= self.apf_rate_end <= 1.0, "apf_rate_end", "must lie in [0, 1]"),
             (0.0 <= self.apf_decay_fraction <= 1.0, "apf_decay_fraction", "must lie in [0, 1]"),

@@ -26,6 +26,7 @@ from p3at_mj.scene import ModelCache
 from p3at_mj.worlds import World, generate
 from p3at_mj.worlds.seeds import pool_seed
 from p3at_mj_train.config import TrainConfig
+from p3at_mj_train.memory import with_history
 
 
 def env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
@@ -45,6 +46,9 @@ def make_env(
 ) -> gym.Env:
     """Build the env of a configuration: ``NavEnv`` in a ``TimeLimit``, optionally APF-shaped.
 
+    With ``cfg.history > 1`` the agent's memory (:class:`~p3at_mj_train.memory.ObservationHistory`)
+    sits between the time limit and the shaping.
+
     The env checker and order-enforcing wrappers of ``gymnasium.make`` are left out (they cost time
     at every step, and the loop calls the env correctly).
 
@@ -63,6 +67,7 @@ def make_env(
         kwargs["suite_order"] = "sample"  # the world then follows from the reset seed alone
     nav = NavEnv(world=world, model_cache=models if models is not None else "shared", **kwargs)
     env: gym.Env = TimeLimit(nav, max_episode_steps=cfg.max_episode_steps)
+    env = with_history(env, cfg.history, cfg.history_stride)
     if shaping:
         mode = cast(ApfMode, cfg.apf_mode)  # TrainConfig checks it is one of the three
         env = ApfShaping(env, r_ate=cfg.apf_rate_start, mode=mode, gamma=cfg.gamma)

@@ -56,6 +56,7 @@ from p3at_mj_train.config import TrainConfig, preset_diff
 from p3at_mj_train.dqn import DQN
 from p3at_mj_train.envs import WorldPool, make_env, recorded, reset_episode, validation_worlds
 from p3at_mj_train.evaluate import OUTCOMES, Episode, evaluate
+from p3at_mj_train.memory import agent_obs_dim
 from p3at_mj_train.provenance import git_commit, versions
 from p3at_mj_train.run_files import (
     EPISODE_FIELDS,
@@ -194,7 +195,7 @@ class Trainer:
             EnvActor(cfg, first, self.idle_work) if self.use_actor else InProcessRunner(cfg)
         )
         self.nav = self.runner.nav  # spaces, robot frames and control period are read here
-        self.obs_dim = int(np.prod(self.nav.observation_space.shape))
+        self.obs_dim = agent_obs_dim(int(np.prod(self.nav.observation_space.shape)), cfg.history)
         self.n_actions = int(self.nav.action_space.n)
         self.agent = DQN.from_config(cfg, self.obs_dim, self.n_actions)
         self.c = Counters(

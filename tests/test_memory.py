@@ -1,0 +1,71 @@
+"""The agent's memory: ObservationHistory, and a configuration's envs with and without it."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from p3at_mj.errors import InputError
+from p3at_mj.worlds import generate
+from p3at_mj_train.config import TrainConfig
+from p3at_mj_train.envs import make_env
+from p3at_mj_train.memory import ObservationHistory, agent_obs_dim, with_history
+
+
+class Counter(gym.Env):
+    """A one-number env whose observation counts the steps since the reset (from 10 * seed)."""
+
+    observation_space = gym.spaces.Box(-1e6, 1e6, (1,), dtype=np.float32)
+    action_space = gym.spaces.Discrete(2)
+
+    def reset(self, *, seed=None, options=None):
+        self.value = 10.0 * (seed or 0)
+        return np.array([self.value], dtype=np.float32), {}
+
+    def step(self, action):
+        self.value += 1.0
+        return np.array([self.value], dtype=np.float32), 0.0, False, False, {}
+
+
+def test_history_shows_the_newest_first_stride_apart_and_forgets_at_reset() -> None:
+    env = ObservationHistory(Counter(), frames=3, stride=2)
+    assert env.observation_space.shape == (3,)
+    obs, _ = env.reset(seed=1)
+    np.testing.assert_array_equal(obs, [10, 10, 10])  # earlier slots hold the first observation
+    seen = [env.step(0)[0] for _ in range(5)]
+    np.testing.assert_array_equal(seen[0], [11, 10, 10])
+    np.testing.assert_array_equal(seen[1], [12, 10, 10])
+    np.testing.assert_array_equal(seen[3], [14, 12, 10])
+    np.testing.assert_array_equal(seen[4], [15, 13, 11])
+    obs, _ = env.reset(seed=3)
+    np.testing.assert_array_equal(obs, [30, 30, 30])  # nothing of the last episode
+
+
+def test_one_frame_is_no_wrapper_and_bad_sizes_are_refused() -> None:
+    base = Counter()
+    assert with_history(base, 1) is base
+    assert agent_obs_dim(14, 4) == 56 and agent_obs_dim(14, 1) == 14
+    with pytest.raises(InputError, match="frames >= 1"):
+        ObservationHistory(base, 0)
+    with pytest.raises(InputError, match="stride"):
+        ObservationHistory(base, 2, 0)
+    with pytest.raises(InputError, match="history"):
+        TrainConfig(history=0)
+
+
+def test_configured_env_stacks_the_nav_observation_under_the_shaping() -> None:
+    world = generate("easy", 500_001)
+    plain = make_env(TrainConfig(), world, shaping=True)
+    mem = make_env(TrainConfig(history=4, history_stride=2), world, shaping=True)
+    n = plain.observation_space.shape[0]
+    assert mem.observation_space.shape == (agent_obs_dim(n, 4),)
+    a, _ = plain.reset(seed=5)
+    b, _ = mem.reset(seed=5)
+    np.testing.assert_array_equal(b, np.tile(a, 4))
+    for action in (0, 2, 4, 2, 1):
+        a, ra, *_ = plain.step(action)
+        b, rb, *_ = mem.step(action)
+        np.testing.assert_array_equal(b[:n], a)  # the env's own observation, unchanged
+        assert ra == rb  # the shaping sees the same state
+    assert not np.array_equal(b[n : 2 * n], b[:n])

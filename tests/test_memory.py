@@ -69,3 +69,42 @@ def test_configured_env_stacks_the_nav_observation_under_the_shaping() -> None:
         np.testing.assert_array_equal(b[:n], a)  # the env's own observation, unchanged
         assert ra == rb  # the shaping sees the same state
     assert not np.array_equal(b[n : 2 * n], b[:n])
+
+
+@pytest.mark.slow
+def test_a_run_with_memory_is_the_same_over_the_process_line_and_evaluates(tmp_path) -> None:
+    import csv
+
+    from p3at_mj_train.checkpoint import Checkpoint, load_checkpoint
+    from p3at_mj_train.evaluate import run_eval
+    from p3at_mj_train.loop import train
+
+    cfg = TrainConfig(
+        total_steps=400,
+        world_pool=2,
+        difficulty="easy",
+        max_episode_steps=50,
+        val_every=200,
+        val_worlds=2,
+        learning_starts=100,
+        buffer_size=1_000,
+        batch_size=16,
+        hidden=(16,),
+        history=3,
+        history_stride=2,
+    )
+    train(cfg, tmp_path / "one", progress=False, actor=False)
+    train(cfg, tmp_path / "two", progress=False, actor=True)
+
+    def curve(run: str) -> list[dict[str, str]]:
+        with (tmp_path / run / "curves.csv").open(newline="") as f:
+            return [{k: v for k, v in r.items() if "wall" not in k} for r in csv.DictReader(f)]
+
+    assert curve("one") == curve("two")
+    ckpt = Checkpoint.from_dict(load_checkpoint(tmp_path / "one" / "last.pt"))
+    nav_dim = make_env(cfg.replace(history=1)).observation_space.shape[0]
+    assert ckpt.obs_dim == agent_obs_dim(nav_dim, 3)
+    metrics = run_eval(
+        str(tmp_path / "one" / "last.pt"), "test-easy", episodes=2, out=str(tmp_path / "m.json")
+    )
+    assert metrics["config"]["history"] == 3 and metrics["episodes"] == 2

@@ -34,6 +34,7 @@ from typing import Any
 
 import numpy as np
 import shapely
+from foxglove_schemas_protobuf.Log_pb2 import Log
 from mcap.exceptions import McapError
 from mcap.reader import make_reader
 from numpy.typing import NDArray
@@ -200,8 +201,6 @@ def read_log(path: str | Path) -> tuple[list[Trace], dict[str, World]]:
 
 def _log_text(data: bytes) -> str:
     """The text of a ``foxglove.Log`` message (the one field the ``/episode`` lines need)."""
-    from foxglove_schemas_protobuf.Log_pb2 import Log
-
     return str(Log.FromString(data).message)
 
 

@@ -129,6 +129,7 @@ def test_every_failure_gets_its_name(log: Path) -> None:
     wall = rows[1]
     assert wall.hit_bearing_deg == pytest.approx(90.0, abs=1.0)  # the wall on its left
     assert rows[2].enclosure >= 0.6 > rows[3].enclosure
+    assert rows[2].late_radius < 0.5 and rows[3].late_radius < 0.5 < 2.0 < rows[4].late_radius
     assert rows[2].revisit_fraction >= 0.25 > rows[4].revisit_fraction
     assert rows[4].end_distance == pytest.approx(math.hypot(3.0, 0.5))
     assert all(r.tortuosity == pytest.approx(tortuosity(world())) for r in rows)

@@ -103,13 +103,17 @@ def markdown_tables(rows: Sequence[Analysis]) -> str:
         )
     timeouts = [r for r in failures if r.outcome == "timeout"]
     out += ["", "### Timeouts: circling or not", ""]
-    out += ["| kind | timeouts | share | median revisits | median covered area (m^2) |"]
-    out += ["| --- | ---: | ---: | ---: | ---: |"]
+    out += [
+        "| kind | timeouts | share | median radius of the last half (m) | median revisits "
+        "| median covered area (m^2) |"
+    ]
+    out += ["| --- | ---: | ---: | ---: | ---: | ---: |"]
     for kind in TIMEOUT_KINDS:
         mine = [r for r in timeouts if r.failure == f"timeout: {kind}"]
         if mine:
             out.append(
                 f"| {kind} | {len(mine)} | {_pct(len(mine), len(timeouts))} | "
+                f"{_median(r.late_radius for r in mine)} | "
                 f"{_median(r.revisit_fraction for r in mine)} | "
                 f"{_median(r.covered_area for r in mine)} |"
             )
@@ -196,8 +200,8 @@ def draw_failure(world: World, trace: Trace, row: Analysis, path: str | Path) ->
     x, y, yaw = row.end
     ax.plot([x], [y], "X", color="black", ms=10, label=f"end ({row.end_distance:.1f} m to go)")
     ax.arrow(x, y, 0.5 * math.cos(yaw), 0.5 * math.sin(yaw), width=0.05, color="black")
-    ax.set_title(f"{row.source} {world.id}: {row.failure} (tortuosity {row.tortuosity:.2f})")
-    ax.legend(loc="upper right", fontsize=8)
+    ax.set_title(f"{world.id}: {row.failure}\n{row.source}, tortuosity {row.tortuosity:.2f}")
+    ax.legend(loc="upper right", fontsize=7, framealpha=0.6)
     fig.tight_layout()
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)

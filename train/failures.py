@@ -9,17 +9,15 @@ episode against its world, and :func:`failure_class` names what went wrong:
   wall, an inner wall (``role == "wall"``), or an obstacle by shape (box, cylinder, convex or
   concave polygon), with the bearing of that nearest point from the robot's heading (0 straight
   ahead, positive to the left);
-* a **timeout** circles when the robot keeps re-entering ground it had left
-  (:data:`CIRCLING_REVISITS` of its steps or more); it circles *in a pocket* when the place it
-  circles in is closed on most sides (:data:`POCKET_ENCLOSURE` of :data:`ENCLOSURE_RAYS` rays
-  from there meet an obstacle or wall within :data:`ENCLOSURE_RADIUS`), else *in the open*; any
-  other timeout is one *elsewhere* (slow progress along a wall, a stall).
+* a **timeout** circles when the last half of its path stays within :data:`CIRCLING_RADIUS` of
+  one point; it circles *in a pocket* when that place is closed on half its sides or more
+  (:data:`POCKET_ENCLOSURE` of :data:`ENCLOSURE_RAYS` rays from the centroid meet an obstacle or
+  wall within :data:`ENCLOSURE_RADIUS`), else *in the open*; any other timeout is one
+  *elsewhere* (a long slow way round, wandering).
 
 Every episode also carries its world's tortuosity, the A* reference length over the straight
-start-goal distance, and the goal distance at its end. :func:`markdown_tables` turns the rows of
-one or more logs into the tables of ``docs/failures.md``; ``p3at failures`` (:func:`run`) writes
-them with ``failures.json`` and, with ``--gallery``, pictures of typical failures
-(:mod:`p3at_mj_train.failure_gallery`).
+start-goal distance, and the goal distance at its end. :mod:`p3at_mj_train.failure_report`
+turns the rows of one or more logs into tables and pictures (``p3at failures``).
 """
 
 from __future__ import annotations
@@ -49,9 +47,9 @@ from p3at_mj.worlds.world import Obstacle, World
 CELL = 0.5
 """Side (m) of the cells in which revisits and the covered area are counted."""
 
-CIRCLING_REVISITS = 0.25
-"""Fraction of a timeout's steps that re-enter a cell left earlier from which it counts as
-circling."""
+CIRCLING_RADIUS = 2.0
+"""A timeout circles when the last half of its path stays within this distance (m) of that half's
+centroid: at the presets' 0.8 m/s and 250 decisions of 0.2 s the last half drives 20 m."""
 
 ENCLOSURE_RAYS = 32
 """Rays cast from the centre of an episode's last half to measure how closed its place is."""
@@ -59,7 +57,7 @@ ENCLOSURE_RAYS = 32
 ENCLOSURE_RADIUS = 2.5
 """Reach (m) of those rays: an obstacle within it closes that direction."""
 
-POCKET_ENCLOSURE = 0.6
+POCKET_ENCLOSURE = 0.5
 """Fraction of closed directions from which a circling timeout is one in a pocket."""
 
 COLLISION_TARGETS: tuple[str, ...] = (
@@ -121,6 +119,7 @@ class Analysis:
         hit_bearing_deg: The bearing of the nearest point of what it hit from the heading (deg,
             positive to the left); None unless a collision.
         revisit_fraction: Fraction of steps that re-entered a :data:`CELL` cell left earlier.
+        late_radius: The largest distance of the last half of the path from its centroid (m).
         covered_area: Area of the distinct cells visited (m^2).
         enclosure: Fraction of closed directions around the centre of the episode's last half.
         end: The last pose ``(x, y, yaw)``.
@@ -138,6 +137,7 @@ class Analysis:
     hit: str | None
     hit_bearing_deg: float | None
     revisit_fraction: float
+    late_radius: float
     covered_area: float
     enclosure: float
     end: tuple[float, float, float]
@@ -328,7 +328,8 @@ def analyse(trace: Trace, world: World, source: str = "", grid: Grid | None = No
         hit, _, bearing = nearest_hit(world, x, y, yaw)
     fraction, area = revisits(trace.xy)
     late = trace.xy[len(trace.xy) // 2 :]
-    cx, cy = (float(v) for v in late.mean(axis=0))
+    centre = late.mean(axis=0)
+    cx, cy = (float(v) for v in centre)
     closed = enclosure(occupancy(world, inflate=0.0) if grid is None else grid, cx, cy)
     gx, gy = world.goal
     end_distance = trace.distance if math.isfinite(trace.distance) else math.hypot(x - gx, y - gy)
@@ -345,6 +346,7 @@ def analyse(trace: Trace, world: World, source: str = "", grid: Grid | None = No
         hit=hit,
         hit_bearing_deg=bearing,
         revisit_fraction=fraction,
+        late_radius=float(np.hypot(*(late - centre).T).max()),
         covered_area=area,
         enclosure=closed,
         end=(x, y, yaw),
@@ -361,7 +363,7 @@ def failure_class(row: Analysis) -> str:
     if row.outcome == "collision":
         return f"collision: {row.hit}"
     if row.outcome == "timeout":
-        if row.revisit_fraction < CIRCLING_REVISITS:
+        if row.late_radius > CIRCLING_RADIUS:
             return "timeout: elsewhere"
         return "timeout: pocket" if row.enclosure >= POCKET_ENCLOSURE else "timeout: open"
     return row.outcome

@@ -108,3 +108,21 @@ def test_a_run_with_memory_is_the_same_over_the_process_line_and_evaluates(tmp_p
         str(tmp_path / "one" / "last.pt"), "test-easy", episodes=2, out=str(tmp_path / "m.json")
     )
     assert metrics["config"]["history"] == 3 and metrics["episodes"] == 2
+
+
+def test_the_memory_preset_and_its_ablations() -> None:
+    from p3at_mj_train.config import MEMORY_ABLATIONS, PRESETS, preset_diff
+
+    memory = PRESETS["memory"]
+    assert preset_diff(PRESETS["improved"], memory).keys() == {
+        "difficulty",
+        "history",
+        "history_stride",
+        "dueling",
+        "hidden",
+    }
+    assert memory.history > 1 and memory.dueling and memory.difficulty == "hard"
+    for name, changes in MEMORY_ABLATIONS.items():
+        diff = preset_diff(memory, PRESETS[name])
+        assert diff.keys() == {k for k, v in changes.items() if getattr(memory, k) != v}
+        assert all(getattr(PRESETS["improved"], k) == v for k, v in changes.items())

@@ -14,6 +14,8 @@ Presets:
 * ``paper-improved``: the same plus APF shaping, ``r_ate`` starting at Table 1's beta = 0.3.
 * ``classic``: the best DQN settings found here (``docs/training.md``), eq. 5 reward alone.
 * ``improved``: ``classic`` plus APF shaping; the default preset.
+* ``memory``: ``improved`` with the agent's memory, a dueling head and a wider network, trained
+  on hard worlds; ``memory-*`` remove one of those in turn (:data:`MEMORY_ABLATIONS`).
 
 Table 1 readings (see ``docs/training.md``): "reward decline" 0.8 is the discount gamma;
 "network update frequency" 400 is the target-network copy period in environment steps;
@@ -283,12 +285,34 @@ ABLATIONS: dict[str, dict[str, Any]] = {
 potential-based shaping control (Ng et al. 1999, ``potential``). Named in advance, never tuned:
 ``p3at bench --presets classic,improved,improved-rate-0.6,...`` puts them in one report."""
 
+_MEMORY: dict[str, Any] = {
+    "difficulty": "hard",
+    "history": 4,
+    "history_stride": 2,
+    "dueling": True,
+    "hidden": (128, 128),
+}
+"""``memory``: ``improved`` trained on hard worlds with the agent's memory (the current and three
+earlier observations, two decisions apart), a dueling head and a wider network
+(``docs/strong-agent.md``)."""
+
+MEMORY_ABLATIONS: dict[str, dict[str, Any]] = {
+    "memory-no-history": {"history": 1, "history_stride": 1},
+    "memory-no-dueling": {"dueling": False},
+    "memory-narrow": {"hidden": (64, 64)},
+    "memory-medium": {"difficulty": "medium"},
+}
+"""``memory`` with one ingredient removed in turn: no memory, no dueling head, the 64-wide
+network of ``improved``, training on medium worlds instead of hard ones."""
+
 PRESETS: dict[str, TrainConfig] = {
     "paper-classic": TrainConfig(**_PAPER_TABLE1, apf_rate_start=0.0),
     "paper-improved": TrainConfig(**_PAPER_TABLE1, apf_rate_start=0.3),
     "classic": TrainConfig(**_CLASSIC_BEST),
     "improved": TrainConfig(),
     **{name: TrainConfig(**changes) for name, changes in ABLATIONS.items()},
+    "memory": TrainConfig(**_MEMORY),
+    **{name: TrainConfig(**{**_MEMORY, **changes}) for name, changes in MEMORY_ABLATIONS.items()},
 }
 """Preset name -> configuration."""
 
@@ -429,6 +453,7 @@ def config_json(config: TrainConfig) -> str:
 __all__ = [
     "DEFAULT_PRESET",
     "ENV_FIELDS",
+    "MEMORY_ABLATIONS",
     "PRESETS",
     "SHAPING_FIELDS",
     "TrainConfig",

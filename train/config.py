@@ -14,6 +14,8 @@ Presets:
 * ``paper-improved``: the same plus APF shaping, ``r_ate`` starting at Table 1's beta = 0.3.
 * ``classic``: the best DQN settings found here (``docs/training.md``), eq. 5 reward alone.
 * ``improved``: ``classic`` plus APF shaping; the default preset.
+* ``memory``: ``improved`` with the agent's memory, a dueling head and a wider network, trained
+  on hard worlds; ``memory-*`` remove one of those in turn (:data:`MEMORY_ABLATIONS`).
 
 Table 1 readings (see ``docs/training.md``): "reward decline" 0.8 is the discount gamma;
 "network update frequency" 400 is the target-network copy period in environment steps;
@@ -86,6 +88,11 @@ class TrainConfig:
     field (NavEnv's ``range_scale``)."""
     reward_scale: float = 0.1
     """Factor applied to every reward before it is stored (eq. 5 spans -100..20)."""
+    history: int = 1
+    """Observations the agent sees at each decision: the current one and history - 1 earlier
+    ones (its memory, p3at_mj_train.memory; the env's observation is unchanged); 1: none."""
+    history_stride: int = 1
+    """Decisions between two observations of the agent's history."""
 
     # --- APF shaping (eq. 6) ---------------------------------------------------------------
     apf_rate_start: float = 0.3
@@ -170,6 +177,8 @@ class TrainConfig:
             (self.max_episode_steps >= 1, "max_episode_steps", "must be >= 1"),
             (self.reward_scale > 0, "reward_scale", "must be > 0"),
             (self.range_scale > 0, "range_scale", "must be > 0"),
+            (self.history >= 1, "history", "must be >= 1"),
+            (self.history_stride >= 1, "history_stride", "must be >= 1"),
             (0.0 <= self.apf_rate_start <= 1.0, "apf_rate_start", "must lie in [0, 1]"),
             (0.0 <= self.apf_rate_end <= 1.0, "apf_rate_end", "must lie in [0, 1]"),
             (0.0 <= self.apf_decay_fraction <= 1.0, "apf_decay_fraction", "must lie in [0, 1]"),
@@ -314,12 +323,34 @@ ABLATIONS: dict[str, dict[str, Any]] = {
 potential-based shaping control (Ng et al. 1999, ``potential``). Named in advance, never tuned:
 ``p3at bench --presets classic,improved,improved-rate-0.6,...`` puts them in one report."""
 
+_MEMORY: dict[str, Any] = {
+    "difficulty": "hard",
+    "history": 4,
+    "history_stride": 2,
+    "dueling": True,
+    "hidden": (128, 128),
+}
+"""``memory``: ``improved`` trained on hard worlds with the agent's memory (the current and three
+earlier observations, two decisions apart), a dueling head and a wider network
+(``docs/strong-agent.md``)."""
+
+MEMORY_ABLATIONS: dict[str, dict[str, Any]] = {
+    "memory-no-history": {"history": 1, "history_stride": 1},
+    "memory-no-dueling": {"dueling": False},
+    "memory-narrow": {"hidden": (64, 64)},
+    "memory-medium": {"difficulty": "medium"},
+}
+"""``memory`` with one ingredient removed in turn: no memory, no dueling head, the 64-wide
+network of ``improved``, training on medium worlds instead of hard ones."""
+
 PRESETS: dict[str, TrainConfig] = {
     "paper-classic": TrainConfig(**_PAPER_TABLE1, apf_rate_start=0.0),
     "paper-improved": TrainConfig(**_PAPER_TABLE1, apf_rate_start=0.3),
     "classic": TrainConfig(**_CLASSIC_BEST),
     "improved": TrainConfig(),
     **{name: TrainConfig(**changes) for name, changes in ABLATIONS.items()},
+    "memory": TrainConfig(**_MEMORY),
+    **{name: TrainConfig(**{**_MEMORY, **changes}) for name, changes in MEMORY_ABLATIONS.items()},
 }
 """Preset name -> configuration."""
 
@@ -511,6 +542,7 @@ def config_json(config: TrainConfig) -> str:
 __all__ = [
     "DEFAULT_PRESET",
     "ENV_FIELDS",
+    "MEMORY_ABLATIONS",
     "PRESETS",
     "SHAPING_FIELDS",
     "TrainConfig",

@@ -10,9 +10,14 @@ validation success over the early window; the mean TD loss and episode reward of
 each run's mean path length and turning points over the worlds every run of both presets
 solved), the difference, the permutation p-value over seed labels (Welch's t, ties counting half;
 every split when there are at most 200,000, else random splits drawn here), Holm's adjustment over
-each family, TOST against the stated margins from a bootstrap-t of its own, and the verdict. It
-prints one line per claim and exits 1 on any disagreement with ``report.json``: a verdict, a
-point estimate, an exact p-value, or a Monte Carlo p-value further than four standard errors.
+each family, TOST against the stated margins from a bootstrap-t of its own, and the verdict. For
+the table of the presets against the planners (each a deterministic run, one row of episodes) it
+recomputes each seed's mean difference to the planner over a suite's worlds, the world term,
+Student's t with Welch-Satterthwaite degrees of freedom (its distribution integrated here
+numerically), Holm over the table's family, TOST within +-0.05 success and +-0.05 SPL, and the
+verdict. It prints one line per claim and exits 1 on any disagreement with ``report.json``: a
+verdict, a point estimate, an exact p-value, or a Monte Carlo p-value further than four standard
+errors.
 """
 
 from __future__ import annotations
@@ -35,6 +40,7 @@ MARGINS = {
     "path_length": 0.5,
     "turning_points": 0.5,
 }
+PLANNER_MARGINS = {"success": 0.05, "spl": 0.05}
 RELATIVE = {"avg_loss", "avg_reward"}
 DIRECTION = {PRIMARY: 1, "avg_loss": -1, "avg_reward": 1, "path_length": -1, "turning_points": -1}
 ALPHA, EXACT_LIMIT, SPLITS, RESAMPLES, EARLY_UNTIL = 0.05, 200_000, 200_000, 20_000, 30_000
@@ -175,12 +181,14 @@ def tost(a, b, relative, margin, rng, extra=0.0) -> float:
 
 
 def world_term(ma: np.ndarray, mb: np.ndarray) -> float:
-    """sigma^2(method x world) / W by moments (0 for fewer than 2 worlds)."""
+    """sigma^2(method x world) / W by moments (0 for fewer than 2 worlds; one row: no noise)."""
     w = ma.shape[1]
     if w < 2:
         return 0.0
 
     def ms(m):
+        if m.shape[0] < 2:
+            return 0.0
         r = m - m.mean(1, keepdims=True) - m.mean(0, keepdims=True) + m.mean()
         return (r**2).sum() / ((m.shape[0] - 1) * (w - 1))
 
@@ -304,10 +312,106 @@ def check(args: argparse.Namespace) -> int:
             exact_family = all(t[3] for t in tests.values() if t is not None)
             p_adj = adj.get(label) if exact_family else None
             problems += compare(f"{label} vs {ref} (ablation)", ours, v, theirs, p_adj)
+    problems += check_planners(report, runs, out / "results", suites)
     for line in problems:
         print(f"DISAGREES {line}")
     print(f"{'OK' if not problems else 'FAILED'}: {out} ({len(problems)} disagreement(s))")
     return 1 if problems else 0
+
+
+def t_sf(x: float, df: float) -> float:
+    """P(T > x) for Student's t with ``df`` degrees of freedom (Simpson's rule on the density)."""
+    if not math.isfinite(x):
+        return 0.0 if x > 0 else 1.0
+    c = math.lgamma((df + 1) / 2) - math.lgamma(df / 2) - 0.5 * math.log(df * math.pi)
+    grid = np.linspace(0.0, abs(x), 20_001)
+    f = np.exp(c - (df + 1) / 2 * np.log1p(grid**2 / df))
+    h = grid[1] - grid[0]
+    inner = h / 3 * (f[0] + f[-1] + 4 * f[1:-1:2].sum() + 2 * f[2:-1:2].sum())
+    return 0.5 - inner if x >= 0 else 0.5 + inner
+
+
+def t_quantile(q: float, df: float) -> float:
+    """The ``q`` quantile (q > 0.5) of Student's t, by bisection on :func:`t_sf`."""
+    lo, hi = 0.0, 100.0
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if t_sf(mid, df) > 1 - q else (lo, mid)
+    return (lo + hi) / 2
+
+
+def against_planner(ma: np.ndarray, mb: np.ndarray, margin: float):
+    """(difference, low, high, p, TOST p) of seeds x worlds ``ma`` against one row ``mb``."""
+    s, w = ma.shape
+    d_s = ma.mean(1) - mb.mean()
+    d = float(d_s.mean())
+    world = world_term(ma, mb)
+    u = d_s.var(ddof=1) / s
+    se = math.sqrt(u + world)
+    if se == 0:
+        return d, d, d, float(d == 0), math.nan
+    df = (u + world) ** 2 / (u**2 / (s - 1) + world**2 / max(w - 1, 1))
+    half = t_quantile(1 - ALPHA / 2, df) * se
+    p = min(1.0, 2 * t_sf(abs(d) / se, df))
+    return d, d - half, d + half, p, t_sf((margin - abs(d)) / se, df)
+
+
+def check_planners(report: dict, runs: dict[str, list[Path]], results: Path, suites) -> list:
+    """Recompute the presets-against-planners table; its disagreements with report.json."""
+    theirs = report.get("planners", {}).get("tests", {})
+    planners = [p for p in sorted(results.iterdir()) if (p / "job.json").is_file()]
+    planners = [
+        p
+        for p in planners
+        if json.loads((p / "job.json").read_text()).get("seed") is None
+        and (p / "done.json").is_file()
+    ]
+    mine = {}
+    for label, jobs in runs.items():
+        for planner in planners:
+            for suite in suites:
+                base = episodes(planner, suite)
+                evals = [episodes(j, suite) for j in jobs]
+                if len(jobs) < 2 or base is None or any(e is None for e in evals):
+                    continue
+                worlds = list(base)
+                for metric, margin in PLANNER_MARGINS.items():
+
+                    def value(e: dict, metric: str = metric) -> float:
+                        return float(
+                            e["outcome"] == "success" if metric == "success" else e[metric]
+                        )
+
+                    ma = np.array([[value(e[x]) for x in worlds] for e in evals])
+                    mb = np.array([[value(base[x]) for x in worlds]])
+                    mine[f"{label}-{planner.name}-{suite}-{metric}"] = against_planner(
+                        ma, mb, margin
+                    )
+    adjusted = holm({k: v[3] for k, v in mine.items()})
+    problems = []
+    if set(mine) != set(theirs):
+        problems.append(f"planner tests {sorted(set(mine) ^ set(theirs))} on one side only")
+    for key, (d, low, high, p, tost_p) in mine.items():
+        if key not in theirs:
+            continue
+        if adjusted[key] < ALPHA:
+            ours = "better" if d > 0 else "worse"
+        else:
+            ours = "equivalent" if tost_p < ALPHA else "inconclusive"
+        t = theirs[key]
+        print(f"{key:<55} ours {ours:<13} report {t['verdict']}")
+        if ours != t["verdict"]:
+            problems.append(f"{key}: verdict {t['verdict']!r}, recomputed {ours!r}")
+        for name, v in (("difference", d), ("low", low), ("high", high)):
+            if not math.isclose(v, t[name], rel_tol=1e-6, abs_tol=1e-9):
+                problems.append(f"{key}: {name} {t[name]}, recomputed {v}")
+        for name, v in (("p", p), ("p_holm", adjusted[key]), ("tost_p", tost_p)):
+            given = math.nan if t[name] is None else float(t[name])
+            if math.isnan(v) != math.isnan(given) or (
+                not math.isnan(v) and not math.isclose(v, given, rel_tol=1e-4, abs_tol=1e-9)
+            ):
+                problems.append(f"{key}: {name} {t[name]}, recomputed {v}")
+    return problems
 
 
 def welch_p(xa, xb) -> float:

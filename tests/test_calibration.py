@@ -10,18 +10,25 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy import stats
 
 from p3at_mj_train.bench.statistics.calibration import (
     REGIMES,
     Regime,
     coverage,
     draw_cell,
+    draw_fixed,
     false_positive_rate,
     logit_params,
     population_difference,
 )
+from p3at_mj_train.bench.statistics.inference import difference
 from p3at_mj_train.bench.statistics.permutation import claim_rng, permutation_p, two_sample
-from p3at_mj_train.bench.statistics.twolevel import crossed_difference, world_term
+from p3at_mj_train.bench.statistics.twolevel import (
+    crossed_difference,
+    fixed_difference,
+    world_term,
+)
 
 
 def test_a_regime_has_the_success_and_seed_spread_it_names() -> None:
@@ -57,6 +64,61 @@ def test_the_two_level_difference_is_calibrated(regime: Regime) -> None:
     assert 0.04 <= fp <= 0.06, fp
     cov = coverage(_interval, regime, claim_rng(1, "coverage", name), 1000, delta=0.3)
     assert 0.93 <= cov <= 0.97, cov
+
+
+def _against_fixed(
+    a: np.ndarray, b: np.ndarray, rng: np.random.Generator
+) -> tuple[float, float, float]:
+    t = fixed_difference(a, b)
+    return t.p_value, t.low, t.high
+
+
+def _percentile(
+    a: np.ndarray, b: np.ndarray, rng: np.random.Generator
+) -> tuple[float, float, float]:
+    d = difference(a, b, rng, samples=499)
+    return d.p_value, d.low, d.high
+
+
+@pytest.mark.slow
+def test_a_preset_against_a_planner_holds_its_level_where_the_percentile_bootstrap_does_not() -> (
+    None
+):
+    """10 seeds x 200 worlds against a deterministic method alike in expectation: 4-6% at 5%."""
+    for regime in (Regime(0.30, 0.15), Regime(0.90, 0.04)):
+        rng = claim_rng(5, "planner", str(regime.success))
+        fp = false_positive_rate(_against_fixed, regime, rng, 4000, fixed_b=True)
+        assert 0.04 <= fp <= 0.06, (regime, fp)
+    # where the seeds spread most, the percentile bootstrap's ten seeds are under-dispersed
+    old = false_positive_rate(
+        _percentile, Regime(0.40, 0.15), claim_rng(6, "old", "0.4"), 3000, fixed_b=True
+    )
+    assert old > 0.06, old
+
+
+def test_a_planner_has_the_populations_success_and_no_seed_level() -> None:
+    rng = np.random.default_rng(8)
+    regime = Regime(0.30, 0.15)
+    rows = [draw_fixed(rng, regime, rng.normal(0, 1.5, 200)) for _ in range(300)]
+    assert all(r.shape == (1, 200) for r in rows)
+    assert np.mean(rows) == pytest.approx(regime.success, abs=0.01)
+
+
+def test_the_difference_to_a_fixed_method_adds_the_world_term() -> None:
+    rng = np.random.default_rng(9)
+    a = rng.normal(0.0, 1.0, (10, 50)) + rng.normal(0.0, 0.2, (10, 1))
+    b = rng.normal(0.0, 1.0, (1, 50))
+    t = fixed_difference(a, b, margin=10.0)
+    per_seed = a.mean(axis=1) - b.mean()
+    se = np.sqrt(per_seed.var(ddof=1) / 10 + world_term(a, b))
+    assert world_term(a, b) > 0 and t.point == pytest.approx(per_seed.mean())
+    assert 10 - 1 < t.welch_df < 10 - 1 + 50 - 1
+    half = stats.t.ppf(0.975, t.welch_df) * se
+    assert (t.low, t.high) == pytest.approx((t.point - half, t.point + half))
+    assert t.p_value == pytest.approx(2 * stats.t.sf(abs(t.point) / se, t.welch_df))
+    assert t.tost_p < 0.05 and t.n_b == 1 and t.splits == 0
+    with pytest.raises(ValueError, match="expected"):
+        fixed_difference(a, np.vstack([b, b]))
 
 
 @pytest.mark.slow

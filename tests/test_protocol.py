@@ -92,19 +92,31 @@ def test_presets_are_tested_against_planners_as_methods_of_one_seed() -> None:
     half = ["success", "collision"] * 10
     presets = {"dqn": [planner_job(good), planner_job(good[::-1]), planner_job(good)]}
     planners = {"weak": planner_job(half), "same": planner_job(good)}
-    out = planner_comparisons(presets, planners, ["s"], seed=0)
+    out = planner_comparisons(presets, planners, ["s"])
     tests = out["tests"]
     assert out["family"] == len(tests) == 4  # 1 preset x 2 planners x 1 suite x 2 metrics
+    assert out["margins"] == {"success": 0.05, "spl": 0.05}
     weak = tests["dqn-weak-s-success"]
     assert weak["difference"] == pytest.approx(0.9 - 0.5)
     assert weak["low"] > 0 and weak["verdict"] == "better" and weak["p_holm"] >= weak["p"]
-    assert tests["dqn-same-s-success"]["verdict"] == "no difference shown"
-    # each test has its own generator: another planner leaves this interval as it was
-    alone = planner_comparisons(presets, {"weak": planners["weak"]}, ["s"], seed=0)["tests"]
-    assert (alone["dqn-weak-s-success"]["low"], alone["dqn-weak-s-success"]["high"]) == (
-        weak["low"],
-        weak["high"],
-    )
+    # the seeds agree exactly, but the two fail on other worlds: the world term widens it
+    steady = {"steady": [planner_job(good)] * 3}
+    other = planner_job(good[-2:] + good[:-2])
+    moved = planner_comparisons(steady, {"other": other}, ["s"])["tests"]["steady-other-s-success"]
+    assert moved["difference"] == 0.0 and moved["low"] < -0.05 and moved["high"] > 0.05
+    assert moved["verdict"] == "inconclusive"
+    # a preset with one seed has no seed spread to test by
+    assert planner_comparisons({"one": presets["dqn"][:1]}, planners, ["s"])["family"] == 0
     header, rows = planner_table(out)
-    assert header[4] == "preset - planner" and rows[0][:4] == ["dqn", "weak", "s", "success"]
-    assert rows[0][4].startswith("+40.0% [")
+    assert header[4] == "preset - planner [95% interval]" and header[-1] == "verdict"
+    assert rows[0][:4] == ["dqn", "weak", "s", "success"] and rows[0][4].startswith("+40.0% [")
+
+
+def test_a_planner_within_the_margin_is_equivalent() -> None:
+    many = ["success"] * 190 + ["collision"] * 10
+    seeds = [["collision"] * k + many[k:] for k in range(4)]  # a few more failures each
+    presets = {"dqn": [planner_job(s) for s in seeds]}
+    out = planner_comparisons(presets, {"same": planner_job(many)}, ["s"])
+    test = out["tests"]["dqn-same-s-success"]
+    assert test["tost_p"] < 0.05 and test["verdict"] == "equivalent"
+    assert planner_table(out)[1][0][-1] == "equivalent within ±5.0%"

@@ -113,7 +113,7 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
     planners = {
         name: load_job(runs / name) for name in BASELINES if (runs / name / "done.json").is_file()
     }
-    data["planners"] = planner_comparisons(jobs, planners, suites, BOOTSTRAP_SEED)
+    data["planners"] = planner_comparisons(jobs, planners, suites)
     paper = {"avg_loss": PAPER["avg_loss"]["change"], "avg_reward": PAPER["avg_reward_change"]}
     ablation = pick_ablation(configs, labels)
     data["statistics"], statistics_md = statistics_section(

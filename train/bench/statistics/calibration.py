@@ -86,23 +86,25 @@ def _moments(mu: float, skill_sd: float, delta: float = 0.0) -> tuple[float, flo
     return float(seed_means.mean()), float(np.sqrt(seed_means.var() + noise))
 
 
+@lru_cache(maxsize=128)
+def _mu_for(success: float, skill_sd: float) -> float:
+    """The logit mean whose population, with this skill SD, has this mean success (bisection)."""
+    lo, hi = -15.0, 15.0
+    for _ in range(60):
+        mid = (lo + hi) / 2.0
+        lo, hi = (mid, hi) if _moments(mid, skill_sd)[0] < success else (lo, mid)
+    return (lo + hi) / 2.0
+
+
 @lru_cache(maxsize=64)
 def logit_params(success: float, seed_sd: float) -> tuple[float, float]:
     """``(mu, skill SD)`` of the population with this success rate and seed-mean SD (bisection)."""
-
-    def mu_for(skill_sd: float) -> float:
-        lo, hi = -15.0, 15.0
-        for _ in range(60):
-            mid = (lo + hi) / 2.0
-            lo, hi = (mid, hi) if _moments(mid, skill_sd)[0] < success else (lo, mid)
-        return (lo + hi) / 2.0
-
     lo, hi = 0.0, 8.0  # a seed-mean SD below the episode noise alone gives a skill SD of 0
     for _ in range(40):
         mid = (lo + hi) / 2.0
-        lo, hi = (mid, hi) if _moments(mu_for(mid), mid)[1] < seed_sd else (lo, mid)
+        lo, hi = (mid, hi) if _moments(_mu_for(success, mid), mid)[1] < seed_sd else (lo, mid)
     skill_sd = (lo + hi) / 2.0
-    return mu_for(skill_sd), skill_sd
+    return _mu_for(success, skill_sd), skill_sd
 
 
 def draw_cell(
@@ -116,6 +118,18 @@ def draw_cell(
     mu, skill_sd = logit_params(regime.success, regime.seed_sd)
     skill = rng.normal(0.0, skill_sd, seeds)
     p = 1.0 / (1.0 + np.exp(-(mu + delta + skill[:, None] + difficulty[None, :])))
+    return (rng.random(p.shape) < p).astype(np.float64)
+
+
+def draw_fixed(
+    rng: np.random.Generator, regime: Regime, difficulty: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """A deterministic method's ``(1, worlds)`` outcomes: no seed level, the regime's success.
+
+    A planner has no skill to draw: its logit mean is the one that gives it the population's mean
+    success with no skill spread, so that it equals the population's runs in expectation.
+    """
+    p = 1.0 / (1.0 + np.exp(-(_mu_for(regime.success, 0.0) + difficulty[None, :])))
     return (rng.random(p.shape) < p).astype(np.float64)
 
 
@@ -133,13 +147,21 @@ def _benchmarks(
     seeds: int,
     worlds: int,
     delta: float,
+    fixed_b: bool = False,
 ) -> NDArray[np.float64]:
-    """``(p, low, high)`` of ``benchmarks`` simulated comparisons, one row each."""
+    """``(p, low, high)`` of ``benchmarks`` simulated comparisons, one row each.
+
+    With ``fixed_b``, B is a deterministic method (:func:`draw_fixed`), else a method like A.
+    """
     out = np.empty((benchmarks, 3))
     for i in range(benchmarks):
         difficulty = rng.normal(0.0, WORLD_SD, worlds)
         a = draw_cell(rng, regime, difficulty, seeds, delta)
-        b = draw_cell(rng, regime, difficulty, seeds)
+        b = (
+            draw_fixed(rng, regime, difficulty)
+            if fixed_b
+            else draw_cell(rng, regime, difficulty, seeds)
+        )
         out[i] = compare(a, b, rng)
     return out
 
@@ -152,9 +174,13 @@ def false_positive_rate(
     seeds: int = 10,
     worlds: int = 200,
     alpha: float = 0.05,
+    fixed_b: bool = False,
 ) -> float:
-    """The share of A/A benchmarks whose p-value is below ``alpha``."""
-    rows = _benchmarks(compare, regime, rng, benchmarks, seeds, worlds, 0.0)
+    """The share of A/A benchmarks whose p-value is below ``alpha``.
+
+    With ``fixed_b``, B is a deterministic method equal to A's population in expectation.
+    """
+    rows = _benchmarks(compare, regime, rng, benchmarks, seeds, worlds, 0.0, fixed_b)
     return float(np.mean(rows[:, 0] < alpha))
 
 

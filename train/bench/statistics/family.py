@@ -59,9 +59,9 @@ SMALLEST_EFFECTS: dict[str, float] = {
 }
 """The smallest effect of interest of each claim, on its difference's scale, fixed before the
 runs: 2.5 points of mean early validation success (just under the paper's own effect,
-:data:`PAPER_EARLY_EFFECT`, so that "equivalent" rules the paper's speed-up out); 10% of the baseline's average loss and 5% of its
-average reward (relative claims); half a metre of path; half a turning point. Within it a
-difference counts as equivalent."""
+:data:`PAPER_EARLY_EFFECT`, so that "equivalent" rules the paper's speed-up out); 10% of the
+baseline's average loss and 5% of its average reward (relative claims); half a metre of path;
+half a turning point. Within it a difference counts as equivalent."""
 
 PATH_METRICS: tuple[tuple[str, str], ...] = (
     ("path_length", "drives shorter paths"),

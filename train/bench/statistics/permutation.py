@@ -253,12 +253,14 @@ def two_sample(
     p, p_se, used, exact = permutation_p(xa, xb, rng, splits)
     ma, mb = float(xa.mean()), float(xb.mean())
     va, vb = float(xa.var(ddof=1)), float(xb.var(ddof=1))
-    welch = _welch(ma - mb, va, vb, na, nb)
+    welch_test = welch(ma - mb, va, vb, na, nb)
     rma, rva = _resampled(xa, rng, samples)
     rmb, rvb = _resampled(xb, rng, samples)
     if relative and mb == 0.0:
         nan = math.nan
-        return TwoSample(nan, nan, nan, p, p_se, used, exact, nan, margin, *welch, True, na, nb, 0)
+        return TwoSample(
+            nan, nan, nan, p, p_se, used, exact, nan, margin, *welch_test, True, na, nb, 0
+        )
     point, se = _estimate(ma, va, mb, vb, na, nb, extra_var, relative)
     point, se = float(point), float(se)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -272,7 +274,20 @@ def two_sample(
         # the largest alpha' whose 1 - 2 alpha' interval still reaches outside +-margin
         tost = _count_p(spread >= (margin - abs(point)) / se) / 2.0
     return TwoSample(
-        point, low, high, p, p_se, used, exact, tost, margin, *welch, relative, na, nb, len(spread)
+        point,
+        low,
+        high,
+        p,
+        p_se,
+        used,
+        exact,
+        tost,
+        margin,
+        *welch_test,
+        relative,
+        na,
+        nb,
+        len(spread),
     )
 
 
@@ -286,8 +301,16 @@ def _estimate(
     return (ma - mb) / scale, np.sqrt(va / na + extra + (ma / mb) ** 2 * vb / nb) / scale
 
 
-def _welch(d: float, va: float, vb: float, na: int, nb: int) -> tuple[float, float, float]:
-    """Welch's t, its degrees of freedom and two-sided p-value."""
+def welch(d: float, va: float, vb: float, na: int, nb: int) -> tuple[float, float, float]:
+    """Welch's t, its Welch-Satterthwaite degrees of freedom and two-sided p-value.
+
+    Args:
+        d: The difference of the means.
+        va: The variance of A's values.
+        vb: The variance of B's values.
+        na: A's values (at least 2).
+        nb: B's values (at least 2).
+    """
     ua, ub = va / na, vb / nb
     if ua + ub == 0.0:
         return (0.0 if d == 0 else math.copysign(math.inf, d)), math.nan, float(d == 0)

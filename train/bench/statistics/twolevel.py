@@ -22,15 +22,35 @@ spread), and the bootstrap-t interval with the world term added to its standard 
 difference is over worlds drawn like these). Resampling the crossed table instead counts the
 episode noise once per level and leaves ten seeds under-dispersed
 (:mod:`p3at_mj_train.bench.statistics.calibration` measures both).
+
+A deterministic method (a planner) is one run: a ``(1, worlds)`` row with no seed level. Its
+episode noise cannot be told from its world effects, so the whole of its per-world spread stays in
+the world term. :func:`fixed_difference` compares a method's cell with such a row: the seeds'
+differences ``d_s = mean_w (x_sw - p_w)`` are one sample whose mean is the difference, with
+``Var(d) = v_d / S + sigma2_wm / W``. A sign-flip test of the ``d_s`` would be exact only if their
+distribution were symmetric about 0, which a success rate bounded by 0 and 1, or a seed that never
+learns, breaks; and it would leave out the world term, which the planner's single run makes large
+(its one outcome per world is a draw of its own). The test is therefore Student's t with both
+terms in the standard error and Welch-Satterthwaite degrees of freedom (``S - 1`` for the seeds,
+``W - 1`` for the worlds); its interval and TOST read the same t.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from scipy import stats as scipy_stats
 
 from p3at_mj_train.bench.statistics.inference import score_matrix
-from p3at_mj_train.bench.statistics.permutation import BOOTSTRAP, TwoSample, two_sample
+from p3at_mj_train.bench.statistics.permutation import (
+    ALPHA,
+    BOOTSTRAP,
+    TwoSample,
+    two_sample,
+    welch,
+)
 
 
 def world_term(a: ArrayLike, b: ArrayLike) -> float:
@@ -38,7 +58,8 @@ def world_term(a: ArrayLike, b: ArrayLike) -> float:
 
     Args:
         a: ``(seeds_a, worlds)`` scores of A (at least 2 seeds).
-        b: ``(seeds_b, worlds)`` scores of B on the same worlds.
+        b: ``(seeds_b, worlds)`` scores of B on the same worlds (one row: a deterministic method,
+            whose per-world spread is all world term).
     """
     xa, xb = score_matrix(a, "a"), score_matrix(b, "b")
     worlds = int(xa.shape[1])
@@ -50,9 +71,14 @@ def world_term(a: ArrayLike, b: ArrayLike) -> float:
 
 
 def _residual_ms(x: ArrayLike) -> float:
-    """The residual mean square of a two-way (seeds x worlds) table without replication."""
+    """The residual mean square of a two-way (seeds x worlds) table without replication.
+
+    A table of one row has no residual: 0.
+    """
     m = score_matrix(x)
     s, w = m.shape
+    if s < 2:
+        return 0.0
     r = m - m.mean(axis=1, keepdims=True) - m.mean(axis=0, keepdims=True) + m.mean()
     return float((r**2).sum() / ((s - 1) * (w - 1)))
 
@@ -90,3 +116,43 @@ def crossed_difference(
         samples=samples,
         splits=splits,
     )
+
+
+def fixed_difference(
+    a: ArrayLike, fixed: ArrayLike, margin: float | None = None, alpha: float = ALPHA
+) -> TwoSample:
+    """A minus a deterministic method over a suite's cell, worlds paired: Student's t.
+
+    Args:
+        a: ``(seeds, worlds)`` scores of A (at least 2 seeds, finite).
+        fixed: ``(1, worlds)`` scores of the deterministic method, the same worlds in the same
+            order.
+        margin: The smallest effect of interest for TOST, or None.
+        alpha: Level: the interval covers ``1 - alpha``.
+
+    Returns:
+        The comparison: ``p_value`` and ``welch_*`` are the t-test's (two-sided, nothing
+        resampled: ``splits`` and ``resamples`` 0), ``n_b`` is 1.
+
+    Raises:
+        ValueError: Mismatched worlds, fewer than 2 seeds, more than one row of the fixed method,
+            or a value not finite.
+    """
+    xa, xb = score_matrix(a, "a"), score_matrix(fixed, "fixed")
+    seeds, worlds = (int(n) for n in xa.shape)
+    if xb.shape != (1, worlds) or seeds < 2:
+        raise ValueError(f"expected (seeds >= 2, W) and (1, W) scores, got {xa.shape}, {xb.shape}")
+    per_seed = xa.mean(axis=1) - float(xb.mean())
+    point = float(per_seed.mean())
+    term = world_term(xa, xb)
+    # the world term as a second "sample" of W values: Welch's df is then Satterthwaite's
+    t, df, p = welch(point, float(per_seed.var(ddof=1)), term * worlds, seeds, max(worlds, 2))
+    se = math.sqrt(float(per_seed.var(ddof=1)) / seeds + term)
+    low = high = point
+    tost = math.nan
+    if se > 0:
+        half = float(scipy_stats.t.ppf(1.0 - alpha / 2.0, df)) * se
+        low, high = point - half, point + half
+        if margin is not None:
+            tost = float(scipy_stats.t.sf((margin - abs(point)) / se, df))
+    return TwoSample(point, low, high, p, 0.0, 0, False, tost, margin, t, df, p, False, seeds, 1, 0)

@@ -12,6 +12,7 @@ import fcntl
 import json
 import logging
 import os
+import shutil
 import socket
 import threading
 from collections.abc import Callable, Iterator
@@ -63,8 +64,29 @@ def atomic_write(
 
 def write_json(path: Path, data: object, what: str = "") -> None:
     """Write ``data`` as indented JSON to ``path`` atomically (see :func:`atomic_write`)."""
-    text = json.dumps(data, indent=2) + "\n"
+    write_text(path, json.dumps(data, indent=2) + "\n", what)
+
+
+def write_text(path: Path, text: str, what: str = "") -> None:
+    """Write ``text`` (UTF-8) to ``path`` atomically (see :func:`atomic_write`)."""
     atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"), what)
+
+
+def replace_folder(new: Path, folder: Path) -> None:
+    """Put the folder ``new`` in the place of ``folder``, whose old content goes whole.
+
+    Both renames stay in one parent folder, so a reader finds the old folder or the new one;
+    a stop between them leaves the old one as ``.<name>.replaced`` beside it, removed by the
+    next replacement.
+    """
+    old = folder.with_name(f".{folder.name}.replaced")
+    if old.exists():
+        shutil.rmtree(old)
+    if folder.exists():
+        folder.rename(old)
+    new.rename(folder)
+    if old.exists():
+        shutil.rmtree(old)
 
 
 def write_error(path: Path, what: str, exc: BaseException) -> WriteError:

@@ -27,8 +27,9 @@ from numpy.typing import NDArray
 from p3at_mj import trajectory
 from p3at_mj.env import NavEnv
 from p3at_mj.errors import InputError
-from p3at_mj.files import write_json
+from p3at_mj.files import write_error, write_json
 from p3at_mj.recording import LiveServer, Recorder
+from p3at_mj.recording.checked import WRITE_FAILURES, CheckedRecorder
 from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj.worlds.world import World
@@ -42,6 +43,9 @@ from p3at_mj_train.provenance import provenance
 from p3at_mj_train.stats import bootstrap_ci
 
 log = logging.getLogger(__name__)
+
+EVALUATION_LOG = "the evaluation log"
+"""What a failed write of ``p3at eval --mcap``'s file names."""
 
 Policy = Callable[[NDArray[np.float32], gym.Env], int]
 """A policy: ``(observation, env) -> action``; the env gives access to the robot's state."""
@@ -346,7 +350,7 @@ def eval_output(
     return path
 
 
-Evaluation = Callable[[Sequence[World], int, int, Recorder | None], list[Episode]]
+Evaluation = Callable[[Sequence[World], int, int, EpisodeRecorder | None], list[Episode]]
 """How a target drives its episodes: ``(worlds, episodes, seed, recorder) -> episodes``."""
 
 
@@ -369,7 +373,11 @@ class Target:
     evaluation: Evaluation | None = None
 
     def evaluate(
-        self, worlds: Sequence[World], episodes: int, seed: int, recorder: Recorder | None
+        self,
+        worlds: Sequence[World],
+        episodes: int,
+        seed: int,
+        recorder: EpisodeRecorder | None,
     ) -> list[Episode]:
         """Drive ``episodes`` episodes round-robin over ``worlds`` (see :func:`evaluate`)."""
         if self.evaluation is not None:
@@ -506,8 +514,18 @@ def _open_recorder(
     metadata: dict[str, Any],
     live: LiveServer | None,
     time_origin_ns: int | None,
-) -> Recorder:
-    """A :class:`p3at_mj.recording.Recorder` for ``env``'s robot: the file and/or the live view."""
+) -> Recorder | CheckedRecorder:
+    """The evaluation log for ``env``'s robot: the file and/or the live view.
+
+    A file's failed writes are one :class:`~p3at_mj.errors.WriteError` naming it
+    (:class:`~p3at_mj.recording.checked.CheckedRecorder`).
+    """
     meta = {k: str(v) for k, v in metadata.items()}
-    path_or_none = None if path is None else Path(path)
-    return Recorder.for_env(path_or_none, env, meta, live=live, time_origin_ns=time_origin_ns)
+    file = None if path is None else Path(path)
+    try:
+        recorder = Recorder.for_env(file, env, meta, live=live, time_origin_ns=time_origin_ns)
+    except WRITE_FAILURES as exc:
+        if file is None:
+            raise
+        raise write_error(file, EVALUATION_LOG, exc) from None
+    return recorder if file is None else CheckedRecorder(recorder, file, EVALUATION_LOG)

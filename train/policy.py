@@ -34,11 +34,18 @@ from p3at_mj import (
     TUNED_ENV_ID,
 )
 from p3at_mj.errors import InputError
-from p3at_mj.recording import Recorder
 from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.world import World
 from p3at_mj_train.envs import nav_of
-from p3at_mj_train.evaluate import Episode, Evaluation, Target, episode_of, eval_output, evaluate
+from p3at_mj_train.evaluate import (
+    Episode,
+    EpisodeRecorder,
+    Evaluation,
+    Target,
+    episode_of,
+    eval_output,
+    evaluate,
+)
 
 ENV_IDS: tuple[str, ...] = (TUNED_ENV_ID, NAV_ENV_ID, CONTINUOUS_TUNED_ENV_ID, CONTINUOUS_ENV_ID)
 """The envs a user's policy may drive (``--env``); the first, the presets' env, by default."""
@@ -223,7 +230,7 @@ def _lockstep(
     space = first.action_space
 
     def run(
-        worlds: Sequence[World], episodes: int, seed: int, recorder: Recorder | None
+        worlds: Sequence[World], episodes: int, seed: int, recorder: EpisodeRecorder | None
     ) -> list[Episode]:
         if recorder is not None:  # one episode after another, so that the recording is too
             return sequential(worlds, episodes, seed, recorder)
@@ -291,7 +298,7 @@ def _target(
     if getattr(policy, "batched", False):
 
         def sequential(
-            w: Sequence[World], episodes: int, seed: int, recorder: Recorder | None
+            w: Sequence[World], episodes: int, seed: int, recorder: EpisodeRecorder | None
         ) -> list[Episode]:
             results = evaluate(env, act, w, episodes, seed, recorder)
             assert results is not None

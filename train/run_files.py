@@ -22,8 +22,9 @@ from pathlib import Path
 from typing import Any
 
 from p3at_mj.errors import FileFormatError, InputError
-from p3at_mj.files import AppendLog, atomic_write, write_error
+from p3at_mj.files import AppendLog, atomic_write
 from p3at_mj.recording import Recorder
+from p3at_mj.recording.checked import CheckedRecorder
 from p3at_mj.recording.reader import read_time_origin
 from p3at_mj.worlds.world import World
 from p3at_mj_train.checkpoint import Checkpoint
@@ -314,11 +315,12 @@ class ValidationRecording:
             self._on = False
 
 
-class TrainLog:
-    """A session's :class:`~p3at_mj.recording.Recorder`, its write failures one clear error.
+class TrainLog(CheckedRecorder):
+    """A session's :class:`TrainRecorder`, its write failures one clear error.
 
-    Every method is the recorder's; an ``OSError`` or the MCAP writer's ``RuntimeError`` (a full
-    disk) becomes a :class:`~p3at_mj.errors.WriteError` naming the file.
+    A :class:`~p3at_mj.recording.checked.CheckedRecorder` naming "the training log": an
+    ``OSError`` or the MCAP writer's ``RuntimeError`` (a full disk) becomes a
+    :class:`~p3at_mj.errors.WriteError` naming the file, and the file is left truncated.
 
     Args:
         recorder: The recorder.
@@ -326,21 +328,9 @@ class TrainLog:
     """
 
     def __init__(self, recorder: TrainRecorder, path: Path) -> None:
-        self.recorder, self.path = recorder, path
-
-    def __getattr__(self, name: str) -> Any:
-        method = getattr(self.recorder, name)
-        if not callable(method):
-            return method
-
-        def guarded(*args: Any, **kwargs: Any) -> Any:
-            try:
-                return method(*args, **kwargs)
-            except (OSError, RuntimeError) as exc:
-                raise write_error(self.path, "the training log", exc) from None
-
-        return guarded
+        super().__init__(recorder, path, "the training log")
+        self.train_recorder = recorder
 
     def validation(self, step: int) -> ValidationRecording:
         """The log's view for the validation at env step ``step``, its writes guarded as well."""
-        return ValidationRecording(self, step, self.recorder.validation_worlds)
+        return ValidationRecording(self, step, self.train_recorder.validation_worlds)

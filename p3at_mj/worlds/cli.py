@@ -18,6 +18,7 @@ from tqdm import tqdm
 
 from p3at_mj.cli import Subparsers
 from p3at_mj.errors import CheckFailedError, FileFormatError, InputError, P3atError
+from p3at_mj.files import replace_folder
 from p3at_mj.trajectory import path_length
 from p3at_mj.worlds.frozen import is_frozen, verify_manifest
 from p3at_mj.worlds.generator import generate
@@ -131,7 +132,7 @@ def cmd_generate(args: argparse.Namespace) -> int:
             save_world(world, staging / world.id, preview=not args.no_preview)
             worlds.append(world)
         write_suite_index(args.suite, worlds, staging)
-        _replace_folder(staging, folder)
+        replace_folder(staging, folder)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         raise
@@ -151,18 +152,6 @@ def _check_replaceable(folder: Path, force: bool) -> None:
         raise InputError(
             f"--suite {folder.name!r}: {folder} already holds a suite; --force replaces it whole"
         )
-
-
-def _replace_folder(new: Path, folder: Path) -> None:
-    """Put ``new`` in the place of ``folder``, whose old content goes whole."""
-    old = folder.with_name(f".{folder.name}.replaced")
-    if old.exists():
-        shutil.rmtree(old)
-    if folder.exists():
-        folder.rename(old)
-    new.rename(folder)
-    if old.exists():
-        shutil.rmtree(old)
 
 
 def _targets(path: Path) -> tuple[list[Path], bool]:

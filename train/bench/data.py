@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from p3at_mj.errors import FileFormatError, InputError
+from p3at_mj.files import replace_folder, write_error
 from p3at_mj_train.bench.jobs import LAST_EVAL_DIR
 from p3at_mj_train.bench.report import write_report
 from p3at_mj_train.run_files import EARLY_VALIDATION_FILE
@@ -88,8 +89,15 @@ META_FIELDS: tuple[tuple[str, Callable[[Any], bool], str], ...] = (
 """The fields of ``meta.json`` a report needs: name, the check of its value, what it must be."""
 
 
+RESULTS_WHAT = "the benchmark's results"
+"""What a failed write of :func:`export_results` names."""
+
+
 def export_results(out: Path, meta: dict[str, Any]) -> Path:
     """Copy what the report reads from ``out/runs`` to ``out/results`` and write the tables.
+
+    The folder is built beside ``results`` and put in its place whole, so that a failed write
+    (a full disk) leaves the results as they were.
 
     Args:
         out: The benchmark directory.
@@ -97,10 +105,30 @@ def export_results(out: Path, meta: dict[str, Any]) -> Path:
 
     Returns:
         The results folder (replaced when it existed).
+
+    Raises:
+        WriteError: A file could not be written (named, in ``results``); no staging folder is
+            left.
     """
-    runs, dest = out / "runs", out / RESULTS_DIR
-    if dest.exists():
-        shutil.rmtree(dest)
+    dest = out / RESULTS_DIR
+    staging = out / f".{RESULTS_DIR}.exporting"
+    if staging.exists():  # left by an interrupted export
+        shutil.rmtree(staging)
+    try:
+        _export(out / "runs", staging, meta)
+        replace_folder(staging, dest)
+    except OSError as exc:
+        failed = Path(exc.filename2 or exc.filename or staging)
+        if failed != staging and staging not in failed.parents:
+            raise  # a job's file could not be read
+        raise write_error(dest / failed.relative_to(staging), RESULTS_WHAT, exc) from None
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+    return dest
+
+
+def _export(runs: Path, dest: Path, meta: dict[str, Any]) -> None:
+    """Write the results of the jobs in ``runs`` into the new folder ``dest``."""
     dest.mkdir(parents=True)
     rows: list[dict[str, Any]] = []
     for job in sorted(p for p in runs.iterdir() if p.is_dir()) if runs.is_dir() else []:
@@ -126,7 +154,6 @@ def export_results(out: Path, meta: dict[str, Any]) -> Path:
         writer.writeheader()
         writer.writerows(rows)
     (dest / META_FILE).write_text(json.dumps(meta, indent=2) + "\n", encoding="utf-8")
-    return dest
 
 
 def read_meta(directory: Path) -> dict[str, Any]:

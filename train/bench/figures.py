@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from p3at_mj.files import atomic_write
 from p3at_mj.worlds.geometry import world_outline
 from p3at_mj_train.bench.statistics.curves import STABLE_WINDOW, curve_band, moving_average
 
@@ -31,6 +32,16 @@ def figure(width: float = 7.0, height: float = 4.0) -> Any:
     from matplotlib.figure import Figure
 
     return Figure(figsize=(width, height), dpi=100)
+
+
+def save_figure(fig: Any, path: Path) -> None:
+    """Write ``fig`` to ``path`` atomically, in the format its suffix names.
+
+    Raises:
+        WriteError: The file could not be written (a full disk); ``path`` is as it was.
+    """
+    fmt = path.suffix.lstrip(".")
+    atomic_write(path, lambda tmp: fig.savefig(tmp, format=fmt), f"the report's figure {path.name}")
 
 
 SMOOTH_WINDOW = STABLE_WINDOW
@@ -80,7 +91,7 @@ def curve_figure(
         ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path)
+    save_figure(fig, path)
 
 
 def paths_figure(path: Path, world: Any, panels: list[dict[str, Any]]) -> None:
@@ -137,7 +148,7 @@ def paths_figure(path: Path, world: Any, panels: list[dict[str, Any]]) -> None:
         ax.set_xticks([])
         ax.set_yticks([])
     fig.tight_layout()
-    fig.savefig(path)
+    save_figure(fig, path)
 
 
 def suites_figure(
@@ -187,7 +198,7 @@ def suites_figure(
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3, axis="y")
     fig.tight_layout()
-    fig.savefig(path)
+    save_figure(fig, path)
 
 
 def path_panels(

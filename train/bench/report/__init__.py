@@ -30,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from p3at_mj.files import write_text
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj_train.baselines import BASELINES
 from p3at_mj_train.bench.figures import (
@@ -119,12 +120,13 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
     data["statistics"], statistics_md = statistics_section(
         out, runs, jobs, planners, numbers, baseline, suites, paper, BOOTSTRAP_SEED, ablation
     )
-    (out / "report.json").write_text(json.dumps(data, indent=2, default=_json_default) + "\n")
+    text = json.dumps(data, indent=2, default=_json_default) + "\n"
+    write_text(out / "report.json", text, "the report's data")
     inputs = ReportInputs(
         meta, labels, suites, numbers, apf, baseline, failed, configs, data, statistics_md
     )
     path = out / "report.md"
-    path.write_text("\n".join(markdown(inputs)) + "\n")
+    write_text(path, "\n".join(markdown(inputs)) + "\n", "the report")
     return path
 
 

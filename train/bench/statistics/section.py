@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from p3at_mj_train.bench.figures import COLOURS, figure
+from p3at_mj_train.bench.figures import COLOURS, figure, save_figure
 from p3at_mj_train.bench.statistics.comparable import runs_matrix
 from p3at_mj_train.bench.statistics.curves import curve_band
 from p3at_mj_train.bench.statistics.family import (
@@ -139,7 +139,7 @@ def _speed_figure(
         "Learning speed: validation success and SPL, mean and 95% band over seeds", fontsize=10
     )
     fig.tight_layout()
-    fig.savefig(path)
+    save_figure(fig, path)
 
 
 def _profile_figure(path: Path, profiles: dict[str, dict[str, Any]]) -> None:
@@ -158,7 +158,7 @@ def _profile_figure(path: Path, profiles: dict[str, dict[str, Any]]) -> None:
         if profiles[suite]:
             ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(path)
+    save_figure(fig, path)
 
 
 def _suite_table(

@@ -155,9 +155,25 @@ class AppendLog:
             self._fd = -1
 
 
+class FileLog(logging.FileHandler):
+    """A log file that a full disk stops quietly: the records that do not fit are dropped.
+
+    A run's own write error names the full disk once; the log file's failures (every record
+    after it, and the close) add nothing but tracebacks on the console, so they are dropped.
+    """
+
+    def handleError(self, record: logging.LogRecord) -> None:  # noqa: N802 (logging's name)
+        """Drop ``record``, which could not be written."""
+
+    def close(self) -> None:
+        """Close the file; what did not fit is lost."""
+        with contextlib.suppress(OSError):
+            super().close()
+
+
 def file_log(path: Path) -> logging.FileHandler:
-    """A handler that writes log records to ``path`` in :data:`LOG_FORMAT`."""
-    handler = logging.FileHandler(path)
+    """A handler that writes log records to ``path`` in :data:`LOG_FORMAT` (:class:`FileLog`)."""
+    handler = FileLog(path)
     handler.setFormatter(logging.Formatter(LOG_FORMAT))
     return handler
 

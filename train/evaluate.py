@@ -472,9 +472,14 @@ def run_eval(
     loaded = load(worlds) if load is not None else load_target(target, worlds, apf_config)
     env, source = loaded.env, loaded.source
     meta = {"policy": source, "suite": suite}
+    path = Path(out) if out else eval_output(target, suite, force=True)
     recorder = _open_recorder(mcap, env, meta, live, time_origin_ns) if mcap or live else None
     try:
         results = loaded.evaluate(worlds, n, seed, recorder)
+    except KeyboardInterrupt:
+        kept = f"; {mcap} holds the episodes driven so far" if mcap else ""
+        log.warning("evaluation stopped part-way: %s not written%s", path, kept)
+        raise
     finally:
         if recorder is not None:
             recorder.close()
@@ -489,7 +494,6 @@ def run_eval(
         **summarize(results, seed),
         "episode_results": [e.to_dict() for e in results],
     }
-    path = Path(out) if out else eval_output(target, suite, force=True)
     path.parent.mkdir(parents=True, exist_ok=True)
     write_json(path, metrics, "the evaluation's metrics")
     agg = metrics["aggregate"]

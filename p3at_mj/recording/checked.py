@@ -2,9 +2,10 @@
 
 :class:`CheckedRecorder` wraps a :class:`~p3at_mj.recording.Recorder` (the training log, an
 evaluation's log): an ``OSError`` or the MCAP writer's ``RuntimeError`` from any of its methods
-becomes a :class:`~p3at_mj.errors.WriteError` naming the file and the log. A file whose write
+becomes a :class:`~p3at_mj.errors.WriteError` naming the file and the log, and so does a
+failure the SDK only logs (:class:`~p3at_mj.recording.sinks.SdkWriteFailures`). A file whose write
 failed misses the messages after the failure, so it must not read as a whole log: its close
-leaves it without the closing MCAP magic, and :func:`~p3at_mj.recording.read_summary` (``p3at
+leaves it without the MCAP footer, and :func:`~p3at_mj.recording.read_summary` (``p3at
 log``) reads it up to its last complete record and says it is truncated.
 """
 
@@ -12,12 +13,14 @@ from __future__ import annotations
 
 import contextlib
 import os
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 from p3at_mj.files import write_error
 from p3at_mj.recording.reader import MCAP_MAGIC
 from p3at_mj.recording.recorder import Recorder
+from p3at_mj.recording.sinks import sdk_write_failures
 
 WRITE_FAILURES: tuple[type[Exception], ...] = (OSError, RuntimeError)
 """What a recorder's write raises when the disk is full: an ``OSError``, or foxglove-sdk's
@@ -41,6 +44,7 @@ class CheckedRecorder:
     def __init__(self, recorder: Recorder, path: Path, what: str) -> None:
         self.recorder, self.path, self.what = recorder, path, what
         self.failed = False
+        self._sdk = sdk_write_failures()
 
     def __getattr__(self, name: str) -> Any:
         method = getattr(self.recorder, name)
@@ -48,23 +52,25 @@ class CheckedRecorder:
             return method
 
         def checked(*args: Any, **kwargs: Any) -> Any:
-            if self.failed:
-                return None
-            try:
-                return method(*args, **kwargs)
-            except WRITE_FAILURES as exc:
-                raise self._failure(exc) from None
+            return None if self.failed else self._call(method, *args, **kwargs)
 
         return checked
 
     def close(self) -> None:
         """Close the recorder; a failure is a ``WriteError`` and leaves the file truncated."""
-        if self.failed:
-            return
+        if not self.failed:
+            self._call(self.recorder.close)
+
+    def _call(self, method: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
+        """``method(*args, **kwargs)``, a write failure in it (raised or logged) a WriteError."""
+        seen = self._sdk.count
         try:
-            self.recorder.close()
+            result = method(*args, **kwargs)
         except WRITE_FAILURES as exc:
             raise self._failure(exc) from None
+        if self._sdk.count != seen:  # the SDK logged a failed write instead of raising it
+            raise self._failure(self._sdk.last)
+        return result
 
     def _failure(self, exc: BaseException) -> Exception:
         """Close the recorder after ``exc``, mark its file truncated; the error to raise."""
@@ -77,16 +83,24 @@ class CheckedRecorder:
         return write_error(path, self.what, exc)
 
 
-def mark_truncated(path: Path) -> None:
-    """Leave the MCAP file ``path`` without its closing magic, so that it reads as truncated.
+FOOTER_BYTES = 1 + 8 + 8 + 8 + 4
+"""An MCAP footer record: opcode, record length, summary start, summary offset start, CRC."""
 
-    A file that does not end with the magic (one cut short by the failure itself) is left alone.
+FOOTER_OPCODE = 0x02
+
+
+def mark_truncated(path: Path) -> None:
+    """Cut the footer and closing magic off the MCAP file ``path``, so that it reads as truncated.
+
+    A file that does not end with them (one cut short by the failure itself) is left alone.
     """
+    tail = FOOTER_BYTES + len(MCAP_MAGIC)
     with contextlib.suppress(OSError):
         size = path.stat().st_size
-        if size <= 2 * len(MCAP_MAGIC):
+        if size < tail + len(MCAP_MAGIC):
             return
         with path.open("rb+") as f:
-            f.seek(size - len(MCAP_MAGIC))
-            if f.read() == MCAP_MAGIC:
-                os.ftruncate(f.fileno(), size - len(MCAP_MAGIC))
+            f.seek(size - tail)
+            end = f.read()
+            if end[0] == FOOTER_OPCODE and end.endswith(MCAP_MAGIC):
+                os.ftruncate(f.fileno(), size - tail)

@@ -36,6 +36,8 @@ from __future__ import annotations
 import functools
 import importlib.metadata
 import logging
+import os
+import re
 import threading
 import time
 from pathlib import Path
@@ -85,6 +87,48 @@ def sdk() -> ModuleType:
     import foxglove
 
     return foxglove
+
+
+SDK_WRITE_LOGGER = "foxglove.log_sink_set"
+"""The logger by which foxglove-sdk reports a message its MCAP writer failed to write: the
+writer logs the failure (``error logging message: McapError(...)``) rather than raise it."""
+
+
+class SdkWriteFailures(logging.Filter):
+    """Counts the MCAP write failures foxglove-sdk logs, and keeps them off the console.
+
+    A write that fails (a full disk) is reported once, by the caller that sees :attr:`count`
+    grow across its call (:class:`~p3at_mj.recording.checked.CheckedRecorder`); the SDK would
+    otherwise log one warning for every later message as well.
+
+    Attributes:
+        count: The failures seen so far, in this process.
+        last: The last failure as an ``OSError`` (its errno from the SDK's message, when given).
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.count = 0
+        self.last = OSError("the MCAP writer failed")
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        """Count and drop the SDK's MCAP write errors; let its other records through."""
+        message = record.getMessage()
+        if "McapError" not in message:
+            return True
+        self.count += 1
+        code = re.search(r"code: (\d+)", message)
+        if code is not None:
+            self.last = OSError(int(code.group(1)), os.strerror(int(code.group(1))))
+        return False
+
+
+@functools.cache
+def sdk_write_failures() -> SdkWriteFailures:
+    """The process's one :class:`SdkWriteFailures`, installed on :data:`SDK_WRITE_LOGGER`."""
+    failures = SdkWriteFailures()
+    logging.getLogger(SDK_WRITE_LOGGER).addFilter(failures)
+    return failures
 
 
 def sdk_channel(topic: str, context: Any) -> Any:

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from processes import PROC, alive, descendants, segments, wait_for
+from processes import PROC, alive, descendants, segments, stop_when, wait_for
 from test_stops import assert_same_run, cli_flags
 from test_train_loop import TINY, rows, tiny
 
@@ -73,24 +73,18 @@ def test_sigkill_of_a_training_in_the_actor_mode_then_resume_is_bit_exact(tmp_pa
     out = tmp_path / "run"
     before = segments()
     cmd = [sys.executable, "-m", "p3at_mj", "train", "--out", str(out), "--no-progress"]
-    proc = subprocess.Popen(
-        cmd + cli_flags(config),
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        start_new_session=True,
-    )
-    try:
-        assert wait_for(
-            lambda: (out / "last.pt").exists() and len(rows(out / "curves.csv")) > 8, 300
-        )
-        children = descendants(proc.pid)
-        assert children, "the learner runs its env in an actor process"
+    children: list[int] = []
+
+    def kill_the_learner(proc: subprocess.Popen[str]) -> None:
+        children.extend(descendants(proc.pid))
         proc.send_signal(signal.SIGKILL)  # the learner alone, as the kernel's OOM killer would
-        proc.wait(timeout=60)
-        assert wait_for(lambda: not alive(children), 30), "the actor outlived its learner"
-    finally:
-        if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGKILL)
+
+    def going() -> bool:
+        return (out / "last.pt").exists() and len(rows(out / "curves.csv")) > 8
+
+    stop_when(cmd + cli_flags(config), going, kill_the_learner)
+    assert children, "the learner runs its env in an actor process"
+    assert wait_for(lambda: not alive(children), 30), "the actor outlived its learner"
     kept = Checkpoint.load_resumable(out / "last.pt").counters.step
     assert 0 < kept < config["total_steps"]
     assert not list(out.glob("*.tmp"))

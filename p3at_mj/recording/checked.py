@@ -63,13 +63,17 @@ class CheckedRecorder:
 
     def _call(self, method: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
         """``method(*args, **kwargs)``, a write failure in it (raised or logged) a WriteError."""
-        seen = self._sdk.count
+        sdk = self._sdk
+        seen = sdk.count
+        sdk.watching += 1
         try:
             result = method(*args, **kwargs)
         except WRITE_FAILURES as exc:
             raise self._failure(exc) from None
-        if self._sdk.count != seen:  # the SDK logged a failed write instead of raising it
-            raise self._failure(self._sdk.last)
+        finally:
+            sdk.watching -= 1
+        if sdk.count != seen:  # the SDK logged a failed write instead of raising it
+            raise self._failure(sdk.last)
         return result
 
     def _failure(self, exc: BaseException) -> Exception:
@@ -77,8 +81,12 @@ class CheckedRecorder:
         paths = self.recorder.paths
         path = paths[-1] if paths else self.path
         self.failed = True
-        with contextlib.suppress(*WRITE_FAILURES):
-            self.recorder.close()
+        self._sdk.watching += 1  # the close's own failures are this one
+        try:
+            with contextlib.suppress(*WRITE_FAILURES):
+                self.recorder.close()
+        finally:
+            self._sdk.watching -= 1
         mark_truncated(path)
         return write_error(path, self.what, exc)
 

@@ -99,22 +99,25 @@ class SdkWriteFailures(logging.Filter):
 
     A write that fails (a full disk) is reported once, by the caller that sees :attr:`count`
     grow across its call (:class:`~p3at_mj.recording.checked.CheckedRecorder`); the SDK would
-    otherwise log one warning for every later message as well.
+    otherwise log one warning for every later message as well. Only failures during such a
+    call (:attr:`watching`) are counted and dropped; others reach the log as the SDK wrote them.
 
     Attributes:
         count: The failures seen so far, in this process.
         last: The last failure as an ``OSError`` (its errno from the SDK's message, when given).
+        watching: How many callers are watching now.
     """
 
     def __init__(self) -> None:
         super().__init__()
         self.count = 0
         self.last = OSError("the MCAP writer failed")
+        self.watching = 0
 
     def filter(self, record: logging.LogRecord) -> bool:
-        """Count and drop the SDK's MCAP write errors; let its other records through."""
+        """Count and drop the SDK's MCAP write errors while watched; let the rest through."""
         message = record.getMessage()
-        if "McapError" not in message:
+        if not self.watching or "McapError" not in message:
             return True
         self.count += 1
         code = re.search(r"code: (\d+)", message)

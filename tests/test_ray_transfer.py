@@ -40,6 +40,7 @@ def finished_job(directory: Path) -> None:
         "paper.json": "{}",
         "job.log": "log\n",
         "eval/mini.json": '{"episode_results": []}',
+        "eval-last/mini.json": '{"episode_results": []}',
         "run/summary.json": "{}",
         "run/curves.csv": "step\n",
         "run/best.pt": "best",
@@ -58,6 +59,7 @@ def test_a_finished_job_sends_back_what_the_report_reads_and_checkpoints_when_as
     plain = result_names(job)
     assert plain == [
         "done.json",
+        "eval-last/mini.json",
         "eval/mini.json",
         "job.json",
         "job.log",

@@ -2,7 +2,8 @@
 
 A Ray task writes its job directory on the node it runs on. :func:`pack` reads the files of it
 that the report and a later rerun need into a :data:`Parcel` (relative path -> bytes), the task's
-return value: :data:`p3at_mj_train.bench.data.JOB_FILES`, every ``eval/*.json`` and ``job.log``;
+return value: :data:`p3at_mj_train.bench.data.JOB_FILES`, every ``eval/*.json`` and
+``eval-last/*.json`` (the metrics of ``best.pt`` and of ``last.pt``) and ``job.log``;
 with ``checkpoints`` also ``run/best.pt`` and ``run/last.pt``; of a job that did not finish, every
 file, so that the next invocation continues its training
 (:func:`p3at_mj_train.bench.stages.resumable`). :func:`unpack` files a parcel in the driver's job
@@ -26,12 +27,16 @@ from pathlib import Path, PurePosixPath
 from typing import Any
 
 from p3at_mj_train.bench.data import JOB_FILES
+from p3at_mj_train.bench.jobs import LAST_EVAL_DIR
 
 Parcel = dict[str, bytes]
 """Files by their path relative to the folder they came from (``/``-separated)."""
 
 CHECKPOINT_FILES = ("run/best.pt", "run/last.pt")
 """The checkpoints a finished job sends back only when asked."""
+
+EVAL_DIRS = ("eval", LAST_EVAL_DIR)
+"""The folders of a job's evaluation metrics (``best.pt``'s, ``last.pt``'s), all of which travel."""
 
 LOG_FILE = "job.log"
 """The job's own log, sent back with its results: a failed job's report points at it."""
@@ -55,7 +60,8 @@ def result_names(directory: Path, checkpoints: bool = False) -> list[str]:
         return sorted(p.relative_to(directory).as_posix() for p in _files(directory))
     wanted = [*JOB_FILES, LOG_FILE, *(CHECKPOINT_FILES if checkpoints else ())]
     names = [n for n in wanted if (directory / n).is_file()]
-    names += [f"eval/{p.name}" for p in (directory / "eval").glob("*.json") if p.is_file()]
+    for folder in EVAL_DIRS:
+        names += [f"{folder}/{p.name}" for p in (directory / folder).glob("*.json") if p.is_file()]
     return sorted(names)
 
 

@@ -345,7 +345,7 @@ def against_planner(ma: np.ndarray, mb: np.ndarray, margin: float):
     s, w = ma.shape
     d_s = ma.mean(1) - mb.mean()
     d = float(d_s.mean())
-    world = world_term(ma, mb)
+    world = world_term(ma, mb) + 1.0 / w**2  # one discordant world's variance (scores in [0, 1])
     u = d_s.var(ddof=1) / s
     se = math.sqrt(u + world)
     if se == 0:

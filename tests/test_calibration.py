@@ -25,6 +25,7 @@ from p3at_mj_train.bench.statistics.calibration import (
 from p3at_mj_train.bench.statistics.inference import difference
 from p3at_mj_train.bench.statistics.permutation import claim_rng, permutation_p, two_sample
 from p3at_mj_train.bench.statistics.twolevel import (
+    DISCORDANT_WORLD,
     crossed_difference,
     fixed_difference,
     world_term,
@@ -84,11 +85,19 @@ def _percentile(
 def test_a_preset_against_a_planner_holds_its_level_where_the_percentile_bootstrap_does_not() -> (
     None
 ):
-    """10 seeds x 200 worlds against a deterministic method alike in expectation: 4-6% at 5%."""
-    for regime in (Regime(0.30, 0.15), Regime(0.90, 0.04)):
+    """10 seeds x 200 worlds against a deterministic method alike in expectation: 4-6% at 5%.
+
+    Near success 1 (the easy suite) the level stays at or below 5% and the interval covers: without
+    the discordant world in the world term it rejected 8-14% there and covered 87-94%.
+    """
+    for regime in (Regime(0.30, 0.15), Regime(0.90, 0.04), Regime(0.985, 0.01), Regime(0.99, 0.01)):
         rng = claim_rng(5, "planner", str(regime.success))
         fp = false_positive_rate(_against_fixed, regime, rng, 4000, fixed_b=True)
-        assert 0.04 <= fp <= 0.06, (regime, fp)
+        low = 0.04 if regime.success < 0.95 else 0.0
+        assert low <= fp <= 0.06, (regime, fp)
+        cover_rng = claim_rng(7, "planner-cover", str(regime.success))
+        cover = coverage(_against_fixed, regime, cover_rng, 2000, fixed_b=True)
+        assert 0.93 <= cover <= 0.98, (regime, cover)
     # where the seeds spread most, the percentile bootstrap's ten seeds are under-dispersed
     old = false_positive_rate(
         _percentile, Regime(0.40, 0.15), claim_rng(6, "old", "0.4"), 3000, fixed_b=True
@@ -110,7 +119,7 @@ def test_the_difference_to_a_fixed_method_adds_the_world_term() -> None:
     b = rng.normal(0.0, 1.0, (1, 50))
     t = fixed_difference(a, b, margin=10.0)
     per_seed = a.mean(axis=1) - b.mean()
-    se = np.sqrt(per_seed.var(ddof=1) / 10 + world_term(a, b))
+    se = np.sqrt(per_seed.var(ddof=1) / 10 + world_term(a, b) + DISCORDANT_WORLD / 50**2)
     assert world_term(a, b) > 0 and t.point == pytest.approx(per_seed.mean())
     assert 10 - 1 < t.welch_df < 10 - 1 + 50 - 1
     half = stats.t.ppf(0.975, t.welch_df) * se

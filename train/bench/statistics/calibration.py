@@ -192,8 +192,13 @@ def coverage(
     delta: float = 0.3,
     seeds: int = 10,
     worlds: int = 200,
+    fixed_b: bool = False,
 ) -> float:
-    """The share of benchmarks with an effect ``delta`` whose interval holds the population's."""
+    """The share of benchmarks with an effect ``delta`` whose interval holds the population's.
+
+    With ``fixed_b``, B is a deterministic method equal to A's population without the effect in
+    expectation, so the difference to cover is the same.
+    """
     truth = population_difference(regime, delta)
-    rows = _benchmarks(compare, regime, rng, benchmarks, seeds, worlds, delta)
+    rows = _benchmarks(compare, regime, rng, benchmarks, seeds, worlds, delta, fixed_b)
     return float(np.mean((rows[:, 1] <= truth) & (truth <= rows[:, 2])))

@@ -26,6 +26,7 @@ from p3at_mj_train.bench.statistics.comparable import runs_matrix
 from p3at_mj_train.bench.statistics.curves import curve_band
 from p3at_mj_train.bench.statistics.family import (
     DESCRIBED,
+    PAPER_EARLY_EFFECT,
     SMALLEST_EFFECTS,
     claim_tests,
     descriptive,
@@ -377,20 +378,23 @@ def _claims_intro() -> list[str]:
         f"The family, named before the runs, for every preset against the baseline: the primary "
         f"claim, learning speed (`{PRIMARY_METRIC}`: the mean validation success over steps "
         f"0 to `val_early_until`, from `{EARLY_FILE}` where a run wrote one, else from "
-        f"`validation.csv` over 0 to {EARLY_UNTIL}), and the secondary claims: average TD loss "
+        f"`validation.csv` over 0 to {EARLY_UNTIL}, on the validation worlds, the same for "
+        "every run), and the secondary claims: average TD loss "
         "and average episode reward (relative to the baseline, as the paper states them), path "
         "length and turning points (on the worlds every run of both presets solved, all suites "
         "together). Holm's correction runs over the primary claims of every preset compared "
         "with the baseline, and separately over all their secondary claims; both at 5%. "
         "p-values: permutation tests of Welch's t over the seed labels (a path metric: each "
-        "run's mean over those worlds, the worlds paired), every split enumerated where there "
+        "run's mean over those worlds, the worlds paired: a p-value on these worlds), every "
+        "split enumerated where there "
         f"are at most {EXACT_LIMIT:,} (10 seeds against 10: 184,756), otherwise "
         f"{RANDOM_SPLITS:,} random splits with the p-value's Monte Carlo standard error after "
         "it; splits tied with the observed one count half. Intervals: 95% bootstrap-t "
         f"(symmetric, {BOOTSTRAP:,} resamples of each preset's seeds; a suite metric's standard "
         "error adds the method x world term, so the interval holds for worlds drawn like these). "
-        "Welch's p is printed beside as a check. TOST: two one-sided tests at 5% against the "
-        f"smallest effect of interest, ±{m[PRIMARY_METRIC]} for learning speed, "
+        "Welch's p is printed beside as a check. TOST: two one-sided tests at 5%, each on its "
+        "own (equivalence is not Holm-corrected), against the smallest effect of interest, "
+        f"±{m[PRIMARY_METRIC]} for learning speed, "
         f"±{100 * m['avg_loss']:.0f}% for the loss, ±{100 * m['avg_reward']:.0f}% for the reward, "
         f"±{m['path_length']} m of path and ±{m['turning_points']} turning points. A verdict "
         "reads *faster* / *better* (significant after Holm in the paper's direction), *slower* "
@@ -401,7 +405,10 @@ def _claims_intro() -> list[str]:
         "(`train/bench/statistics/permutation.py`, `twolevel.py`, `family.py`). Success, SPL and "
         "the BARN score (success x OT / clip(AT, 2 OT, 8 OT)) per suite are described below each "
         "table with their intervals, outside the family. The last column says whether the "
-        "paper's own effect lies inside our interval.",
+        "paper's own effect lies inside our interval; for learning speed that effect is "
+        f"{PAPER_EARLY_EFFECT:+.3f}, the paper's 1.35x speed-up applied to the committed "
+        "`classic` curves of docs/bench-ours, not to this report's baseline, whose curves can "
+        "give another figure (`benchmarks/power.py --other`).",
     ]
 
 

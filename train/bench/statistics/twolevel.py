@@ -33,6 +33,14 @@ learns, breaks; and it would leave out the world term, which the planner's singl
 (its one outcome per world is a draw of its own). The test is therefore Student's t with both
 terms in the standard error and Welch-Satterthwaite degrees of freedom (``S - 1`` for the seeds,
 ``W - 1`` for the worlds); its interval and TOST read the same t.
+
+Where the planner fails on only a few worlds (success near 1, the easy suite), the per-world
+differences are a few rare events and the moment estimate of the world term is small exactly when
+the planner happened to fail rarely: the t is then too large (8-9% false positives at 5% for
+success 0.985, 13-14% at 0.99). :data:`DISCORDANT_WORLD` adds one discordant world's variance,
+``1 / W**2`` for scores in [0, 1], to the term, in the manner of the Agresti-Caffo correction for
+paired proportions; :mod:`p3at_mj_train.bench.statistics.calibration` measures the level and
+coverage it restores.
 """
 
 from __future__ import annotations
@@ -118,13 +126,18 @@ def crossed_difference(
     )
 
 
+DISCORDANT_WORLD = 1.0
+"""The squared score difference of one discordant world (scores in [0, 1]), divided by ``W**2``
+and added to :func:`fixed_difference`'s world term."""
+
+
 def fixed_difference(
     a: ArrayLike, fixed: ArrayLike, margin: float | None = None, alpha: float = ALPHA
 ) -> TwoSample:
     """A minus a deterministic method over a suite's cell, worlds paired: Student's t.
 
     Args:
-        a: ``(seeds, worlds)`` scores of A (at least 2 seeds, finite).
+        a: ``(seeds, worlds)`` scores of A (at least 2 seeds, finite, in [0, 1]: success, SPL).
         fixed: ``(1, worlds)`` scores of the deterministic method, the same worlds in the same
             order.
         margin: The smallest effect of interest for TOST, or None.
@@ -144,7 +157,7 @@ def fixed_difference(
         raise ValueError(f"expected (seeds >= 2, W) and (1, W) scores, got {xa.shape}, {xb.shape}")
     per_seed = xa.mean(axis=1) - float(xb.mean())
     point = float(per_seed.mean())
-    term = world_term(xa, xb)
+    term = world_term(xa, xb) + DISCORDANT_WORLD / worlds**2
     # the world term as a second "sample" of W values: Welch's df is then Satterthwaite's
     t, df, p = welch(point, float(per_seed.var(ddof=1)), term * worlds, seeds, max(worlds, 2))
     se = math.sqrt(float(per_seed.var(ddof=1)) / seeds + term)

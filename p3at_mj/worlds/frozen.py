@@ -166,6 +166,31 @@ def verify_manifest(folder: str | Path, regenerate: bool = False) -> int:
     return len(entries)
 
 
+def suite_digest(folder: str | Path) -> str | None:
+    """The SHA-256 that names a frozen suite's content, as a benchmark records it.
+
+    It is the hash of the manifest's ``suite_sha256`` and its ``worlds`` (every world's id, seed
+    and file hash) as canonical JSON, so it changes when any world or the suite's index changes
+    and not when only the package version that wrote the manifest does.
+
+    Args:
+        folder: A suite folder.
+
+    Returns:
+        The hex digest, or None for a folder without a manifest (not a frozen suite).
+
+    Raises:
+        FileFormatError: The manifest is broken.
+    """
+    path = Path(folder) / MANIFEST_FILE
+    if not path.is_file():
+        return None
+    data = read_json(path)
+    entries = _manifest_entries(path, data)
+    content = {"suite_sha256": data.get("suite_sha256"), "worlds": entries}
+    return hashlib.sha256(json.dumps(content, sort_keys=True).encode("utf-8")).hexdigest()
+
+
 def is_frozen(folder: str | Path) -> bool:
     """Whether a suite folder carries a manifest (a frozen suite)."""
     return (Path(folder) / MANIFEST_FILE).is_file()

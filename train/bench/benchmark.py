@@ -43,6 +43,7 @@ from p3at_mj_train.bench.jobs import (
 from p3at_mj_train.bench.ray_tasks import RayOptions, check_options, command_args
 from p3at_mj_train.bench.report import write_report
 from p3at_mj_train.bench.runners import import_ray, run_local, run_ray
+from p3at_mj_train.bench.verify import SUITE_HASHES, suite_hashes
 from p3at_mj_train.provenance import provenance
 
 log = logging.getLogger(__name__)
@@ -161,6 +162,7 @@ def _bench(opts: BenchOptions, runner: Runner | None) -> tuple[Path, list[JobRes
         "total_steps": opts.total_steps,
         "suites": [suite_key(s) for s in opts.suites],
         "suite_sources": list(opts.suites),
+        SUITE_HASHES: suite_hashes(opts.suites),
         "paper_world": opts.paper_world,
         "overrides": list(opts.overrides),
         "wall_s": round(time.perf_counter() - t0, 1),

@@ -32,6 +32,10 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "train": ("p3at_mj_train.cli", "train a DQN (classic or improved) headless"),
     "eval": ("p3at_mj_train.cli", "evaluate a trained policy or a planner (APF, DWA) on a suite"),
     "bench": ("p3at_mj_train.bench.cli", "compare presets over seeds and write a report"),
+    "leaderboard": (
+        "p3at_mj_train.bench.leaderboard",
+        "rank every method of verified benchmark folders (docs/leaderboard.md)",
+    ),
     "failures": ("p3at_mj_train.cli", "classify the failed episodes of evaluation logs (MCAP)"),
 }
 

@@ -4,7 +4,8 @@ A benchmark's ``OUT/runs/`` holds checkpoints, replay buffers and MCAP logs (hun
 the jobs, :func:`export_results` copies into ``OUT/results/`` only what the report reads, in the
 same layout (``<job>/job.json``, ``done.json``, ``error.json``, ``paper.json``, ``eval/*.json``
 and ``eval-last/*.json`` with every episode, ``run/summary.json``, ``run/config.json``,
-``run/curves.csv``, ``run/validation.csv``, ``run/validation-early.csv``), plus ``meta.json`` (the
+``run/curves.csv``, ``run/validation.csv``, ``run/validation-early.csv``, and a run's robustness
+sweep ``robustness.json`` where it has one, which the leaderboard reads), plus ``meta.json`` (the
 command, the jobs' results, provenance) and ``episodes.csv`` (one row per evaluated episode of
 every job and checkpoint: the per-episode results in one flat table). ``p3at bench report DIR``
 (:func:`rebuild`) writes the report again from ``DIR/results`` alone; committing ``report.md``,
@@ -46,6 +47,7 @@ JOB_FILES = (
     "run/curves.csv",
     "run/validation.csv",
     f"run/{EARLY_VALIDATION_FILE}",
+    "robustness.json",
 )
 """The files of a job directory that a report reads (plus ``eval/*.json``, ``eval-last/*.json``)."""
 

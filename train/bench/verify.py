@@ -102,12 +102,15 @@ def _provenance(path: Path, prov: Any, where: str) -> None:
     """Refuse a provenance record without its commit, versions or hardware."""
     if not isinstance(prov, dict):
         raise FileFormatError(path, where, prov, "expected the provenance (a JSON object)")
-    fields = (("git_commit", str, "a commit"), ("versions", dict, "the package versions"))
-    fields += (("hardware", dict, "the hardware"),) if where == "provenance" else ()
+    fields: list[tuple[str, type, str]] = [("git_commit", str, "a commit")]
+    fields += [("versions", dict, "the package versions")]
+    fields += [("hardware", dict, "the hardware")] if where == "provenance" else []
     for key, kind, what in fields:
         value = prov.get(key)
         if not isinstance(value, kind) or not value:
-            raise FileFormatError(path, f"{where}.{key}" if where else key, value, f"expected {what}")
+            raise FileFormatError(
+                path, f"{where}.{key}" if where else key, value, f"expected {what}"
+            )
 
 
 def _suites(meta_path: Path, meta: dict[str, Any]) -> list[str]:

@@ -1,0 +1,426 @@
+"""The leaderboard: every method of every verified results folder, ranked with ties.
+
+::
+
+    p3at leaderboard                       # docs/bench, docs/bench-ours, docs/bench-ablation
+    p3at leaderboard docs/bench-ours my-bench --out docs/leaderboard.md --readme README.md
+
+Each folder is checked first (:func:`p3at_mj_train.bench.verify.verify_results`: suite hashes,
+seeds, provenance); one that fails ends the command with one line and exit status 2 and nothing is
+written. Each method of a folder (whatever labels its jobs carry: presets, planners, any other
+method) is one row: success, SPL and BARN score on each frozen suite, the mean over its seeds with
+the 95% bootstrap interval over seeds
+(:func:`p3at_mj_train.bench.statistics.inference.mean_ci` of the per-seed means over the suite's
+worlds); a planner is one deterministic run, its value without an interval. Rows are sorted by
+success on :data:`~p3at_mj_train.bench.verify.PRIMARY_SUITE`; a row whose interval overlaps the
+one of the row above shares its rank (:func:`rank_rows`). ``--readme`` also rewrites the block
+between :data:`README_START` and :data:`README_END` with the top :data:`README_ROWS` rows.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import math
+import os
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from p3at_mj.cli import Subparsers
+from p3at_mj.errors import InputError
+from p3at_mj.files import write_text
+from p3at_mj.worlds.io import read_json
+from p3at_mj.worlds.seeds import BENCH_SUITE_SIZE, BENCH_SUITES
+from p3at_mj_train.bench.report import BOOTSTRAP_SEED
+from p3at_mj_train.bench.statistics.comparable import runs_matrix
+from p3at_mj_train.bench.statistics.family import suite_runs
+from p3at_mj_train.bench.statistics.inference import Interval, mean_ci
+from p3at_mj_train.bench.statistics.permutation import claim_rng
+from p3at_mj_train.bench.verify import PRIMARY_SUITE, Method, VerifiedResults, verify_results
+
+log = logging.getLogger(__name__)
+
+DEFAULT_FOLDERS: tuple[str, ...] = ("docs/bench", "docs/bench-ours", "docs/bench-ablation")
+"""The committed results folders the leaderboard is built from by default."""
+
+DEFAULT_OUT = "docs/leaderboard.md"
+"""Where the page is written by default."""
+
+SUITES: tuple[str, ...] = tuple(BENCH_SUITES)
+"""The suites of the columns: the frozen suites."""
+
+METRICS: tuple[tuple[str, str], ...] = (("success", "success %"), ("spl", "SPL"))
+METRICS += (("barn_score", "BARN score"),)
+"""Episode metrics of the columns (:func:`~p3at_mj_train.bench.statistics.comparable.episode_value`
+keys) and their headings."""
+
+README_ROWS = 5
+"""Rows of the leaderboard the README shows."""
+
+README_START = "<!-- leaderboard: the top rows, written by p3at leaderboard --readme -->"
+"""The line that opens the README's leaderboard block."""
+
+README_END = "<!-- /leaderboard -->"
+"""The line that closes it."""
+
+ROBUSTNESS_FILE = "robustness.json"
+"""A run's robustness sweep in its results folder (what ``p3at eval RUN --perturb`` writes)."""
+
+
+@dataclass(frozen=True)
+class Row:
+    """One method of one folder.
+
+    Attributes:
+        label: The method's label.
+        folder: The results folder, as given.
+        runs: How many runs it has (seeds; 1 for a planner).
+        seeded: Whether the runs are seeds (False: a planner, one deterministic run).
+        cells: ``(suite, metric)`` -> mean and interval (a planner's interval is its value);
+            absent where the folder did not evaluate that suite.
+        steps: Training steps per run (mean over runs; None for a planner).
+        wall_s: Wall time per run in seconds (mean over runs): training and evaluation, or a
+            planner's evaluation.
+        robustness: Mean success over the perturbed cells of the runs' robustness sweeps, and how
+            many runs have one (None: not run).
+        rank: Its place (tied rows share one; 0 before :func:`rank_rows`).
+    """
+
+    label: str
+    folder: str
+    runs: int
+    seeded: bool
+    cells: dict[tuple[str, str], Interval]
+    steps: float | None
+    wall_s: float | None
+    robustness: tuple[float, int] | None
+    rank: int = 0
+
+    @property
+    def primary(self) -> Interval:
+        """Success on the primary suite."""
+        return self.cells[(PRIMARY_SUITE, "success")]
+
+
+def _mean(values: Sequence[Any]) -> float | None:
+    finite = [float(v) for v in values if isinstance(v, int | float) and math.isfinite(v)]
+    return float(np.mean(finite)) if finite else None
+
+
+def _robustness(runs: Sequence[Path]) -> tuple[float, int] | None:
+    """Mean success over the perturbed cells, over the runs that carry a sweep."""
+    scores = []
+    for run in runs:
+        if not (run / ROBUSTNESS_FILE).is_file():
+            continue
+        sweep = read_json(run / ROBUSTNESS_FILE)
+        rows = sweep.get("rows") if isinstance(sweep, dict) else None
+        perturbed = [r["success_rate"]["mean"] for r in rows or [] if r.get("knob") != "nominal"]
+        if perturbed:
+            scores.append(float(np.mean(perturbed)))
+    return (float(np.mean(scores)), len(scores)) if scores else None
+
+
+def method_row(results: VerifiedResults, method: Method) -> Row:
+    """The leaderboard row of one method of a verified folder."""
+    cells = {}
+    for suite in results.suites:
+        episodes = suite_runs(method.jobs, suite)
+        worlds = [e["world_id"] for e in episodes[0]]
+        for metric, _ in METRICS:
+            per_seed = runs_matrix(episodes, metric, worlds).mean(axis=1)
+            if method.seeded:
+                rng = claim_rng(BOOTSTRAP_SEED, "leaderboard", method.label, suite, metric)
+                cells[(suite, metric)] = mean_ci(per_seed, rng)
+            else:
+                point = float(per_seed[0])
+                cells[(suite, metric)] = Interval(point, point, point)
+    done = [j["done"] or {} for j in method.jobs]
+    names = [j["job"]["name"] for j in method.jobs]
+    return Row(
+        label=method.label,
+        folder=str(results.directory),
+        runs=len(method.jobs),
+        seeded=method.seeded,
+        cells=cells,
+        steps=_mean([d.get("steps") for d in done]) if method.seeded else None,
+        wall_s=_mean([d.get("wall_s") for d in done]),
+        robustness=_robustness([results.directory / "results" / n for n in names]),
+    )
+
+
+def _overlap(a: Interval, b: Interval) -> bool:
+    return bool(a.low <= b.high and b.low <= a.high)
+
+
+def rank_rows(rows: Sequence[Row]) -> list[Row]:
+    """Rows sorted by primary success (then label and folder), ranked with ties.
+
+    A row whose interval overlaps the interval of the row just above shares that row's rank;
+    otherwise its rank is its place (1-based), so ``1, 1, 3`` reads "the first two are tied".
+    Ties chain: a row tied with the row above is tied with everything that row is tied with.
+    """
+    ordered = sorted(rows, key=lambda r: (-r.primary.point, r.label, r.folder))
+    ranked: list[Row] = []
+    for i, row in enumerate(ordered):
+        tied = bool(ranked) and _overlap(row.primary, ordered[i - 1].primary)
+        ranked.append(replace(row, rank=ranked[-1].rank if tied else i + 1))
+    return ranked
+
+
+def leaderboard_rows(folders: Sequence[Path]) -> tuple[list[Row], list[VerifiedResults]]:
+    """Verify every folder, then rank every method of every folder.
+
+    Raises:
+        InputError: A folder is missing or has no results; or the same folder is given twice.
+        FileFormatError: A folder failed a check (:func:`verify_results`).
+    """
+    if len(set(folders)) != len(folders):
+        raise InputError(f"a folder is given twice: {', '.join(map(str, folders))}")
+    verified = [verify_results(f) for f in folders]
+    rows = [method_row(v, m) for v in verified for m in v.methods.values()]
+    return rank_rows(rows), verified
+
+
+# --- the page -------------------------------------------------------------------------------------
+
+
+def _cell(row: Row, suite: str, metric: str) -> str:
+    c = row.cells.get((suite, metric))
+    if c is None:
+        return "not run"
+    scale, fmt = (100.0, "{:.1f}") if metric == "success" else (1.0, "{:.3f}")
+    point = fmt.format(scale * c.point)
+    if not row.seeded:
+        return point
+    return f"{point} [{fmt.format(scale * c.low)}, {fmt.format(scale * c.high)}]"
+
+
+def _runs(row: Row) -> str:
+    return f"{row.runs} seeds" if row.seeded else "planner, 1 run"
+
+
+def _rank(rows: Sequence[Row], row: Row) -> str:
+    tied = sum(r.rank == row.rank for r in rows) > 1
+    return f"={row.rank}" if tied else str(row.rank)
+
+
+def _robust(row: Row) -> str:
+    if row.robustness is None:
+        return "not run"
+    score, runs = row.robustness
+    return f"{100 * score:.1f} ({runs} of {row.runs} runs)"
+
+
+def _link(folder: str, page: Path) -> str:
+    """The folder, linked to its report relative to the page."""
+    target = os.path.relpath(Path(folder) / "report.md", page.parent).replace(os.sep, "/")
+    return f"[{Path(folder).as_posix()}]({target})"
+
+
+def table(rows: Sequence[Row], page: Path) -> list[str]:
+    """The full table: every metric on every suite, steps, wall time, robustness."""
+    head = ["rank", "method", "folder", "runs"]
+    head += [f"{s} {name}" for s in SUITES for _, name in METRICS]
+    head += ["steps per run", "wall time per run", "robustness (success %)"]
+    lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
+    for row in rows:
+        cells = [_rank(rows, row), f"`{row.label}`", _link(row.folder, page), _runs(row)]
+        cells += [_cell(row, s, m) for s in SUITES for m, _ in METRICS]
+        cells += [f"{row.steps:,.0f}" if row.steps is not None else "none (planner)"]
+        cells += [f"{row.wall_s / 60:.1f} min" if row.wall_s is not None else "not recorded"]
+        cells += [_robust(row)]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
+def top_rows(rows: Sequence[Row], page: Path, count: int = README_ROWS) -> list[str]:
+    """The first rows, success on each suite: the README's short table."""
+    head = ["rank", "method", "folder", "runs", *(f"{s} success %" for s in SUITES)]
+    lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
+    for row in rows[:count]:
+        cells = [_rank(rows, row), f"`{row.label}`", _link(row.folder, page), _runs(row)]
+        lines.append("| " + " | ".join(cells + [_cell(row, s, "success") for s in SUITES]) + " |")
+    return lines
+
+
+def _folder_lines(verified: Sequence[VerifiedResults]) -> list[str]:
+    lines = [
+        "| folder | command | commit | machine | suites (digest) |",
+        "| --- | --- | --- | --- | --- |",
+    ]
+    for v in verified:
+        prov = v.meta["provenance"]
+        hw = prov["hardware"]
+        machine = f"{hw.get('cpu', '?')}, {hw.get('cores', '?')} cores"
+        digests = ", ".join(f"{s} `{v.meta['suite_hashes'][s][:12]}`" for s in v.suites)
+        lines.append(
+            f"| `{v.directory}` | `{v.meta.get('command', '')}` | `{prov['git_commit'][:10]}` "
+            f"| {machine} | {digests} |"
+        )
+    return lines
+
+
+def page_text(rows: Sequence[Row], verified: Sequence[VerifiedResults], page: Path) -> str:
+    """The whole leaderboard page (``page`` is where it goes: its links are relative to it)."""
+    folders = " ".join(str(v.directory) for v in verified)
+    lines = [
+        "# Leaderboard",
+        "",
+        "<!-- written by p3at leaderboard from the committed results; do not edit -->",
+        "",
+        f"Written by `p3at leaderboard {folders} --out {page.as_posix()}` from each folder's "
+        "`results/` (the per-episode results and `meta.json` that `p3at bench report` rebuilds "
+        "the folder's report from); the same command writes this page again, byte for byte "
+        "(with `--readme README.md` also the README's top rows).",
+        "",
+        f"**Ranked by success on `{PRIMARY_SUITE}`**, the frozen suite of the difficulty the "
+        "presets train on. Each cell is the mean over the method's seeds of its mean over the "
+        f"suite's {BENCH_SUITE_SIZE} worlds, with the 95% bootstrap interval over seeds "
+        "(`mean_ci` of `p3at_mj_train.bench.statistics.inference`): every method meets the "
+        "same worlds, so the interval is the spread a retrained method shows. A planner "
+        "(`apf`, `dwa` and their `-best` periods) is one deterministic run: its value has no "
+        "seed interval.",
+        "",
+        "**Ties**: rows are sorted by mean success on the primary suite; a row whose interval "
+        "overlaps the interval of the row just above shares that row's rank (a planner's "
+        "interval is its single value), written `=N`. Ties chain down the table: a row tied "
+        "with the row above shares its rank even where it does not overlap the row two above. "
+        "A tie says the seeds cannot order the two rows, not that they are equal; the reports' "
+        "Planners and statistics sections test pairs of methods.",
+        "",
+        "A method that appears in several folders has a row for each (the folder column). Steps "
+        "and wall time are per run, on the folder's machine (below): a trained run's wall time "
+        "is its training and evaluation, a planner's its evaluation. The robustness score is the "
+        "mean success over the perturbed cells of a run's robustness sweep "
+        f"(`results/<run>/{ROBUSTNESS_FILE}`, [docs/robustness.md](robustness.md)); "
+        '"not run" where the folder has none.',
+        "",
+        "## Adding an entry",
+        "",
+        "1. Run `p3at bench --out OUT` with your method on the frozen suites (the default "
+        "`--suite`; `bench-medium` at least); it writes `OUT/results/` with `meta.json` (the "
+        "suites' digests, the seeds, the provenance).",
+        "2. Check that `p3at bench report OUT` rebuilds its report from `OUT/results/` alone.",
+        f"3. Run `p3at leaderboard {folders} OUT --out {page.as_posix()} --readme README.md`. "
+        "Every folder is verified before anything is written: each frozen suite's recorded "
+        "digest must be the shipped suite's, every run must hold one episode per shipped world "
+        "in order, every job must have finished with the seeds `meta.json` names, and the "
+        "provenance (commit, versions, hardware) must be there. A folder that fails is named "
+        "in one line with the file, field and value, the command exits 2, and the page is "
+        "left as it was.",
+        "",
+        "## Methods",
+        "",
+        *table(rows, page),
+        "",
+        "## Folders",
+        "",
+        *_folder_lines(verified),
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def readme_block(text: str, block: Sequence[str], path: Path) -> str:
+    """``text`` with the lines between :data:`README_START` and :data:`README_END` replaced.
+
+    Raises:
+        InputError: The file lacks the two marker lines, in that order.
+    """
+    lines = text.split("\n")
+    try:
+        start = lines.index(README_START)
+        end = lines.index(README_END, start)
+    except ValueError:
+        raise InputError(
+            f"{path}: no leaderboard block (a line {README_START!r}, later {README_END!r})"
+        ) from None
+    return "\n".join([*lines[: start + 1], *block, *lines[end:]])
+
+
+def render(
+    folders: Sequence[Path], out: Path, readme: Path | None = None
+) -> tuple[list[Row], dict[Path, str]]:
+    """Verify the folders and compose the page and, with ``readme``, the README with its top rows.
+
+    Returns:
+        The ranked rows, and each file to write with its text.
+
+    Raises:
+        InputError: A folder is missing or has no results, or the README has no leaderboard
+            block.
+        FileFormatError: A folder failed a check.
+    """
+    rows, verified = leaderboard_rows(folders)
+    files = {out: page_text(rows, verified, out)}
+    if readme is not None:
+        if not readme.is_file():
+            raise InputError(f"--readme {readme}: no such file")
+        link = os.path.relpath(out, readme.parent).replace(os.sep, "/")
+        block = [*top_rows(rows, readme), "", f"All {len(rows)} rows: [{link}]({link})."]
+        files[readme] = readme_block(readme.read_text(encoding="utf-8"), block, readme)
+    return rows, files
+
+
+def write_leaderboard(folders: Sequence[Path], out: Path, readme: Path | None = None) -> list[Row]:
+    """Write what :func:`render` composes; nothing is written unless every folder passes.
+
+    Returns:
+        The ranked rows.
+    """
+    rows, files = render(folders, out, readme)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    for path, text in files.items():
+        write_text(path, text, "the leaderboard")
+    log.info("leaderboard: %d rows from %d folders -> %s", len(rows), len(folders), out)
+    return rows
+
+
+def register(subparsers: Subparsers, name: str, help_text: str) -> None:
+    """Add the ``leaderboard`` parser."""
+    p = subparsers.add_parser(
+        name,
+        help=help_text,
+        description="Verify each benchmark folder's results (suite hashes, seeds, provenance) "
+        "and write the leaderboard: every method of every folder on the frozen suites, ranked "
+        f"by success on {PRIMARY_SUITE} with ties.",
+    )
+    p.add_argument(
+        "dirs",
+        nargs="*",
+        type=Path,
+        default=[Path(f) for f in DEFAULT_FOLDERS],
+        help=f"benchmark folders holding results/ (default {' '.join(DEFAULT_FOLDERS)})",
+    )
+    p.add_argument("--out", type=Path, default=Path(DEFAULT_OUT), help=f"default {DEFAULT_OUT}")
+    p.add_argument(
+        "--readme", type=Path, default=None, help="also write the top rows into this README"
+    )
+    p.set_defaults(func=_handler)
+
+
+def _handler(args: argparse.Namespace) -> int:
+    write_leaderboard(list(args.dirs), args.out, args.readme)
+    return 0
+
+
+__all__ = [
+    "DEFAULT_FOLDERS",
+    "DEFAULT_OUT",
+    "README_END",
+    "README_START",
+    "Row",
+    "leaderboard_rows",
+    "method_row",
+    "page_text",
+    "rank_rows",
+    "register",
+    "render",
+    "top_rows",
+    "write_leaderboard",
+]

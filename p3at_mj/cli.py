@@ -1,4 +1,4 @@
-"""The one ``p3at`` command: ``worlds``, ``train``, ``eval``, ``bench`` and ``log``.
+"""The one ``p3at`` command: ``worlds``, ``train``, ``eval``, ``bench``, ``leaderboard``, ``log``.
 
 Each subcommand lives in its own module, which exposes ``register(subparsers, name, help_text)``;
 the module is imported only when needed so that ``p3at --help`` stays fast and the library never
@@ -33,7 +33,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "eval": ("p3at_mj_train.cli", "evaluate a trained policy or a planner (APF, DWA) on a suite"),
     "bench": ("p3at_mj_train.bench.cli", "compare presets over seeds and write a report"),
     "leaderboard": (
-        "p3at_mj_train.bench.leaderboard",
+        "p3at_mj_train.bench.cli",
         "rank every method of verified benchmark folders (docs/leaderboard.md)",
     ),
     "failures": ("p3at_mj_train.cli", "classify the failed episodes of evaluation logs (MCAP)"),

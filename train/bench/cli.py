@@ -1,13 +1,16 @@
-"""``p3at bench`` and ``p3at bench report``: the benchmark's command line.
+"""``p3at bench``, ``p3at bench report`` and ``p3at leaderboard``: the benchmark's command line.
 
 ::
 
     p3at bench --presets paper-classic,paper-improved --seeds 5 --backend local --out logs/bench
     p3at bench report docs/bench --to /tmp/report
+    p3at leaderboard docs/bench docs/bench-ours --out docs/leaderboard.md --readme README.md
 
 The first trains every preset over its seeds, evaluates them beside the planners and writes the
 report (:func:`p3at_mj_train.bench.benchmark.bench`); the second writes the report of a benchmark
-again from its committed results, without training (:func:`p3at_mj_train.bench.data.rebuild`).
+again from its committed results, without training (:func:`p3at_mj_train.bench.data.rebuild`);
+the third verifies benchmark folders and ranks their methods
+(:func:`p3at_mj_train.bench.leaderboard.write_leaderboard`).
 """
 
 from __future__ import annotations
@@ -23,7 +26,9 @@ from p3at_mj.cli import Subparsers
 from p3at_mj_train.baselines import BASELINES
 from p3at_mj_train.bench.benchmark import BenchOptions, bench
 from p3at_mj_train.bench.data import rebuild
+from p3at_mj_train.bench.leaderboard import DEFAULT_FOLDERS, DEFAULT_OUT, write_leaderboard
 from p3at_mj_train.bench.ray_tasks import add_ray_flags, ray_options
+from p3at_mj_train.bench.verify import PRIMARY_SUITE
 from p3at_mj_train.cli import add_config_flags, config_texts
 from p3at_mj_train.config import PRESETS
 
@@ -42,13 +47,50 @@ def default_jobs() -> int:
 
 
 def register(subparsers: Subparsers, name: str, help_text: str) -> None:
-    """Add the ``bench`` parser.
+    """Add the ``bench`` or ``leaderboard`` parser.
 
     Args:
         subparsers: The ``p3at`` subparsers action.
-        name: ``bench``.
+        name: ``bench`` or ``leaderboard``.
         help_text: One-line help.
     """
+    if name == "leaderboard":
+        _register_leaderboard(subparsers, name, help_text)
+    else:
+        _register_bench(subparsers, name, help_text)
+
+
+def _register_leaderboard(subparsers: Subparsers, name: str, help_text: str) -> None:
+    p = subparsers.add_parser(
+        name,
+        help=help_text,
+        description="Verify each benchmark folder's results (suite hashes, seeds, provenance) "
+        "and write the leaderboard: every method of every folder on the frozen suites, ranked "
+        f"by success on {PRIMARY_SUITE} with ties. A folder that fails a check is named in one "
+        "line and nothing is written.",
+    )
+    p.add_argument(
+        "dirs",
+        nargs="*",
+        type=Path,
+        default=[Path(f) for f in DEFAULT_FOLDERS],
+        help=f"benchmark folders holding results/ (default {' '.join(DEFAULT_FOLDERS)})",
+    )
+    p.add_argument(
+        "--out", type=Path, default=Path(DEFAULT_OUT), help=f"the page (default {DEFAULT_OUT})"
+    )
+    p.add_argument(
+        "--readme", type=Path, default=None, help="also write the top rows into this README"
+    )
+    p.set_defaults(func=_leaderboard_handler)
+
+
+def _leaderboard_handler(args: argparse.Namespace) -> int:
+    write_leaderboard(list(args.dirs), args.out, args.readme)
+    return 0
+
+
+def _register_bench(subparsers: Subparsers, name: str, help_text: str) -> None:
     p = subparsers.add_parser(
         name,
         help=help_text,

@@ -19,7 +19,6 @@ between :data:`README_START` and :data:`README_END` with the top :data:`README_R
 
 from __future__ import annotations
 
-import argparse
 import logging
 import math
 import os
@@ -30,7 +29,6 @@ from typing import Any
 
 import numpy as np
 
-from p3at_mj.cli import Subparsers
 from p3at_mj.errors import InputError
 from p3at_mj.files import write_text
 from p3at_mj.worlds.io import read_json
@@ -381,34 +379,6 @@ def write_leaderboard(folders: Sequence[Path], out: Path, readme: Path | None = 
     return rows
 
 
-def register(subparsers: Subparsers, name: str, help_text: str) -> None:
-    """Add the ``leaderboard`` parser."""
-    p = subparsers.add_parser(
-        name,
-        help=help_text,
-        description="Verify each benchmark folder's results (suite hashes, seeds, provenance) "
-        "and write the leaderboard: every method of every folder on the frozen suites, ranked "
-        f"by success on {PRIMARY_SUITE} with ties.",
-    )
-    p.add_argument(
-        "dirs",
-        nargs="*",
-        type=Path,
-        default=[Path(f) for f in DEFAULT_FOLDERS],
-        help=f"benchmark folders holding results/ (default {' '.join(DEFAULT_FOLDERS)})",
-    )
-    p.add_argument("--out", type=Path, default=Path(DEFAULT_OUT), help=f"default {DEFAULT_OUT}")
-    p.add_argument(
-        "--readme", type=Path, default=None, help="also write the top rows into this README"
-    )
-    p.set_defaults(func=_handler)
-
-
-def _handler(args: argparse.Namespace) -> int:
-    write_leaderboard(list(args.dirs), args.out, args.readme)
-    return 0
-
-
 __all__ = [
     "DEFAULT_FOLDERS",
     "DEFAULT_OUT",
@@ -419,7 +389,6 @@ __all__ = [
     "method_row",
     "page_text",
     "rank_rows",
-    "register",
     "render",
     "top_rows",
     "write_leaderboard",

@@ -33,6 +33,7 @@ from p3at_mj.errors import InputError
 from p3at_mj.files import write_text
 from p3at_mj.worlds.io import read_json
 from p3at_mj.worlds.seeds import BENCH_SUITE_SIZE, BENCH_SUITES
+from p3at_mj_train.bench.data import RESULTS_DIR
 from p3at_mj_train.bench.report import BOOTSTRAP_SEED
 from p3at_mj_train.bench.statistics.comparable import runs_matrix
 from p3at_mj_train.bench.statistics.family import suite_runs
@@ -51,8 +52,11 @@ DEFAULT_OUT = "docs/leaderboard.md"
 SUITES: tuple[str, ...] = tuple(BENCH_SUITES)
 """The suites of the columns: the frozen suites."""
 
-METRICS: tuple[tuple[str, str], ...] = (("success", "success %"), ("spl", "SPL"))
-METRICS += (("barn_score", "BARN score"),)
+METRICS: tuple[tuple[str, str], ...] = (
+    ("success", "success %"),
+    ("spl", "SPL"),
+    ("barn_score", "BARN score"),
+)
 """Episode metrics of the columns (:func:`~p3at_mj_train.bench.statistics.comparable.episode_value`
 keys) and their headings."""
 
@@ -147,7 +151,7 @@ def method_row(results: VerifiedResults, method: Method) -> Row:
         cells=cells,
         steps=_mean([d.get("steps") for d in done]) if method.seeded else None,
         wall_s=_mean([d.get("wall_s") for d in done]),
-        robustness=_robustness([results.directory / "results" / n for n in names]),
+        robustness=_robustness([results.directory / RESULTS_DIR / n for n in names]),
     )
 
 

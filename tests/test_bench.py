@@ -375,6 +375,7 @@ def test_results_are_written_beside_the_report_with_provenance(local_run: Path) 
     assert prov["git_commit"] and prov["versions"]["mujoco"] and prov["hardware"]["cores"] >= 1
     assert prov["wall_s"] >= 0 and prov["jobs_wall_s"] > 0  # a repeat runs nothing new
     assert json.loads((local_run / "report.json").read_text())["meta"]["provenance"] == prov
+    assert meta["suite_hashes"] == {"mini": None}  # not a frozen suite: no digest to record
     with (results / "episodes.csv").open(newline="") as f:
         episodes = list(csv.DictReader(f))
     # 4 runs on best.pt and on last.pt, the planners once, 3 worlds each

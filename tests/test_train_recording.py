@@ -7,8 +7,10 @@ from pathlib import Path
 
 from foxglove_schemas_protobuf.Log_pb2 import Log
 from recordings import raw_messages
-from test_train_loop import rows, tiny
+from test_stops import cli_flags
+from test_train_loop import TINY, rows, tiny
 
+from p3at_mj.cli import main
 from p3at_mj.recording import read_summary
 from p3at_mj.recording.schemas import parse_tokens
 from p3at_mj_train.loop import train
@@ -49,3 +51,19 @@ def test_a_resumed_session_keeps_the_run_s_time_origin(tmp_path: Path):
     second = read_summary(tmp_path / "run" / "train.1.mcap")
     assert first.time_origin_ns > 0 and second.time_origin_ns == first.time_origin_ns
     assert second.start_ns > first.end_ns  # one timeline: the second session follows the first
+
+
+def test_p3at_train_sim_time_logs_simulated_time_and_a_resume_keeps_it(tmp_path: Path):
+    cfg = tiny(total_steps=300, val_every=0, record_every=3)
+    run = tmp_path / "run"
+    flags = cli_flags({**TINY, "total_steps": 300, "val_every": 0, "record_every": 3})
+    assert (
+        main(["train", "--out", str(run), "--no-progress", "--one-process", "--sim-time", *flags])
+        == 0
+    )
+    more = cfg.replace(total_steps=600)
+    train(more, run, resume=True, progress=False, actor=False)  # the first log's origin, not now
+    first = read_summary(run / "train.mcap")
+    second = read_summary(run / "train.1.mcap")
+    assert first.time_origin_ns == 0 == second.time_origin_ns
+    assert first.start_ns < 600 * 10**9 and second.start_ns > first.end_ns  # 600 steps of 0.2 s

@@ -82,6 +82,7 @@ def _register_train(subparsers: Subparsers, name: str, help_text: str) -> None:
     )
     add_config_flags(p, "configuration (defaults of the improved preset)")
     add_live_arguments(p, "training")
+    add_log_time_argument(p, resumed="a resumed run keeps the timeline of its first log")
     p.set_defaults(func=_train_handler)
 
 
@@ -181,6 +182,7 @@ def _train_handler(args: argparse.Namespace) -> int:
                 progress=not args.no_progress,
                 actor=False if args.one_process else None,
                 live=live,
+                time_origin_ns=time_origin_from_args(args),
             )
         finally:
             if live is not None:

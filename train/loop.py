@@ -110,6 +110,8 @@ class Trainer:
             (:mod:`p3at_mj_train.idle_work`); the run is the same bit for bit without it.
         live: A :class:`p3at_mj.recording.LiveServer` to show the run on while it trains
             (stopped at the end), or None.
+        time_origin_ns: The training log's time of simulated time 0 for a new run (None: the
+            wall clock at its start; 0: simulated time); a resumed run keeps its first log's.
     """
 
     def __init__(
@@ -122,9 +124,11 @@ class Trainer:
         actor: bool | None = None,
         live: Any = None,
         idle_work: bool = True,
+        time_origin_ns: int | None = None,
     ) -> None:
         self.cfg = cfg
         self.live = live
+        self.time_origin_ns = time_origin_ns
         self.recording = False
         self.out = Path(out)
         self.resume = resume
@@ -207,7 +211,9 @@ class Trainer:
         self.val_worlds = validation_worlds(cfg) if cfg.val_every and cfg.val_worlds else []
         self.val_env = make_env(cfg, self.val_worlds) if self.val_worlds else None
         self.early = early_validation(cfg, out, None if ckpt is None else self.c.step)
-        self.recorder = open_train_recorder(out, cfg, self.nav, self.c.sessions, self.live)
+        self.recorder = open_train_recorder(
+            out, cfg, self.nav, self.c.sessions, self.live, self.time_origin_ns
+        )
         self.recent: deque[int] = deque(self.c.recent, maxlen=100)
         self.t_session = time.perf_counter()
         self.wall_before = self.c.wall_s
@@ -575,7 +581,7 @@ def train(cfg: TrainConfig, out: str | Path, **options: Any) -> dict[str, Any]:
         cfg: The configuration.
         out: The run directory.
         **options: :class:`Trainer`'s ``resume``, ``stop_after_steps``, ``progress``, ``actor``,
-            ``live``, ``idle_work``.
+            ``live``, ``idle_work``, ``time_origin_ns``.
 
     Returns:
         The summary also written to ``summary.json``; ``interrupted`` says whether a stop ended

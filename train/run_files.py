@@ -228,17 +228,22 @@ def run_start_ns() -> int:
 
 
 def open_train_recorder(
-    out: Path, cfg: TrainConfig, nav: Any, session: int, live: Any = None
+    out: Path,
+    cfg: TrainConfig,
+    nav: Any,
+    session: int,
+    live: Any = None,
+    time_origin_ns: int | None = None,
 ) -> TrainLog:
     """The session's training log: ``train.mcap``, then ``train.<k>.mcap`` for resumed sessions.
 
-    Its log time is the run's start on the wall clock plus simulated time (``env steps x control
-    period``): a resumed session takes the first session's start from ``train.mcap``, so that all
-    of a run's logs share one timeline.
+    Its log time is the run's start on the wall clock (or ``time_origin_ns``: 0 for simulated
+    time) plus simulated time (``env steps x control period``): a resumed session takes the first
+    session's start from ``train.mcap``, so that all of a run's logs share one timeline.
     """
     name = "train.mcap" if session == 1 else f"train.{session - 1}.mcap"
     meta = {"config": cfg.to_dict(), "seed": str(cfg.seed), "session": str(session)}
-    origin = None if session == 1 else read_time_origin(out / "train.mcap")
+    origin = time_origin_ns if session == 1 else read_time_origin(out / "train.mcap")
     origin_ns = run_start_ns() if origin is None else origin
     rec = TrainRecorder.for_env(out / name, nav, meta, live=live, time_origin_ns=origin_ns)
     rec.validation_worlds = VALIDATION_RECORDED if cfg.record_every > 0 else 0

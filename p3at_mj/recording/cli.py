@@ -10,7 +10,7 @@ record; both actions say that it was truncated and what they recovered.
 :func:`add_live_arguments` and :func:`live_from_args` give ``p3at train`` and ``p3at eval``
 their ``--live`` view (:class:`~p3at_mj.recording.sinks.LiveServer`): its port, which episodes,
 at what rate and pace, waiting for a viewer and holding until it leaves.
-:func:`add_log_time_argument` gives ``p3at eval`` its ``--sim-time``.
+:func:`add_log_time_argument` gives ``p3at eval`` and ``p3at train`` their ``--sim-time``.
 """
 
 from __future__ import annotations
@@ -320,13 +320,19 @@ def live_from_args(args: Any) -> LiveServer | None:
     return server
 
 
-def add_log_time_argument(parser: Any) -> None:
-    """Add ``--sim-time``: log times from 0 instead of the wall clock at the run's start."""
+def add_log_time_argument(parser: Any, resumed: str | None = None) -> None:
+    """Add ``--sim-time``: log times from 0 instead of the wall clock at the run's start.
+
+    Args:
+        parser: The command's parser.
+        resumed: What a resumed run does with the option, added to its help (None: nothing).
+    """
     parser.add_argument(
         "--sim-time",
         action="store_true",
         help="stamp the log with simulated time from 0 (default: the wall clock at the start "
-        "plus simulated time, so that a viewer shows the date of the run)",
+        "plus simulated time, so that a viewer shows the date of the run)"
+        + (f"; {resumed}" if resumed else ""),
     )
 
 

@@ -14,13 +14,14 @@ validation range, and evaluation uses the test suites.
 from __future__ import annotations
 
 import functools
-from typing import Any, Protocol, cast
+from typing import Any, Literal, Protocol, cast
 
 import gymnasium as gym
 import numpy as np
 from gymnasium.wrappers import TimeLimit
 
 from p3at_mj.apf import ApfMode, ApfShaping
+from p3at_mj.continuous import DISCRETE_ONLY, ContinuousNavEnv
 from p3at_mj.env import NavEnv
 from p3at_mj.scene import ModelCache
 from p3at_mj.worlds import World, generate
@@ -42,7 +43,11 @@ def env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
 
 
 def make_env(
-    cfg: TrainConfig, world: Any = None, shaping: bool = False, models: ModelCache | None = None
+    cfg: TrainConfig,
+    world: Any = None,
+    shaping: bool = False,
+    models: ModelCache | None = None,
+    continuous: bool = False,
 ) -> gym.Env:
     """Build the env of a configuration: ``NavEnv`` in a ``TimeLimit``, optionally APF-shaped.
 
@@ -58,6 +63,8 @@ def make_env(
         shaping: Wrap in :class:`p3at_mj.apf.ApfShaping` with ``r_ate = cfg.apf_rate_start``.
         models: Where the env keeps compiled worlds (``NavEnv``'s ``model_cache``); the
             process's shared cache when None.
+        continuous: Drive by velocity commands (:class:`p3at_mj.continuous.ContinuousNavEnv`,
+            its own top speed) instead of the five steering actions at ``cfg.speed``.
 
     Returns:
         The env.
@@ -65,7 +72,13 @@ def make_env(
     kwargs = env_kwargs(cfg)
     if world is not None and not isinstance(world, list):
         kwargs["suite_order"] = "sample"  # the world then follows from the reset seed alone
-    nav = NavEnv(world=world, model_cache=models if models is not None else "shared", **kwargs)
+    cache: ModelCache | Literal["shared"] = models if models is not None else "shared"
+    nav: NavEnv
+    if continuous:
+        kwargs = {k: v for k, v in kwargs.items() if k not in DISCRETE_ONLY}
+        nav = ContinuousNavEnv(world=world, model_cache=cache, **kwargs)
+    else:
+        nav = NavEnv(world=world, model_cache=cache, **kwargs)
     env: gym.Env = TimeLimit(nav, max_episode_steps=cfg.max_episode_steps)
     env = with_history(env, cfg.history, cfg.history_stride)
     if shaping:
@@ -88,16 +101,16 @@ POOL_MODELS = 1000
 """Most compiled pool worlds a training env keeps (``docs/performance.md`` has their memory)."""
 
 
-def training_env(cfg: TrainConfig) -> gym.Env:
+def training_env(cfg: TrainConfig, continuous: bool = False) -> gym.Env:
     """The env a run trains in: its world (or procedural ones), shaped when the preset shapes.
 
     With a world pool the env keeps the compiled model of every pool world it has met (up to
     :data:`POOL_MODELS`; the models alone, not their data), so that a world met again costs a new
     data and a reset, not a compilation: a 300k-step run meets its 1000 worlds nearly four times
-    each.
+    each. With ``continuous`` the env drives by velocity commands (:func:`make_env`).
     """
     models = ModelCache(min(cfg.world_pool, POOL_MODELS), spares=False) if pooled(cfg) else None
-    return make_env(cfg, cfg.world, shaping=cfg.apf_shaping, models=models)
+    return make_env(cfg, cfg.world, cfg.apf_shaping, models, continuous)
 
 
 @functools.lru_cache(maxsize=256)

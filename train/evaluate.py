@@ -150,6 +150,13 @@ def run_episode(
     return episode_result
 
 
+def outcome_of(info: Mapping[str, Any]) -> str:
+    """``success``, ``collision`` or ``timeout``: how an episode ended, from its last ``info``."""
+    if info.get("is_success", False):
+        return "success"
+    return "collision" if info.get("collision") else "timeout"
+
+
 def episode_of(nav: NavEnv, info: Mapping[str, Any], steps: int, total: float) -> Episode:
     """The :class:`Episode` of an env whose episode just ended.
 
@@ -159,8 +166,8 @@ def episode_of(nav: NavEnv, info: Mapping[str, Any], steps: int, total: float) -
         steps: Decisions taken.
         total: Sum of the eq. 5 rewards.
     """
-    success = bool(info.get("is_success", False))
-    outcome = "success" if success else "collision" if info.get("collision") else "timeout"
+    outcome = outcome_of(info)
+    success = outcome == "success"
     length = float(nav.path_length)
     reference = float(nav.world.reference_length)
     time_to_goal = steps * float(nav.dt) if success else None

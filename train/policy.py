@@ -271,21 +271,50 @@ def _target(
     env: gym.Env,
     models: ModelCache | None,
 ) -> Target:
-    act = _one_at_a_time(policy, env.action_space, source)
-    target = Target(env, act, source, _config(env_id, env))
+    def make() -> gym.Env:
+        return _make_env(env_id, worlds, models)
+
+    return policy_target(policy, source, make, _config(env_id, env), env)
+
+
+def policy_target(
+    policy: Any,
+    source: str,
+    make: Callable[[], gym.Env],
+    config: dict[str, Any],
+    env: gym.Env | None = None,
+) -> Target:
+    """A :class:`Policy` as ``run_eval``'s target, driven as ``p3at eval module:factory`` drives it.
+
+    Args:
+        policy: The policy (see :class:`Policy`: ``reset`` and ``batched`` are honoured).
+        source: What the metrics name it.
+        make: Builds one more env over the suite's worlds (a batched policy drives several).
+        config: The env's settings, written into the metrics.
+        env: The first env (``make()`` when None).
+
+    Returns:
+        The target.
+    """
+    first = env if env is not None else make()
+    act = _one_at_a_time(policy, first.action_space, source)
+    target = Target(first, act, source, config)
     if getattr(policy, "batched", False):
 
         def sequential(
             w: Sequence[World], episodes: int, seed: int, recorder: EpisodeRecorder | None
         ) -> list[Episode]:
-            results = evaluate(env, act, w, episodes, seed, recorder)
+            results = evaluate(first, act, w, episodes, seed, recorder)
             assert results is not None
             return results
 
-        target.evaluation = _lockstep(
-            policy, lambda: _make_env(env_id, worlds, models), env, source, sequential
-        )
+        target.evaluation = _lockstep(policy, make, first, source, sequential)
     return target
+
+
+def acting(policy: Any, env: gym.Env, source: str) -> Callable[..., Any]:
+    """``(obs, env) -> action`` of a :class:`Policy` in ``env`` (what ``run_episode`` calls)."""
+    return _one_at_a_time(policy, env.action_space, source)
 
 
 def callable_loader(

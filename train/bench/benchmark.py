@@ -36,6 +36,7 @@ from p3at_mj_train.bench.jobs import (
     check_finished_match,
     describe_protocol,
     job_done,
+    method_labels,
     parse_overrides,
     plan_jobs,
     suite_key,
@@ -60,7 +61,8 @@ class BenchOptions:
 
     Attributes:
         presets: Preset names or JSON config files.
-        seeds: Seeds per preset.
+        methods: Methods (:data:`p3at_mj_train.methods.METHODS` names or ``module:train``).
+        seeds: Seeds per preset and method.
         total_steps: Training steps per job.
         suites: Suites to evaluate on.
         out: The benchmark directory.
@@ -76,6 +78,7 @@ class BenchOptions:
     """
 
     presets: list[str] = field(default_factory=lambda: list(DEFAULT_PRESETS))
+    methods: list[str] = field(default_factory=list)
     seeds: int = DEFAULT_SEEDS
     total_steps: int = DEFAULT_TOTAL_STEPS
     suites: list[str] = field(default_factory=lambda: list(DEFAULT_SUITES))
@@ -125,6 +128,7 @@ def _bench(opts: BenchOptions, runner: Runner | None) -> tuple[Path, list[JobRes
         opts.paper_world,
         opts.apf,
         opts.baselines,
+        opts.methods,
     )
     finished = [j for j in jobs if job_done(j)]
     for job in finished:
@@ -157,6 +161,7 @@ def _bench(opts: BenchOptions, runner: Runner | None) -> tuple[Path, list[JobRes
         "command": "p3at bench " + " ".join(_command_line(opts)),
         "backend": opts.backend,
         "presets": labels,
+        "methods": method_labels(jobs),
         "seeds": opts.seeds,
         "total_steps": opts.total_steps,
         "suites": [suite_key(s) for s in opts.suites],
@@ -223,6 +228,7 @@ def _run_pending(
 def _command_line(opts: BenchOptions) -> list[str]:
     args = [
         f"--presets {','.join(opts.presets)}",
+        *([f"--methods {','.join(opts.methods)}"] if opts.methods else []),
         f"--seeds {opts.seeds}",
         f"--total-steps {opts.total_steps}",
         f"--suite {','.join(opts.suites)}",

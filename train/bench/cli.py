@@ -26,6 +26,7 @@ from p3at_mj_train.bench.data import rebuild
 from p3at_mj_train.bench.ray_tasks import add_ray_flags, ray_options
 from p3at_mj_train.cli import add_config_flags, config_texts
 from p3at_mj_train.config import PRESETS
+from p3at_mj_train.methods import METHODS
 
 log = logging.getLogger(__name__)
 
@@ -69,7 +70,16 @@ def register(subparsers: Subparsers, name: str, help_text: str) -> None:
         f"(default {','.join(DEFAULTS.presets)}; presets: {', '.join(PRESETS)}); PRESET@N runs "
         "PRESET again under that label on seeds from N*1000 (an A/A pair: classic,classic@1)",
     )
-    p.add_argument("--seeds", type=int, default=DEFAULTS.seeds, help="seeds 0..K-1 per preset")
+    p.add_argument(
+        "--methods",
+        default="",
+        help="comma-separated other training methods, ranked in the same report: "
+        f"{', '.join(METHODS)}, or a training function package.module:train "
+        "(docs/own-policy.md); none by default",
+    )
+    p.add_argument(
+        "--seeds", type=int, default=DEFAULTS.seeds, help="seeds 0..K-1 per preset and method"
+    )
     p.add_argument(
         "--total-steps",
         type=int,
@@ -135,6 +145,7 @@ def _split(values: Sequence[str]) -> list[str]:
 def _handler(args: argparse.Namespace) -> int:
     opts = BenchOptions(
         presets=_split([args.presets]),
+        methods=_split([args.methods]),
         seeds=args.seeds,
         total_steps=args.total_steps,
         suites=_split(args.suite) if args.suite else list(DEFAULTS.suites),

@@ -1,12 +1,14 @@
 """The benchmark's jobs: what one job is, and the plan of every job of a benchmark.
 
 One *job* trains one preset with one seed and evaluates its ``best.pt`` on every test suite and in
-the ``paper`` world (:mod:`p3at_mj_train.bench.stages` runs it); a planner job (APF, DWA) only
-evaluates. :func:`plan_jobs` turns the presets, seeds and suites of ``p3at bench`` into the jobs,
-in a fixed order; :func:`job_done` and :func:`check_finished_match` tell which of them a repeated
-command can skip.
+the ``paper`` world (:mod:`p3at_mj_train.bench.stages` runs it); a method's job
+(:mod:`p3at_mj_train.methods`: an SB3 algorithm, a user's training function) trains that method
+instead and evaluates what it returns; a planner job (APF, DWA) only evaluates. :func:`plan_jobs`
+turns the presets, methods, seeds and suites of ``p3at bench`` into the jobs, in a fixed order;
+:func:`job_done` and :func:`check_finished_match` tell which of them a repeated command can skip.
 
-Job directory ``OUT/runs/<preset>-s<seed>/`` (``OUT/runs/apf/`` for the planner)::
+Job directory ``OUT/runs/<preset>-s<seed>/`` (``<method>-s<seed>`` for a method, ``OUT/runs/apf/``
+for the planner)::
 
     job.json      the job: preset, seed, configuration, suites (written first)
     job.log       everything the job logged
@@ -38,6 +40,7 @@ from p3at_mj_train.config import (
     get_preset,
     parse_value,
 )
+from p3at_mj_train.methods import resolve_method
 
 DEFAULT_PRESETS = ("paper-classic", "paper-improved")
 """The presets compared by default: Table 1 without and with APF shaping."""
@@ -98,6 +101,8 @@ class Job:
         suites: Suites to evaluate on (directories or shipped names).
         paper_world: The suite or world of Figure 7.
         directory: The job directory.
+        method: For a method's job, its :class:`~p3at_mj_train.methods.Method` as a dict (then
+            ``preset`` is the method's label and ``config`` its env, worlds and budget).
     """
 
     name: str
@@ -107,10 +112,14 @@ class Job:
     suites: tuple[str, ...]
     paper_world: str
     directory: str
+    method: dict[str, Any] | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready form."""
-        return {**dataclasses.asdict(self), "suites": list(self.suites)}
+        """JSON-ready form (a preset's or planner's job has no ``method`` key)."""
+        data = {**dataclasses.asdict(self), "suites": list(self.suites)}
+        if self.method is None:
+            del data["method"]
+        return data
 
 
 @dataclass
@@ -258,6 +267,12 @@ def check_paper_world(source: str) -> None:
         raise InputError(f"--paper-world: {exc}") from None
 
 
+METHOD_BASE = TrainConfig().replace(**BENCH_VALIDATION, apf_rate_start=0.0)
+"""The configuration of a method's jobs before ``--FIELD`` overrides: the ``improved`` preset's env
+and training worlds (``P3AT-NavTuned-v1``, or its continuous twin) without APF shaping, the
+benchmark's validation protocol (only a method that validates reads it)."""
+
+
 def plan_jobs(
     presets: Sequence[str],
     seeds: int,
@@ -268,8 +283,9 @@ def plan_jobs(
     paper_world: str = DEFAULT_PAPER_WORLD,
     apf: bool = True,
     baselines: Sequence[str] = DEFAULT_BASELINES,
+    methods: Sequence[str] = (),
 ) -> tuple[list[str], list[Job]]:
-    """Every job of a benchmark, in a fixed order (presets, then seeds, then the planners).
+    """Every job of a benchmark, in a fixed order (presets, methods, then seeds, the planners).
 
     Args:
         presets: Preset names or JSON config files.
@@ -282,15 +298,18 @@ def plan_jobs(
         paper_world: The world of Figure 7.
         apf: Add the planners' jobs.
         baselines: The planners (:data:`p3at_mj_train.baselines.BASELINES`), one job each.
+        methods: Methods (:func:`p3at_mj_train.methods.resolve_method`), each over the seeds
+            ``0 .. seeds - 1`` with the step budget, suites and overrides of the presets
+            (:data:`METHOD_BASE`).
 
     Returns:
-        The preset labels, in order, and the jobs.
+        The preset labels, in order, and the jobs (a method's label is its jobs' ``preset``).
 
     Raises:
-        InputError: On a bad preset, seed count, budget, override or suite.
+        InputError: On a bad preset, method, seed count, budget, override or suite.
     """
-    if not presets:
-        raise InputError("--presets needs at least one preset")
+    if not presets and not methods:
+        raise InputError("--presets needs at least one preset (or --methods one method)")
     if seeds < 1:
         raise InputError(f"--seeds must be at least 1, got {seeds}")
     if total_steps < 1:
@@ -321,6 +340,30 @@ def plan_jobs(
             jobs.append(
                 Job(name, label, seed, cfg.to_dict(), tuple(suites), paper_world, str(out / name))
             )
+    taken = list(labels)
+    for spec in methods:
+        method = resolve_method(spec)
+        if method.name in taken or method.name in BASELINES:
+            raise InputError(f"method {method.name!r} is given twice (or is named like a preset)")
+        taken.append(method.name)
+        for seed in range(seeds):
+            cfg = METHOD_BASE.replace(**(overrides or {}), total_steps=total_steps, seed=seed)
+            name = f"{method.name}-s{seed}"
+            directory = str(out / name)
+            spec_dict = method.to_dict()
+            config = cfg.to_dict()
+            jobs.append(
+                Job(
+                    name,
+                    method.name,
+                    seed,
+                    config,
+                    tuple(suites),
+                    paper_world,
+                    directory,
+                    spec_dict,
+                )
+            )
     if apf:
         # The planners drive in the env of the first preset (control period, speed, episode
         # length), so their numbers compare with the learners' (a -best one changes the period).
@@ -328,6 +371,11 @@ def plan_jobs(
         for name in dict.fromkeys(baselines):
             jobs.append(Job(name, name, None, env_cfg, tuple(suites), paper_world, str(out / name)))
     return labels, jobs
+
+
+def method_labels(jobs: Sequence[Job]) -> list[str]:
+    """The labels of the methods among ``jobs``, in order (:func:`plan_jobs`'s ``methods``)."""
+    return list(dict.fromkeys(j.preset for j in jobs if j.method is not None))
 
 
 def describe_protocol(jobs: Sequence[Job], seeds: int) -> str:
@@ -374,8 +422,8 @@ def check_finished_match(job: Job) -> None:
             old["config"] = TrainConfig.from_dict(old["config"]).to_dict()
     differ = sorted(
         k
-        for k in ("config", "suites", "paper_world")
-        if json.dumps(old.get(k), sort_keys=True) != json.dumps(new[k], sort_keys=True)
+        for k in ("config", "suites", "paper_world", "method")
+        if json.dumps(old.get(k), sort_keys=True) != json.dumps(new.get(k), sort_keys=True)
     )
     if not differ:
         return
@@ -399,6 +447,7 @@ __all__ = [
     "DEFAULT_SUITES",
     "DEFAULT_TOTAL_STEPS",
     "LAST_EVAL_DIR",
+    "METHOD_BASE",
     "Job",
     "JobResult",
     "check_finished_match",
@@ -406,6 +455,7 @@ __all__ = [
     "check_suite",
     "describe_protocol",
     "job_done",
+    "method_labels",
     "parse_overrides",
     "plan_jobs",
     "preset_seeds",

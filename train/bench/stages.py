@@ -4,7 +4,12 @@
 evaluates its ``best.pt`` and its ``last.pt`` on every test suite
 (:func:`p3at_mj_train.evaluate.run_eval`; ``eval/`` and ``eval-last/``) and drives ``best.pt``
 greedily through the ``paper`` world, keeping the path (:func:`rollout`: Figure 7, Table 2). A
-planner job runs the same evaluation without training. A job is finished when its directory holds
+planner job runs the same evaluation without training. A method's job
+(:mod:`p3at_mj_train.methods`) trains its method on the same training worlds and budget and
+evaluates the policy it returns the same way (:func:`method_rollout` in the paper world); its final
+model stands in for ``best.pt`` (no ``eval-last/``: there is no other network to evaluate), and a
+stop during its training fails the job, whose next attempt trains it again from scratch (an SB3
+model already saved is evaluated again instead). A job is finished when its directory holds
 ``done.json``, written after its last stage; an unfinished one continues its training from its
 last checkpoint (Ctrl-C writes one), or starts again from scratch when it has none. A training that
 a stop interrupted, in whatever phase (its final validation included), is never done: the job
@@ -33,6 +38,17 @@ from p3at_mj_train.baselines import baseline_config, baseline_policy, is_baselin
 from p3at_mj_train.bench.jobs import LAST_EVAL_DIR, Job, JobResult, job_done, suite_key
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import make_env, nav_of
+from p3at_mj_train.methods import (
+    MODEL_FILE,
+    SUMMARY_FILE,
+    Method,
+    Trained,
+    finished_training,
+    method_env,
+    method_loader,
+    method_of,
+    train_method,
+)
 
 log = logging.getLogger(__name__)
 
@@ -62,13 +78,7 @@ def rollout(
     Returns:
         ``{"world_id", "episode": Episode.to_dict(), "path": [[x, y], ...], "max_steps"}``.
     """
-    from p3at_mj_train.evaluate import (
-        Policy,
-        load_checkpoint,
-        q_policy,
-        resolve_checkpoint,
-        run_episode,
-    )
+    from p3at_mj_train.evaluate import Policy, load_checkpoint, q_policy, resolve_checkpoint
 
     world = load_worlds(world_source)[0]
     planner = is_baseline(target)
@@ -81,6 +91,25 @@ def rollout(
     env = make_env(cfg.replace(max_episode_steps=limit), world)
     if planner:
         policy = baseline_policy(target, env)
+    return _drive(env, policy, seed, world, limit)
+
+
+def method_rollout(
+    trained: Trained, cfg: TrainConfig, world_source: str, seed: int = 0
+) -> dict[str, Any]:
+    """:func:`rollout` of a trained method: its policy in the job's env, the same episode limit."""
+    from p3at_mj_train.policy import acting
+
+    world = load_worlds(world_source)[0]
+    limit = paper_episode_limit(cfg, float(world.reference_length))
+    env = method_env(cfg.replace(max_episode_steps=limit), trained.track, world)
+    return _drive(env, acting(trained.policy, env, trained.source), seed, world, limit)
+
+
+def _drive(env: Any, policy: Any, seed: int, world: Any, limit: int) -> dict[str, Any]:
+    """One greedy episode in the paper world, and its path (closes ``env``)."""
+    from p3at_mj_train.evaluate import run_episode
+
     try:
         episode = run_episode(env, policy, seed, world)
         assert episode is not None
@@ -152,7 +181,8 @@ def run_job(job: Job) -> JobResult:
 def resumable(job: Job) -> bool:
     """Whether an earlier attempt at ``job`` left a training checkpoint to continue from."""
     directory = Path(job.directory)
-    if job.config is None or not (directory / "run" / "last.pt").is_file():
+    checkpoint = "last.pt" if job.method is None else MODEL_FILE
+    if job.config is None or not (directory / "run" / checkpoint).is_file():
         return False
     try:
         earlier = json.loads((directory / "job.json").read_text())
@@ -168,6 +198,9 @@ def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, An
     """
     from p3at_mj_train.evaluate import run_eval
 
+    method = method_of(job.method)
+    if method is not None:
+        return _method_stages(job, method, directory, resume)
     target = job.name
     done: dict[str, Any] = {}
     apf_config = None
@@ -202,6 +235,27 @@ def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, An
     return done
 
 
+def _method_stages(job: Job, method: Method, directory: Path, resume: bool) -> dict[str, Any]:
+    """A method's job: train it (or take the model an earlier attempt trained), evaluate it."""
+    from p3at_mj_train.evaluate import run_eval
+
+    assert job.config is not None  # plan_jobs gives every method's job its configuration
+    cfg = TrainConfig.from_dict(job.config)
+    run = directory / "run"
+    trained = finished_training(method, cfg, run) if resume else None
+    if trained is None:
+        trained, summary = train_method(method, cfg, run)
+    else:
+        log.info("job %s: its training finished before; evaluating %s", job.name, trained.source)
+        summary = json.loads((run / SUMMARY_FILE).read_text())
+    (directory / "eval").mkdir(exist_ok=True)
+    for suite in job.suites:
+        out = str(directory / "eval" / f"{suite_key(suite)}.json")
+        run_eval(trained.source, suite, out=out, load=method_loader(trained, cfg))
+    write_json(directory / "paper.json", method_rollout(trained, cfg, job.paper_world))
+    return {key: summary[key] for key in ("steps", "steps_per_s")}
+
+
 def _finished_training(run: Path, cfg: TrainConfig) -> dict[str, Any] | None:
     """The summary of a training an earlier attempt finished (a stop came in its evaluation)."""
     try:
@@ -217,6 +271,7 @@ def _finished_training(run: Path, cfg: TrainConfig) -> dict[str, Any] | None:
 
 __all__ = [
     "PAPER_EPISODE_SLACK",
+    "method_rollout",
     "paper_episode_limit",
     "resumable",
     "rollout",

@@ -19,6 +19,12 @@ Each preset's scores over seeds (interquartile means with percentile-bootstrap i
 :mod:`~p3at_mj_train.bench.report.sections`'s, the figures :mod:`p3at_mj_train.bench.figures`'s.
 The paper's claims are judged against the *baseline*, the first preset without APF shaping (the
 first preset if all shape), in the statistics section.
+
+A benchmark that ran other methods besides the presets (``meta["methods"]``,
+:mod:`p3at_mj_train.methods`) has them scored, drawn in Figure 7 and the suites figure, listed in
+Table 2, the learning speed and the suite table, and ranked with the presets and the planners on
+every suite (:mod:`~p3at_mj_train.bench.report.ranking`); the paper's claims, Figures 5 and 6,
+the checkpoints and the planner tests stay the presets'.
 """
 
 from __future__ import annotations
@@ -42,6 +48,7 @@ from p3at_mj_train.bench.figures import (
 )
 from p3at_mj_train.bench.report.checkpoints import checkpoint_numbers
 from p3at_mj_train.bench.report.planners import planner_comparisons
+from p3at_mj_train.bench.report.ranking import ranking, ranking_lines
 from p3at_mj_train.bench.report.scores import (
     PAPER,
     apf_numbers,
@@ -55,6 +62,7 @@ from p3at_mj_train.bench.report.scores import (
 from p3at_mj_train.bench.report.sections import ReportInputs, markdown
 from p3at_mj_train.bench.statistics.curves import STABLE_BAND, STABLE_WINDOW
 from p3at_mj_train.bench.statistics.section import PROFILE_FIGURE, SPEED_FIGURE, statistics_section
+from p3at_mj_train.methods import describe, method_of
 
 log = logging.getLogger(__name__)
 
@@ -89,16 +97,19 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
     out.mkdir(parents=True, exist_ok=True)
     runs = runs or out / "runs"
     labels: list[str] = list(meta["presets"])
+    methods: list[str] = list(meta.get("methods", []))
+    everyone = labels + methods
     suites: list[str] = list(meta["suites"])
     failed = [r for r in meta["jobs"] if not r["ok"]]
-    jobs, configs, apf_job = finished_jobs(runs, meta, labels)
+    jobs, configs, apf_job = finished_jobs(runs, meta, everyone)
+    presets = {label: jobs[label] for label in labels}
 
     rng = np.random.default_rng(BOOTSTRAP_SEED)
-    numbers = {label: preset_numbers(jobs[label], suites, rng) for label in labels}
+    numbers = {label: preset_numbers(jobs[label], suites, rng) for label in everyone}
     apf = apf_numbers(apf_job, suites)
     baseline = pick_baseline(configs, labels)
 
-    world = _draw_figures(out, meta, labels, jobs, numbers, apf, apf_job)
+    world = _draw_figures(out, meta, labels, methods, jobs, numbers, apf, apf_job)
     data = {
         "meta": meta,
         "baseline": baseline,
@@ -109,37 +120,66 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
         "failed": failed,
         "figures": list(FIGURES),
         "stability_rule": {"window": STABLE_WINDOW, "band": STABLE_BAND},
-        "checkpoints": checkpoint_numbers(jobs, suites),
+        "checkpoints": checkpoint_numbers(presets, suites),
     }
     planners = {
         name: load_job(runs / name) for name in BASELINES if (runs / name / "done.json").is_file()
     }
-    data["planners"] = planner_comparisons(jobs, planners, suites)
+    data["planners"] = planner_comparisons(presets, planners, suites)
     paper = {"avg_loss": PAPER["avg_loss"]["change"], "avg_reward": PAPER["avg_reward_change"]}
     ablation = pick_ablation(configs, labels)
-    data["statistics"], statistics_md = statistics_section(
-        out, runs, jobs, planners, numbers, baseline, suites, paper, BOOTSTRAP_SEED, ablation
+    statistics, statistics_md = statistics_section(
+        out,
+        runs,
+        jobs,
+        planners,
+        numbers,
+        baseline,
+        suites,
+        paper,
+        BOOTSTRAP_SEED,
+        ablation,
+        labels,
     )
+    data["statistics"] = statistics
+    if methods:
+        kinds = {lb: "preset" for lb in labels} | {lb: "method" for lb in methods}
+        kinds |= {name: "planner" for name in planners}
+        ranked = ranking(statistics["per_suite"], kinds, jobs, suites)
+        about = {lb: _about(lb, jobs[lb]) for lb in methods}
+        data["ranking"], data["methods"] = ranked, about
+        statistics_md["ranking"] = ranking_lines(ranked, list(about.values()))
     text = json.dumps(data, indent=2, default=_json_default) + "\n"
     write_text(out / "report.json", text, "the report's data")
     inputs = ReportInputs(
-        meta, labels, suites, numbers, apf, baseline, failed, configs, data, statistics_md
+        meta, labels, suites, numbers, apf, baseline, failed, configs, data, statistics_md, methods
     )
     path = out / "report.md"
     write_text(path, "\n".join(markdown(inputs)) + "\n", "the report")
     return path
 
 
+def _about(label: str, jobs: list[dict[str, Any]]) -> str:
+    """The report's line on a method, from what its jobs recorded."""
+    method = method_of(jobs[0]["job"].get("method")) if jobs else None
+    return describe(label, method) if method else f"{label}: no finished job"
+
+
 def _draw_figures(
     out: Path,
     meta: dict[str, Any],
     labels: list[str],
+    methods: list[str],
     jobs: dict[str, list[dict[str, Any]]],
     numbers: dict[str, Any],
     apf: dict[str, Any] | None,
     apf_job: dict[str, Any] | None,
 ) -> Any:
-    """Draw the four figures; returns the paper world (None when it cannot be loaded)."""
+    """Draw the four figures; returns the paper world (None when it cannot be loaded).
+
+    Figures 5 and 6 are the presets' (the DQN's TD loss, the paper's figures); Figure 7 and the
+    suites figure show the methods too.
+    """
     fig_rng = np.random.default_rng(BOOTSTRAP_SEED)
     loss_curves = {lb: [j["curves"].get("loss", np.zeros(0)) for j in jobs[lb]] for lb in labels}
     reward_curves = {
@@ -168,7 +208,7 @@ def _draw_figures(
     except Exception as exc:  # the figure is drawn without a map rather than not at all
         log.warning("cannot load the paper world %s: %s", meta["paper_world"], exc)
         world = None
-    paths_figure(out / FIGURES[2], world, path_panels(labels, jobs, numbers, apf_job))
+    paths_figure(out / FIGURES[2], world, path_panels(labels + methods, jobs, numbers, apf_job))
     suites_figure(out / FIGURES[3], numbers, apf, list(meta["suites"]))
     return world
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from p3at_mj.reward import RewardConfig
@@ -77,7 +77,10 @@ class ReportInputs:
     configs: dict[str, dict[str, Any]]
     data: dict[str, Any]
     statistics: dict[str, list[str]]
-    """The markdown parts of :func:`p3at_mj_train.bench.statistics.section.statistics_section`."""
+    """The markdown parts of :func:`p3at_mj_train.bench.statistics.section.statistics_section`
+    (and ``ranking``, :func:`p3at_mj_train.bench.report.ranking.ranking_lines`, with methods)."""
+    methods: list[str] = field(default_factory=list)
+    """Labels of the methods besides the presets (:mod:`p3at_mj_train.methods`)."""
 
 
 def _out_of_distribution(r: ReportInputs) -> str | None:
@@ -114,6 +117,7 @@ def markdown(r: ReportInputs) -> list[str]:
         _figure5_section,
         _figure6_section,
         _paths_section,
+        _ranking_section,
         _suites_section,
         _checkpoints_section,
         _planners_section,
@@ -148,7 +152,19 @@ def _intro(r: ReportInputs) -> list[str]:
                 shown = changes(diff) or "nothing"
                 md.append(f"{label} differs from {baseline} in: {shown}.")
         md.append("")
+    if r.methods:
+        md += [
+            f"Other methods, on the same seeds, training worlds, step budget and suites: "
+            f"{', '.join(r.methods)} (*Methods ranked* below); the paper's claims compare the "
+            "presets alone.",
+            "",
+        ]
     return md
+
+
+def _ranking_section(r: ReportInputs) -> list[str]:
+    """Every method ranked on each suite (only when the benchmark ran methods)."""
+    return r.statistics.get("ranking", [])
 
 
 def _claims_section(r: ReportInputs) -> list[str]:
@@ -260,10 +276,12 @@ def _paths_section(r: ReportInputs) -> list[str]:
         "",
     ]
     rows = []
-    for lb in labels:
+    for lb in labels + r.methods:
         pw = numbers[lb]["paper_world"]
         paper_tp = (
-            PAPER["turning_points"]["proposed"]
+            "-"
+            if lb in r.methods
+            else PAPER["turning_points"]["proposed"]
             if _paper_label(lb, baseline) == ("improved")
             else "5 (Ref. [25]), 7 (Ref. [26])"
         )
@@ -274,7 +292,7 @@ def _paths_section(r: ReportInputs) -> list[str]:
                 _score_cell(pw["path_length"], "f3"),
                 _score_cell(pw["turning_points"], "f1"),
                 _score_cell(pw["time_to_goal"], "f1"),
-                str(PAPER["path_length"]),
+                "-" if lb in r.methods else str(PAPER["path_length"]),
                 str(paper_tp),
             ]
         )
@@ -402,7 +420,9 @@ def _runs_section(r: ReportInputs) -> list[str]:
         ]
     md += [
         "Per job: training steps per second (IQM over seeds): "
-        + ", ".join(f"{lb} {_score_cell(numbers[lb]['steps_per_s'], 'f0')}" for lb in labels)
+        + ", ".join(
+            f"{lb} {_score_cell(numbers[lb]['steps_per_s'], 'f0')}" for lb in labels + r.methods
+        )
         + f". Bench wall time this invocation: {meta['wall_s']:.0f} s.",
         "",
     ]

@@ -220,6 +220,7 @@ def statistics_section(
     paper: Mapping[str, float],
     seed: int,
     ablation: tuple[str, dict[str, str]] | None = None,
+    judged: Sequence[str] | None = None,
 ) -> tuple[dict[str, Any], dict[str, list[str]]]:
     """Verdicts, learning speed and profiles; writes the two figures beside the report.
 
@@ -235,6 +236,8 @@ def statistics_section(
         seed: The report's seed: every claim, table and figure derives its own stream from it.
         ablation: ``(reference, {variant: what it changes})``: shaping variants compared with
             the shaped preset they vary (:func:`_ablation`), or None.
+        judged: The labels whose claims are judged against the baseline (the presets; other
+            methods are described in the tables alone); None: every label.
 
     Returns:
         The section's numbers (for ``report.json``) and its markdown in three parts the report
@@ -282,7 +285,7 @@ def statistics_section(
             "numbers": numbers[label],
         }
         for label in labels
-        if jobs[label]
+        if jobs[label] and (judged is None or label in judged)
     }
     _judge(arms, baseline, suites, paper, seed, data, md["claims"])
     if ablation is not None and jobs.get(ablation[0]):

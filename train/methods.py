@@ -366,7 +366,9 @@ def finished_training(method: Method, cfg: TrainConfig, run: Path) -> Trained | 
         summary = json.loads((run / SUMMARY_FILE).read_text())
     except (OSError, ValueError):
         return None
-    same = isinstance(summary, dict) and summary.get("config") == cfg.to_dict()
+    same = isinstance(summary, dict) and summary.get("config") == json.loads(
+        json.dumps(cfg.to_dict())
+    )
     if not same or summary.get("method") != method.to_dict():
         return None
     path = run / MODEL_FILE

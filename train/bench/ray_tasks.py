@@ -108,7 +108,8 @@ def add_ray_flags(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--ray-checkpoints",
         action="store_true",
-        help="bring best.pt and last.pt of every finished Ray job back to --out",
+        help="bring best.pt and last.pt (an SB3 method's model.zip) of every finished Ray job "
+        "back to --out",
     )
     parser.add_argument(
         "--ray-timeout",

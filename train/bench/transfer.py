@@ -3,8 +3,8 @@
 A Ray task writes its job directory on the node it runs on. :func:`pack` reads the files of it
 that the report and a later rerun need into a :data:`Parcel` (relative path -> bytes), the task's
 return value: :data:`p3at_mj_train.bench.data.JOB_FILES`, every ``eval/*.json`` and ``job.log``;
-with ``checkpoints`` also ``run/best.pt`` and ``run/last.pt``; of a job that did not finish, every
-file, so that the next invocation continues its training
+with ``checkpoints`` also ``run/best.pt`` and ``run/last.pt`` (an SB3 method's ``run/model.zip``);
+of a job that did not finish, every file, so that the next invocation continues its training
 (:func:`p3at_mj_train.bench.stages.resumable`). :func:`unpack` files a parcel in the driver's job
 directory, replacing what an earlier attempt left there, and :func:`missing_results` names what a
 finished job's directory lacks, so that a job that reported success without its results reaching
@@ -30,8 +30,9 @@ from p3at_mj_train.bench.data import JOB_FILES
 Parcel = dict[str, bytes]
 """Files by their path relative to the folder they came from (``/``-separated)."""
 
-CHECKPOINT_FILES = ("run/best.pt", "run/last.pt")
-"""The checkpoints a finished job sends back only when asked."""
+CHECKPOINT_FILES = ("run/best.pt", "run/last.pt", "run/model.zip")
+"""The checkpoints a finished job sends back only when asked (``model.zip``: an SB3 method's
+final model, :mod:`p3at_mj_train.methods`)."""
 
 LOG_FILE = "job.log"
 """The job's own log, sent back with its results: a failed job's report points at it."""

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import json
+import re
 import sys
 import textwrap
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -67,7 +69,7 @@ NOT_CALLABLE = 5
 
 
 @pytest.fixture
-def user_module(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> str:
+def user_module(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[str]:
     """A user's module of training functions, importable from the current folder."""
     folder = tmp_path / "user"
     folder.mkdir()
@@ -267,3 +269,78 @@ def test_an_sb3_job_keeps_its_finished_model_and_restarts_an_unfinished_training
     assert "its training finished before" in (Path(job.directory) / "job.log").read_text()
     again_metrics = json.loads((Path(job.directory) / "eval" / "mini.json").read_text())
     assert again_metrics["episode_results"] == metrics["episode_results"]
+
+
+BENCH_ARGS = [
+    "--seeds",
+    "2",
+    "--suite",
+    "bench-easy",
+    "--presets",
+    "paper-classic",
+    "--methods",
+    "sb3-ppo,sb3-sac",
+    "--total-steps",
+    "300",
+    "--max-episode-steps",
+    "60",
+    "--val-worlds",
+    "2",
+    "--world-pool",
+    "3",
+    "--difficulty",
+    "easy",
+    "--learning-starts",
+    "100",
+    "--record-every",
+    "0",
+    "--val-early-every",
+    "100",
+    "--val-early-worlds",
+    "3",
+    "--baselines",
+    "apf",
+    "--jobs",
+    "2",
+    "--no-progress",
+]
+
+
+@pytest.mark.slow
+def test_one_report_ranks_a_preset_and_an_sb3_method_on_each_track(tmp_path: Path) -> None:
+    pytest.importorskip("stable_baselines3")
+    out = tmp_path / "bench"
+    assert main(["bench", *BENCH_ARGS, "--out", str(out)]) == 0
+    data = json.loads((out / "report.json").read_text())
+    assert data["meta"]["presets"] == ["paper-classic"]
+    assert data["meta"]["methods"] == ["sb3-ppo", "sb3-sac"]
+    assert set(data["methods"]) == {"sb3-ppo", "sb3-sac"}
+    rows = data["ranking"]["bench-easy"]
+    assert {r["label"] for r in rows} == {"paper-classic", "sb3-ppo", "sb3-sac", "apf"}
+    means = [r["success"]["mean"] for r in rows]
+    assert means == sorted(means, reverse=True)
+    for row in rows:
+        above = sum(o["success"]["ci95"][0] > row["success"]["ci95"][1] for o in rows)
+        assert row["rank"] == 1 + above
+        if row["kind"] != "planner":
+            assert row["seeds"] == 2 and row["steps"] >= 300 and row["steps_per_s"] > 0
+            assert row["wall_s"] > 0
+    assert data["statistics"]["per_suite"]["sb3-sac"]["bench-easy"]["success"]["ci95"]
+    assert "sb3-ppo" not in data["statistics"]["verdicts"]  # the claims are the presets'
+    for name, env_id in (("sb3-ppo-s1", TUNED_ENV_ID), ("sb3-sac-s0", CONTINUOUS_TUNED_ENV_ID)):
+        metrics = json.loads((out / "results" / name / "eval" / "bench-easy.json").read_text())
+        assert metrics["config"]["env_id"] == env_id and metrics["episodes"] == 200
+        assert (out / "results" / name / "paper.json").is_file()
+    text = (out / "report.md").read_text()
+    table = text.split("## Methods ranked", 1)[1].split("\n## ", 1)[0]
+    for label in ("paper-classic", "sb3-ppo", "sb3-sac", "apf"):
+        assert f"| {label} |" in table
+    assert re.search(r"\| sb3-sac \| [0-2]/2 \|", text)  # Table 2 has a row for it
+    # the same command again: every job is finished, none runs again
+    assert main(["bench", *BENCH_ARGS, "--out", str(out)]) == 0
+    again = json.loads((out / "report.json").read_text())
+    assert all(job["skipped"] for job in again["meta"]["jobs"])
+    assert again["ranking"] == data["ranking"]
+    rebuilt = tmp_path / "rebuilt"
+    assert main(["bench", "report", str(out), "--to", str(rebuilt)]) == 0
+    assert (rebuilt / "report.json").read_text() == (out / "report.json").read_text()

@@ -37,6 +37,7 @@ from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
+import numpy as np
 
 from p3at_mj import CONTINUOUS_TUNED_ENV_ID, TUNED_ENV_ID
 from p3at_mj.errors import InputError
@@ -105,8 +106,11 @@ class Method:
         return cls(**data)
 
 
-def _sb3(name: str, algorithm: str, track: str) -> Method:
-    return Method(name, algorithm, track, about="the library's defaults (docs/benchmark.md)")
+def _sb3(name: str, algorithm: str, track: str, **settings: Any) -> Method:
+    about = "the library's defaults" + (
+        f" but {', '.join(f'{k} {v}' for k, v in settings.items())} (RL Zoo's)" if settings else ""
+    )
+    return Method(name, algorithm, track, settings, about + " (docs/benchmark.md)")
 
 
 METHODS: dict[str, Method] = {
@@ -114,10 +118,15 @@ METHODS: dict[str, Method] = {
     "sb3-dqn": _sb3("sb3-dqn", "stable_baselines3:DQN", "discrete"),
     "sb3-qrdqn": _sb3("sb3-qrdqn", "sb3_contrib:QRDQN", "discrete"),
     "sb3-sac": _sb3("sb3-sac", "stable_baselines3:SAC", "continuous"),
-    "sb3-td3": _sb3("sb3-td3", "stable_baselines3:TD3", "continuous"),
+    "sb3-td3": _sb3("sb3-td3", "stable_baselines3:TD3", "continuous", action_noise_std=0.1),
 }
 """The registered methods: Stable-Baselines3's PPO and DQN and sb3-contrib's QR-DQN on the
-presets' discrete env, SAC and TD3 on its continuous twin, each with the library's defaults."""
+presets' discrete env, SAC and TD3 on its continuous twin, each with the library's defaults; TD3,
+whose default explores with no noise at all, with RL Zoo's Gaussian action noise of 0.1."""
+
+ACTION_NOISE = "action_noise_std"
+"""A setting that is no keyword of the algorithm: Gaussian action noise of this standard deviation
+on every command (SB3's ``NormalActionNoise``), as RL Zoo's ``noise_type: normal``."""
 
 _CALLABLE = re.compile(r"^[A-Za-z_][\w.]*:[A-Za-z_][\w.]*$")
 
@@ -333,6 +342,12 @@ def _train_sb3(method: Method, factory: EnvFactory, cfg: TrainConfig, run: Path)
     algorithm = algorithm_class(method)
     env = factory(continuous=method.track == "continuous")
     settings = {**SB3_SETTINGS, **method.settings}
+    if ACTION_NOISE in settings:
+        from stable_baselines3.common.noise import NormalActionNoise
+
+        size = env.action_space.shape or (1,)
+        std = float(settings.pop(ACTION_NOISE))
+        settings["action_noise"] = NormalActionNoise(np.zeros(size), std * np.ones(size))
     model = algorithm("MlpPolicy", env, seed=cfg.seed, **settings)
     model.learn(total_timesteps=cfg.total_steps)
     model.save(str(run / MODEL_FILE))
@@ -413,6 +428,7 @@ def describe(label: str, method: Method) -> str:
 
 
 __all__ = [
+    "ACTION_NOISE",
     "METHODS",
     "MODEL_FILE",
     "SB3_SETTINGS",

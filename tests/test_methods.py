@@ -9,12 +9,14 @@ import textwrap
 from collections.abc import Iterator
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from p3at_mj import CONTINUOUS_TUNED_ENV_ID, TUNED_ENV_ID
 from p3at_mj.cli import main
 from p3at_mj.errors import InputError
-from p3at_mj.worlds import generate, save_suite
+from p3at_mj.worlds import World, generate, save_suite
+from p3at_mj.worlds.seeds import VALIDATION_SEED_BASE
 from p3at_mj_train.bench.jobs import (
     METHOD_BASE,
     check_finished_match,
@@ -22,14 +24,17 @@ from p3at_mj_train.bench.jobs import (
     plan_jobs,
 )
 from p3at_mj_train.bench.stages import resumable, run_job
+from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import WorldPool, episode_seed, nav_of
 from p3at_mj_train.methods import (
     METHODS,
     MODEL_FILE,
     TRACKS,
     Method,
+    Trained,
     algorithm_class,
     method_env,
+    method_loader,
     resolve_method,
     train_method,
 )
@@ -64,6 +69,21 @@ def both_tracks(make_env, total_steps, seed):
     make_env(continuous=True)
     return lambda obs: 0
 
+def stopped_once(make_env, total_steps, seed):
+    from pathlib import Path
+    from p3at_mj_train.bench.workers import JobStoppedError
+
+    env = make_env()
+    env.reset()
+    for step in range(total_steps):
+        if step == 50 and not Path("stopped-once").exists():
+            Path("stopped-once").touch()
+            raise JobStoppedError("stopped by the benchmark's stop")
+        _, _, terminated, truncated, _ = env.step(0)
+        if terminated or truncated:
+            env.reset()
+    return lambda obs: 0
+
 NOT_CALLABLE = 5
 """
 
@@ -86,7 +106,7 @@ def mini_suite(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return save_suite("mini", worlds, tmp_path_factory.mktemp("suite") / "mini", preview=False)
 
 
-def tiny(seed: int = 0, steps: int = 120) -> object:
+def tiny(seed: int = 0, steps: int = 120) -> TrainConfig:
     return METHOD_BASE.replace(
         difficulty="easy", world_pool=3, max_episode_steps=40, total_steps=steps, seed=seed
     )
@@ -344,3 +364,56 @@ def test_one_report_ranks_a_preset_and_an_sb3_method_on_each_track(tmp_path: Pat
     rebuilt = tmp_path / "rebuilt"
     assert main(["bench", "report", str(out), "--to", str(rebuilt)]) == 0
     assert (rebuilt / "report.json").read_text() == (out / "report.json").read_text()
+
+
+def _success(trained: Trained, cfg: TrainConfig, worlds: list[World]) -> float:
+    target = method_loader(trained, cfg)(worlds)
+    try:
+        episodes = target.evaluate(worlds, len(worlds), 0, None)
+    finally:
+        target.env.close()
+    return sum(e.outcome == "success" for e in episodes) / len(episodes)
+
+
+@pytest.mark.slow
+def test_sac_learns_on_the_continuous_env(tmp_path: Path) -> None:
+    """3000 steps of SAC reach most easy validation worlds a random command reaches almost never.
+
+    Measured on these 20 worlds (docs/benchmark.md, Methods): seeds 0-4 reach 0.70, 0.85, 0.90,
+    ... of them; uniformly random commands 0.00, 0.00, 0.05, ...
+    """
+    pytest.importorskip("stable_baselines3")
+    cfg = METHOD_BASE.replace(difficulty="easy", total_steps=3000, seed=0)
+    worlds = [generate("easy", VALIDATION_SEED_BASE + i) for i in range(20)]
+    trained, summary = train_method(METHODS["sb3-sac"], cfg, tmp_path / "run")
+    assert trained.track == "continuous" and summary["steps"] == 3000
+    rng = np.random.default_rng(0)
+    random = Trained(lambda obs: rng.uniform(-1.0, 1.0, 2).astype(np.float32), "continuous", "x")
+    learned, chance = _success(trained, cfg, worlds), _success(random, cfg, worlds)
+    assert learned >= chance + 0.4, (learned, chance)
+
+
+@pytest.mark.slow
+def test_a_method_job_stopped_in_its_training_trains_again_from_scratch(
+    user_module: str, mini_suite: Path, tmp_path: Path
+) -> None:
+    overrides = {"difficulty": "easy", "world_pool": 3, "max_episode_steps": 40}
+    spec = f"{user_module}:stopped_once"
+    _, jobs = plan_jobs(
+        [], 1, 100, [str(mini_suite)], tmp_path, overrides, methods=[spec], apf=False
+    )
+    job = jobs[0]
+    first = run_job(job)
+    assert not first.ok and first.error is not None and "benchmark's stop" in first.error
+    assert not (Path(job.directory) / "done.json").exists()
+    assert not resumable(job)  # no saved model: the next attempt starts again
+    second = run_job(job)
+    assert second.ok, second.error
+    summary = json.loads((Path(job.directory) / "run" / "summary.json").read_text())
+    assert summary["steps"] == 100  # the stopped attempt's 50 steps are not counted
+    curves = (Path(job.directory) / "run" / "curves.csv").read_text().splitlines()
+    episode, step, _, length = curves[1].split(",")[:4]
+    assert episode == "0" and step == length  # episode 0 again, counted from step 0
+    assert len(curves) - 1 in (summary["episodes"] - 1, summary["episodes"])
+    metrics = json.loads((Path(job.directory) / "eval" / "mini.json").read_text())
+    assert metrics["policy"] == spec and metrics["config"]["track"] == "discrete"

@@ -291,39 +291,24 @@ def test_an_sb3_job_keeps_its_finished_model_and_restarts_an_unfinished_training
     assert again_metrics["episode_results"] == metrics["episode_results"]
 
 
-BENCH_ARGS = [
-    "--seeds",
-    "2",
-    "--suite",
-    "bench-easy",
-    "--presets",
-    "paper-classic",
-    "--methods",
-    "sb3-ppo,sb3-sac",
-    "--total-steps",
-    "300",
-    "--max-episode-steps",
-    "60",
-    "--val-worlds",
-    "2",
-    "--world-pool",
-    "3",
-    "--difficulty",
-    "easy",
-    "--learning-starts",
-    "100",
-    "--record-every",
-    "0",
-    "--val-early-every",
-    "100",
-    "--val-early-worlds",
-    "3",
-    "--baselines",
-    "apf",
-    "--jobs",
-    "2",
-    "--no-progress",
-]
+BENCH_FLAGS = {
+    "seeds": 2,
+    "suite": "bench-easy",
+    "presets": "paper-classic",
+    "methods": "sb3-ppo,sb3-sac",
+    "total-steps": 300,
+    "max-episode-steps": 60,
+    "val-worlds": 2,
+    "world-pool": 3,
+    "difficulty": "easy",
+    "learning-starts": 100,
+    "record-every": 0,
+    "val-early-every": 100,
+    "val-early-worlds": 3,
+    "baselines": "apf",
+    "jobs": 2,
+}
+BENCH_ARGS = [*(a for k, v in BENCH_FLAGS.items() for a in (f"--{k}", str(v))), "--no-progress"]
 
 
 @pytest.mark.slow
@@ -380,7 +365,7 @@ def test_sac_learns_on_the_continuous_env(tmp_path: Path) -> None:
     """3000 steps of SAC reach most easy validation worlds a random command reaches almost never.
 
     Measured on these 20 worlds (docs/benchmark.md, Methods): seeds 0-4 reach 0.70, 0.85, 0.90,
-    ... of them; uniformly random commands 0.00, 0.00, 0.05, ...
+    0.80 and 0.80 of them; uniformly random commands 0.00, 0.00, 0.05, 0.00 and 0.00.
     """
     pytest.importorskip("stable_baselines3")
     cfg = METHOD_BASE.replace(difficulty="easy", total_steps=3000, seed=0)

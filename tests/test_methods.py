@@ -175,7 +175,7 @@ def test_method_jobs_are_planned_like_preset_jobs(tmp_path: Path, user_module: s
     [
         ("sb3-a2c", "unknown method 'sb3-a2c'; choose from sb3-ppo"),
         ("no_such_module_xyz:train", "importing no_such_module_xyz failed"),
-        ("my_methods:missing", "my_methods has no attribute 'missing'"),
+        ("my_methods:missing", "training function my_methods:missing: my_methods has no attribute"),
         ("my_methods:NOT_CALLABLE", "NOT_CALLABLE is a int, not callable"),
         ("sb3-ppo,sb3-ppo", "method 'sb3-ppo' is given twice"),
     ],
@@ -402,3 +402,20 @@ def test_a_method_job_stopped_in_its_training_trains_again_from_scratch(
     assert len(curves) - 1 in (summary["episodes"] - 1, summary["episodes"])
     metrics = json.loads((Path(job.directory) / "eval" / "mini.json").read_text())
     assert metrics["policy"] == spec and metrics["config"]["track"] == "discrete"
+
+
+@pytest.mark.slow
+def test_a_method_on_ray_gives_the_local_numbers(mini_suite: Path, tmp_path: Path) -> None:
+    pytest.importorskip("ray")
+    pytest.importorskip("stable_baselines3")
+    flags = ["--presets", "", "--methods", "sb3-dqn", "--seeds", "1", "--total-steps", "120"]
+    flags += ["--suite", str(mini_suite), "--no-apf", "--max-episode-steps", "40", "--no-progress"]
+    results = {}
+    for backend in ("local", "ray"):
+        out = tmp_path / backend
+        assert main(["bench", *flags, "--backend", backend, "--jobs", "1", "--out", str(out)]) == 0
+        job = out / "results" / "sb3-dqn-s0"
+        results[backend] = json.loads((job / "eval" / "mini.json").read_text())["episode_results"]
+        assert json.loads((job / "run" / "summary.json").read_text())["steps"] == 120
+        assert "| sb3-dqn | method | 1 |" in (out / "report.md").read_text()
+    assert results["ray"] == results["local"]

@@ -128,6 +128,9 @@ ACTION_NOISE = "action_noise_std"
 """A setting that is no keyword of the algorithm: Gaussian action noise of this standard deviation
 on every command (SB3's ``NormalActionNoise``), as RL Zoo's ``noise_type: normal``."""
 
+TRAINING_FUNCTION = "training function"
+"""What errors call a user's ``module:train``."""
+
 _CALLABLE = re.compile(r"^[A-Za-z_][\w.]*:[A-Za-z_][\w.]*$")
 
 
@@ -156,9 +159,9 @@ def resolve_method(spec: str) -> Method:
             "training function as package.module:train"
         )
     try:
-        import_target(spec)
+        import_target(spec, TRAINING_FUNCTION)
     except InputError as exc:
-        raise InputError(f"--methods: {exc}".replace("policy ", "training function ", 1)) from None
+        raise InputError(f"--methods: {exc}") from None
     return Method(method_label(spec), spec, about="a user's training function")
 
 
@@ -355,7 +358,7 @@ def _train_sb3(method: Method, factory: EnvFactory, cfg: TrainConfig, run: Path)
 
 
 def _train_callable(method: Method, factory: EnvFactory, cfg: TrainConfig) -> Trained:
-    train = import_target(method.algorithm)
+    train = import_target(method.algorithm, TRAINING_FUNCTION)
     policy = train(factory, cfg.total_steps, cfg.seed)
     if not callable(policy):
         raise InputError(

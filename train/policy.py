@@ -112,8 +112,10 @@ def policy_output(target: str, suite: str, out: str | None, force: bool) -> Path
     return eval_output(target, suite, out=out, force=force)
 
 
-def import_target(target: str) -> Callable[..., Any]:
+def import_target(target: str, what: str = "policy") -> Callable[..., Any]:
     """The callable ``module:name`` names, imported with the current folder on the path.
+
+    ``what`` is what the error calls the target (``policy``, ``training function``).
 
     Raises:
         InputError: The module cannot be imported, has no such name, or it is not callable.
@@ -125,15 +127,15 @@ def import_target(target: str) -> Callable[..., Any]:
         module = importlib.import_module(module_name)
     except Exception as exc:  # any failure of the user's module is reported the same way
         raise InputError(
-            f"policy {target}: importing {module_name} failed: {type(exc).__name__}: {exc}"
+            f"{what} {target}: importing {module_name} failed: {type(exc).__name__}: {exc}"
         ) from None
     found: Any = module
     for part in attribute.split("."):
         if not hasattr(found, part):
-            raise InputError(f"policy {target}: {module_name} has no attribute {attribute!r}")
+            raise InputError(f"{what} {target}: {module_name} has no attribute {attribute!r}")
         found = getattr(found, part)
     if not callable(found):
-        raise InputError(f"policy {target}: {attribute} is a {type(found).__name__}, not callable")
+        raise InputError(f"{what} {target}: {attribute} is a {type(found).__name__}, not callable")
     return found  # type: ignore[no-any-return]
 
 

@@ -130,18 +130,19 @@ def _intro(r: ReportInputs) -> list[str]:
     """The title, what ran, and how the presets differ."""
     meta, labels, suites, numbers = r.meta, r.labels, r.suites, r.numbers
     baseline, configs = r.baseline, r.configs
-    n_done = {lb: len(numbers[lb]["seeds"]) for lb in labels}
+    n_done = {lb: len(numbers[lb]["seeds"]) for lb in labels + r.methods}
     md = [
         "# Benchmark report: classic vs improved DQN",
         "",
         f"Command: `{meta['command']}`",
         "",
-        f"Presets {', '.join(labels)}; {meta['seeds']} seeds each "
+        f"Presets {', '.join(labels) or 'none'}"
+        f"{'; methods ' + ', '.join(r.methods) if r.methods else ''}; {meta['seeds']} seeds each "
         f"({', '.join(f'{lb}: {n} finished' for lb, n in n_done.items())}); "
         f"{meta['total_steps']} training steps per run; evaluated on {', '.join(suites)} and in "
         f"the `{meta['paper_world']}` world. Scores over seeds are interquartile means (IQM) with "
         "95% percentile-bootstrap intervals in brackets (Agarwal et al. 2021). Baseline for the "
-        f"paper's claims: **{baseline}**.",
+        f"paper's claims: **{baseline or 'none (no preset)'}**.",
         "",
     ]
     if baseline and configs.get(baseline):

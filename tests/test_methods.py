@@ -419,3 +419,20 @@ def test_a_method_on_ray_gives_the_local_numbers(mini_suite: Path, tmp_path: Pat
         assert json.loads((job / "run" / "summary.json").read_text())["steps"] == 120
         assert "| sb3-dqn | method | 1 |" in (out / "report.md").read_text()
     assert results["ray"] == results["local"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(METHODS))
+def test_every_registered_method_trains_and_acts_on_its_track(name: str, tmp_path: Path) -> None:
+    pytest.importorskip("sb3_contrib")
+    method = METHODS[name]
+    trained, summary = train_method(method, tiny(steps=200), tmp_path / "run")
+    assert trained.track == method.track and summary["steps"] >= 200
+    assert (tmp_path / "run" / MODEL_FILE).is_file()
+    worlds = [generate("easy", VALIDATION_SEED_BASE)]
+    target = method_loader(trained, tiny())(worlds)
+    try:
+        (episode,) = target.evaluate(worlds, 1, 0, None)
+    finally:
+        target.env.close()
+    assert episode.outcome in ("success", "collision", "timeout") and episode.steps >= 1

@@ -436,3 +436,27 @@ def test_every_registered_method_trains_and_acts_on_its_track(name: str, tmp_pat
     finally:
         target.env.close()
     assert episode.outcome in ("success", "collision", "timeout") and episode.steps >= 1
+
+
+@pytest.mark.parametrize("track", sorted(TRACKS))
+def test_a_tracks_env_is_the_registered_env_under_the_default_configuration(track: str) -> None:
+    import gymnasium as gym
+
+    world = generate("easy", VALIDATION_SEED_BASE)
+    ours = method_env(METHOD_BASE, track, [world])
+    registered = gym.make(TRACKS[track], world=[world], disable_env_checker=True)
+    try:
+        assert registered.spec is not None
+        assert METHOD_BASE.max_episode_steps == registered.spec.max_episode_steps
+        a, _ = ours.reset(seed=3, options={"world": world})
+        b, _ = registered.reset(seed=3, options={"world": world})
+        np.testing.assert_array_equal(a, b)
+        action = 1 if track == "discrete" else np.array([0.6, -0.3], dtype=np.float32)
+        for _ in range(5):
+            a, ra, *_ = ours.step(action)
+            b, rb, *_ = registered.step(action)
+            np.testing.assert_array_equal(a, b)
+            assert ra == rb
+    finally:
+        ours.close()
+        registered.close()

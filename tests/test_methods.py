@@ -378,7 +378,6 @@ def test_sac_learns_on_the_continuous_env(tmp_path: Path) -> None:
     assert learned >= chance + 0.4, (learned, chance)
 
 
-@pytest.mark.slow
 def test_a_method_job_stopped_in_its_training_trains_again_from_scratch(
     user_module: str, mini_suite: Path, tmp_path: Path
 ) -> None:

@@ -112,8 +112,10 @@ def policy_output(target: str, suite: str, out: str | None, force: bool) -> Path
     return eval_output(target, suite, out=out, force=force)
 
 
-def import_target(target: str) -> Callable[..., Any]:
+def import_target(target: str, what: str = "policy") -> Callable[..., Any]:
     """The callable ``module:name`` names, imported with the current folder on the path.
+
+    ``what`` is what the error calls the target (``policy``, ``training function``).
 
     Raises:
         InputError: The module cannot be imported, has no such name, or it is not callable.
@@ -125,15 +127,15 @@ def import_target(target: str) -> Callable[..., Any]:
         module = importlib.import_module(module_name)
     except Exception as exc:  # any failure of the user's module is reported the same way
         raise InputError(
-            f"policy {target}: importing {module_name} failed: {type(exc).__name__}: {exc}"
+            f"{what} {target}: importing {module_name} failed: {type(exc).__name__}: {exc}"
         ) from None
     found: Any = module
     for part in attribute.split("."):
         if not hasattr(found, part):
-            raise InputError(f"policy {target}: {module_name} has no attribute {attribute!r}")
+            raise InputError(f"{what} {target}: {module_name} has no attribute {attribute!r}")
         found = getattr(found, part)
     if not callable(found):
-        raise InputError(f"policy {target}: {attribute} is a {type(found).__name__}, not callable")
+        raise InputError(f"{what} {target}: {attribute} is a {type(found).__name__}, not callable")
     return found  # type: ignore[no-any-return]
 
 
@@ -271,21 +273,50 @@ def _target(
     env: gym.Env,
     models: ModelCache | None,
 ) -> Target:
-    act = _one_at_a_time(policy, env.action_space, source)
-    target = Target(env, act, source, _config(env_id, env))
+    def make() -> gym.Env:
+        return _make_env(env_id, worlds, models)
+
+    return policy_target(policy, source, make, _config(env_id, env), env)
+
+
+def policy_target(
+    policy: Any,
+    source: str,
+    make: Callable[[], gym.Env],
+    config: dict[str, Any],
+    env: gym.Env | None = None,
+) -> Target:
+    """A :class:`Policy` as ``run_eval``'s target, driven as ``p3at eval module:factory`` drives it.
+
+    Args:
+        policy: The policy (see :class:`Policy`: ``reset`` and ``batched`` are honoured).
+        source: What the metrics name it.
+        make: Builds one more env over the suite's worlds (a batched policy drives several).
+        config: The env's settings, written into the metrics.
+        env: The first env (``make()`` when None).
+
+    Returns:
+        The target.
+    """
+    first = env if env is not None else make()
+    act = _one_at_a_time(policy, first.action_space, source)
+    target = Target(first, act, source, config)
     if getattr(policy, "batched", False):
 
         def sequential(
             w: Sequence[World], episodes: int, seed: int, recorder: EpisodeRecorder | None
         ) -> list[Episode]:
-            results = evaluate(env, act, w, episodes, seed, recorder)
+            results = evaluate(first, act, w, episodes, seed, recorder)
             assert results is not None
             return results
 
-        target.evaluation = _lockstep(
-            policy, lambda: _make_env(env_id, worlds, models), env, source, sequential
-        )
+        target.evaluation = _lockstep(policy, make, first, source, sequential)
     return target
+
+
+def acting(policy: Any, env: gym.Env, source: str) -> Callable[..., Any]:
+    """``(obs, env) -> action`` of a :class:`Policy` in ``env`` (what ``run_episode`` calls)."""
+    return _one_at_a_time(policy, env.action_space, source)
 
 
 def callable_loader(

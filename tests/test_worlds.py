@@ -49,6 +49,7 @@ from p3at_mj.worlds.geometry import (
 )
 from p3at_mj.worlds.grid import astar
 from p3at_mj.worlds.metrics import METRIC_NAMES, ray_lengths, segments
+from p3at_mj.worlds.stream import Direct
 
 SETTINGS = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
@@ -345,11 +346,11 @@ def test_missing_file(tmp_path) -> None:
 
 
 def test_convex_pieces_cover_the_polygon() -> None:
-    rng = np.random.default_rng(0)
+    rng = Direct(np.random.default_rng(0))
     _polygon = importlib.import_module("p3at_mj.worlds.generator")._polygon
 
     for _ in range(30):
-        poly = _polygon(rng, int(rng.integers(5, 10)), 1.0, concave=True)
+        poly = _polygon(rng, rng.integers(5, 10), 1.0, concave=True)
         pieces = convex_pieces(poly)
         assert len(pieces) >= 2
         assert all(is_convex(p) and signed_area(p) > 0 for p in pieces)

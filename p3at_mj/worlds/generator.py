@@ -19,7 +19,6 @@ import dataclasses
 import itertools
 import logging
 import math
-from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -30,6 +29,7 @@ from p3at_mj.worlds.geometry import is_convex, signed_area
 from p3at_mj.worlds.grid import connected, occupancy, reference_path
 from p3at_mj.worlds.metrics import compute_metrics
 from p3at_mj.worlds.placer import Judged, Placer
+from p3at_mj.worlds.stream import Buffered, Direct, stream
 from p3at_mj.worlds.world import DIFFICULTIES, Obstacle, World, WorldConfig
 
 log = logging.getLogger(__name__)
@@ -198,6 +198,15 @@ def generate_world(
             :data:`MAX_ATTEMPTS` tries.
     """
     check_config(config)
+    draws = stream(rng)
+    try:
+        return _solvable(config, draws, world_id, seed, analyse)
+    finally:
+        draws.sync()
+
+
+def _solvable(config: WorldConfig, rng: Draws, world_id: str, seed: int, analyse: bool) -> World:
+    """:func:`generate_world` on the generator's draws."""
     for attempt in range(MAX_ATTEMPTS):
         world = _draw(config, rng, world_id, seed)
         if world is None:
@@ -241,7 +250,11 @@ def _r(value: float) -> float:
 _SCALE = 10.0**DIGITS
 
 
-def _uniform(rng: np.random.Generator, low: float, high: float) -> float:
+Draws = Buffered | Direct
+"""The generator's random draws (:mod:`p3at_mj.worlds.stream`)."""
+
+
+def _uniform(rng: Draws, low: float, high: float) -> float:
     """``rng.uniform(low, high)``: the same draw and arithmetic (``low + (high - low) * u``)."""
     return low + (high - low) * rng.random()
 
@@ -250,15 +263,13 @@ def _length(path: list[tuple[float, float]]) -> float:
     return sum(math.dist(a, b) for a, b in itertools.pairwise(path))
 
 
-def _uniform_array(
-    rng: np.random.Generator, low: float, high: float, n: int
-) -> NDArray[np.float64]:
-    """``rng.uniform(low, high, n)``, drawn and computed as :func:`_uniform` draws one."""
-    out: NDArray[np.float64] = low + (high - low) * rng.random(n)
-    return out
+def _uniforms(rng: Draws, low: float, high: float, n: int) -> list[float]:
+    """``rng.uniform(low, high, n)`` as a list: the same draws and arithmetic as numpy's."""
+    span = high - low
+    return [low + span * rng.random() for _ in range(n)]
 
 
-def _draw(config: WorldConfig, rng: np.random.Generator, world_id: str, seed: int) -> World | None:
+def _draw(config: WorldConfig, rng: Draws, world_id: str, seed: int) -> World | None:
     w, h = config.arena_size
     arena = (_r(-w / 2), _r(-h / 2), _r(w / 2), _r(h / 2))
     start_goal = _draw_start_goal(config, rng, arena)
@@ -270,7 +281,7 @@ def _draw(config: WorldConfig, rng: np.random.Generator, world_id: str, seed: in
     placer.protect(gx, gy)
     obstacles: list[Obstacle] = []
     lo, hi = config.corridor_count
-    for _ in range(int(rng.integers(lo, hi + 1))):
+    for _ in range(rng.integers(lo, hi + 1)):
         for _ in range(PLACEMENT_TRIES):
             if rng.random() < 0.5:
                 pieces, touch = _barrier(config, rng, arena, (sx, sy), (gx, gy)), True
@@ -281,7 +292,7 @@ def _draw(config: WorldConfig, rng: np.random.Generator, world_id: str, seed: in
                 break
     lo, hi = config.obstacle_count
     clutter = _Clutter(config, rng, arena, start_goal, placer)
-    for _ in range(int(rng.integers(lo, hi + 1))):
+    for _ in range(rng.integers(lo, hi + 1)):
         for _ in range(PLACEMENT_TRIES):
             obstacle = clutter.take()
             if obstacle is not None:
@@ -317,7 +328,7 @@ class _Clutter:
     def __init__(
         self,
         config: WorldConfig,
-        rng: np.random.Generator,
+        rng: Draws,
         arena: tuple[float, float, float, float],
         start_goal: tuple[float, float, float, float],
         placer: Placer,
@@ -331,7 +342,7 @@ class _Clutter:
         self._judged: Judged | None = None
         self._taken = 0
         self._size = 4  # the first batch; each next one twice as large, up to BATCH
-        self._states: list[Mapping[str, Any]] = []  # the stream after each candidate drawn
+        self._states: list[Any] = []  # the stream's mark after each candidate drawn
 
     def take(self) -> Obstacle | None:
         """Judge the next candidate: the obstacle, placed, if it keeps the rules, else None."""
@@ -341,7 +352,7 @@ class _Clutter:
             self._states = []
             for _ in range(self._size):
                 drawn.append([self._draw()])
-                self._states.append(self.rng.bit_generator.state)
+                self._states.append(self.rng.mark())
             self._size = min(2 * self._size, self.BATCH)
             judged = self.placer.judge(drawn)
             self._judged = judged
@@ -358,7 +369,7 @@ class _Clutter:
     def rewind(self) -> None:
         """Leave the stream just after the last candidate taken."""
         if self._judged is not None and self._taken < len(self._judged.pieces):
-            self.rng.bit_generator.state = self._states[self._taken - 1]
+            self.rng.rewind(self._states[self._taken - 1])
 
     def _draw(self) -> Obstacle:
         config, rng, arena = self.config, self.rng, self.arena
@@ -375,7 +386,7 @@ class _Clutter:
 
 
 def _draw_start_goal(
-    config: WorldConfig, rng: np.random.Generator, arena: tuple[float, float, float, float]
+    config: WorldConfig, rng: Draws, arena: tuple[float, float, float, float]
 ) -> tuple[float, float, float, float] | None:
     m = config.clearance
     x0, y0, x1, y1 = arena[0] + m, arena[1] + m, arena[2] - m, arena[3] - m
@@ -389,8 +400,8 @@ def _draw_start_goal(
     return None
 
 
-def _draw_obstacle(config: WorldConfig, rng: np.random.Generator, x: float, y: float) -> Obstacle:
-    kind = ("box", "cylinder", "polygon")[int(rng.integers(3))]
+def _draw_obstacle(config: WorldConfig, rng: Draws, x: float, y: float) -> Obstacle:
+    kind = ("box", "cylinder", "polygon")[rng.integers(0, 3)]
     r = _uniform(rng, *config.obstacle_radius)
     yaw = _uniform(rng, -math.pi, math.pi)
     common: dict[str, Any] = dict(x=_r(x), y=_r(y), height=config.obstacle_height)
@@ -402,28 +413,28 @@ def _draw_obstacle(config: WorldConfig, rng: np.random.Generator, x: float, y: f
     if kind == "cylinder":
         return Obstacle(kind="cylinder", yaw=0.0, size=(_r(r * _uniform(rng, 0.6, 1.0)),), **common)
     lo, hi = config.polygon_sides
-    n = int(rng.integers(lo, hi + 1))
+    n = rng.integers(lo, hi + 1)
     concave = n >= 4 and rng.random() < config.concave_fraction
     return Obstacle(kind="polygon", yaw=_r(yaw), vertices=_polygon(rng, n, r, concave), **common)
 
 
-def _polygon(
-    rng: np.random.Generator, n: int, r: float, concave: bool
-) -> tuple[tuple[float, float], ...]:
+def _polygon(rng: Draws, n: int, r: float, concave: bool) -> tuple[tuple[float, float], ...]:
     """A star-shaped polygon around the origin: on a circle when convex, dented when concave."""
     while True:
         spacing = 2 * math.pi / n
-        angles = np.arange(n) * spacing + _uniform_array(rng, -0.3, 0.3, n) * spacing
-        if concave:
-            radii = r * _uniform_array(rng, 0.55, 1.0, n)
-            dents = rng.choice(n, size=max(1, n // 3), replace=False)
-            radii[dents] = r * _uniform_array(rng, 0.25, 0.45, len(dents))
-        else:
-            radii = np.full(n, r)
         # on Python floats, whose arithmetic is numpy's to the bit and several times cheaper
+        jitter = _uniforms(rng, -0.3, 0.3, n)
+        angles = [i * spacing + u * spacing for i, u in enumerate(jitter)]
+        if concave:
+            radii = [r * u for u in _uniforms(rng, 0.55, 1.0, n)]
+            dents = rng.choice(n, max(1, n // 3))
+            for dent, u in zip(dents, _uniforms(rng, 0.25, 0.45, len(dents)), strict=True):
+                radii[dent] = r * u
+        else:
+            radii = [r] * n
         verts = tuple(
             (_r(rad * math.cos(a)), _r(rad * math.sin(a)))
-            for rad, a in zip(radii.tolist(), angles.tolist(), strict=True)
+            for rad, a in zip(radii, angles, strict=True)
         )
         # the angles rise by at least 0.4 spacing around one turn and the radii are positive,
         # so the polygon is simple (star-shaped about the origin) and counter-clockwise
@@ -466,7 +477,7 @@ def _exit(
 
 def _barrier(
     config: WorldConfig,
-    rng: np.random.Generator,
+    rng: Draws,
     arena: tuple[float, float, float, float],
     start: tuple[float, float],
     goal: tuple[float, float],
@@ -500,7 +511,7 @@ def _barrier(
 
 def _corridor(
     config: WorldConfig,
-    rng: np.random.Generator,
+    rng: Draws,
     arena: tuple[float, float, float, float],
     start: tuple[float, float],
     goal: tuple[float, float],

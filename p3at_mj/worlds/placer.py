@@ -74,16 +74,19 @@ def disks(obstacle: Obstacle) -> Disks:
         return Disks(obstacle.x, obstacle.y, math.hypot(hx, hy), min(hx, hy))
     verts = obstacle.vertices
     outer = max(math.hypot(vx, vy) for vx, vy in verts)
-    inner = min(_origin_distance(a, b) for a, b in zip(verts, verts[1:] + verts[:1], strict=True))
-    return Disks(obstacle.x, obstacle.y, outer, inner)
+    return Disks(obstacle.x, obstacle.y, outer, _inner_radius(verts))
 
 
-def _origin_distance(a: tuple[float, float], b: tuple[float, float]) -> float:
-    """Distance from the origin to the segment ``ab``."""
-    (ax, ay), (bx, by) = a, b
-    dx, dy = bx - ax, by - ay
-    t = min(max(-(ax * dx + ay * dy) / max(dx * dx + dy * dy, 1e-300), 0.0), 1.0)
-    return math.hypot(ax + t * dx, ay + t * dy)
+def _inner_radius(verts: tuple[tuple[float, float], ...]) -> float:
+    """Distance from the origin to the nearest edge of a closed polygon."""
+    best = math.inf
+    ax, ay = verts[-1]
+    for bx, by in verts:
+        dx, dy = bx - ax, by - ay
+        t = min(max(-(ax * dx + ay * dy) / max(dx * dx + dy * dy, 1e-300), 0.0), 1.0)
+        best = min(best, math.hypot(ax + t * dx, ay + t * dy))
+        ax, ay = bx, by
+    return best
 
 
 @dataclass
@@ -169,7 +172,9 @@ class Placer:
         ring = np.array([(r.x, r.y, r.outer, r.inner) for rs in rings for r in rs]).reshape(-1, 4)
         if not may_touch_arena:
             refused = self._surely_refused(ring)
-            refused |= self._box_refused([p for pieces in candidates for p in pieces])
+            # the placed boxes are asked only about the pieces the disks left open
+            left = np.flatnonzero(~refused).tolist()
+            refused[left] = self._box_refused([candidates[flat[i][0]][flat[i][1]] for i in left])
             for (c, _), no in zip(flat, refused.tolist(), strict=True):
                 if no:
                     judged.fits[c] = False

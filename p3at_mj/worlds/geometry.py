@@ -46,8 +46,13 @@ def signed_area(poly: Sequence[Sequence[float]]) -> float:
 
 def is_convex(poly: Sequence[Sequence[float]], eps: float = 1e-9) -> bool:
     """Whether a counter-clockwise polygon is convex (no reflex vertex)."""
-    n = len(poly)
-    return all(cross2(poly[i - 1], poly[i], poly[(i + 1) % n]) >= -eps for i in range(n))
+    # cross2(previous, vertex, next) of each vertex, inlined, in order
+    (px, py), (cx, cy) = poly[-1], poly[0]
+    for nx, ny in [*poly[1:], poly[0]]:
+        if (cx - px) * (ny - py) - (cy - py) * (nx - px) < -eps:
+            return False
+        px, py, cx, cy = cx, cy, nx, ny
+    return True
 
 
 def convex_pieces(poly: Sequence[Sequence[float]]) -> list[list[tuple[float, float]]]:
@@ -90,13 +95,14 @@ def _merge(p: list[int], q: list[int]) -> list[int] | None:
     """Union of two CCW index polygons sharing exactly one edge, or None."""
     n, m = len(p), len(q)
     for i in range(n):
-        a, b = p[i], p[(i + 1) % n]
-        for j in range(m):
-            if q[j] == b and q[(j + 1) % m] == a:
-                # walk p from b around to a, then q from a (exclusive) around to b (exclusive)
-                out = [p[(i + 1 + k) % n] for k in range(n)]
-                out += [q[(j + 2 + k) % m] for k in range(m - 2)]
-                return out
+        b = p[(i + 1) % n]
+        if b not in q:  # a polygon's vertices are distinct: b is at one place in q, if any
+            continue
+        j = q.index(b)
+        if q[(j + 1) % m] == p[i]:
+            # walk p from b around to a, then q from a (exclusive) around to b (exclusive)
+            k = (j + 2) % m
+            return p[i + 1 :] + p[: i + 1] + (q[k:] + q[:k])[: m - 2]
     return None
 
 

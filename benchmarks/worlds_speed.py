@@ -11,6 +11,12 @@ turn, so that the machine's drifts hit both alike. Per difficulty it prints the 
 each tree (the median over the rounds of each round's median over N seeds), the median of the
 rounds' ratios and their spread (lowest and highest), by the wall clock and by the process's
 CPU time.
+
+``python benchmarks/worlds_speed.py --stages [--count N]`` prints where a fresh world's time goes
+in this tree, per difficulty, as a procedural reset pays it: drawing and placing the pieces (the
+generation less its solvability check), the occupancy grid, the connectivity check, the spec
+(the arena's copied, the obstacles added), its compilation, and the ``MjData`` the env binds;
+the mean CPU time of each over N seeds (the means add up to the mean total) and the median total.
 """
 
 from __future__ import annotations
@@ -18,11 +24,15 @@ from __future__ import annotations
 import argparse
 import time
 
+import mujoco
 import numpy as np
 from performance import add_record_flag, recorded
 from revision import HERE, exported, numbers_in
 
-from p3at_mj.worlds import DIFFICULTIES, generate, world_spec
+from p3at_mj.prefetch import build_world, procedural_world
+from p3at_mj.scene import build_spec, set_start_pose
+from p3at_mj.worlds import DIFFICULTIES, config_for, generate, occupancy, world_spec
+from p3at_mj.worlds.grid import connected
 
 FRESH_WORLD = """
 import sys, time
@@ -67,6 +77,48 @@ def against(base_rev: str, count: int, rounds: int) -> None:
             )
 
 
+STAGES = ("placement", "grid", "connectivity", "spec", "compile", "MjData")
+"""A fresh world's stages, in the order a procedural reset runs them."""
+
+
+def stage_costs(difficulty: str, seed: int) -> dict[str, float]:
+    """The CPU seconds of each of :data:`STAGES` for one fresh world."""
+    config = config_for(difficulty)
+    clock = time.process_time
+    t0 = clock()
+    world = procedural_world(config, seed)
+    t1 = clock()
+    grid = occupancy(world)
+    t2 = clock()
+    connected(grid, grid.cell(*world.start[:2]), grid.cell(*world.goal))
+    t3 = clock()
+    spec = build_spec(world)
+    t4 = clock()
+    model = spec.compile()
+    set_start_pose(model, world.start)
+    t5 = clock()
+    mujoco.MjData(model)
+    t6 = clock()
+    # the generation ran the grid and the check too (once per attempt drawn): taken out of it
+    return dict(
+        zip(STAGES, (t1 - t0 - (t3 - t1), t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5), strict=True)
+    )
+
+
+def stages(count: int) -> None:
+    """Where a fresh world's time goes, per difficulty (see the module's docstring)."""
+    for difficulty in DIFFICULTIES:
+        build_world(config_for(difficulty), 0)  # imports and the arena's spec
+        costs = [stage_costs(difficulty, seed) for seed in range(1000, 1000 + count)]
+        mean = {name: 1e3 * float(np.mean([c[name] for c in costs])) for name in STAGES}
+        total = 1e3 * float(np.median([sum(c.values()) for c in costs]))
+        parts = ", ".join(f"{name} {mean[name]:.2f}" for name in STAGES)
+        print(
+            f"fresh {difficulty:<6} world, CPU ms, mean of {count} seeds: {parts}; "
+            f"total {sum(mean.values()):.2f} (median {total:.2f})"
+        )
+
+
 def rates(count: int) -> None:
     """Worlds per second with A* and metrics, and the model build time, per difficulty."""
     print(f"{'difficulty':<10} {'worlds/s':>9} {'ms/world':>9} {'build ms':>9} {'obstacles':>9}")
@@ -92,10 +144,15 @@ def main() -> None:
         "--base", default=None, help="compare a fresh world's cost with this git revision's"
     )
     parser.add_argument("--rounds", type=int, default=5, help="alternating rounds (with --base)")
+    parser.add_argument(
+        "--stages", action="store_true", help="where a fresh world's time goes, per stage"
+    )
     add_record_flag(parser)
     args = parser.parse_args()
     if args.base is not None:
         against(args.base, args.count, args.rounds)
+    elif args.stages:
+        stages(args.count)
     else:
         rates(args.count)
 

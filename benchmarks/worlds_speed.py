@@ -12,27 +12,25 @@ each tree (the median over the rounds of each round's median over N seeds), the 
 rounds' ratios and their spread (lowest and highest), by the wall clock and by the process's
 CPU time.
 
-``python benchmarks/worlds_speed.py --stages [--count N]`` prints where a fresh world's time goes
-in this tree, per difficulty, as a procedural reset pays it: drawing and placing the pieces (the
-generation less its solvability check), the occupancy grid, the connectivity check, the spec
-(the arena's copied, the obstacles added), its compilation, and the ``MjData`` the env binds;
-the mean CPU time of each over N seeds (the means add up to the mean total) and the median total.
+``python benchmarks/worlds_speed.py --stages [--base REV] [--count N]`` prints where a fresh
+world's time goes, per difficulty, in this tree (and in REV's, each in a fresh process of its own
+tree), as a procedural reset pays it: drawing and placing the pieces (the generation less its
+solvability check), the occupancy grid, the connectivity check, the spec (the arena's copied,
+the obstacles added), its compilation, and the ``MjData`` the env binds; the mean CPU time of
+each over N seeds (the means add up to the mean total) and the median total.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import time
 
-import mujoco
 import numpy as np
 from performance import add_record_flag, recorded
 from revision import HERE, exported, numbers_in
 
-from p3at_mj.prefetch import build_world, procedural_world
-from p3at_mj.scene import build_spec, set_start_pose
-from p3at_mj.worlds import DIFFICULTIES, config_for, generate, occupancy, world_spec
-from p3at_mj.worlds.grid import connected
+from p3at_mj.worlds import DIFFICULTIES, generate, world_spec
 
 FRESH_WORLD = """
 import sys, time
@@ -80,11 +78,20 @@ def against(base_rev: str, count: int, rounds: int) -> None:
 STAGES = ("placement", "grid", "connectivity", "spec", "compile", "MjData")
 """A fresh world's stages, in the order a procedural reset runs them."""
 
-
-def stage_costs(difficulty: str, seed: int) -> dict[str, float]:
-    """The CPU seconds of each of :data:`STAGES` for one fresh world."""
-    config = config_for(difficulty)
-    clock = time.process_time
+STAGE_COSTS = """
+import sys, time
+import mujoco
+import numpy as np
+from p3at_mj.prefetch import build_world, procedural_world
+from p3at_mj.scene import build_spec, set_start_pose
+from p3at_mj.worlds import config_for, occupancy
+from p3at_mj.worlds.grid import connected
+difficulty, count = sys.argv[1], int(sys.argv[2])
+config = config_for(difficulty)
+build_world(config, 0)  # imports and the arena's spec, as a running env has them
+clock = time.process_time
+costs = []
+for seed in range(1000, 1000 + count):
     t0 = clock()
     world = procedural_world(config, seed)
     t1 = clock()
@@ -99,24 +106,28 @@ def stage_costs(difficulty: str, seed: int) -> dict[str, float]:
     t5 = clock()
     mujoco.MjData(model)
     t6 = clock()
-    # the generation ran the grid and the check too (once per attempt drawn): taken out of it
-    return dict(
-        zip(STAGES, (t1 - t0 - (t3 - t1), t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5), strict=True)
-    )
+    # the generation ran the grid and the check too (once per world drawn): taken out of it
+    costs.append((t1 - t0 - (t3 - t1), t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5))
+costs = 1e3 * np.asarray(costs)
+print(*costs.mean(axis=0), float(np.median(costs.sum(axis=1))))
+"""
+"""Prints the mean CPU ms of each of :data:`STAGES` over ``count`` seeds, then the median total."""
 
 
-def stages(count: int) -> None:
-    """Where a fresh world's time goes, per difficulty (see the module's docstring)."""
-    for difficulty in DIFFICULTIES:
-        build_world(config_for(difficulty), 0)  # imports and the arena's spec
-        costs = [stage_costs(difficulty, seed) for seed in range(1000, 1000 + count)]
-        mean = {name: 1e3 * float(np.mean([c[name] for c in costs])) for name in STAGES}
-        total = 1e3 * float(np.median([sum(c.values()) for c in costs]))
-        parts = ", ".join(f"{name} {mean[name]:.2f}" for name in STAGES)
-        print(
-            f"fresh {difficulty:<6} world, CPU ms, mean of {count} seeds: {parts}; "
-            f"total {sum(mean.values()):.2f} (median {total:.2f})"
-        )
+def stages(count: int, base_rev: str | None) -> None:
+    """Where a fresh world's time goes, per difficulty, in this tree (and ``base_rev``'s)."""
+    with contextlib.ExitStack() as stack:
+        trees = [("this tree", HERE)]
+        if base_rev is not None:
+            trees.insert(0, (base_rev, stack.enter_context(exported(base_rev))))
+        for difficulty in DIFFICULTIES:
+            for name, root in trees:
+                *mean, median = numbers_in(root, STAGE_COSTS, difficulty, count)
+                parts = ", ".join(f"{s} {m:.2f}" for s, m in zip(STAGES, mean, strict=True))
+                print(
+                    f"fresh {difficulty:<6} world, {name}, CPU ms, mean of {count} seeds: {parts};"
+                    f" total {sum(mean):.2f} (median {median:.2f})"
+                )
 
 
 def rates(count: int) -> None:
@@ -149,10 +160,10 @@ def main() -> None:
     )
     add_record_flag(parser)
     args = parser.parse_args()
-    if args.base is not None:
+    if args.stages:
+        stages(args.count, args.base)
+    elif args.base is not None:
         against(args.base, args.count, args.rounds)
-    elif args.stages:
-        stages(args.count)
     else:
         rates(args.count)
 

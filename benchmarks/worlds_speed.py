@@ -11,11 +11,19 @@ turn, so that the machine's drifts hit both alike. Per difficulty it prints the 
 each tree (the median over the rounds of each round's median over N seeds), the median of the
 rounds' ratios and their spread (lowest and highest), by the wall clock and by the process's
 CPU time.
+
+``python benchmarks/worlds_speed.py --stages [--base REV] [--count N]`` prints where a fresh
+world's time goes, per difficulty, in this tree (and in REV's, each in a fresh process of its own
+tree), as a procedural reset pays it: drawing and placing the pieces (the generation less its
+solvability check), the occupancy grid, the connectivity check, the spec (the arena's copied,
+the obstacles added), its compilation, and the ``MjData`` the env binds; the mean CPU time of
+each over N seeds (the means add up to the mean total) and the median total.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import time
 
 import numpy as np
@@ -67,6 +75,61 @@ def against(base_rev: str, count: int, rounds: int) -> None:
             )
 
 
+STAGES = ("placement", "grid", "connectivity", "spec", "compile", "MjData")
+"""A fresh world's stages, in the order a procedural reset runs them."""
+
+STAGE_COSTS = """
+import sys, time
+import mujoco
+import numpy as np
+from p3at_mj.prefetch import build_world, procedural_world
+from p3at_mj.scene import build_spec, set_start_pose
+from p3at_mj.worlds import config_for, occupancy
+from p3at_mj.worlds.grid import connected
+difficulty, count = sys.argv[1], int(sys.argv[2])
+config = config_for(difficulty)
+build_world(config, 0)  # imports and the arena's spec, as a running env has them
+clock = time.process_time
+costs = []
+for seed in range(1000, 1000 + count):
+    t0 = clock()
+    world = procedural_world(config, seed)
+    t1 = clock()
+    grid = occupancy(world)
+    t2 = clock()
+    connected(grid, grid.cell(*world.start[:2]), grid.cell(*world.goal))
+    t3 = clock()
+    spec = build_spec(world)
+    t4 = clock()
+    model = spec.compile()
+    set_start_pose(model, world.start)
+    t5 = clock()
+    mujoco.MjData(model)
+    t6 = clock()
+    # the generation ran the grid and the check too (once per world drawn): taken out of it
+    costs.append((t1 - t0 - (t3 - t1), t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5))
+costs = 1e3 * np.asarray(costs)
+print(*costs.mean(axis=0), float(np.median(costs.sum(axis=1))))
+"""
+"""Prints the mean CPU ms of each of :data:`STAGES` over ``count`` seeds, then the median total."""
+
+
+def stages(count: int, base_rev: str | None) -> None:
+    """Where a fresh world's time goes, per difficulty, in this tree (and ``base_rev``'s)."""
+    with contextlib.ExitStack() as stack:
+        trees = [("this tree", HERE)]
+        if base_rev is not None:
+            trees.insert(0, (base_rev, stack.enter_context(exported(base_rev))))
+        for difficulty in DIFFICULTIES:
+            for name, root in trees:
+                *mean, median = numbers_in(root, STAGE_COSTS, difficulty, count)
+                parts = ", ".join(f"{s} {m:.2f}" for s, m in zip(STAGES, mean, strict=True))
+                print(
+                    f"fresh {difficulty:<6} world, {name}, CPU ms, mean of {count} seeds: {parts};"
+                    f" total {sum(mean):.2f} (median {median:.2f})"
+                )
+
+
 def rates(count: int) -> None:
     """Worlds per second with A* and metrics, and the model build time, per difficulty."""
     print(f"{'difficulty':<10} {'worlds/s':>9} {'ms/world':>9} {'build ms':>9} {'obstacles':>9}")
@@ -92,9 +155,14 @@ def main() -> None:
         "--base", default=None, help="compare a fresh world's cost with this git revision's"
     )
     parser.add_argument("--rounds", type=int, default=5, help="alternating rounds (with --base)")
+    parser.add_argument(
+        "--stages", action="store_true", help="where a fresh world's time goes, per stage"
+    )
     add_record_flag(parser)
     args = parser.parse_args()
-    if args.base is not None:
+    if args.stages:
+        stages(args.count, args.base)
+    elif args.base is not None:
         against(args.base, args.count, args.rounds)
     else:
         rates(args.count)

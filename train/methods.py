@@ -42,6 +42,7 @@ import numpy as np
 from p3at_mj import CONTINUOUS_TUNED_ENV_ID, TUNED_ENV_ID
 from p3at_mj.errors import InputError
 from p3at_mj.files import write_json
+from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.world import World
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import (
@@ -397,20 +398,30 @@ def finished_training(method: Method, cfg: TrainConfig, run: Path) -> Trained | 
 # --- evaluation -----------------------------------------------------------------------------------
 
 
-def method_env(cfg: TrainConfig, track: str, world: Any = None) -> gym.Env:
-    """The env of a method's evaluation: the job's configuration on ``track`` over ``world``."""
-    return make_env(cfg, world, continuous=track == "continuous")
+def method_env(
+    cfg: TrainConfig, track: str, world: Any = None, models: ModelCache | None = None
+) -> gym.Env:
+    """The env of a method's evaluation: the job's configuration on ``track`` over ``world``.
+
+    ``models`` is where it keeps its compiled worlds (the process's shared cache when None).
+    """
+    return make_env(cfg, world, models=models, continuous=track == "continuous")
 
 
-def method_loader(trained: Trained, cfg: TrainConfig) -> Callable[[list[World]], Target]:
-    """What ``run_eval`` evaluates for a method job: its policy in the job's env over a suite."""
+def method_loader(
+    trained: Trained, cfg: TrainConfig, models: ModelCache | None = None
+) -> Callable[[list[World]], Target]:
+    """What ``run_eval`` evaluates for a method job: its policy in the job's env over a suite.
+
+    ``models``: the envs' compiled worlds (a robustness sweep's own, since it perturbs them).
+    """
 
     def load(worlds: list[World]) -> Target:
         config = {**cfg.to_dict(), "track": trained.track, "env_id": TRACKS[trained.track]}
         return policy_target(
             trained.policy,
             trained.source,
-            lambda: method_env(cfg, trained.track, list(worlds)),
+            lambda: method_env(cfg, trained.track, list(worlds), models),
             config,
         )
 

@@ -10,8 +10,12 @@ its own (a perturbed model is never shared). Range noise, dropout and latency ac
 observation, as :class:`~p3at_mj.env.NavEnv` applies them: a planner that reads the env's rays
 themselves (``apf``, ``dwa``, ``map``) does not meet them; the physical knobs reach every policy.
 It writes ``robustness.json`` (each cell's success,
-SPL, collision and timeout rates with 95% bootstrap intervals), ``robustness.md`` (the table) and
-``robustness.png`` (success and SPL against each knob, one panel per knob).
+SPL, collision and timeout rates with 95% bootstrap intervals, and each episode's world, success
+and SPL, from which a benchmark's report pools the sweeps of a method's seeds), ``robustness.md``
+(the table) and ``robustness.png`` (success and SPL against each knob, one panel per knob).
+
+:func:`robustness_score` is a sweep's one number, the robustness score that the benchmark report
+and the leaderboard show: the mean success over the perturbed cells.
 """
 
 from __future__ import annotations
@@ -31,11 +35,21 @@ from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.world import World
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import nav_of
-from p3at_mj_train.evaluate import Target, evaluate, load_target, suite_worlds, summarize
+from p3at_mj_train.evaluate import (
+    Episode,
+    Target,
+    evaluate,
+    load_target,
+    suite_worlds,
+    summarize,
+)
 from p3at_mj_train.policy import is_policy_target, policy_loader
 from p3at_mj_train.provenance import provenance
 
 log = logging.getLogger(__name__)
+
+ROBUSTNESS_FILE = "robustness.json"
+"""A sweep's file: beside a run's results, in a benchmark job's directory and its ``results/``."""
 
 SENSOR_KNOBS: tuple[str, ...] = ("range_noise", "range_dropout", "latency_steps")
 """Knobs that are :class:`~p3at_mj.env.NavEnv` attributes (the rest are Perturbation fields)."""
@@ -68,6 +82,24 @@ GRID: tuple[Knob, ...] = (
     Knob("motor_gain_scale", "motor gain (x)", 1.0, (0.8, 1.2)),
 )
 """What the real robot meets: sensor noise, delay, a turned mount, the floor, a load, the motors."""
+
+
+def robustness_score(sweep: dict[str, Any]) -> float | None:
+    """A sweep's robustness score: the mean success rate over its perturbed cells.
+
+    Every perturbed cell counts once, whatever its knob (a knob with four values weighs twice one
+    with two); the nominal cell is left out, so the score is the success a policy keeps when the
+    robot meets one of the grid's perturbations, and a policy that fails nominally scores low too.
+
+    Args:
+        sweep: What ``robustness.json`` holds (its ``rows``).
+
+    Returns:
+        The score in [0, 1], or None when the sweep has no perturbed cell.
+    """
+    rows = sweep.get("rows") or []
+    perturbed = [float(r["success_rate"]["mean"]) for r in rows if r.get("knob") != "nominal"]
+    return sum(perturbed) / len(perturbed) if perturbed else None
 
 
 def cells(grid: Sequence[Knob] = GRID) -> list[tuple[str, float]]:
@@ -124,6 +156,7 @@ def run_sweep(
     apf_config: TrainConfig | None = None,
     env_id: str | None = None,
     grid: Sequence[Knob] = GRID,
+    load: Callable[[list[World]], Target] | None = None,
 ) -> dict[str, Any]:
     """Evaluate ``target`` on ``suite`` in every cell of :data:`GRID`; write the table and plot.
 
@@ -136,12 +169,14 @@ def run_sweep(
         apf_config: For a planner: the configuration whose env it drives in.
         env_id: For a user's policy or an SB3 model: its env.
         grid: The knobs and their values.
+        load: Loads the target on the suite's worlds instead (a benchmark's method job: its
+            trained policy); it must give the env a model cache of its own.
 
     Returns:
         What ``robustness.json`` holds.
     """
     worlds, n = suite_worlds(suite, episodes)
-    loaded = _loader(target, apf_config, env_id)(worlds)
+    loaded = (load or _loader(target, apf_config, env_id))(worlds)
     rows = []
     try:
         for knob, value in cells(grid):
@@ -149,7 +184,11 @@ def run_sweep(
             results = evaluate(loaded.env, loaded.policy, worlds, n, seed)
             assert results is not None  # no stop
             agg = summarize(results, seed)["aggregate"]
-            rows.append({"knob": knob, "value": value} | {k: agg[k] for k in _METRICS})
+            rows.append(
+                {"knob": knob, "value": value}
+                | {k: agg[k] for k in _METRICS}
+                | {"episodes": _episodes(results)}
+            )
             log.info(
                 "%s = %g: success %.1f%%, SPL %.3f",
                 knob,
@@ -182,6 +221,15 @@ PLOT_COLUMNS = 4
 """Panels per row of the plot."""
 
 _METRICS: tuple[str, ...] = ("success_rate", "spl", "collision_rate", "timeout_rate")
+
+
+def _episodes(results: Sequence[Episode]) -> dict[str, list[Any]]:
+    """Each episode's world, success and SPL, in order (what a report pools over seeds)."""
+    return {
+        "world_id": [str(e.world_id) for e in results],
+        "success": [int(e.outcome == "success") for e in results],
+        "spl": [round(float(e.spl), 6) for e in results],
+    }
 
 
 def _cell(stat: dict[str, Any], percent: bool) -> str:

@@ -16,6 +16,7 @@ import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from tqdm import tqdm
 from tqdm.contrib.logging import logging_redirect_tqdm
@@ -27,6 +28,8 @@ from p3at_mj_train.bench.estimate import estimate_seconds, job_wall_s
 from p3at_mj_train.bench.jobs import (
     DEFAULT_BASELINES,
     DEFAULT_PAPER_WORLD,
+    DEFAULT_PERTURB_EPISODES,
+    DEFAULT_PERTURB_SUITE,
     DEFAULT_PRESETS,
     DEFAULT_SEEDS,
     DEFAULT_SUITES,
@@ -76,6 +79,9 @@ class BenchOptions:
         baselines: The planners, one job each.
         progress: Show the progress bar.
         ray: How the Ray backend uses its cluster (runtime environment, checkpoints, timeout).
+        perturb: End every job with a robustness sweep of its policy.
+        perturb_suite: The sweeps' suite.
+        perturb_episodes: The sweeps' episodes per cell.
     """
 
     presets: list[str] = field(default_factory=lambda: list(DEFAULT_PRESETS))
@@ -93,6 +99,15 @@ class BenchOptions:
     baselines: list[str] = field(default_factory=lambda: list(DEFAULT_BASELINES))
     progress: bool = True
     ray: RayOptions = field(default_factory=RayOptions)
+    perturb: bool = False
+    perturb_suite: str = DEFAULT_PERTURB_SUITE
+    perturb_episodes: int = DEFAULT_PERTURB_EPISODES
+
+    def sweep(self) -> dict[str, Any] | None:
+        """Each job's robustness sweep, ``{"suite", "episodes"}``, or None without ``perturb``."""
+        if not self.perturb:
+            return None
+        return {"suite": self.perturb_suite, "episodes": self.perturb_episodes}
 
 
 def bench(
@@ -130,6 +145,7 @@ def _bench(opts: BenchOptions, runner: Runner | None) -> tuple[Path, list[JobRes
         opts.apf,
         opts.baselines,
         opts.methods,
+        opts.sweep(),
     )
     finished = [j for j in jobs if job_done(j)]
     for job in finished:
@@ -174,6 +190,8 @@ def _bench(opts: BenchOptions, runner: Runner | None) -> tuple[Path, list[JobRes
         "jobs": [r.to_dict() for r in ordered],
         "provenance": prov,
     }
+    if opts.perturb:  # a benchmark without sweeps keeps its meta.json as it was
+        meta["perturb"] = opts.sweep()
     results_dir = export_results(out, meta)
     report = write_report(out, meta, runs=results_dir)
     if failures:
@@ -249,6 +267,11 @@ def _command_line(opts: BenchOptions) -> list[str]:
         args.append("--no-apf")
     elif list(opts.baselines) != list(DEFAULT_BASELINES):
         args.append(f"--baselines {','.join(opts.baselines)}")
+    if opts.perturb:
+        args.append(
+            f"--perturb --perturb-suite {opts.perturb_suite} "
+            f"--perturb-episodes {opts.perturb_episodes}"
+        )
     args.append(f"--out {opts.out}")
     return args
 

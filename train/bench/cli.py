@@ -154,6 +154,24 @@ def _register_bench(subparsers: Subparsers, name: str, help_text: str) -> None:
         help=f"planner jobs, comma-separated, from {', '.join(BASELINES)} "
         f"(default {','.join(DEFAULTS.baselines)})",
     )
+    p.add_argument(
+        "--perturb",
+        action="store_true",
+        help="end every job with a robustness sweep of its policy (docs/robustness.md): "
+        "robustness.json per job and a Robustness section in the report",
+    )
+    p.add_argument(
+        "--perturb-suite",
+        default=DEFAULTS.perturb_suite,
+        help=f"suite of the sweeps (default {DEFAULTS.perturb_suite})",
+    )
+    p.add_argument(
+        "--perturb-episodes",
+        type=int,
+        default=DEFAULTS.perturb_episodes,
+        help=f"episodes per cell of the sweeps: the suite's first N worlds (default "
+        f"{DEFAULTS.perturb_episodes})",
+    )
     add_ray_flags(p)
     p.add_argument("--no-apf", action="store_true", help="leave out the planners")
     p.add_argument(
@@ -201,6 +219,9 @@ def _handler(args: argparse.Namespace) -> int:
         baselines=_split([args.baselines]),
         progress=not args.no_progress and sys.stderr.isatty(),
         ray=ray_options(args),
+        perturb=args.perturb,
+        perturb_suite=args.perturb_suite,
+        perturb_episodes=args.perturb_episodes,
     )
     _, results = bench(opts)
     return 1 if any(not r.ok for r in results) else 0

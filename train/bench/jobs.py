@@ -16,6 +16,8 @@ for the planner)::
     eval/<suite>.json   metrics of best.pt on each suite (p3at_mj_train.evaluate.run_eval)
     eval-last/<suite>.json   metrics of last.pt, the network at the end of training, likewise
     paper.json    the greedy episode in the paper world: metrics and the driven path
+    robustness.json, .md, .png   with --perturb: the robustness sweep of the evaluated policy
+                  (p3at_mj_train.robustness.run_sweep)
     done.json     the finish marker: wall time and steps per second
     error.json    only for a failed job: the error and its traceback
 """
@@ -31,7 +33,7 @@ from pathlib import Path
 from typing import Any
 
 from p3at_mj.errors import InputError, P3atError
-from p3at_mj.worlds.io import SUITE_FILE, resolve_suite
+from p3at_mj.worlds.io import SUITE_FILE, load_worlds, resolve_suite
 from p3at_mj_train.baselines import BASELINES
 from p3at_mj_train.config import (
     PRESETS,
@@ -84,6 +86,15 @@ DEFAULT_PAPER_WORLD = "paper"
 APF_JOB = "apf"
 """Name of the APF planner's job and its label in the report."""
 
+DEFAULT_PERTURB_SUITE = "bench-medium"
+"""The suite of a benchmark's robustness sweeps by default (``--perturb-suite``): the primary
+suite, the difficulty the presets train on."""
+
+DEFAULT_PERTURB_EPISODES = 20
+"""Episodes per cell of a benchmark's robustness sweep by default (``--perturb-episodes``): the
+suite's first 20 worlds in each of the grid's 19 cells (docs/robustness.md, The bench stage, gives
+what that costs beside the training)."""
+
 DEFAULT_BASELINES = ("apf", "apf-best", "dwa", "dwa-best")
 """The planner jobs of a benchmark by default (:data:`p3at_mj_train.baselines.BASELINES`): APF
 and DWA at the first preset's control period and at their best one."""
@@ -103,6 +114,8 @@ class Job:
         directory: The job directory.
         method: For a method's job, its :class:`~p3at_mj_train.methods.Method` as a dict (then
             ``preset`` is the method's label and ``config`` its env, worlds and budget).
+        perturb: With ``--perturb``: ``{"suite", "episodes"}`` of the robustness sweep the job
+            ends with (:func:`p3at_mj_train.robustness.run_sweep`); None: no sweep.
     """
 
     name: str
@@ -113,12 +126,14 @@ class Job:
     paper_world: str
     directory: str
     method: dict[str, Any] | None = None
+    perturb: dict[str, Any] | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready form (a preset's or planner's job has no ``method`` key)."""
+        """JSON-ready form (``method`` only in a method's job, ``perturb`` only with a sweep)."""
         data = {**dataclasses.asdict(self), "suites": list(self.suites)}
-        if self.method is None:
-            del data["method"]
+        for key in ("method", "perturb"):
+            if data[key] is None:
+                del data[key]
         return data
 
 
@@ -284,6 +299,7 @@ def plan_jobs(
     apf: bool = True,
     baselines: Sequence[str] = DEFAULT_BASELINES,
     methods: Sequence[str] = (),
+    perturb: dict[str, Any] | None = None,
 ) -> tuple[list[str], list[Job]]:
     """Every job of a benchmark, in a fixed order (presets, methods, then seeds, the planners).
 
@@ -301,6 +317,7 @@ def plan_jobs(
         methods: Methods (:func:`p3at_mj_train.methods.resolve_method`), each over the seeds
             ``0 .. seeds - 1`` with the step budget, suites and overrides of the presets
             (:data:`METHOD_BASE`).
+        perturb: Every job's robustness sweep, ``{"suite", "episodes"}`` (None: none).
 
     Returns:
         The preset labels, in order, and the jobs (a method's label is its jobs' ``preset``).
@@ -327,6 +344,8 @@ def plan_jobs(
         raise InputError(f"--baselines: unknown {unknown[0]!r}; expected {', '.join(BASELINES)}")
     if seeds > ALIAS_SEED_BLOCK and any(split_alias(p)[1] for p in presets):
         raise InputError(f"--seeds {seeds}: a preset alias takes at most {ALIAS_SEED_BLOCK} seeds")
+    if perturb is not None:
+        check_perturb(perturb)
     labels: list[str] = []
     jobs: list[Job] = []
     for spec in presets:
@@ -338,7 +357,16 @@ def plan_jobs(
             cfg = base.replace(**(overrides or {}), total_steps=total_steps, seed=seed)
             name = f"{label}-s{seed}"
             jobs.append(
-                Job(name, label, seed, cfg.to_dict(), tuple(suites), paper_world, str(out / name))
+                Job(
+                    name,
+                    label,
+                    seed,
+                    cfg.to_dict(),
+                    tuple(suites),
+                    paper_world,
+                    str(out / name),
+                    perturb=perturb,
+                )
             )
     taken = list(labels)
     for spec in methods:
@@ -362,6 +390,7 @@ def plan_jobs(
                     paper_world,
                     directory,
                     spec_dict,
+                    perturb,
                 )
             )
     if apf:
@@ -369,8 +398,29 @@ def plan_jobs(
         # length), so their numbers compare with the learners' (a -best one changes the period).
         env_cfg = jobs[0].config
         for name in dict.fromkeys(baselines):
-            jobs.append(Job(name, name, None, env_cfg, tuple(suites), paper_world, str(out / name)))
+            directory = str(out / name)
+            jobs.append(
+                Job(name, name, None, env_cfg, tuple(suites), paper_world, directory, None, perturb)
+            )
     return labels, jobs
+
+
+def check_perturb(perturb: dict[str, Any]) -> None:
+    """Fail early with one line when a robustness sweep's suite or episode count is wrong.
+
+    Raises:
+        InputError: An unknown suite, or episodes below 1 or above the suite's worlds.
+    """
+    try:
+        worlds = len(load_worlds(perturb["suite"]))
+    except InputError as exc:
+        raise InputError(f"--perturb-suite: {exc}") from None
+    episodes = perturb["episodes"]
+    if not 1 <= episodes <= worlds:
+        raise InputError(
+            f"--perturb-episodes must be between 1 and the {worlds} worlds of "
+            f"{perturb['suite']}, got {episodes}"
+        )
 
 
 def method_labels(jobs: Sequence[Job]) -> list[str]:
@@ -422,7 +472,7 @@ def check_finished_match(job: Job) -> None:
             old["config"] = TrainConfig.from_dict(old["config"]).to_dict()
     differ = sorted(
         k
-        for k in ("config", "suites", "paper_world", "method")
+        for k in ("config", "suites", "paper_world", "method", "perturb")
         if json.dumps(old.get(k), sort_keys=True) != json.dumps(new.get(k), sort_keys=True)
     )
     if not differ:
@@ -442,6 +492,8 @@ __all__ = [
     "BENCH_VALIDATION",
     "DEFAULT_BASELINES",
     "DEFAULT_PAPER_WORLD",
+    "DEFAULT_PERTURB_EPISODES",
+    "DEFAULT_PERTURB_SUITE",
     "DEFAULT_PRESETS",
     "DEFAULT_SEEDS",
     "DEFAULT_SUITES",
@@ -452,6 +504,7 @@ __all__ = [
     "JobResult",
     "check_finished_match",
     "check_paper_world",
+    "check_perturb",
     "check_suite",
     "describe_protocol",
     "job_done",

@@ -40,6 +40,7 @@ from p3at_mj_train.bench.statistics.family import suite_runs
 from p3at_mj_train.bench.statistics.inference import Interval, mean_ci
 from p3at_mj_train.bench.statistics.permutation import claim_rng
 from p3at_mj_train.bench.verify import PRIMARY_SUITE, Method, VerifiedResults, verify_results
+from p3at_mj_train.robustness import ROBUSTNESS_FILE, robustness_score
 
 log = logging.getLogger(__name__)
 
@@ -69,9 +70,6 @@ README_START = "<!-- leaderboard: the top rows, written by p3at leaderboard --re
 README_END = "<!-- /leaderboard -->"
 """The line that closes it."""
 
-ROBUSTNESS_FILE = "robustness.json"
-"""A run's robustness sweep in its results folder (what ``p3at eval RUN --perturb`` writes)."""
-
 
 @dataclass(frozen=True)
 class Row:
@@ -87,7 +85,8 @@ class Row:
         steps: Training steps per run (mean over runs; None for a planner).
         wall_s: Wall time per run in seconds (mean over runs): training and evaluation, or a
             planner's evaluation.
-        robustness: Mean success over the perturbed cells of the runs' robustness sweeps, and how
+        robustness: The mean over runs of their robustness sweeps' scores
+            (:func:`p3at_mj_train.robustness.robustness_score`, the benchmark report's), and how
             many runs have one (None: not run).
         rank: Its place (tied rows share one; 0 before :func:`rank_rows`).
     """
@@ -114,16 +113,15 @@ def _mean(values: Sequence[Any]) -> float | None:
 
 
 def _robustness(runs: Sequence[Path]) -> tuple[float, int] | None:
-    """Mean success over the perturbed cells, over the runs that carry a sweep."""
+    """The mean robustness score over the runs that carry a sweep, and how many do."""
     scores = []
     for run in runs:
         if not (run / ROBUSTNESS_FILE).is_file():
             continue
         sweep = read_json(run / ROBUSTNESS_FILE)
-        rows = sweep.get("rows") if isinstance(sweep, dict) else None
-        perturbed = [r["success_rate"]["mean"] for r in rows or [] if r.get("knob") != "nominal"]
-        if perturbed:
-            scores.append(float(np.mean(perturbed)))
+        score = robustness_score(sweep) if isinstance(sweep, dict) else None
+        if score is not None:
+            scores.append(score)
     return (float(np.mean(scores)), len(scores)) if scores else None
 
 

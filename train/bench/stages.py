@@ -9,7 +9,10 @@ planner job runs the same evaluation without training. A method's job
 evaluates the policy it returns the same way (:func:`method_rollout` in the paper world); its final
 model stands in for ``best.pt`` (no ``eval-last/``: there is no other network to evaluate), and a
 stop during its training fails the job, whose next attempt trains it again from scratch (an SB3
-model already saved is evaluated again instead). A job is finished when its directory holds
+model already saved is evaluated again instead). With ``--perturb`` the job ends with a robustness
+sweep of the policy it evaluated (:func:`sweep_stage`: ``best.pt``, the method's model, the
+planner itself), written to ``robustness.json`` (``.md``, ``.png``) in its directory; a stop in
+the sweep is a stop in the evaluation stages. A job is finished when its directory holds
 ``done.json``, written after its last stage; an unfinished one continues its training from its
 last checkpoint (Ctrl-C writes one), or starts again from scratch when it has none. A training that
 a stop interrupted, in whatever phase (its final validation included), is never done: the job
@@ -27,12 +30,14 @@ import math
 import shutil
 import time
 import traceback
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from p3at_mj.files import file_log, write_json
+from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj_train.baselines import baseline_config, baseline_policy, is_baseline
 from p3at_mj_train.bench.jobs import LAST_EVAL_DIR, Job, JobResult, job_done, suite_key
@@ -49,6 +54,10 @@ from p3at_mj_train.methods import (
     method_of,
     train_method,
 )
+
+if TYPE_CHECKING:
+    from p3at_mj.worlds.world import World
+    from p3at_mj_train.evaluate import Target
 
 log = logging.getLogger(__name__)
 
@@ -232,7 +241,7 @@ def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, An
             out = str(directory / LAST_EVAL_DIR / f"{suite_key(suite)}.json")
             run_eval(str(directory / "run" / "last.pt"), suite, out=out)
     write_json(directory / "paper.json", rollout(target, job.paper_world, apf_config=apf_config))
-    return done
+    return done | sweep_stage(job, directory, target, apf_config)
 
 
 def _method_stages(job: Job, method: Method, directory: Path, resume: bool) -> dict[str, Any]:
@@ -253,7 +262,41 @@ def _method_stages(job: Job, method: Method, directory: Path, resume: bool) -> d
         out = str(directory / "eval" / f"{suite_key(suite)}.json")
         run_eval(trained.source, suite, out=out, load=method_loader(trained, cfg))
     write_json(directory / "paper.json", method_rollout(trained, cfg, job.paper_world))
-    return {key: summary[key] for key in ("steps", "steps_per_s")}
+    load = method_loader(trained, cfg, ModelCache())  # the sweep perturbs its own models
+    done = {key: summary[key] for key in ("steps", "steps_per_s")}
+    return done | sweep_stage(job, directory, trained.source, load=load)
+
+
+def sweep_stage(
+    job: Job,
+    directory: Path,
+    target: str,
+    apf_config: TrainConfig | None = None,
+    load: Callable[[list[World]], Target] | None = None,
+) -> dict[str, Any]:
+    """The job's robustness sweep, when it has one, into ``directory / robustness.json``.
+
+    Args:
+        job: The job (its ``perturb``: the sweep's suite and episodes per cell).
+        directory: The job directory.
+        target: What the job evaluated: its run, a planner's name, a method's model.
+        apf_config: For a planner: the env it drives in.
+        load: For a method: its trained policy on the suite's worlds.
+
+    Returns:
+        ``{"perturb_wall_s": seconds}`` for ``done.json``, or nothing without a sweep.
+    """
+    from p3at_mj_train.robustness import ROBUSTNESS_FILE, run_sweep
+
+    if job.perturb is None:
+        return {}
+    t0 = time.perf_counter()
+    suite, episodes = job.perturb["suite"], int(job.perturb["episodes"])
+    log.info("job %s: robustness sweep on %s, %d episodes per cell", job.name, suite, episodes)
+    run_sweep(
+        target, suite, directory / ROBUSTNESS_FILE, episodes, apf_config=apf_config, load=load
+    )
+    return {"perturb_wall_s": round(time.perf_counter() - t0, 2)}
 
 
 def _finished_training(run: Path, cfg: TrainConfig) -> dict[str, Any] | None:
@@ -276,4 +319,5 @@ __all__ = [
     "resumable",
     "rollout",
     "run_job",
+    "sweep_stage",
 ]

@@ -10,7 +10,10 @@
   the best seed bold) over the map, the A* reference path, start and goal;
 * ``suites.png``: success rate per test suite, IQM over seeds with 95% bootstrap intervals;
 * ``learning_speed.png`` and ``profiles.png``: validation curves and SPL performance profiles of
-  the statistics section (:mod:`p3at_mj_train.bench.statistics.section`).
+  the statistics section (:mod:`p3at_mj_train.bench.statistics.section`);
+* ``robustness.png``, only for a benchmark run with ``--perturb``: success and SPL against each
+  perturbation, every method on each panel (:mod:`~p3at_mj_train.bench.report.robustness`, whose
+  Robustness section the report then has).
 
 Each preset's scores over seeds (interquartile means with percentile-bootstrap intervals) are
 :mod:`~p3at_mj_train.bench.report.scores`'s, ``best.pt`` against ``last.pt``
@@ -49,6 +52,15 @@ from p3at_mj_train.bench.figures import (
 from p3at_mj_train.bench.report.checkpoints import checkpoint_numbers
 from p3at_mj_train.bench.report.planners import planner_comparisons
 from p3at_mj_train.bench.report.ranking import ranking, ranking_lines
+from p3at_mj_train.bench.report.robustness import (
+    FIGURE as ROBUSTNESS_FIGURE,
+)
+from p3at_mj_train.bench.report.robustness import (
+    load_sweeps,
+    robustness_figure,
+    robustness_lines,
+    robustness_numbers,
+)
 from p3at_mj_train.bench.report.scores import (
     PAPER,
     apf_numbers,
@@ -142,13 +154,19 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
         labels,
     )
     data["statistics"] = statistics
+    kinds = {lb: "preset" for lb in labels} | {lb: "method" for lb in methods}
+    kinds |= {name: "planner" for name in planners}
     if methods:
-        kinds = {lb: "preset" for lb in labels} | {lb: "method" for lb in methods}
-        kinds |= {name: "planner" for name in planners}
         ranked = ranking(statistics["per_suite"], kinds, jobs, suites)
         about = {lb: _about(lb, jobs[lb]) for lb in methods}
         data["ranking"], data["methods"] = ranked, about
         statistics_md["ranking"] = ranking_lines(ranked, list(about.values()))
+    sweeps = load_sweeps(runs, jobs, planners)
+    if sweeps:  # a benchmark without sweeps has neither the section nor its figure
+        robust = robustness_numbers(sweeps, kinds, BOOTSTRAP_SEED)
+        data["robustness"], data["figures"] = robust, [*FIGURES, ROBUSTNESS_FIGURE]
+        robustness_figure(out / ROBUSTNESS_FIGURE, robust)
+        statistics_md["robustness"] = robustness_lines(robust)
     text = json.dumps(data, indent=2, default=_json_default) + "\n"
     write_text(out / "report.json", text, "the report's data")
     inputs = ReportInputs(

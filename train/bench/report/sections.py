@@ -78,7 +78,9 @@ class ReportInputs:
     data: dict[str, Any]
     statistics: dict[str, list[str]]
     """The markdown parts of :func:`p3at_mj_train.bench.statistics.section.statistics_section`
-    (and ``ranking``, :func:`p3at_mj_train.bench.report.ranking.ranking_lines`, with methods)."""
+    (and ``ranking``, :func:`p3at_mj_train.bench.report.ranking.ranking_lines`, with methods;
+    ``robustness``, :func:`p3at_mj_train.bench.report.robustness.robustness_lines`, with
+    sweeps)."""
     methods: list[str] = field(default_factory=list)
     """Labels of the methods besides the presets (:mod:`p3at_mj_train.methods`)."""
 
@@ -121,6 +123,7 @@ def markdown(r: ReportInputs) -> list[str]:
         _suites_section,
         _checkpoints_section,
         _planners_section,
+        _robustness_section,
         _runs_section,
     )
     return [line for section in sections for line in section(r)]
@@ -391,6 +394,11 @@ def _planners_section(r: ReportInputs) -> list[str]:
         *_table(header, rows),
         "",
     ]
+
+
+def _robustness_section(r: ReportInputs) -> list[str]:
+    """Success and SPL under each perturbation (only when the jobs ran robustness sweeps)."""
+    return r.statistics.get("robustness", [])
 
 
 def _runs_section(r: ReportInputs) -> list[str]:

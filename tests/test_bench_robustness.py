@@ -13,6 +13,7 @@ from test_train_loop import rows
 from p3at_mj.cli import main
 from p3at_mj.errors import InputError
 from p3at_mj.worlds import generate, save_suite
+from p3at_mj_train.bench.estimate import SIM_SECONDS_PER_S, estimate_seconds
 from p3at_mj_train.bench.jobs import plan_jobs
 from p3at_mj_train.bench.leaderboard import _robustness
 from p3at_mj_train.bench.report.robustness import (
@@ -22,8 +23,10 @@ from p3at_mj_train.bench.report.robustness import (
     robustness_numbers,
 )
 from p3at_mj_train.bench.stages import resumable, run_job
+from p3at_mj_train.bench.transfer import result_names
 from p3at_mj_train.bench.workers import JobStoppedError
-from p3at_mj_train.robustness import ROBUSTNESS_FILE, robustness_score
+from p3at_mj_train.config import TrainConfig
+from p3at_mj_train.robustness import ROBUSTNESS_FILE, cells, robustness_score
 
 GRID = [
     {"name": "friction_scale", "label": "friction (x)", "nominal": 1.0, "values": [0.6, 1.4]},
@@ -46,7 +49,7 @@ def sweep(success: dict[tuple[str, float], list[int]]) -> dict[str, Any]:
     return {"suite": "bench-medium", "episodes": len(WORLDS), "grid": GRID, "rows": out}
 
 
-def cells(nominal: list[int], friction_low: list[int], rest: list[int]) -> dict[Any, list[int]]:
+def outcomes(nominal: list[int], friction_low: list[int], rest: list[int]) -> dict[Any, list[int]]:
     return {
         ("nominal", 0.0): nominal,
         ("friction_scale", 0.6): friction_low,
@@ -56,11 +59,11 @@ def cells(nominal: list[int], friction_low: list[int], rest: list[int]) -> dict[
 
 
 SEEDS = [
-    sweep(cells([1, 1, 1, 1], [0, 0, 1, 1], [1, 1, 1, 0])),
-    sweep(cells([1, 1, 1, 0], [0, 0, 0, 1], [1, 1, 0, 0])),
-    sweep(cells([1, 1, 0, 1], [1, 0, 0, 1], [1, 1, 1, 1])),
+    sweep(outcomes([1, 1, 1, 1], [0, 0, 1, 1], [1, 1, 1, 0])),
+    sweep(outcomes([1, 1, 1, 0], [0, 0, 0, 1], [1, 1, 0, 0])),
+    sweep(outcomes([1, 1, 0, 1], [1, 0, 0, 1], [1, 1, 1, 1])),
 ]
-PLANNER = sweep(cells([1, 1, 1, 1], [1, 1, 1, 1], [1, 0, 1, 1]))
+PLANNER = sweep(outcomes([1, 1, 1, 1], [1, 1, 1, 1], [1, 0, 1, 1]))
 
 
 def test_the_score_is_the_mean_success_of_the_perturbed_cells() -> None:
@@ -139,6 +142,25 @@ def test_a_bad_sweep_suite_or_episode_count_is_refused_before_any_job(
     with pytest.raises(InputError, match="--perturb-suite"):
         plan = {"suite": str(tmp_path / "none"), "episodes": 1}
         plan_jobs(["paper-classic"], 1, 300, [str(mini_suite)], tmp_path, perturb=plan)
+
+
+def test_the_sweep_travels_back_from_a_node_and_counts_in_the_estimate(
+    mini_suite: Path, tmp_path: Path
+) -> None:
+    job = tmp_path / "job"
+    job.mkdir()
+    for name in ("job.json", "done.json", "paper.json", ROBUSTNESS_FILE, "robustness.png"):
+        (job / name).write_text("{}")
+    assert ROBUSTNESS_FILE in result_names(job) and "robustness.png" not in result_names(job)
+
+    plan = {"suite": str(mini_suite), "episodes": 2}
+    common = (["paper-classic"], 1, 300, [str(mini_suite)], tmp_path / "runs")
+    _, plain = plan_jobs(*common, apf=False)
+    _, swept = plan_jobs(*common, apf=False, perturb=plan)
+    cfg = TrainConfig.from_dict(swept[0].config or {})
+    extra = len(cells()) * 2 * cfg.max_episode_steps / 2 * cfg.control_period
+    difference = estimate_seconds(swept, [], 1) - estimate_seconds(plain, [], 1)
+    assert difference == pytest.approx(extra / SIM_SECONDS_PER_S)
 
 
 def test_a_stop_in_the_sweep_keeps_the_training_and_the_rerun_sweeps(

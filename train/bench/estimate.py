@@ -2,8 +2,9 @@
 
 A job of a preset that already finished jobs in this benchmark takes their median wall time; any
 other job takes its simulated time (training steps, plus every validation episode, the early
-window's included, and every evaluation episode, of ``best.pt`` and ``last.pt``, at half its step
-limit, times the control period) over :data:`SIM_SECONDS_PER_S`, a rate fitted to
+window's included, every evaluation episode, of ``best.pt`` and ``last.pt``, and with
+``--perturb`` every episode of its robustness sweep, at half its step limit, times the control
+period) over :data:`SIM_SECONDS_PER_S`, a rate fitted to
 the committed runs (docs/performance.md gives the measurements).
 """
 
@@ -20,6 +21,7 @@ from p3at_mj.errors import P3atError
 from p3at_mj.worlds.io import read_suite_index, resolve_suite
 from p3at_mj_train.bench.jobs import Job
 from p3at_mj_train.config import TrainConfig
+from p3at_mj_train.robustness import cells
 
 SIM_SECONDS_PER_S = 260.0
 """Simulated seconds (training steps and validation and evaluation episodes at half their step
@@ -48,9 +50,9 @@ def estimate_seconds(pending: Sequence[Job], finished: Sequence[Job], workers: i
 
     A job's time is the median ``wall_s`` of the finished jobs of the same preset in this
     benchmark when there are any; otherwise its simulated time (training steps, plus every
-    validation and evaluation episode at half its step limit) over :data:`SIM_SECONDS_PER_S`.
-    Jobs run ``workers`` at a time: the total is the larger of the summed time over ``workers``
-    and the longest job.
+    validation, evaluation and robustness-sweep episode at half its step limit) over
+    :data:`SIM_SECONDS_PER_S`. Jobs run ``workers`` at a time: the total is the larger of the
+    summed time over ``workers`` and the longest job.
 
     Returns:
         Seconds (0 without pending jobs).
@@ -74,6 +76,8 @@ def estimate_seconds(pending: Sequence[Job], finished: Sequence[Job], workers: i
         if job.seed is not None:
             episodes += worlds - 1  # last.pt on the suites too (the paper world: best.pt only)
             episodes += validation_episodes(cfg)
+        if job.perturb is not None:  # the robustness sweep: every cell of the grid
+            episodes += len(cells()) * int(job.perturb["episodes"])
         train_steps = 0 if job.seed is None else cfg.total_steps
         steps = train_steps + episodes * cfg.max_episode_steps / 2
         times.append(steps * cfg.control_period / SIM_SECONDS_PER_S)

@@ -153,8 +153,8 @@ def robustness_lines(numbers: Mapping[str, Any]) -> list[str]:
     md = [
         "## Robustness",
         "",
-        f"Every job ended with a robustness sweep (`docs/robustness.md`) of the policy"
-        f" it evaluated it evaluated on `{numbers['suite']}`: {numbers['episodes']} episodes per "
+        "Every job ended with a robustness sweep (`docs/robustness.md`) of the policy it "
+        f"evaluated, on `{numbers['suite']}`: {numbers['episodes']} episodes per "
         "cell (world i with reset seed i, the same episodes in every cell), the nominal env "
         "and then one knob at a time. Intervals are 95% bootstrap intervals: over seeds and "
         "worlds crossed (the two-level `mean_ci`) where every seed's sweep drove the same "

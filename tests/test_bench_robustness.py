@@ -241,3 +241,26 @@ def test_a_bench_with_sweeps_reports_them_and_the_leaderboard_scores_them(tmp_pa
     assert swept.stat().st_mtime_ns == stamp
     meta = json.loads((out / "results" / "meta.json").read_text())
     assert all(job["skipped"] for job in meta["jobs"])
+
+
+@pytest.mark.slow
+def test_the_sweeps_come_back_from_ray_as_the_local_backend_writes_them(
+    mini_suite: Path, tmp_path: Path
+) -> None:
+    pytest.importorskip("ray")
+    flags = {"max-episode-steps": 30, "val-worlds": 2, "world-pool": 3, "difficulty": "easy"}
+    flags |= {"learning-starts": 100, "record-every": 0, "val-early-every": 0}
+    argv = ["bench", "--presets", "paper-classic", "--seeds", "1", "--total-steps", "200"]
+    argv += ["--suite", str(mini_suite), "--baselines", "apf", "--paper-world", str(mini_suite)]
+    argv += ["--perturb", "--perturb-suite", str(mini_suite), "--perturb-episodes", "2"]
+    argv += [*(x for k, v in flags.items() for x in (f"--{k}", str(v))), "--no-progress"]
+    swept = {}
+    for backend in ("local", "ray"):
+        out = tmp_path / backend
+        assert main([*argv, "--backend", backend, "--jobs", "2", "--out", str(out)]) == 0
+        swept[backend] = {
+            job: json.loads((out / "results" / job / ROBUSTNESS_FILE).read_text())["rows"]
+            for job in ("paper-classic-s0", "apf")
+        }
+        assert "\n## Robustness\n" in (out / "report.md").read_text()
+    assert swept["ray"] == swept["local"]

@@ -210,6 +210,49 @@ def test_a_stop_in_the_sweep_keeps_the_training_and_the_rerun_sweeps(
     assert swept["policy"] == "apf" and robustness_score(swept) is not None
 
 
+USER_TRAIN = """
+def train(make_env, total_steps, seed):
+    env = make_env()
+    env.reset()
+    for _ in range(total_steps):
+        _, _, terminated, truncated, _ = env.step(2)
+        if terminated or truncated:
+            env.reset()
+    return lambda obs: 2
+"""
+
+
+def test_a_method_job_sweeps_the_policy_its_training_returned(
+    mini_suite: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    (tmp_path / "sweep_methods.py").write_text(USER_TRAIN)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    overrides = {"difficulty": "easy", "world_pool": 3, "max_episode_steps": 40}
+    plan = {"suite": str(mini_suite), "episodes": 2}
+    _, jobs = plan_jobs(
+        [],
+        1,
+        100,
+        [str(mini_suite)],
+        tmp_path / "runs",
+        overrides,
+        paper_world=str(mini_suite),
+        apf=False,
+        methods=["sweep_methods:train"],
+        perturb=plan,
+    )
+    result = run_job(jobs[0])
+    assert result.ok, result.error
+    directory = Path(jobs[0].directory)
+    saved = json.loads((directory / ROBUSTNESS_FILE).read_text())
+    metrics = json.loads((directory / "eval" / "mini.json").read_text())
+    assert saved["policy"] == metrics["policy"] == "sweep_methods:train"
+    assert saved["config"]["track"] == "discrete" and len(saved["rows"]) == 19
+    nominal = saved["rows"][0]  # the same episodes as the job's evaluation
+    assert nominal["success_rate"] == metrics["aggregate"]["success_rate"]
+    assert nominal["spl"] == metrics["aggregate"]["spl"]
+
+
 @pytest.mark.slow
 def test_a_bench_with_sweeps_reports_them_and_the_leaderboard_scores_them(tmp_path: Path) -> None:
     out = tmp_path / "bench"

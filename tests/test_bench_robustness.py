@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import json
+import textwrap
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
+from test_methods import USER_MODULE
 from test_train_loop import rows
 
 from p3at_mj.cli import main
@@ -210,22 +212,10 @@ def test_a_stop_in_the_sweep_keeps_the_training_and_the_rerun_sweeps(
     assert swept["policy"] == "apf" and robustness_score(swept) is not None
 
 
-USER_TRAIN = """
-def train(make_env, total_steps, seed):
-    env = make_env()
-    env.reset()
-    for _ in range(total_steps):
-        _, _, terminated, truncated, _ = env.step(2)
-        if terminated or truncated:
-            env.reset()
-    return lambda obs: 2
-"""
-
-
 def test_a_method_job_sweeps_the_policy_its_training_returned(
     mini_suite: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    (tmp_path / "sweep_methods.py").write_text(USER_TRAIN)
+    (tmp_path / "sweep_methods.py").write_text(textwrap.dedent(USER_MODULE))
     monkeypatch.syspath_prepend(str(tmp_path))
     overrides = {"difficulty": "easy", "world_pool": 3, "max_episode_steps": 40}
     plan = {"suite": str(mini_suite), "episodes": 2}

@@ -177,7 +177,9 @@ def tost(a, b, relative, margin, rng, extra=0.0) -> float:
         )
         pivot = np.abs(np.where(ses > 0, (ds - d) / ses, 0.0))
     pivot = pivot[np.isfinite(pivot)]
-    return (1 + np.sum(pivot >= (margin - abs(d)) / se)) / (1 + len(pivot)) / 2
+    c = (margin - abs(d)) / se
+    tail = (1 + np.sum(pivot >= abs(c))) / (1 + len(pivot)) / 2
+    return tail if c >= 0 else 1 - tail
 
 
 def world_term(ma: np.ndarray, mb: np.ndarray) -> float:

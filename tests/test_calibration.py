@@ -170,3 +170,14 @@ def test_exact_enumeration_and_random_splits_agree() -> None:
     # ties: two values only, every split of the same counts ties with the observed one
     p, *_ = permutation_p([0.0, 0.0, 1.0], [0.0, 1.0, 1.0], rng)
     assert 0.5 < p <= 1.0
+
+
+def test_tost_p_grows_past_one_half_once_the_difference_lies_beyond_the_margin() -> None:
+    rng = np.random.default_rng(3)
+    a, b = rng.normal(1.0, 0.5, 10), rng.normal(0.0, 0.5, 10)
+    d = float(a.mean() - b.mean())
+    margins = (2.0 * abs(d), 1.2 * abs(d), abs(d), 0.8 * abs(d), 0.2 * abs(d))
+    ps = [two_sample(a, b, claim_rng(1, "tost"), margin=m).tost_p for m in margins]
+    assert ps == sorted(ps) and ps[0] < 0.05  # a narrower margin is harder to be within
+    assert ps[2] == pytest.approx(0.5, abs=0.01)  # at the margin: half the pivot beyond it
+    assert ps[3] > 0.5 and ps[4] > 0.95  # beyond it: the nearer one-sided test fails more

@@ -271,8 +271,10 @@ def two_sample(
     low, high = point - half, point + half
     tost = math.nan
     if margin is not None and se > 0:
-        # the largest alpha' whose 1 - 2 alpha' interval still reaches outside +-margin
-        tost = _count_p(spread >= (margin - abs(point)) / se) / 2.0
+        # the larger one-sided p of the two, read off the symmetric pivot: P(T >= c), where
+        # c = (margin - |d|) / se is negative once the difference lies beyond the margin
+        c = (margin - abs(point)) / se
+        tost = _count_p(spread >= c) / 2.0 if c >= 0 else 1.0 - _count_p(spread >= -c) / 2.0
     return TwoSample(
         point,
         low,

@@ -29,7 +29,6 @@ import dataclasses
 import importlib
 import json
 import logging
-import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -54,7 +53,13 @@ from p3at_mj_train.envs import (
     training_pool,
 )
 from p3at_mj_train.evaluate import Target, outcome_of
-from p3at_mj_train.policy import Sb3Policy, import_target, policy_target, sb3_algorithm
+from p3at_mj_train.policy import (
+    CALLABLE_SPEC,
+    Sb3Policy,
+    import_target,
+    policy_target,
+    sb3_algorithm,
+)
 from p3at_mj_train.run_files import EPISODE_FIELDS, CsvLog
 
 log = logging.getLogger(__name__)
@@ -132,8 +137,6 @@ on every command (SB3's ``NormalActionNoise``), as RL Zoo's ``noise_type: normal
 TRAINING_FUNCTION = "training function"
 """What errors call a user's ``module:train``."""
 
-_CALLABLE = re.compile(r"^[A-Za-z_][\w.]*:[A-Za-z_][\w.]*$")
-
 
 def method_label(spec: str) -> str:
     """The label of a method spec: a registered name as it is, ``a.b:train`` as ``a.b.train``.
@@ -154,7 +157,7 @@ def resolve_method(spec: str) -> Method:
     """
     if spec in METHODS:
         return METHODS[spec]
-    if not _CALLABLE.match(spec):
+    if not CALLABLE_SPEC.match(spec):
         raise InputError(
             f"--methods: unknown method {spec!r}; choose from {', '.join(METHODS)} or give a "
             "training function as package.module:train"

@@ -52,7 +52,8 @@ ENV_IDS: tuple[str, ...] = (TUNED_ENV_ID, NAV_ENV_ID, CONTINUOUS_TUNED_ENV_ID, C
 DEFAULT_BATCH = 16
 """Episodes a batched policy drives together unless it sets ``batch_size``."""
 
-_CALLABLE = re.compile(r"^[A-Za-z_][\w.]*:[A-Za-z_][\w.]*$")
+CALLABLE_SPEC = re.compile(r"^[A-Za-z_][\w.]*:[A-Za-z_][\w.]*$")
+"""A ``package.module:callable`` spec (a user's policy factory or training function)."""
 
 
 @runtime_checkable
@@ -89,7 +90,7 @@ def is_policy_target(target: str) -> bool:
     """Whether a ``p3at eval`` target names a user's policy factory or an SB3 ``.zip``."""
     if target.endswith(".zip"):
         return True
-    return bool(_CALLABLE.match(target)) and not Path(target).exists()
+    return bool(CALLABLE_SPEC.match(target)) and not Path(target).exists()
 
 
 def policy_output(target: str, suite: str, out: str | None, force: bool) -> Path:

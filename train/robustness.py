@@ -130,7 +130,7 @@ def sweep_output(metrics: Path, out: str | None, force: bool) -> Path:
         InputError: An earlier sweep is there and ``force`` is off.
     """
     path = Path(out) if out else metrics.parent.with_name(metrics.parent.name + "-perturb")
-    path = path if out else path / "robustness.json"
+    path = path if out else path / ROBUSTNESS_FILE
     if path.exists() and not force:
         raise InputError(
             f"{path} holds an earlier sweep; pass --force to replace it, or --out FILE"

@@ -212,10 +212,23 @@ def test_a_stop_in_the_sweep_keeps_the_training_and_the_rerun_sweeps(
     assert swept["policy"] == "apf" and robustness_score(swept) is not None
 
 
+COUNTING_MODULE = (
+    USER_MODULE.replace(
+        "    return lambda obs: 2",
+        """    def policy(obs):
+        CALLS.append(1)
+        return 2
+
+    return policy""",
+    )
+    + "\nCALLS = []\n"
+)
+
+
 def test_a_method_job_sweeps_the_policy_its_training_returned(
     mini_suite: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    (tmp_path / "sweep_methods.py").write_text(textwrap.dedent(USER_MODULE))
+    (tmp_path / "sweep_methods.py").write_text(textwrap.dedent(COUNTING_MODULE))
     monkeypatch.syspath_prepend(str(tmp_path))
     overrides = {"difficulty": "easy", "world_pool": 3, "max_episode_steps": 40}
     plan = {"suite": str(mini_suite), "episodes": 2}
@@ -241,6 +254,12 @@ def test_a_method_job_sweeps_the_policy_its_training_returned(
     nominal = saved["rows"][0]  # the same episodes as the job's evaluation
     assert nominal["success_rate"] == metrics["aggregate"]["success_rate"]
     assert nominal["spl"] == metrics["aggregate"]["spl"]
+    import sweep_methods  # the module the job imported: its policy counted every call
+
+    paper = json.loads((directory / "paper.json").read_text())["episode"]["steps"]
+    before = sum(ep["steps"] for ep in metrics["episode_results"]) + paper
+    cells = len(saved["rows"]) - 1  # the perturbed cells, each 2 episodes of at least one step
+    assert len(sweep_methods.CALLS) >= before + 2 * cells  # the sweep drove the trained policy
 
 
 @pytest.mark.slow

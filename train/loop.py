@@ -405,7 +405,6 @@ class Trainer:
             "wall_s": round(self.wall_clock(), 3),
         }
         self.curves.write(row)
-        self.curves.flush()
         if self.recording:
             self.recorder.end_episode(outcome, sums.length, sums.reward)
         self.recorder.log_episode(row, recorded(self.cfg, c.episode), t=c.step * self.nav.dt)
@@ -437,7 +436,6 @@ class Trainer:
         if stop() or c.step >= c.next_checkpoint:
             c.next_checkpoint = c.step + (cfg.checkpoint_every or cfg.total_steps)
             self.save()
-            self.curves.flush()
         if stop():
             self.stopped()
         return self.interrupted
@@ -486,7 +484,6 @@ class Trainer:
             with self.stop.during("checkpoint"):
                 best.save(self.out / "best.pt")
         self.val_log.write(row)
-        self.val_log.flush()
         self.recorder.log_validation(row, t=c.step * self.nav.dt)
         message = (
             f"validation @ {c.step}: success {row['success_rate']:.0%}, "

@@ -271,10 +271,6 @@ class TrainRecorder(Recorder):
         flags = {"success": int(row["outcome"] == "success"), "recorded": int(recorded)}
         self.log_train(scalars | flags, t=t)
 
-    def validation(self, step: int) -> ValidationRecording:
-        """The log's view for the validation at env step ``step`` (:class:`ValidationRecording`)."""
-        return ValidationRecording(self, step, self.validation_worlds)
-
 
 VALIDATION_RECORDED = 2
 """Validation worlds (the first ones, the same at every validation) whose episodes the training

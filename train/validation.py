@@ -126,7 +126,6 @@ class EarlyValidation:
         if results is None:
             return
         self.log.write(validation_row(results, c.step, c.episode, False, wall_clock()))
-        self.log.flush()
         every = self.cfg.val_early_every
         c.next_early_val = (c.step // every + 1) * every  # on the grid of multiples, no drift
 

@@ -280,7 +280,6 @@ def _eval_handler(args: argparse.Namespace) -> int:
         out = eval_output(
             args.target, args.suite, args.preset, texts, args.out, args.force or args.perturb
         )
-    load = policy_loader(args.target, args.env) if user else None
     if args.perturb:
         from p3at_mj_train.robustness import run_sweep, sweep_output
 
@@ -293,6 +292,7 @@ def _eval_handler(args: argparse.Namespace) -> int:
         raise InputError(
             f"--mcap {args.mcap} holds an earlier recording; pass --force to replace it"
         )
+    load = policy_loader(args.target, args.env) if user else None
     live = live_from_args(args)
     try:
         run_eval(

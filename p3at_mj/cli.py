@@ -12,6 +12,7 @@ import argparse
 import importlib
 import logging
 import re
+import signal
 import sys
 import textwrap
 from collections.abc import Sequence
@@ -172,5 +173,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
 
 
+def run() -> None:
+    """The ``p3at`` program: :func:`main`, then exit with its status.
+
+    Once a command has its status (a stopped run's 130 included), a further Ctrl-C, say the second
+    of two pressed while the run was closing, is ignored during the interpreter's shutdown rather
+    than ending the process by the signal with another status.
+    """
+    status = main()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    sys.exit(status)
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    run()

@@ -182,6 +182,7 @@ def test_an_unguarded_script_is_not_run_again(tmp_path: Path) -> None:
             print("client ran", flush=True)
             env = gym.make("P3AT-Nav-v1", prefetch_worlds=8)
             env.reset(seed=0)
+            env.action_space.seed(0)  # episodes that end: an unseeded reset starts the helper
             for _ in range(300):
                 _, _, term, trunc, _ = env.step(env.action_space.sample())
                 if term or trunc:

@@ -27,10 +27,15 @@ ROBOT_XML = ASSETS_DIR / "p3at.xml"
 SCENE_XML = ASSETS_DIR / "scene.xml"
 WORLDS_DIR = ASSETS_DIR / "worlds"
 
-NAV_ENV_ID = "P3AT-Nav-v1"
+DYNAMICS = "v1"
+"""The version of the envs' dynamics, the suffix of every env id (Gymnasium's convention): it
+changes whenever a seed's trajectory does (``v1``: the solver tolerance of 1e-5, CHANGELOG 0.1.0).
+Provenance records carry it, so that results on different dynamics are never ranked together."""
+
+NAV_ENV_ID = f"P3AT-Nav-{DYNAMICS}"
 """The paper's env: 0.1 s control period, ranges normalised by 10 m, 500 steps."""
 
-TUNED_ENV_ID = "P3AT-NavTuned-v1"
+TUNED_ENV_ID = f"P3AT-NavTuned-{DYNAMICS}"
 """The env the ``classic`` and ``improved`` training presets train in (``docs/training.md``): a
 0.2 s control period, ranges normalised by 3 m, the previous action observed, 250 steps. A
 Stable-Baselines3 user who makes this id trains on exactly what those presets train on
@@ -46,11 +51,11 @@ TUNED_ENV_KWARGS: dict[str, object] = {
 TUNED_MAX_EPISODE_STEPS = 250
 """Episode length of :data:`TUNED_ENV_ID`."""
 
-CONTINUOUS_ENV_ID = "P3AT-NavContinuous-v1"
+CONTINUOUS_ENV_ID = f"P3AT-NavContinuous-{DYNAMICS}"
 """:data:`NAV_ENV_ID` driven by continuous velocity commands
 (:class:`p3at_mj.continuous.ContinuousNavEnv`)."""
 
-CONTINUOUS_TUNED_ENV_ID = "P3AT-NavContinuousTuned-v1"
+CONTINUOUS_TUNED_ENV_ID = f"P3AT-NavContinuousTuned-{DYNAMICS}"
 """:data:`TUNED_ENV_ID` driven by continuous velocity commands: its period, range scale, episode
 length and previous command observed."""
 
@@ -58,6 +63,7 @@ __all__ = [
     "ASSETS_DIR",
     "CONTINUOUS_ENV_ID",
     "CONTINUOUS_TUNED_ENV_ID",
+    "DYNAMICS",
     "NAV_ENV_ID",
     "ROBOT_XML",
     "ROOT_DIR",

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from p3at_mj import DYNAMICS, TUNED_ENV_ID
 from p3at_mj.cli import main
 from p3at_mj.errors import InputError
 from p3at_mj.worlds import generate, save_suite
@@ -373,6 +374,7 @@ def test_results_are_written_beside_the_report_with_provenance(local_run: Path) 
     meta = json.loads((results / "meta.json").read_text())
     prov = meta["provenance"]
     assert prov["git_commit"] and prov["versions"]["mujoco"] and prov["hardware"]["cores"] >= 1
+    assert prov["dynamics"] == DYNAMICS and TUNED_ENV_ID.endswith(f"-{DYNAMICS}")
     assert prov["wall_s"] >= 0 and prov["jobs_wall_s"] > 0  # a repeat runs nothing new
     assert json.loads((local_run / "report.json").read_text())["meta"]["provenance"] == prov
     assert meta["suite_hashes"] == {"mini": None}  # not a frozen suite: no digest to record

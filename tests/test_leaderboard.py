@@ -177,6 +177,37 @@ def test_missing_seeds_and_provenance_are_refused(
     assert main(["leaderboard", str(entry), "--out", str(tmp_path / "b.md")]) == 2
     assert "field 'provenance.git_commit' = ''" in _error_line(capsys)
 
+    no_dynamics = {k: v for k, v in meta["provenance"].items() if k != "dynamics"}
+    _edit_meta(entry, provenance=no_dynamics)
+    assert main(["leaderboard", str(entry), "--out", str(tmp_path / "c.md")]) == 2
+    line = _error_line(capsys)
+    assert "field 'provenance.dynamics' = None" in line and "dynamics' version" in line
+
+
+def test_rows_of_different_dynamics_are_ranked_apart_and_the_readme_shows_the_newest(
+    tmp_path: Path,
+) -> None:
+    old = _copy(tmp_path, "old")  # the committed results: on the v0 dynamics
+    new = _copy(tmp_path, "new")
+    meta = json.loads((new / "results" / "meta.json").read_text())
+    assert meta["provenance"]["dynamics"] == "v0"
+    _edit_meta(new, provenance=meta["provenance"] | {"dynamics": "v1"})
+    readme = tmp_path / "README.md"
+    readme.write_text(f"{README_START}\n{README_END}\n")
+    out = tmp_path / "leaderboard.md"
+    args = ["leaderboard", str(old), str(new), "--out", str(out), "--readme", str(readme)]
+    assert main(args) == 0
+    rows, _ = leaderboard_rows([old, new])
+    assert [r.dynamics for r in rows] == ["v1"] * 6 + ["v0"] * 6  # the newest first
+    assert [r.rank for r in rows[:6]] == [r.rank for r in rows[6:]]  # each ranked on its own
+    assert {r.folder for r in rows[:6]} == {str(new)}
+    page = out.read_text()
+    v1, v0 = page.index("### On the v1 dynamics"), page.index("### On the v0 dynamics")
+    assert v1 < v0 and "not comparable with the rows above" in page[v0 : v0 + 200]
+    block = readme.read_text().split(README_START)[1].split(README_END)[0]
+    assert block.startswith("\nOn the v1 dynamics:")
+    assert block.count("(new/report.md)") == 5 and "(old/report.md)" not in block
+
 
 def test_bad_folders_give_one_line_and_exit_2(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]

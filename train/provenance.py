@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 import p3at_mj
-from p3at_mj import ASSETS_DIR, __version__
+from p3at_mj import ASSETS_DIR, DYNAMICS, __version__
 
 PACKAGES = ("torch", "numpy", "mujoco", "gymnasium")
 """The packages whose versions are recorded beside Python's and p3at-mj's."""
@@ -115,8 +115,13 @@ def code_revision() -> str:
 
 
 def provenance(wall_s: float | None = None) -> dict[str, Any]:
-    """Commit, code revision, versions, hardware, node and (when given) the wall time in seconds."""
+    """Commit, code revision, dynamics, versions, hardware, node and (when given) the wall time.
+
+    ``dynamics`` is :data:`p3at_mj.DYNAMICS`, the env ids' version suffix; the wall time is in
+    seconds.
+    """
     out: dict[str, Any] = {"git_commit": git_commit(), "code_revision": code_revision()}
+    out["dynamics"] = DYNAMICS
     out["versions"] = versions()
     out["hardware"] = hardware()
     out["node"] = node()

@@ -13,8 +13,10 @@ the 95% bootstrap interval over seeds
 (:func:`p3at_mj_train.bench.statistics.inference.mean_ci` of the per-seed means over the suite's
 worlds); a planner is one deterministic run, its value without an interval. Rows are sorted by
 success on :data:`~p3at_mj_train.bench.verify.PRIMARY_SUITE`; a row whose interval overlaps the
-one of the row above shares its rank (:func:`rank_rows`). ``--readme`` also rewrites the block
-between :data:`README_START` and :data:`README_END` with the top :data:`README_ROWS` rows.
+one of the row above shares its rank (:func:`rank_rows`). Rows are ranked only against rows of the
+same env dynamics (``provenance.dynamics`` of ``meta.json``, :data:`p3at_mj.DYNAMICS`): a table
+per dynamics, the newest first. ``--readme`` also rewrites the block between :data:`README_START`
+and :data:`README_END` with the top :data:`README_ROWS` rows of the newest dynamics.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from __future__ import annotations
 import logging
 import math
 import os
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -29,6 +32,7 @@ from typing import Any
 
 import numpy as np
 
+from p3at_mj import DYNAMICS
 from p3at_mj.errors import InputError
 from p3at_mj.files import write_text
 from p3at_mj.worlds.io import read_json
@@ -88,6 +92,7 @@ class Row:
         robustness: The mean over runs of their robustness sweeps' scores
             (:func:`p3at_mj_train.robustness.robustness_score`, the benchmark report's), and how
             many runs have one (None: not run).
+        dynamics: The env dynamics' version its runs drove (``v1``, :data:`p3at_mj.DYNAMICS`).
         rank: Its place (tied rows share one; 0 before :func:`rank_rows`).
     """
 
@@ -99,6 +104,7 @@ class Row:
     steps: float | None
     wall_s: float | None
     robustness: tuple[float, int] | None
+    dynamics: str = DYNAMICS
     rank: int = 0
 
     @property
@@ -144,6 +150,7 @@ def method_row(results: VerifiedResults, method: Method) -> Row:
     return Row(
         label=method.label,
         folder=str(results.directory),
+        dynamics=results.dynamics,
         runs=len(method.jobs),
         seeded=method.seeded,
         cells=cells,
@@ -172,8 +179,26 @@ def rank_rows(rows: Sequence[Row]) -> list[Row]:
     return ranked
 
 
+def _dynamics_order(dynamics: str) -> tuple[int, str]:
+    """Sort key of a dynamics version: the newest (``v2`` before ``v1``) first."""
+    match = re.fullmatch(r"v(\d+)", dynamics)
+    return (-int(match.group(1)) if match else 1, dynamics)
+
+
+def dynamics_groups(rows: Sequence[Row]) -> list[tuple[str, list[Row]]]:
+    """The rows of each dynamics, in their order, the newest dynamics first."""
+    groups: dict[str, list[Row]] = {}
+    for row in rows:
+        groups.setdefault(row.dynamics, []).append(row)
+    return sorted(groups.items(), key=lambda g: _dynamics_order(g[0]))
+
+
 def leaderboard_rows(folders: Sequence[Path]) -> tuple[list[Row], list[VerifiedResults]]:
-    """Verify every folder, then rank every method of every folder.
+    """Verify every folder, then rank every method of every folder among its dynamics' rows.
+
+    Returns:
+        The rows of the newest dynamics ranked, then those of the next, and so on; and the
+        verified folders.
 
     Raises:
         InputError: A folder is missing or has no results; or the same folder is given twice.
@@ -183,7 +208,7 @@ def leaderboard_rows(folders: Sequence[Path]) -> tuple[list[Row], list[VerifiedR
         raise InputError(f"a folder is given twice: {', '.join(map(str, folders))}")
     verified = [verify_results(f) for f in folders]
     rows = [method_row(v, m) for v in verified for m in v.methods.values()]
-    return rank_rows(rows), verified
+    return [r for _, group in dynamics_groups(rows) for r in rank_rows(group)], verified
 
 
 # --- the page -------------------------------------------------------------------------------------
@@ -248,10 +273,21 @@ def top_rows(rows: Sequence[Row], page: Path, count: int = README_ROWS) -> list[
     return lines
 
 
+def _dynamics_tables(rows: Sequence[Row], page: Path) -> list[str]:
+    """A heading and the table of each dynamics' rows, the newest dynamics first."""
+    lines: list[str] = []
+    for i, (dynamics, group) in enumerate(dynamics_groups(rows)):
+        what = "the current envs" if dynamics == DYNAMICS else f"superseded by {DYNAMICS}"
+        if i:
+            what += "; not comparable with the rows above"
+        lines += [f"### On the {dynamics} dynamics ({what})", "", *table(group, page), ""]
+    return lines
+
+
 def _folder_lines(verified: Sequence[VerifiedResults]) -> list[str]:
     lines = [
-        "| folder | command | commit | machine | suites (digest) |",
-        "| --- | --- | --- | --- | --- |",
+        "| folder | command | commit | dynamics | machine | suites (digest) |",
+        "| --- | --- | --- | --- | --- | --- |",
     ]
     for v in verified:
         prov = v.meta["provenance"]
@@ -260,7 +296,7 @@ def _folder_lines(verified: Sequence[VerifiedResults]) -> list[str]:
         digests = ", ".join(f"{s} `{v.meta['suite_hashes'][s][:12]}`" for s in v.suites)
         lines.append(
             f"| `{v.directory}` | `{v.meta.get('command', '')}` | `{prov['git_commit'][:10]}` "
-            f"| {machine} | {digests} |"
+            f"| {v.dynamics} | {machine} | {digests} |"
         )
     return lines
 
@@ -316,8 +352,12 @@ def page_text(rows: Sequence[Row], verified: Sequence[VerifiedResults], page: Pa
         "",
         "## Methods",
         "",
-        *table(rows, page),
+        "Rows are ranked only against rows on the same env dynamics (the folders' "
+        "`provenance.dynamics`, the suffix of the env ids they drove): a change of dynamics "
+        "changes every trajectory, so a table per dynamics, the newest first; the README shows "
+        "the first.",
         "",
+        *_dynamics_tables(rows, page),
         "## Folders",
         "",
         *_folder_lines(verified),
@@ -362,7 +402,9 @@ def render(
         if not readme.is_file():
             raise InputError(f"--readme {readme}: no such file")
         link = os.path.relpath(out, readme.parent).replace(os.sep, "/")
-        block = [*top_rows(rows, readme), "", f"All {len(rows)} rows: [{link}]({link})."]
+        dynamics, newest = dynamics_groups(rows)[0]
+        block = [f"On the {dynamics} dynamics:", "", *top_rows(newest, readme), ""]
+        block += [f"All {len(rows)} rows: [{link}]({link})."]
         files[readme] = readme_block(readme.read_text(encoding="utf-8"), block, readme)
     return rows, files
 
@@ -387,6 +429,7 @@ __all__ = [
     "README_END",
     "README_START",
     "Row",
+    "dynamics_groups",
     "leaderboard_rows",
     "method_row",
     "page_text",

@@ -13,8 +13,9 @@ and refuses it, with one line naming the file, the field and the value, unless:
 - **seeds**: every job listed finished, each trained method has exactly the seeds ``meta.json``
   says (:func:`p3at_mj_train.bench.jobs.preset_seeds`), and each run's ``job.json``, configuration
   and ``run/summary.json`` carry its seed; a planner is one run without a seed;
-- **provenance**: ``meta.json`` names the git commit, the package versions and the hardware, and
-  every trained run's summary its own commit and versions.
+- **provenance**: ``meta.json`` names the git commit, the env dynamics its runs drove
+  (``dynamics``, :data:`p3at_mj.DYNAMICS` when it ran), the package versions and the hardware,
+  and every trained run's summary its own commit and versions.
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from p3at_mj import WORLDS_DIR
+from p3at_mj import DYNAMICS, WORLDS_DIR
 from p3at_mj.errors import FileFormatError, InputError
 from p3at_mj.worlds.frozen import MANIFEST_FILE, suite_digest, verify_manifest
 from p3at_mj.worlds.io import read_json, resolve_suite
@@ -82,6 +83,11 @@ class VerifiedResults:
     suites: list[str]
     methods: dict[str, Method]
 
+    @property
+    def dynamics(self) -> str:
+        """The env dynamics' version its runs drove (``v1``: :data:`p3at_mj.DYNAMICS`)."""
+        return str(self.meta["provenance"]["dynamics"])
+
 
 @functools.cache
 def shipped_suite(name: str) -> tuple[str, tuple[str, ...]]:
@@ -99,12 +105,17 @@ def shipped_suite(name: str) -> tuple[str, tuple[str, ...]]:
 
 
 def _provenance(path: Path, prov: Any, where: str) -> None:
-    """Refuse a provenance record without its commit, versions or hardware."""
+    """Refuse a provenance record without its commit and versions.
+
+    ``meta.json``'s (``where == "provenance"``) must also name its hardware and dynamics.
+    """
     if not isinstance(prov, dict):
         raise FileFormatError(path, where, prov, "expected the provenance (a JSON object)")
     fields: list[tuple[str, type, str]] = [("git_commit", str, "a commit")]
     fields += [("versions", dict, "the package versions")]
-    fields += [("hardware", dict, "the hardware")] if where == "provenance" else []
+    if where == "provenance":
+        fields += [("hardware", dict, "the hardware")]
+        fields += [("dynamics", str, f"the env dynamics' version (now {DYNAMICS!r})")]
     for key, kind, what in fields:
         value = prov.get(key)
         if not isinstance(value, kind) or not value:

@@ -26,6 +26,7 @@ from p3at_mj.prefetch import WorldPrefetcher, procedural_world
 from p3at_mj.reward import RewardConfig, reward_terms
 from p3at_mj.robot import DifferentialDrive, RobotParams, refresh_rays, steering_to_omega
 from p3at_mj.scene import (
+    SHARED_MODELS,
     TOPDOWN_CAMERA,
     ModelCache,
     build_model,
@@ -149,7 +150,9 @@ class NavEnv(gym.Env):
     * ``perturbation`` (None): a :class:`~p3at_mj.perturb.Perturbation` of floor friction, mass,
       motor gain and lidar mount yaw, applied to the model at every reset and undone at the next
       (the attribute may change between episodes); an env given one keeps its models to itself
-      (``"shared"`` becomes ``"private"``). None or the nominal one leaves the model as compiled.
+      (``"shared"`` becomes ``"private"``), and one made without it and with the process's
+      shared models refuses one set later (``InputError`` at the reset). None or the nominal one
+      leaves the model as compiled.
 
     ## Version History
     * v1: the constraint solver stops at a tolerance of 1e-5 instead of MuJoCo's default 1e-8
@@ -429,6 +432,13 @@ class NavEnv(gym.Env):
             self._suite_index += 1
         if world is not self.world or procedural:
             self._load(world, procedural, prepared)
+        shared = self._models is SHARED_MODELS  # a perturbation would change every env's worlds
+        if shared and self.perturbation is not None and not self.perturbation.nominal:
+            raise InputError(
+                "perturbation: this env was made without one and shares its compiled worlds "
+                "with the process; give perturbation= when making the env (it then keeps "
+                "its worlds to itself)"
+            )
         self._perturbed = reapply(
             self.model, self.data, self.ids, self.perturbation, self._perturbed
         )

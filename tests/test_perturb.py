@@ -60,6 +60,24 @@ def test_an_env_with_a_perturbation_keeps_its_models_to_itself(env):
     assert NavEnv(world=open_world())._models is SHARED_MODELS
 
 
+def test_a_perturbation_given_later_to_an_env_sharing_its_models_is_refused():
+    plain = NavEnv(world=open_world())
+    plain.reset(seed=0)
+    compiled = plain.model.geom_friction.copy()
+    plain.perturbation = Perturbation()  # the nominal one changes nothing: allowed
+    plain.reset(seed=0)
+    plain.perturbation = Perturbation(friction_scale=0.6)
+    with pytest.raises(InputError, match="shares its compiled worlds"):
+        plain.reset(seed=0)
+    assert np.array_equal(plain.model.geom_friction, compiled)  # the shared model untouched
+    plain.close()
+    own = NavEnv(world=open_world(), model_cache="private")
+    own.perturbation = Perturbation(friction_scale=0.6)
+    own.reset(seed=0)
+    assert not np.array_equal(own.model.geom_friction, compiled)
+    own.close()
+
+
 @pytest.mark.parametrize(
     ("field", "scale", "theory"),
     [

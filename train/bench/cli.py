@@ -1,16 +1,18 @@
-"""``p3at bench``, ``p3at bench report`` and ``p3at leaderboard``: the benchmark's command line.
+"""``p3at bench`` (and its ``report`` and ``checkpoints``) and ``p3at leaderboard``.
 
 ::
 
     p3at bench --presets paper-classic,paper-improved --seeds 5 --backend local --out logs/bench
     p3at bench report docs/bench --to /tmp/report
+    p3at bench checkpoints logs/bench --to docs/bench/checkpoints
     p3at leaderboard docs/bench docs/bench-ours --out docs/leaderboard.md --readme README.md
 
 The first trains every preset over its seeds, evaluates them beside the planners and writes the
 report (:func:`p3at_mj_train.bench.benchmark.bench`); the second writes the report of a benchmark
 again from its committed results, without training (:func:`p3at_mj_train.bench.data.rebuild`);
-the third verifies benchmark folders and ranks their methods
-(:func:`p3at_mj_train.bench.leaderboard.write_leaderboard`).
+the third copies each trained method's best seed's checkpoint out of a benchmark directory
+(:func:`p3at_mj_train.bench.checkpoints.export_checkpoints`); the last verifies benchmark folders
+and ranks their methods (:func:`p3at_mj_train.bench.leaderboard.write_leaderboard`).
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ from pathlib import Path
 from p3at_mj.cli import Subparsers
 from p3at_mj_train.baselines import BASELINES
 from p3at_mj_train.bench.benchmark import BenchOptions, bench
+from p3at_mj_train.bench.checkpoints import export_checkpoints
 from p3at_mj_train.bench.data import rebuild
 from p3at_mj_train.bench.leaderboard import DEFAULT_FOLDERS, DEFAULT_OUT, write_leaderboard
 from p3at_mj_train.bench.ray_tasks import add_ray_flags, ray_options
@@ -180,7 +183,7 @@ def _register_bench(subparsers: Subparsers, name: str, help_text: str) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     add_config_flags(p, "configuration of every preset", skip=frozenset({"seed", "total_steps"}))
     p.set_defaults(func=_handler)
-    actions = p.add_subparsers(dest="bench_action", metavar="[report]")
+    actions = p.add_subparsers(dest="bench_action", metavar="[report|checkpoints]")
     report = actions.add_parser(
         "report",
         help="rebuild the report of a benchmark from its committed results, without training",
@@ -190,11 +193,38 @@ def _register_bench(subparsers: Subparsers, name: str, help_text: str) -> None:
     report.add_argument("dir", type=Path, help="the benchmark directory (holds results/)")
     report.add_argument("--to", type=Path, default=None, help="write the report here instead")
     report.set_defaults(func=_report_handler)
+    ckpts = actions.add_parser(
+        "checkpoints",
+        help="copy each trained method's best seed's checkpoint out of a benchmark directory",
+        description="Verify a benchmark directory, then copy, for every trained method, the "
+        "evaluated checkpoint (a preset's best.pt, an SB3 method's model.zip) of the seed with "
+        "the highest mean success on --suite to TO/<method>.pt or .zip, with TO/checkpoints.json "
+        "naming each one's job, seed, success per suite and the command that evaluates it.",
+    )
+    ckpts.add_argument("dir", type=Path, help="the benchmark directory (holds results/, runs/)")
+    ckpts.add_argument("--to", type=Path, required=True, help="the output folder")
+    ckpts.add_argument(
+        "--suite", default=PRIMARY_SUITE, help=f"the suite that picks the seed ({PRIMARY_SUITE})"
+    )
+    ckpts.set_defaults(func=_checkpoints_handler)
 
 
 def _report_handler(args: argparse.Namespace) -> int:
     report = rebuild(args.dir, args.to)
     log.info("report: %s", report)
+    return 0
+
+
+def _checkpoints_handler(args: argparse.Namespace) -> int:
+    for entry in export_checkpoints(args.dir, args.to, args.suite):
+        log.info(
+            "%s: %s (%s, %s success %.1f%%)",
+            entry.method,
+            entry.file,
+            entry.job,
+            args.suite,
+            100 * entry.success[args.suite],
+        )
     return 0
 
 

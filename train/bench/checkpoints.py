@@ -72,7 +72,7 @@ def _success(job: dict[str, Any], suite: str) -> float:
 
 def _checkpoint(directory: Path, job: dict[str, Any]) -> Path | None:
     """The job's evaluated checkpoint under ``runs/``: a preset's best.pt, an SB3 model.zip."""
-    run = directory / RUNS_DIR / job["job"]["name"] / "run"
+    run = directory / RUNS_DIR / str(job["job"]["name"]) / "run"
     method = job["job"].get("method")
     if method is None:
         return run / "best.pt"

@@ -18,6 +18,7 @@ import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
+from typing import Any
 
 from p3at_mj.errors import InputError, WriteError
 
@@ -65,6 +66,27 @@ def atomic_write(
 def write_json(path: Path, data: object, what: str = "") -> None:
     """Write ``data`` as indented JSON to ``path`` atomically (see :func:`atomic_write`)."""
     write_text(path, json.dumps(data, indent=2) + "\n", what)
+
+
+def read_json_object(path: Path) -> dict[str, Any] | None:
+    """The JSON object a file holds; None when it is missing, unreadable or not an object.
+
+    For files an earlier attempt may have left in any state (a job's ``job.json``, a run's
+    ``summary.json``), whose absence or damage means "start again", not an error.
+    """
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+    return data if isinstance(data, dict) else None
+
+
+def same_as_written(stored: object, value: object) -> bool:
+    """Whether ``stored``, read back from a JSON file, is ``value`` as JSON would write it.
+
+    Tuples become lists and keys strings on the way, so ``value`` goes through JSON too.
+    """
+    return bool(stored == json.loads(json.dumps(value)))
 
 
 def write_text(path: Path, text: str, what: str = "") -> None:

@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import dataclasses
 import importlib
-import json
 import logging
 import time
 from collections.abc import Callable
@@ -40,7 +39,7 @@ import numpy as np
 
 from p3at_mj import CONTINUOUS_TUNED_ENV_ID, TUNED_ENV_ID
 from p3at_mj.errors import InputError
-from p3at_mj.files import write_json
+from p3at_mj.files import read_json_object, same_as_written, write_json
 from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.world import World
 from p3at_mj_train.config import TrainConfig
@@ -384,14 +383,10 @@ def finished_training(method: Method, cfg: TrainConfig, run: Path) -> Trained | 
     """
     if method.user_function or not (run / MODEL_FILE).is_file():
         return None
-    try:
-        summary = json.loads((run / SUMMARY_FILE).read_text())
-    except (OSError, ValueError):
+    summary = read_json_object(run / SUMMARY_FILE)
+    if summary is None or not same_as_written(summary.get("config"), cfg.to_dict()):
         return None
-    same = isinstance(summary, dict) and summary.get("config") == json.loads(
-        json.dumps(cfg.to_dict())
-    )
-    if not same or summary.get("method") != method.to_dict():
+    if not same_as_written(summary.get("method"), method.to_dict()):
         return None
     path = run / MODEL_FILE
     model = sb3_algorithm(path).load(str(path), device="cpu")

@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from p3at_mj.files import file_log, write_json
+from p3at_mj.files import file_log, read_json_object, same_as_written, write_json
 from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj_train.baselines import baseline_config, baseline_policy, is_baseline
@@ -193,11 +193,8 @@ def resumable(job: Job) -> bool:
     checkpoint = "last.pt" if job.method is None else MODEL_FILE
     if job.config is None or not (directory / "run" / checkpoint).is_file():
         return False
-    try:
-        earlier = json.loads((directory / "job.json").read_text())
-    except (OSError, ValueError):
-        return False
-    return bool(earlier == json.loads(json.dumps(job.to_dict())))
+    earlier = read_json_object(directory / "job.json")
+    return earlier is not None and same_as_written(earlier, job.to_dict())
 
 
 def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, Any]:
@@ -301,14 +298,11 @@ def sweep_stage(
 
 def _finished_training(run: Path, cfg: TrainConfig) -> dict[str, Any] | None:
     """The summary of a training an earlier attempt finished (a stop came in its evaluation)."""
-    try:
-        summary = json.loads((run / "summary.json").read_text())
-    except (OSError, ValueError):
-        return None
-    if not isinstance(summary, dict):
+    summary = read_json_object(run / "summary.json")
+    if summary is None:
         return None
     finished = not summary.get("interrupted") and summary.get("steps") == cfg.total_steps
-    same = summary.get("config") == json.loads(json.dumps(cfg.to_dict()))
+    same = same_as_written(summary.get("config"), cfg.to_dict())
     return summary if finished and same and (run / "last.pt").is_file() else None
 
 

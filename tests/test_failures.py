@@ -174,6 +174,25 @@ def test_report_writes_tables_json_and_a_gallery(log: Path, tmp_path: Path) -> N
     assert sorted(r.failure for r, _, _ in picked) == sorted(e[2] for e in EPISODES[:5])
 
 
+def test_a_log_cut_short_is_read_up_to_the_cut(log: Path, tmp_path: Path, caplog) -> None:
+    data = log.read_bytes()
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(data[: len(data) - 300])  # a killed writer: no summary, no footer
+    traces, worlds = read_log(cut)
+    full, _ = read_log(log)
+    assert list(worlds) == ["w-0"] and 0 < len(traces) <= len(full)
+    assert [t.outcome for t in traces] == [t.outcome for t in full[: len(traces)]]
+    assert [t.steps for t in traces] == [t.steps for t in full[: len(traces)]]
+    (warning,) = [r for r in caplog.records if str(cut) in r.getMessage()]
+    assert "cut short or damaged" in warning.getMessage()
+    assert f"{len(traces)} ended episodes" in warning.getMessage()
+    assert not [r for r in caplog.records if str(log) in r.getMessage()]  # the whole log: none
+    head = tmp_path / "head.mcap"
+    head.write_bytes(data[:20])  # cut inside the header: nothing to read
+    with pytest.raises(FileFormatError, match=r"field 'header'.*corrupt MCAP file"):
+        read_log(head)
+
+
 def test_bad_input_is_one_line_and_a_nonzero_exit(tmp_path: Path, capsys) -> None:
     with pytest.raises(InputError, match="no MCAP log"):
         read_log(tmp_path / "missing.mcap")

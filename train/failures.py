@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import logging
 import math
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
@@ -33,16 +34,18 @@ from typing import Any
 import numpy as np
 import shapely
 from foxglove_schemas_protobuf.Log_pb2 import Log
-from mcap.exceptions import McapError
-from mcap.reader import make_reader
+from mcap.records import Attachment, Channel, Message
 from numpy.typing import NDArray
 
 from p3at_mj.errors import FileFormatError, InputError
+from p3at_mj.recording.reader import walk_records
 from p3at_mj.recording.schemas import TOPIC_EPISODE, TOPIC_STEP, parse_tokens
 from p3at_mj.trajectory import wrap_angle
 from p3at_mj.worlds.geometry import is_convex, shapely_footprint, world_outline
 from p3at_mj.worlds.grid import Grid, occupancy
 from p3at_mj.worlds.world import Obstacle, World
+
+log = logging.getLogger(__name__)
 
 CELL = 0.5
 """Side (m) of the cells in which revisits and the covered area are counted."""
@@ -152,15 +155,19 @@ class Analysis:
 def read_log(path: str | Path) -> tuple[list[Trace], dict[str, World]]:
     """The episodes of an evaluation's MCAP log and the worlds they ran in.
 
+    A log cut short (its writer killed) or damaged is read up to its last readable record, as
+    ``p3at log`` reads it: the episodes that ended before the cut are returned, with a warning
+    that names the file and what stopped the reading.
+
     Args:
         path: The file ``p3at eval --mcap`` wrote.
 
     Returns:
-        The episodes in order, and world id -> world (from the file's attachments).
+        The ended episodes in order, and world id -> world (from the file's attachments).
 
     Raises:
         InputError: No such file.
-        FileFormatError: Not an MCAP file, or an episode's world is not attached.
+        FileFormatError: Not an MCAP file, not a p3at log, or an episode's world is not attached.
     """
     file = Path(path)
     if not file.is_file():
@@ -168,27 +175,41 @@ def read_log(path: str | Path) -> tuple[list[Trace], dict[str, World]]:
     worlds: dict[str, World] = {}
     steps: dict[int, list[dict[str, Any]]] = {}
     ends: list[dict[str, str]] = []
+    topics: dict[int, str] = {}
+
+    def handle(record: object, _read: int) -> None:
+        if isinstance(record, Channel):
+            topics[record.id] = record.topic
+        elif isinstance(record, Attachment) and record.name.endswith("/world.json"):
+            world = World.from_dict(json.loads(record.data), f"{file}:{record.name}")
+            worlds[world.id] = world
+        elif isinstance(record, Message):
+            topic = topics.get(record.channel_id)
+            if topic == TOPIC_STEP:
+                row = json.loads(record.data)
+                steps.setdefault(int(row["episode"]), []).append(row)
+            elif topic == TOPIC_EPISODE:
+                kind, fields = parse_tokens(_log_text(record.data))
+                if kind == "end":
+                    ends.append(fields)
+
     try:
         with file.open("rb") as f:
-            reader = make_reader(f)
-            for attachment in reader.iter_attachments():
-                if attachment.name.endswith("/world.json"):
-                    world = World.from_dict(
-                        json.loads(attachment.data), f"{file}:{attachment.name}"
-                    )
-                    worlds[world.id] = world
-            for _, channel, message in reader.iter_messages(topics=[TOPIC_STEP, TOPIC_EPISODE]):
-                if channel.topic == TOPIC_STEP:
-                    row = json.loads(message.data)
-                    steps.setdefault(int(row["episode"]), []).append(row)
-                else:
-                    kind, fields = parse_tokens(_log_text(message.data))
-                    if kind == "end":
-                        ends.append(fields)
-    except (McapError, ValueError, KeyError) as exc:
+            problem = walk_records(file, f, handle)
+    except FileFormatError:
+        raise
+    except (ValueError, KeyError) as exc:
         raise FileFormatError(
             file, "records", type(exc).__name__, f"not a p3at log: {exc}"
         ) from None
+    if problem is not None:
+        log.warning(
+            "%s: read up to a record it could not read (%s: cut short or damaged); %d ended "
+            "episodes before it",
+            file,
+            problem,
+            len(ends),
+        )
     traces = []
     for fields in ends:
         index = int(fields.get("episode", -1))

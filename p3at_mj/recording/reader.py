@@ -17,7 +17,7 @@ are simulated time.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO
@@ -255,23 +255,47 @@ class _Scan:
     def walk(self, path: Path, stream: IO[bytes]) -> str | None:
         """Read every record; return what stopped the scan early (``None``: the footer)."""
         self.path = path
-        records = iter(StreamReader(stream, record_size_limit=1 << 32).records)
-        while True:
-            # Only reading the next record may fail on a cut or damaged file; a failure in
-            # handling one is this module's own error and propagates.
-            try:
-                record = next(records)
-            except StopIteration:
-                return None
-            except InvalidMagic as exc:
-                stream.seek(0)
-                raise FileFormatError(path, "magic", stream.read(8), "not an MCAP file") from exc
-            except Exception as exc:  # any decoding failure of the third-party format
-                if not self.header:
-                    raise FileFormatError(path, "header", str(exc), "corrupt MCAP file") from exc
-                return f"{type(exc).__name__}: {exc}".strip(": ")
-            self.record(record)
-            self.read_bytes = stream.tell()
+        return walk_records(path, stream, self._handle)
+
+    def _handle(self, record: object, read_bytes: int) -> None:
+        self.record(record)
+        self.read_bytes = read_bytes
+
+
+def walk_records(
+    path: Path, stream: IO[bytes], handle: Callable[[object, int], None]
+) -> str | None:
+    """Hand every readable record of an MCAP stream to ``handle``, up to a cut or damage.
+
+    Args:
+        path: The file, for messages.
+        stream: Its bytes, from the start.
+        handle: Called with each record and the bytes read so far (after it).
+
+    Returns:
+        What stopped the walk before the footer (a cut or an unreadable record), or None.
+
+    Raises:
+        FileFormatError: Not an MCAP file, or its header is unreadable.
+    """
+    records = iter(StreamReader(stream, record_size_limit=1 << 32).records)
+    header = False
+    while True:
+        # Only reading the next record may fail on a cut or damaged file; a failure in
+        # handling one is the caller's own error and propagates.
+        try:
+            record = next(records)
+        except StopIteration:
+            return None
+        except InvalidMagic as exc:
+            stream.seek(0)
+            raise FileFormatError(path, "magic", stream.read(8), "not an MCAP file") from exc
+        except Exception as exc:  # any decoding failure of the third-party format
+            if not header:
+                raise FileFormatError(path, "header", str(exc), "corrupt MCAP file") from exc
+            return f"{type(exc).__name__}: {exc}".strip(": ")
+        header = header or isinstance(record, Header)
+        handle(record, stream.tell())
 
 
 def read_summary(path: str | Path, *, allow_truncated: bool = True) -> LogSummary:

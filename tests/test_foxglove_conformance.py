@@ -333,14 +333,45 @@ def test_panels_have_titles_and_topics_with_data(contents, kind):
             assert schemas[config["topicToRender"]] == "foxglove.Log"
             assert messages[config["topicToRender"]]
         elif kind_of_panel == "3D":
-            frames = {tf["child_frame_id"] for _, tf in messages["/tf"]}
-            assert config["followTf"] in frames
+            check_no_frame_named(config, messages)
             for topic, settings in config["topics"].items():
                 assert messages[topic], f"{pid}: {topic} has no message"
                 if schemas[topic] == "foxglove.LaserScan":
                     check_scan_colour(settings, config["scene"]["backgroundColor"], messages[topic])
         else:
             assert kind_of_panel == "Plot", pid
+
+
+# The frames the 3D panel follows when its settings name none, in order of preference
+# (``DEFAULT_FRAME_IDS`` of ``TransformTree.getDefaultFollowFrameId`` in Lichtblick and in
+# Foxglove Studio's ``panels/ThreeDeeRender/transforms/TransformTree.ts``).
+VIEWER_DEFAULT_FRAMES = ("base_link", "odom", "map", "earth")
+
+
+def check_no_frame_named(config: dict[str, Any], messages: dict[str, list]) -> None:
+    """The 3D panel's settings name no coordinate frame, and it follows ``base_link`` anyway.
+
+    A frame named in the settings (the display frame ``followTf``, a grid layer's ``frameId``)
+    is checked by the panel on every frame it draws, also before the player has handed it the
+    log's first message; each such check logs an entry ("Frame base_link not found", "Missing
+    transform from frame <world> to frame <(none)>") in the panel's log list on every opening of
+    the log. Without ``followTf`` the panel follows the first of its preferred frames the log has,
+    which must be ``base_link``; the floor's grid is drawn by the log (``/world``, entity
+    ``grid`` in ``world``) instead of a grid layer.
+    """
+    assert "followTf" not in config
+    assert config.get("followMode") == "follow-position"
+    assert not config.get("layers"), "a layer is drawn in a frame the panel does not yet have"
+    frames = {tf["parent_frame_id"] for _, tf in messages["/tf"]}
+    frames |= {tf["child_frame_id"] for _, tf in messages["/tf"]}
+    assert next(f for f in VIEWER_DEFAULT_FRAMES if f in frames) == "base_link"
+    grids = [
+        entity
+        for _, update in messages["/world"]
+        for entity in update.get("entities", [])
+        if entity["id"] == "grid"
+    ]
+    assert grids and all(g["frame_id"] == "world" and g["lines"] for g in grids)
 
 
 def _rgb(hex_colour: str) -> np.ndarray:

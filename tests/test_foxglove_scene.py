@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from foxglove_schemas_protobuf.LinePrimitive_pb2 import LinePrimitive
 from recordings import CONCAVE, make_world
 
 from p3at_mj.recording import build_scene, prism_triangles
@@ -92,3 +93,25 @@ def test_scene_walls_are_the_simulated_walls() -> None:
     # the same thickness; the side walls are drawn without the corners the end walls cover
     np.testing.assert_allclose([d[0] for d in drawn], [s[0] for s in simulated], atol=1e-6)
     assert drawn[0][0] == pytest.approx(world.config.wall_thickness)
+
+
+def test_scene_grid_lies_on_the_floor_in_world() -> None:
+    world = make_world()
+    scene = build_scene(world, 0, robot=default_robot())
+    ents = {e.id: e for e in scene.entities}
+    grid = ents["grid"]
+    assert grid.frame_id == "world" and not grid.frame_locked
+    (line,) = grid.lines
+    assert line.type == LinePrimitive.LINE_LIST and line.scale_invariant and line.thickness == 1.0
+    floor_top = ents["floor"].cubes[0].pose.position.z + 0.5 * ents["floor"].cubes[0].size.z
+    assert floor_top < line.pose.position.z < ents["reference_path"].lines[0].points[0].z
+    xmin, ymin, xmax, ymax = world.arena
+    ends = np.array([[p.x, p.y] for p in line.points]).reshape(-1, 2, 2)
+    along_y = ends[ends[:, 0, 0] == ends[:, 1, 0]]
+    along_x = ends[ends[:, 0, 1] == ends[:, 1, 1]]
+    assert len(along_y) + len(along_x) == len(ends)
+    xs = np.arange(math.ceil(xmin), math.floor(xmax) + 1)
+    ys = np.arange(math.ceil(ymin), math.floor(ymax) + 1)
+    np.testing.assert_array_equal(along_y[:, 0, 0], xs)
+    np.testing.assert_array_equal(along_x[:, 0, 1], ys)
+    assert np.all(along_y[:, :, 1] == [ymin, ymax]) and np.all(along_x[:, :, 0] == [xmin, xmax])

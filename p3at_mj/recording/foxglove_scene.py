@@ -3,10 +3,14 @@
 Obstacles are drawn in their true shapes: boxes as cubes, cylinders as cylinders, polygons as
 the same convex prisms the simulation collides with (:func:`p3at_mj.worlds.mjcf.obstacle_meshes`).
 The robot's box has the chassis footprint of the :class:`~p3at_mj.robot.RobotParams` it is drawn
-for.
+for. The floor carries a 1 m grid in ``world``: drawn by the log rather than by a 3D panel grid
+layer, which would be in the panel's settings before any transform is (a "Missing transform"
+entry in the panel's log list on every opening of the log).
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 from foxglove_schemas_protobuf.LinePrimitive_pb2 import LinePrimitive
@@ -23,6 +27,7 @@ from p3at_mj.worlds.world import Obstacle, World
 
 # Colours (r, g, b, a).
 _FLOOR = (0.85, 0.85, 0.82, 1.0)
+_GRID = (0.14, 0.56, 1.0, 0.25)
 _ARENA_WALL = (0.35, 0.35, 0.38, 1.0)
 _OBSTACLE = (0.80, 0.45, 0.20, 1.0)
 _WALL_PIECE = (0.50, 0.50, 0.55, 1.0)
@@ -31,6 +36,7 @@ _GOAL = (0.90, 0.10, 0.10, 0.8)
 _REFERENCE = (0.15, 0.35, 0.95, 1.0)
 _ROBOT = (0.95, 0.80, 0.10, 0.6)
 _TEXT = (0.05, 0.05, 0.05, 1.0)
+_GRID_Z = 0.002  # above the floor's top (z = 0), below the reference and driven paths
 
 
 def prism_triangles(obstacle: Obstacle) -> NDArray[np.float64]:
@@ -87,10 +93,11 @@ def build_scene(
     *,
     robot: RobotParams,
 ) -> SceneUpdate:
-    """The ``/world`` scene of a world: floor, walls, obstacles, start, goal, reference path.
+    """The ``/world`` scene of a world: floor, grid, walls, obstacles, start, goal, reference path.
 
     The update first deletes every entity previously sent on the topic, so that switching worlds
-    leaves nothing of the old one. Entity ids: ``floor``, ``arena_wall/<i>``, ``obstacle/<i>``
+    leaves nothing of the old one. Entity ids: ``floor``, ``grid`` (lines at every whole metre of
+    ``world`` across the free floor), ``arena_wall/<i>``, ``obstacle/<i>``
     (``i`` = index in ``world.obstacles``, metadata ``kind`` and ``role``), ``start``, ``goal``,
     ``reference_path``, ``robot`` (a box in ``base_link``, frame-locked).
 
@@ -117,6 +124,7 @@ def build_scene(
     set_pose(cube.pose, cx, cy, -0.005, 0.0)
     cube.size.x, cube.size.y, cube.size.z = sx + 2 * w, sy + 2 * w, 0.01
     set_color(cube.color, _FLOOR)
+    _add_grid(_entity(update, "grid", t_ns), world.arena)
 
     walls = (
         (cx, ymin - 0.5 * w, sx + 2 * w, w),
@@ -168,6 +176,20 @@ def build_scene(
 
     _add_robot(update, robot, t_ns)
     return update
+
+
+def _add_grid(entity: SceneEntity, arena: tuple[float, float, float, float]) -> None:
+    """Lines at every whole metre across the free floor, 1 px wide, just above the floor."""
+    xmin, ymin, xmax, ymax = arena
+    line = entity.lines.add(type=LinePrimitive.LINE_LIST, thickness=1.0, scale_invariant=True)
+    set_pose(line.pose, 0.0, 0.0, _GRID_Z, 0.0)
+    segments = [((x, ymin), (x, ymax)) for x in range(math.ceil(xmin), math.floor(xmax) + 1)]
+    segments += [((xmin, y), (xmax, y)) for y in range(math.ceil(ymin), math.floor(ymax) + 1)]
+    for ends in segments:
+        for px, py in ends:
+            p = line.points.add()
+            p.x, p.y = float(px), float(py)
+    set_color(line.color, _GRID)
 
 
 def _add_robot(update: SceneUpdate, robot: RobotParams, t_ns: int) -> None:

@@ -183,12 +183,13 @@ def _add_grid(entity: SceneEntity, arena: tuple[float, float, float, float]) -> 
     xmin, ymin, xmax, ymax = arena
     line = entity.lines.add(type=LinePrimitive.LINE_LIST, thickness=1.0, scale_invariant=True)
     set_pose(line.pose, 0.0, 0.0, _GRID_Z, 0.0)
-    segments = [((x, ymin), (x, ymax)) for x in range(math.ceil(xmin), math.floor(xmax) + 1)]
-    segments += [((xmin, y), (xmax, y)) for y in range(math.ceil(ymin), math.floor(ymax) + 1)]
+    xs = [float(x) for x in range(math.ceil(xmin), math.floor(xmax) + 1)]
+    ys = [float(y) for y in range(math.ceil(ymin), math.floor(ymax) + 1)]
+    segments = [((x, ymin), (x, ymax)) for x in xs] + [((xmin, y), (xmax, y)) for y in ys]
     for ends in segments:
         for px, py in ends:
             p = line.points.add()
-            p.x, p.y = float(px), float(py)
+            p.x, p.y = px, py
     set_color(line.color, _GRID)
 
 

@@ -143,3 +143,18 @@ def test_installed_wheel_evaluates_a_policy_module_from_its_folder(
         "print(gym.make('P3AT-NavContinuous-v1').reset(seed=0)[0].shape)"
     )
     assert run([str(venv / "bin" / "python"), "-c", probe], tmp_path, env).strip() == "(11,)"
+
+
+def test_installed_wheel_evaluates_the_committed_checkpoints(venv: Path, tmp_path: Path) -> None:
+    folder = ROOT / "docs" / "bench-methods" / "checkpoints"
+    index = json.loads((folder / "checkpoints.json").read_text())
+    files = {c["method"]: c["file"] for c in index["checkpoints"]}
+    assert {"improved", "sb3-ppo", "sb3-sac"} <= set(files)  # a preset and both SB3 tracks
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+    p3at = str(venv / "bin" / "p3at")
+    for method in ("improved", "sb3-ppo", "sb3-sac"):
+        out = tmp_path / f"{method}.json"
+        checkpoint = str(folder / files[method])
+        argv = ["eval", checkpoint, "--suite", "test-easy", "--episodes", "2", "--out", str(out)]
+        run([p3at, *argv], tmp_path, env)
+        assert json.loads(out.read_text())["episodes"] == 2

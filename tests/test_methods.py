@@ -224,6 +224,8 @@ def test_a_method_trains_on_the_presets_worlds_in_their_order(
     saved = json.loads((tmp_path / "run" / "summary.json").read_text())
     assert saved["method"] == method.to_dict()
     assert saved["config"] == json.loads(json.dumps(cfg.to_dict()))
+    # the provenance a preset's summary carries, which the leaderboard's check reads
+    assert saved["seed"] == 4 and saved["git_commit"] and saved["versions"]["p3at-mj"]
     assert episode_seed(cfg.seed, 0) != episode_seed(cfg.seed, 1)
 
 

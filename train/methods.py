@@ -17,8 +17,9 @@ does (episode ``i`` of all of them together: the world and reset seed of the pre
 ``i``), so the worlds and their order are the presets' whatever the method does with the seed it
 is passed; the steps it takes are counted and reported.
 
-A run directory of a method (``OUT/runs/<method>-s<seed>/run/``) holds ``summary.json`` (steps,
-steps per second, the configuration, the method), ``curves.csv`` (one row per training episode,
+A run directory of a method (``OUT/runs/<method>-s<seed>/run/``) holds ``summary.json`` (the
+seed, commit and package versions as a preset's summary has them, steps, steps per second, the
+configuration, the method), ``curves.csv`` (one row per training episode,
 the columns of the presets' file, no loss or exploration) and, for an SB3 method, ``model.zip``,
 the final model: SB3 has no validation, so the final model stands in for a preset's ``best.pt``.
 """
@@ -59,6 +60,7 @@ from p3at_mj_train.policy import (
     policy_target,
     sb3_algorithm,
 )
+from p3at_mj_train.provenance import git_commit, versions
 from p3at_mj_train.run_files import EPISODE_FIELDS, CsvLog
 
 log = logging.getLogger(__name__)
@@ -322,6 +324,9 @@ def train_method(method: Method, cfg: TrainConfig, run: Path) -> tuple[Trained, 
             pool.close()
     train_s = time.perf_counter() - shared.start
     summary = {
+        "seed": cfg.seed,
+        "git_commit": git_commit(),
+        "versions": versions(),
         "steps": shared.steps,
         "episodes": shared.episodes,
         "wall_s": round(train_s, 2),

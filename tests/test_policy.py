@@ -11,7 +11,7 @@ import pytest
 from p3at_mj.cli import main
 from p3at_mj.recording import read_summary
 from p3at_mj_train.evaluate import run_eval
-from p3at_mj_train.policy import is_policy_target, policy_loader
+from p3at_mj_train.policy import is_policy_target, policy_loader, sb3_algorithm
 
 ROOT = Path(__file__).resolve().parent.parent
 SUITE = "test-easy"
@@ -161,13 +161,21 @@ def test_sb3_models_are_evaluated_on_the_env_their_spaces_fit(tmp_path):
     sb3 = pytest.importorskip("stable_baselines3")
     import gymnasium as gym
 
-    for algorithm, env_id in (("DQN", "P3AT-NavTuned-v1"), ("TD3", "P3AT-NavContinuous-v1")):
+    cases = (
+        ("DQN", "P3AT-NavTuned-v1", {"learning_starts": 10}),
+        ("TD3", "P3AT-NavContinuous-v1", {"learning_starts": 10}),
+        # PPO and A2C save the same policy class (common.policies): told apart by their settings
+        ("PPO", "P3AT-NavTuned-v1", {"n_steps": 16, "batch_size": 16}),
+        ("A2C", "P3AT-NavContinuous-v1", {}),
+    )
+    for algorithm, env_id, settings in cases:
         env = gym.make(env_id)
         model = getattr(sb3, algorithm)(
-            "MlpPolicy", env, policy_kwargs={"net_arch": [8]}, learning_starts=10, seed=0
+            "MlpPolicy", env, policy_kwargs={"net_arch": [8]}, seed=0, **settings
         )
         path = tmp_path / f"{algorithm.lower()}.zip"
         model.save(path)
+        assert sb3_algorithm(path) is getattr(sb3, algorithm)
         metrics = run_eval(
             str(path),
             SUITE,

@@ -389,9 +389,21 @@ def sb3_algorithm(path: Path) -> Any:
             f"{path} was saved by {package}, which is not installed: pip install p3at-mj[sb3]"
         ) from None
     for name in dir(found):
-        if name.lower() == algorithm:
+        if name.lower() == algorithm and inspect.isclass(getattr(found, name)):
             return getattr(found, name)
-    raise InputError(f"{path}: {package} has no algorithm {algorithm!r}")
+    # a policy shared by several algorithms (``common.policies``: PPO's and A2C's): the one
+    # whose constructor's parameters and the saved settings overlap most (Jaccard), so that
+    # PPO's n_epochs and clip_range tell a PPO, and their absence an A2C
+    classes = [c for c in vars(found).values() if inspect.isclass(c) and hasattr(c, "load")]
+
+    def overlap(cls: type) -> float:
+        params = set(inspect.signature(cls).parameters)
+        return len(params & set(data)) / len(params | set(data))
+
+    scored = sorted(((overlap(c), c.__name__, c) for c in classes), key=lambda t: (-t[0], t[1]))
+    if scored and (len(scored) == 1 or scored[0][0] > scored[1][0]):
+        return scored[0][2]
+    raise InputError(f"{path}: no {package} algorithm is known to save a {module} policy")
 
 
 def sb3_loader(

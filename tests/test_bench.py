@@ -467,7 +467,7 @@ def test_the_paper_world_is_labelled_out_of_distribution(local_run: Path) -> Non
     assert "paper-classic (at most 9 m)" in text
 
 
-@pytest.mark.parametrize("name", ["bench", "bench-ours", "bench-ablation"])
+@pytest.mark.parametrize("name", ["bench", "bench-ours", "bench-ablation", "bench-methods"])
 def test_committed_reports_rebuild_from_their_committed_results(name: str, tmp_path: Path) -> None:
     """The reports in docs/ are what ``p3at bench report`` makes of the results beside them."""
     committed = Path(__file__).resolve().parents[1] / "docs" / name
@@ -475,9 +475,14 @@ def test_committed_reports_rebuild_from_their_committed_results(name: str, tmp_p
     assert main(["bench", "report", str(committed), "--to", str(tmp_path)]) == 0
     for part in ("report.md", "report.json"):
         assert (tmp_path / part).read_text() == (committed / part).read_text(), part
-    # made before the benchmark evaluated last.pt: the table says so rather than show a gap
-    section = (committed / "report.md").read_text().split("## Checkpoints", 1)[1]
-    assert "| not evaluated |" in section.split("\n## ", 1)[0]
+    text = (committed / "report.md").read_text()
+    section = text.split("## Checkpoints", 1)[1].split("\n## ", 1)[0]
+    if name == "bench-methods":  # the current protocol: last.pt evaluated, sweeps, methods
+        assert "| not evaluated |" not in section
+        assert "## Robustness" in text and "## Methods ranked" in text
+        assert (committed / "robustness.png").read_bytes()[:4] == b"\x89PNG"
+    else:  # made before the benchmark evaluated last.pt: the table says so rather than a gap
+        assert "| not evaluated |" in section
 
 
 def test_the_ablation_is_the_shaped_presets_that_vary_only_shaping() -> None:

@@ -61,9 +61,13 @@ def test_the_committed_page_and_readme_rebuild_byte_for_byte(
     # whatever labels the folders hold: presets, ablation variants and planners
     labels = {r.label for r in rows}
     assert {"paper-classic", "classic", "improved-literal", "apf-best", "dwa"} <= labels
-    assert len(rows) == 6 + 6 + 12 and rows[0].rank == 1
-    first = [r.primary.point for r in rows]
-    assert first == sorted(first, reverse=True)
+    assert {"sb3-ppo", "sb3-dqn", "sb3-qrdqn", "sb3-sac", "sb3-td3", "map"} <= labels
+    assert len(rows) == 6 + 6 + 12 + 10 and rows[0].rank == 1
+    newest = [r for r in rows if r.dynamics == "v1"]  # docs/bench-methods: ranked first, alone
+    assert rows[: len(newest)] == newest and {r.folder for r in newest} == {"docs/bench-methods"}
+    for group in (newest, rows[len(newest) :]):
+        first = [r.primary.point for r in group]
+        assert first == sorted(first, reverse=True) and group[0].rank == 1
     readme = files[Path("README.md")]
     assert readme.count(README_START) == 1 and readme.count(README_END) == 1
 

@@ -12,9 +12,9 @@ every trained method, takes the seed whose evaluated checkpoint has the highest 
 the chosen frozen suite (the lower seed on a tie): a preset's ``best.pt`` (the checkpoint its
 suites were evaluated on) or an SB3 method's ``model.zip``. It copies that file to
 ``TO/<method>.pt`` or ``TO/<method>.zip`` and writes ``TO/checkpoints.json``: per method its
-source job and seed, its success on each suite, and the command that evaluates it; for the whole
-set the benchmark's command, commit and dynamics. A user's training function saves no model; its
-method is named and left out.
+source job and seed, its success on each suite, and the command that evaluates it (with ``TO``
+as given); for the whole set the benchmark's command, commit and dynamics. A user's training
+function saves no model; its method is named and left out.
 """
 
 from __future__ import annotations
@@ -143,7 +143,6 @@ def export_checkpoints(directory: Path, to: Path, suite: str = PRIMARY_SUITE) ->
                 published.append(entry)
     prov = results.meta["provenance"]
     index = {
-        "benchmark": str(directory),
         "command": results.meta.get("command", ""),
         "git_commit": prov["git_commit"],
         "dynamics": results.dynamics,

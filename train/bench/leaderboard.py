@@ -2,7 +2,7 @@
 
 ::
 
-    p3at leaderboard                       # docs/bench, docs/bench-ours, docs/bench-ablation
+    p3at leaderboard       # docs/bench, docs/bench-ours, docs/bench-ablation, docs/bench-methods
     p3at leaderboard docs/bench-ours my-bench --out docs/leaderboard.md --readme README.md
 
 Each folder is checked first (:func:`p3at_mj_train.bench.verify.verify_results`: suite hashes,
@@ -48,7 +48,12 @@ from p3at_mj_train.robustness import ROBUSTNESS_FILE, robustness_score
 
 log = logging.getLogger(__name__)
 
-DEFAULT_FOLDERS: tuple[str, ...] = ("docs/bench", "docs/bench-ours", "docs/bench-ablation")
+DEFAULT_FOLDERS: tuple[str, ...] = (
+    "docs/bench",
+    "docs/bench-ours",
+    "docs/bench-ablation",
+    "docs/bench-methods",
+)
 """The committed results folders the leaderboard is built from by default."""
 
 DEFAULT_OUT = "docs/leaderboard.md"

@@ -72,7 +72,7 @@ def test_the_committed_page_and_readme_rebuild_byte_for_byte(
     assert readme.count(README_START) == 1 and readme.count(README_END) == 1
 
 
-def test_every_row_has_its_intervals_and_a_planner_has_none() -> None:
+def test_every_row_has_the_two_level_interval_its_report_gives() -> None:
     rows, verified = leaderboard_rows([OURS])
     assert [v.directory for v in verified] == [OURS]
     by_label = {r.label: r for r in rows}
@@ -84,14 +84,21 @@ def test_every_row_has_its_intervals_and_a_planner_has_none() -> None:
         assert len(row.cells) == 9 and row.robustness is None  # 3 suites x 3 metrics
         for cell in row.cells.values():
             assert cell.low <= cell.point <= cell.high
-    assert improved.primary.low < improved.primary.high  # an interval over seeds
-    assert planner.primary.low == planner.primary.high  # one run
+    assert planner.primary.low < planner.primary.high  # one run: an interval over worlds
     # the report's own per-seed values: the mean of the seeds' suite success rates
     seeds = [
         json.loads(p.read_text())["aggregate"]["success_rate"]["mean"]
         for p in sorted((OURS / "results").glob(f"improved-s*/eval/{PRIMARY_SUITE}.json"))
     ]
     assert improved.primary.point == pytest.approx(sum(seeds) / len(seeds))
+    # and the report's own interval: its suite table, every method, suite and metric
+    report = json.loads((OURS / "report.json").read_text())["statistics"]["per_suite"]
+    for row in rows:
+        for (suite, metric), cell in row.cells.items():
+            shown = report[row.label][suite][metric]
+            assert (cell.point, cell.low, cell.high) == pytest.approx(
+                (shown["mean"], *shown["ci95"])
+            ), (row.label, suite, metric)
     lines = table(rows, Path(DEFAULT_OUT))
     assert any("| `apf-best` |" in line and "planner, 1 run" in line for line in lines)
     assert all(line.endswith("| not run |") for line in lines[2:])  # no robustness sweep
@@ -102,18 +109,18 @@ def _row(label: str, point: float, low: float | None = None, high: float | None 
     return Row(label, "f", 3, low is not None, {(PRIMARY_SUITE, "success"): cell}, 0, 0, None)
 
 
-def test_overlapping_intervals_share_a_rank() -> None:
+def test_a_rank_counts_the_intervals_wholly_above() -> None:
     rows = rank_rows(
         [
             _row("c", 0.70, 0.69, 0.71),
             _row("a", 0.90, 0.85, 0.95),
-            _row("e", 0.50),  # a planner: one value
+            _row("e", 0.50),  # a single value
             _row("b", 0.88, 0.80, 0.90),  # overlaps a
-            _row("d", 0.70),  # a planner inside c's interval
+            _row("d", 0.70),  # inside c's interval
             _row("f", 0.50),  # the same value as e
             _row("g", 0.30, 0.25, 0.45),
-            _row("h", 0.20, 0.15, 0.26),  # overlaps g: ties chain down
-            _row("i", 0.12, 0.05, 0.16),  # overlaps h, not g: still h's rank
+            _row("h", 0.20, 0.15, 0.26),  # overlaps g: below a to f only
+            _row("i", 0.12, 0.05, 0.16),  # overlaps h, not g: below a to g
         ]
     )
     assert [(r.label, r.rank) for r in rows] == [
@@ -125,11 +132,12 @@ def test_overlapping_intervals_share_a_rank() -> None:
         ("f", 5),
         ("g", 7),
         ("h", 7),
-        ("i", 7),
+        ("i", 8),  # ties do not chain: g lies wholly above i
     ]
     assert rank_rows([_row("x", 0.5, 0.4, 0.6), _row("y", 0.3, 0.2, 0.39)])[1].rank == 2
     shown = table(rows, Path("docs/leaderboard.md"))
     assert shown[2].startswith("| =1 | `a` |") and shown[5].startswith("| =3 | `d` |")
+    assert shown[10].startswith("| 8 | `i` |")
 
 
 def test_a_tampered_suite_hash_is_refused_and_nothing_written(

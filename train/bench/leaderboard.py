@@ -8,12 +8,13 @@
 Each folder is checked first (:func:`p3at_mj_train.bench.verify.verify_results`: suite hashes,
 seeds, provenance); one that fails ends the command with one line and exit status 2 and nothing is
 written. Each method of a folder (whatever labels its jobs carry: presets, planners, any other
-method) is one row: success, SPL and BARN score on each frozen suite, the mean over its seeds with
-the 95% bootstrap interval over seeds
-(:func:`p3at_mj_train.bench.statistics.inference.mean_ci` of the per-seed means over the suite's
-worlds); a planner is one deterministic run, its value without an interval. Rows are sorted by
-success on :data:`~p3at_mj_train.bench.verify.PRIMARY_SUITE`; a row whose interval overlaps the
-one of the row above shares its rank (:func:`rank_rows`). Rows are ranked only against rows of the
+method) is one row: success, SPL and BARN score on each frozen suite, the mean over its seeds and
+the suite's worlds with the two-level 95% bootstrap interval (seeds and worlds crossed,
+:func:`p3at_mj_train.bench.statistics.inference.mean_ci`), the same numbers as the folder's report
+gives (its suite table's random streams); a planner, one deterministic run, has an interval over
+worlds alone. Rows are sorted by success on :data:`~p3at_mj_train.bench.verify.PRIMARY_SUITE`; a
+row's rank is one plus the number of rows whose interval lies wholly above its own
+(:func:`rank_rows`, the report's rule). Rows are ranked only against rows of the
 same env dynamics (``provenance.dynamics`` of ``meta.json``, :data:`p3at_mj.DYNAMICS`): a table
 per dynamics, the newest first. ``--readme`` also rewrites the block between :data:`README_START`
 and :data:`README_END` with the top :data:`README_ROWS` rows of the newest dynamics.
@@ -39,6 +40,7 @@ from p3at_mj.worlds.io import read_json
 from p3at_mj.worlds.seeds import BENCH_SUITE_SIZE, BENCH_SUITES
 from p3at_mj_train.bench.data import RESULTS_DIR
 from p3at_mj_train.bench.report import BOOTSTRAP_SEED
+from p3at_mj_train.bench.report.ranking import interval_ranks
 from p3at_mj_train.bench.statistics.comparable import runs_matrix
 from p3at_mj_train.bench.statistics.family import suite_runs
 from p3at_mj_train.bench.statistics.inference import Interval, mean_ci
@@ -89,7 +91,7 @@ class Row:
         folder: The results folder, as given.
         runs: How many runs it has (seeds; 1 for a planner).
         seeded: Whether the runs are seeds (False: a planner, one deterministic run).
-        cells: ``(suite, metric)`` -> mean and interval (a planner's interval is its value);
+        cells: ``(suite, metric)`` -> mean and two-level interval (a planner's: over worlds);
             absent where the folder did not evaluate that suite.
         steps: Training steps per run (mean over runs; None for a planner).
         wall_s: Wall time per run in seconds (mean over runs): training and evaluation, or a
@@ -142,14 +144,9 @@ def method_row(results: VerifiedResults, method: Method) -> Row:
     for suite in results.suites:
         episodes = suite_runs(method.jobs, suite)
         worlds = [e["world_id"] for e in episodes[0]]
-        for metric, _ in METRICS:
-            per_seed = runs_matrix(episodes, metric, worlds).mean(axis=1)
-            if method.seeded:
-                rng = claim_rng(BOOTSTRAP_SEED, "leaderboard", method.label, suite, metric)
-                cells[(suite, metric)] = mean_ci(per_seed, rng)
-            else:
-                point = float(per_seed[0])
-                cells[(suite, metric)] = Interval(point, point, point)
+        for metric, _ in METRICS:  # the report's suite table's interval, from its stream
+            rng = claim_rng(BOOTSTRAP_SEED, "suite", method.label, suite, metric)
+            cells[(suite, metric)] = mean_ci(runs_matrix(episodes, metric, worlds), rng)
     done = [j["done"] or {} for j in method.jobs]
     names = [j["job"]["name"] for j in method.jobs]
     return Row(
@@ -165,23 +162,16 @@ def method_row(results: VerifiedResults, method: Method) -> Row:
     )
 
 
-def _overlap(a: Interval, b: Interval) -> bool:
-    return bool(a.low <= b.high and b.low <= a.high)
-
-
 def rank_rows(rows: Sequence[Row]) -> list[Row]:
     """Rows sorted by primary success (then label and folder), ranked with ties.
 
-    A row whose interval overlaps the interval of the row just above shares that row's rank;
-    otherwise its rank is its place (1-based), so ``1, 1, 3`` reads "the first two are tied".
-    Ties chain: a row tied with the row above is tied with everything that row is tied with.
+    A row's rank is one plus the number of rows whose interval lies wholly above its own
+    (:func:`p3at_mj_train.bench.report.ranking.interval_ranks`, the report's rule), so rows
+    whose intervals overlap share a rank, and ``1, 1, 3`` reads "the first two are tied".
     """
     ordered = sorted(rows, key=lambda r: (-r.primary.point, r.label, r.folder))
-    ranked: list[Row] = []
-    for i, row in enumerate(ordered):
-        tied = bool(ranked) and _overlap(row.primary, ordered[i - 1].primary)
-        ranked.append(replace(row, rank=ranked[-1].rank if tied else i + 1))
-    return ranked
+    ranks = interval_ranks([(r.primary.low, r.primary.high) for r in ordered])
+    return [replace(row, rank=rank) for row, rank in zip(ordered, ranks, strict=True)]
 
 
 def _dynamics_order(dynamics: str) -> tuple[int, str]:
@@ -225,8 +215,6 @@ def _cell(row: Row, suite: str, metric: str) -> str:
         return "not run"
     scale, fmt = (100.0, "{:.1f}") if metric == "success" else (1.0, "{:.3f}")
     point = fmt.format(scale * c.point)
-    if not row.seeded:
-        return point
     return f"{point} [{fmt.format(scale * c.low)}, {fmt.format(scale * c.high)}]"
 
 
@@ -320,19 +308,19 @@ def page_text(rows: Sequence[Row], verified: Sequence[VerifiedResults], page: Pa
         "(with `--readme README.md` also the README's top rows).",
         "",
         f"**Ranked by success on `{PRIMARY_SUITE}`**, the frozen suite of the difficulty the "
-        "presets train on. Each cell is the mean over the method's seeds of its mean over the "
-        f"suite's {BENCH_SUITE_SIZE} worlds, with the 95% bootstrap interval over seeds "
-        "(`mean_ci` of `p3at_mj_train.bench.statistics.inference`): every method meets the "
-        "same worlds, so the interval is the spread a retrained method shows. A planner "
-        "(`apf`, `dwa` and their `-best` periods) is one deterministic run: its value has no "
-        "seed interval.",
+        "presets train on. Each cell is the mean over the method's seeds and the suite's "
+        f"{BENCH_SUITE_SIZE} worlds, with the two-level 95% bootstrap interval (seeds and "
+        "worlds resampled crossed, `mean_ci` of `p3at_mj_train.bench.statistics.inference`): "
+        "it holds for a retrained method on worlds drawn like these, and it is the interval "
+        "the folder's own report gives (its suite table and *Methods ranked*). A planner "
+        "(`apf`, `dwa`, their `-best` periods, `map`) is one deterministic run: its interval "
+        "is over the worlds alone.",
         "",
-        "**Ties**: rows are sorted by mean success on the primary suite; a row whose interval "
-        "overlaps the interval of the row just above shares that row's rank (a planner's "
-        "interval is its single value), written `=N`. Ties chain down the table: a row tied "
-        "with the row above shares its rank even where it does not overlap the row two above. "
-        "A tie says the seeds cannot order the two rows, not that they are equal; the reports' "
-        "Planners and statistics sections test pairs of methods.",
+        "**Ties**: rows are sorted by mean success on the primary suite; a row's rank is one "
+        "plus the number of rows whose interval lies wholly above its own, the rule of the "
+        "reports' *Methods ranked*, so rows whose intervals overlap share a rank, written "
+        "`=N`. A tie says the runs cannot order the two rows, not that they are equal; the "
+        "reports' Planners and statistics sections test pairs of methods.",
         "",
         "A method that appears in several folders has a row for each (the folder column). Steps "
         "and wall time are per run, on the folder's machine (below): a trained run's wall time "

@@ -77,11 +77,23 @@ def ranking(
                 }
             )
         rows.sort(key=lambda r: (-r["success"]["mean"], -r["spl"]["mean"], r["label"]))
-        for row in rows:
-            high = row["success"]["ci95"][1]
-            row["rank"] = 1 + sum(other["success"]["ci95"][0] > high for other in rows)
+        ranked = interval_ranks([tuple(r["success"]["ci95"]) for r in rows])
+        for row, rank in zip(rows, ranked, strict=True):
+            row["rank"] = rank
         out[suite] = rows
     return out
+
+
+def interval_ranks(intervals: Sequence[tuple[float, float]]) -> list[int]:
+    """Each interval's rank: one plus the number of intervals that lie wholly above it.
+
+    Overlapping intervals share a rank; the report's *Methods ranked* and the leaderboard both
+    rank so.
+
+    Args:
+        intervals: ``(low, high)`` of each row.
+    """
+    return [1 + sum(low > high for low, _ in intervals) for _, high in intervals]
 
 
 def _cell(entry: Mapping[str, Any]) -> str:
@@ -127,4 +139,4 @@ def ranking_lines(
     return md
 
 
-__all__ = ["KINDS", "RANK_METRIC", "ranking", "ranking_lines"]
+__all__ = ["KINDS", "RANK_METRIC", "interval_ranks", "ranking", "ranking_lines"]

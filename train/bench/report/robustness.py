@@ -195,14 +195,21 @@ def robustness_lines(numbers: Mapping[str, Any]) -> list[str]:
     return [*md, ""]
 
 
+_PLANNER_STYLES = (("#7f7f7f", "--", "s"), ("#3f3f3f", ":", "^"), ("#a9a9a9", "-.", "D"))
+"""Colour, line style and marker of the first, second and third planner in the figure."""
+
+
 def robustness_figure(path: Path, numbers: Mapping[str, Any]) -> None:
     """Success (top row) and SPL (bottom row) against each knob, every method in each panel."""
     grid = numbers["grid"]
     fig = figure(2.6 * len(grid), 5.2)
     axes = fig.subplots(len(METRICS), len(grid), sharey=True, squeeze=False)
+    planners = 0
     for i, (label, m) in enumerate(numbers["methods"].items()):
-        colour = "#7f7f7f" if m["kind"] == "planner" else COLOURS[i % len(COLOURS)]
-        style = "--" if m["kind"] == "planner" else "-"
+        colour, style, marker = COLOURS[i % len(COLOURS)], "-", "o"
+        if m["kind"] == "planner":  # greys, each with its own dashes and marker
+            colour, style, marker = _PLANNER_STYLES[planners % len(_PLANNER_STYLES)]
+            planners += 1
         nominal = m["cells"][0]
         for column, knob in enumerate(grid):
             cells = [(knob["nominal"], nominal)]
@@ -219,7 +226,7 @@ def robustness_figure(path: Path, numbers: Mapping[str, Any]) -> None:
                     yerr=[low, high],
                     color=colour,
                     linestyle=style,
-                    marker="o",
+                    marker=marker,
                     markersize=3,
                     capsize=2,
                     label=label if row == 0 and column == 0 else None,
@@ -232,13 +239,14 @@ def robustness_figure(path: Path, numbers: Mapping[str, Any]) -> None:
         axes[-1, column].set_xlabel(knob["label"], fontsize=8)
     for row, (_, _, name) in enumerate(METRICS):
         axes[row, 0].set_ylabel(name)
-    axes[0, 0].legend(fontsize=7, loc="lower left")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 10), fontsize=7)
     fig.suptitle(
         f"Robustness on {numbers['suite']}: mean with 95% interval per method "
-        "(grey line at the nominal value)",
+        "(planners in grey, dashed; a light vertical line at the nominal value)",
         fontsize=9,
     )
-    fig.tight_layout()
+    fig.tight_layout(rect=(0.0, 0.06, 1.0, 1.0))
     save_figure(fig, path)
 
 

@@ -3,11 +3,21 @@
 from __future__ import annotations
 
 import os
+import sys
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
 # Headless rendering: MuJoCo picks its OpenGL backend when it is first imported.
 os.environ.setdefault("MUJOCO_GL", "egl")
+
+NUMPY_FIRST = "numpy" in sys.modules and "OPENBLAS_NUM_THREADS" not in os.environ
+"""Whether numpy was loaded before this package with its BLAS threads left to their default, so
+the setting below came too late for this process (the trainer says so in its log)."""
+
+# The agents' networks are small: numpy's OpenBLAS spreading a 64-row product over every core
+# makes it many times slower on a busy machine (docs/training.md, BLAS threads), and its results
+# depend on the thread count. Read when numpy loads; a value the user set is kept.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 try:
     __version__ = version("p3at-mj")
@@ -65,6 +75,7 @@ __all__ = [
     "CONTINUOUS_TUNED_ENV_ID",
     "DYNAMICS",
     "NAV_ENV_ID",
+    "NUMPY_FIRST",
     "ROBOT_XML",
     "ROOT_DIR",
     "SCENE_XML",

@@ -51,6 +51,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+import p3at_mj
 from p3at_mj.errors import InputError
 from p3at_mj.files import file_log, write_json
 from p3at_mj_train.actor import EnvActor
@@ -157,6 +158,12 @@ class Trainer:
         self.file_log = file_log(out / "train.log")
         logging.getLogger().addHandler(self.file_log)
         log.info("training %s: seed %d, %d steps (config.json)", out, cfg.seed, cfg.total_steps)
+        if p3at_mj.NUMPY_FIRST:
+            log.info(
+                "numpy was imported before p3at_mj with OPENBLAS_NUM_THREADS unset: its BLAS may "
+                "spread the learner's small products over every core, slower on a busy machine "
+                "and with results that depend on the core count (docs/training.md, BLAS threads)"
+            )
         try:  # until run's own try/finally takes over, release the log file on errors
             torch.set_num_threads(cfg.torch_threads)
             write_json(out / "config.json", cfg.to_dict(), "the configuration")

@@ -2,10 +2,18 @@
 
 from __future__ import annotations
 
+import signal
 from pathlib import Path
 
 import pytest
 from recordings import record
+
+# A test run started in the background of a script (`bash .ci/run &`, nohup) inherits SIGINT
+# ignored, and so would every process the Ctrl-C tests start: they send SIGINT to see what a
+# user's Ctrl-C does. Python's own handler here; a process it starts then gets the default
+# (a test that wants SIGINT ignored in its child says so, tests/test_bench_stops.py).
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture

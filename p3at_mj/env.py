@@ -18,7 +18,13 @@ from gymnasium import spaces
 from numpy.typing import NDArray
 
 from p3at_mj.binding import BoundModel, bind
-from p3at_mj.env_checks import RENDER_MODES, action_index, check_arguments, option_world
+from p3at_mj.env_checks import (
+    RENDER_MODES,
+    action_index,
+    check_arguments,
+    check_perturbation,
+    option_world,
+)
 from p3at_mj.errors import InputError
 from p3at_mj.observation import ObservationLayout
 from p3at_mj.perturb import Applied, Perturbation, reapply
@@ -150,9 +156,8 @@ class NavEnv(gym.Env):
     * ``perturbation`` (None): a :class:`~p3at_mj.perturb.Perturbation` of floor friction, mass,
       motor gain and lidar mount yaw, applied to the model at every reset and undone at the next
       (the attribute may change between episodes); an env given one keeps its models to itself
-      (``"shared"`` becomes ``"private"``), and one made without it and with the process's
-      shared models refuses one set later (``InputError`` at the reset). None or the nominal one
-      leaves the model as compiled.
+      (``"shared"`` becomes ``"private"``; one sharing them refuses one set later). None or the
+      nominal one leaves the model as compiled.
 
     ## Version History
     * v1: the constraint solver stops at a tolerance of 1e-5 instead of MuJoCo's default 1e-8
@@ -432,13 +437,7 @@ class NavEnv(gym.Env):
             self._suite_index += 1
         if world is not self.world or procedural:
             self._load(world, procedural, prepared)
-        shared = self._models is SHARED_MODELS  # a perturbation would change every env's worlds
-        if shared and self.perturbation is not None and not self.perturbation.nominal:
-            raise InputError(
-                "perturbation: this env was made without one and shares its compiled worlds "
-                "with the process; give perturbation= when making the env (it then keeps "
-                "its worlds to itself)"
-            )
+        check_perturbation(self.perturbation, shared=self._models is SHARED_MODELS)
         self._perturbed = reapply(
             self.model, self.data, self.ids, self.perturbation, self._perturbed
         )

@@ -15,6 +15,7 @@ from gymnasium import spaces
 from numpy.typing import NDArray
 
 from p3at_mj.errors import InputError
+from p3at_mj.perturb import Perturbation
 from p3at_mj.scene import CHASE_CAMERA, TOPDOWN_CAMERA
 from p3at_mj.worlds import World
 
@@ -49,6 +50,23 @@ def check_arguments(args: Mapping[str, Any]) -> None:
     if args["render_camera"] not in (TOPDOWN_CAMERA, CHASE_CAMERA):
         raise InputError(
             f"render_camera must be 'topdown' or 'chase', got {args['render_camera']!r}"
+        )
+
+
+def check_perturbation(perturbation: Perturbation | None, shared: bool) -> None:
+    """Refuse a perturbation at a reset of an env that shares the process's compiled worlds.
+
+    An env made with a perturbation keeps its worlds to itself; one made without it and given
+    one later would change every env's worlds. None and the nominal one change nothing.
+
+    Raises:
+        InputError: ``shared`` and a perturbation that changes the model.
+    """
+    if shared and perturbation is not None and not perturbation.nominal:
+        raise InputError(
+            "perturbation: this env was made without one and shares its compiled worlds "
+            "with the process; give perturbation= when making the env (it then keeps "
+            "its worlds to itself)"
         )
 
 

@@ -126,3 +126,23 @@ def test_the_memory_preset_and_its_ablations() -> None:
         diff = preset_diff(memory, PRESETS[name])
         assert diff.keys() == {k for k, v in changes.items() if getattr(memory, k) != v}
         assert all(getattr(PRESETS["improved"], k) == v for k, v in changes.items())
+
+
+def test_the_strong_preset_and_its_ablations() -> None:
+    from p3at_mj_train.config import PRESETS, STRONG_ABLATIONS, preset_diff
+
+    strong, improved = PRESETS["strong"], PRESETS["improved"]
+    assert preset_diff(improved, strong).keys() == {
+        "difficulty",
+        "dueling",
+        "hidden",
+        "total_steps",
+        "val_every",
+    }
+    assert strong.history == 1 and strong.dueling and strong.difficulty == "hard"
+    assert preset_diff(PRESETS["memory-no-history"], strong).keys() == {"total_steps", "val_every"}
+    for name, changes in STRONG_ABLATIONS.items():
+        diff = preset_diff(strong, PRESETS[name])
+        assert diff.keys() == set(changes) and len(changes) == 1
+        key, value = next(iter(changes.items()))
+        assert getattr(improved, key) == value or (key == "apf_rate_start" and value == 0.0)

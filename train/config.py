@@ -14,6 +14,8 @@ Presets:
 * ``paper-improved``: the same plus APF shaping, ``r_ate`` starting at Table 1's beta = 0.3.
 * ``classic``: the best DQN settings found here (``docs/training.md``), eq. 5 reward alone.
 * ``improved``: ``classic`` plus APF shaping; the default preset.
+* ``strong``: ``improved`` with a dueling head and 128-wide layers, trained on hard worlds for
+  1,000,000 steps; ``strong-*`` remove one ingredient in turn (:data:`STRONG_ABLATIONS`).
 * ``memory``: ``improved`` with the agent's memory, a dueling head and a wider network, trained
   on hard worlds; ``memory-*`` remove one of those in turn (:data:`MEMORY_ABLATIONS`).
 
@@ -343,12 +345,34 @@ MEMORY_ABLATIONS: dict[str, dict[str, Any]] = {
 """``memory`` with one ingredient removed in turn: no memory, no dueling head, the 64-wide
 network of ``improved``, training on medium worlds instead of hard ones."""
 
+_STRONG: dict[str, Any] = {
+    "difficulty": "hard",
+    "dueling": True,
+    "hidden": (128, 128),
+    "total_steps": 1_000_000,
+    "val_every": 50_000,
+}
+"""``strong``: ``improved`` with a dueling head and 128-wide layers, trained on hard worlds for
+1,000,000 steps (its schedules stretched with it), validated every 50,000: the best of the
+development sweep in ``docs/strong-agent.md`` (the ``memory`` preset without its history)."""
+
+STRONG_ABLATIONS: dict[str, dict[str, Any]] = {
+    "strong-no-dueling": {"dueling": False},
+    "strong-narrow": {"hidden": (64, 64)},
+    "strong-medium": {"difficulty": "medium"},
+    "strong-no-apf": {"apf_rate_start": 0.0},
+}
+"""``strong`` with one ingredient removed in turn: no dueling head, the 64-wide network of
+``improved``, training on medium worlds instead of hard ones, no APF shaping (eq. 5 alone)."""
+
 PRESETS: dict[str, TrainConfig] = {
     "paper-classic": TrainConfig(**_PAPER_TABLE1, apf_rate_start=0.0),
     "paper-improved": TrainConfig(**_PAPER_TABLE1, apf_rate_start=0.3),
     "classic": TrainConfig(**_CLASSIC_BEST),
     "improved": TrainConfig(),
     **{name: TrainConfig(**changes) for name, changes in ABLATIONS.items()},
+    "strong": TrainConfig(**_STRONG),
+    **{name: TrainConfig(**{**_STRONG, **changes}) for name, changes in STRONG_ABLATIONS.items()},
     "memory": TrainConfig(**_MEMORY),
     **{name: TrainConfig(**{**_MEMORY, **changes}) for name, changes in MEMORY_ABLATIONS.items()},
 }
@@ -545,6 +569,7 @@ __all__ = [
     "MEMORY_ABLATIONS",
     "PRESETS",
     "SHAPING_FIELDS",
+    "STRONG_ABLATIONS",
     "TrainConfig",
     "config_json",
     "field_help",

@@ -350,10 +350,11 @@ _STRONG: dict[str, Any] = {
     "dueling": True,
     "hidden": (128, 128),
     "total_steps": 1_000_000,
-    "val_every": 50_000,
+    "val_every": 25_000,
 }
 """``strong``: ``improved`` with a dueling head and 128-wide layers, trained on hard worlds for
-1,000,000 steps (its schedules stretched with it), validated every 50,000: the best of the
+1,000,000 steps (its schedules stretched with it), validated every 25,000 (40 points, the
+benchmark protocol's density at 200,000 steps): the best of the
 development sweep in ``docs/strong-agent.md`` (the ``memory`` preset without its history)."""
 
 STRONG_ABLATIONS: dict[str, dict[str, Any]] = {

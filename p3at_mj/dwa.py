@@ -36,6 +36,30 @@ if TYPE_CHECKING:
     from p3at_mj.env import NavEnv
 
 
+def lidar_hits(
+    ranges: NDArray[np.float64],
+    ray_angles: NDArray[np.float64],
+    reach: float,
+    lidar_offset: NDArray[np.float64] | tuple[float, float] = (0.0, 0.0),
+) -> NDArray[np.float64]:
+    """The lidar hits ``(n, 2)`` in the robot frame: rays reading ``reach`` or more are left out.
+
+    Args:
+        ranges: The rays' readings (m).
+        ray_angles: Their directions in the robot frame (rad, left positive).
+        reach: Readings at or beyond it (less 1 um) are no hit: the cutoff, or a shorter reach.
+        lidar_offset: ``(x, y)`` of the ray origin in the robot frame (m).
+
+    Returns:
+        The hit points, in the rays' order.
+    """
+    r = np.asarray(ranges, dtype=np.float64)
+    angles = np.asarray(ray_angles, dtype=np.float64)
+    hit = r < reach - 1e-6
+    pts = np.stack([r[hit] * np.cos(angles[hit]), r[hit] * np.sin(angles[hit])])
+    return pts.T + np.asarray(lidar_offset, dtype=np.float64)
+
+
 @dataclass(frozen=True)
 class DwaConfig:
     """Weights and horizon of the DWA objective.
@@ -102,12 +126,7 @@ class DwaPlanner:
 
     def obstacle_points(self, ranges: NDArray[np.float64]) -> NDArray[np.float64]:
         """The lidar hits ``(n, 2)`` in the robot frame; rays reading their cutoff are left out."""
-        r = np.asarray(ranges, dtype=np.float64)
-        hit = r < self.max_range - 1e-6
-        pts = np.stack(
-            [r[hit] * np.cos(self.ray_angles[hit]), r[hit] * np.sin(self.ray_angles[hit])]
-        )
-        return pts.T + self.lidar_offset
+        return lidar_hits(ranges, self.ray_angles, self.max_range, self.lidar_offset)
 
     def free_distance(self, v: float, omega: float, obstacles: NDArray[np.float64]) -> float:
         """Distance (m) driven along the arc before it comes within ``radius`` of a hit.

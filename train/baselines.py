@@ -18,7 +18,10 @@ name          planner                                         control period
 ``map`` and ``map-pursuit`` (:mod:`p3at_mj.pursuit`) know the map and their pose: the A* path
 followed by pure pursuit with a lookahead search on the grid, and by pure pursuit alone, at the
 preset's control period. They are the benchmark's ceiling, not fair competitors
-(``docs/ceiling.md``).
+(``docs/ceiling.md``). ``seen-map`` (:mod:`p3at_mj.seen_map`) knows its pose but not the map: it
+plans the same way on the map of what its own rays have hit so far, the reference for an agent
+with the learner's sensor and a perfect memory; ``scan-map`` is the same planner on the present
+scan's hits alone (no memory).
 
 The best periods come from sweeping 0.05, 0.1, 0.15 and 0.2 s on ``test-medium`` and
 ``test-hard`` (20 worlds each, development suites, never the frozen ``bench-*``), under the
@@ -48,7 +51,16 @@ from p3at_mj_train.envs import nav_of
 BEST_CONTROL_PERIOD: dict[str, float] = {"apf": 0.05, "dwa": 0.05}
 """The control period (s) each planner did best at on the development suites."""
 
-BASELINES: tuple[str, ...] = ("apf", "apf-best", "dwa", "dwa-best", "map", "map-pursuit")
+BASELINES: tuple[str, ...] = (
+    "apf",
+    "apf-best",
+    "dwa",
+    "dwa-best",
+    "map",
+    "map-pursuit",
+    "seen-map",
+    "scan-map",
+)
 """The names ``p3at eval`` accepts as a baseline target."""
 
 
@@ -97,6 +109,10 @@ def baseline_policy(name: str, env: gym.Env) -> Any:
         from p3at_mj.apf import ApfPlanner
 
         planner = ApfPlanner(nav_of(env).ray_angles)
+    elif name in ("seen-map", "scan-map"):
+        from p3at_mj.seen_map import SeenMapPlanner
+
+        planner = SeenMapPlanner.for_env(env, remember=name == "seen-map")
     elif name.startswith("map"):
         from p3at_mj.pursuit import PursuitConfig, PursuitPlanner
 

@@ -201,9 +201,9 @@ def _register_eval(subparsers: Subparsers, name: str, help_text: str) -> None:
             "an earlier evaluation's file is replaced only with --force. "
             "Planners: apf and dwa at the preset's control period, apf-best and dwa-best at the "
             "period each did best at on the development suites; map and map-pursuit follow the "
-            "A* path of the world's own map (the ceiling, docs/ceiling.md); seen-map plans the same way "
-            "on the map of what its own rays have hit so far, scan-map on the present scan's hits "
-            "alone. A user's policy, "
+            "A* path of the world's own map (the ceiling, docs/ceiling.md); seen-map plans the "
+            "same way on the map of what its own rays have hit so far, scan-map on the present "
+            "scan's hits alone. A user's policy, "
             "module:factory (docs/own-policy.md), and a Stable-Baselines3 .zip are evaluated "
             "the same way; --perturb evaluates any of them over the robustness grid instead."
         ),

@@ -46,7 +46,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from p3at_mj_train.config import TrainConfig
-from p3at_mj_train.envs import nav_of
+from p3at_mj_train.envs import make_env, nav_of
 
 BEST_CONTROL_PERIOD: dict[str, float] = {"apf": 0.05, "dwa": 0.05}
 """The control period (s) each planner did best at on the development suites."""
@@ -60,8 +60,12 @@ BASELINES: tuple[str, ...] = (
     "map-pursuit",
     "seen-map",
     "scan-map",
+    "map-continuous",
 )
 """The names ``p3at eval`` accepts as a baseline target."""
+
+CONTINUOUS_BASELINES: frozenset[str] = frozenset({"map-continuous"})
+"""The baselines that drive by velocity commands (:class:`p3at_mj.continuous.ContinuousNavEnv`)."""
 
 
 def is_baseline(target: str) -> bool:
@@ -97,6 +101,21 @@ def baseline_config(name: str, cfg: TrainConfig) -> TrainConfig:
     return cfg.replace(control_period=period, max_episode_steps=steps)
 
 
+def baseline_env(name: str, cfg: TrainConfig, world: Any, models: Any = None) -> gym.Env:
+    """The env a baseline drives in: ``make_env``'s, by velocity commands where it takes them.
+
+    Those are :data:`CONTINUOUS_BASELINES`.
+
+    Args:
+        name: One of :data:`BASELINES`.
+        cfg: Its configuration (:func:`baseline_config`).
+        world: ``make_env``'s ``world``.
+        models: ``make_env``'s ``models``.
+    """
+    _check(name)
+    return make_env(cfg, world, models=models, continuous=name in CONTINUOUS_BASELINES)
+
+
 def baseline_policy(name: str, env: gym.Env) -> Any:
     """The policy ``(obs, env) -> action`` of a baseline planner on an env it will drive.
 
@@ -109,6 +128,15 @@ def baseline_policy(name: str, env: gym.Env) -> Any:
         from p3at_mj.apf import ApfPlanner
 
         planner = ApfPlanner(nav_of(env).ray_angles)
+    elif name == "map-continuous":
+        from p3at_mj.command_pursuit import CommandPursuitPlanner
+
+        commands = CommandPursuitPlanner.for_env(env)
+
+        def command_policy(obs: NDArray[np.float32], e: gym.Env) -> NDArray[np.float32]:
+            return commands.act_command(e)
+
+        return command_policy
     elif name in ("seen-map", "scan-map"):
         from p3at_mj.seen_map import SeenMapPlanner
 

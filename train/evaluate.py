@@ -34,7 +34,7 @@ from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj.worlds.world import World
 from p3at_mj_train.barn import barn_score
-from p3at_mj_train.baselines import baseline_config, baseline_policy, is_baseline
+from p3at_mj_train.baselines import baseline_config, baseline_env, baseline_policy, is_baseline
 from p3at_mj_train.checkpoint import Checkpoint, load_checkpoint
 from p3at_mj_train.config import DEFAULT_PRESET, TrainConfig
 from p3at_mj_train.envs import make_env, nav_of
@@ -471,7 +471,7 @@ def load_target(
     """
     if is_baseline(target):
         cfg = baseline_config(target, apf_config or TrainConfig())
-        env = make_env(cfg, list(worlds), models=models)
+        env = baseline_env(target, cfg, list(worlds), models)
         return Target(env, baseline_policy(target, env), target, cfg.to_dict())
     ckpt_path = resolve_checkpoint(target)
     cfg, policy = q_policy(load_checkpoint(ckpt_path))

@@ -39,7 +39,7 @@ import numpy as np
 from p3at_mj.files import file_log, read_json_object, same_as_written, write_json
 from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.io import load_worlds
-from p3at_mj_train.baselines import baseline_config, baseline_policy, is_baseline
+from p3at_mj_train.baselines import baseline_config, baseline_env, baseline_policy, is_baseline
 from p3at_mj_train.bench.jobs import LAST_EVAL_DIR, Job, JobResult, job_done, suite_key
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import make_env, nav_of
@@ -97,9 +97,12 @@ def rollout(
     else:
         cfg, policy = q_policy(load_checkpoint(resolve_checkpoint(target)))
     limit = paper_episode_limit(cfg, float(world.reference_length))
-    env = make_env(cfg.replace(max_episode_steps=limit), world)
+    cfg = cfg.replace(max_episode_steps=limit)
     if planner:
+        env = baseline_env(target, cfg, world)
         policy = baseline_policy(target, env)
+    else:
+        env = make_env(cfg, world)
     return _drive(env, policy, seed, world, limit)
 
 

@@ -186,7 +186,7 @@ class SeenMapPlanner(PursuitPlanner):
     def observe(self, pose: tuple[float, float, float], ranges: NDArray[np.float64]) -> bool:
         """Remember the hits of ``ranges`` read at ``pose``; whether any cell is new."""
         assert self._fine is not None and self._coarse is not None
-        local = _closed_gaps(
+        local = scan_points(
             ranges,
             self.ray_angles,
             self.reach,
@@ -289,7 +289,7 @@ class SeenMapPlanner(PursuitPlanner):
         return self.choose(plan, pose)
 
 
-def _closed_gaps(
+def scan_points(
     ranges: NDArray[np.float64],
     ray_angles: NDArray[np.float64],
     reach: float,
@@ -335,4 +335,4 @@ def _free_disk(
     sub[near] = False
 
 
-__all__ = ["SeenMap", "SeenMapPlanner"]
+__all__ = ["SeenMap", "SeenMapPlanner", "scan_points"]

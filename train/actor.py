@@ -124,7 +124,9 @@ class EnvActor:
 
     def __init__(self, cfg: TrainConfig, first_episode: int = 0, idle_work: bool = True) -> None:
         self._nav = nav_of(training_env(cfg))  # only read here: spaces, robot, control period
-        obs_dim = agent_obs_dim(int(np.prod(self._nav.observation_space.shape)), cfg.history)
+        obs_dim = agent_obs_dim(
+            int(np.prod(self._nav.observation_space.shape)), cfg.history, cfg.map_rays
+        )
         self._shared = SharedArrays(_layout(obs_dim))
         self._a = self._shared.arrays
         self._shaping = cfg.apf_shaping

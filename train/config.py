@@ -95,6 +95,10 @@ class TrainConfig:
     ones (its memory, p3at_mj_train.memory; the env's observation is unchanged); 1: none."""
     history_stride: int = 1
     """Decisions between two observations of the agent's history."""
+    map_rays: int = 0
+    """Virtual rays read from the agent's map of the hits it has seen, appended to each
+    observation (its map memory, p3at_mj_train.map_memory; the env's observation is unchanged);
+    0: none."""
 
     # --- APF shaping (eq. 6) ---------------------------------------------------------------
     apf_rate_start: float = 0.3
@@ -181,6 +185,7 @@ class TrainConfig:
             (self.range_scale > 0, "range_scale", "must be > 0"),
             (self.history >= 1, "history", "must be >= 1"),
             (self.history_stride >= 1, "history_stride", "must be >= 1"),
+            (self.map_rays >= 0, "map_rays", "must be >= 0"),
             (0.0 <= self.apf_rate_start <= 1.0, "apf_rate_start", "must lie in [0, 1]"),
             (0.0 <= self.apf_rate_end <= 1.0, "apf_rate_end", "must lie in [0, 1]"),
             (0.0 <= self.apf_decay_fraction <= 1.0, "apf_decay_fraction", "must lie in [0, 1]"),

@@ -27,6 +27,7 @@ from p3at_mj.scene import ModelCache
 from p3at_mj.worlds import World, generate
 from p3at_mj.worlds.seeds import EARLY_VALIDATION_SEED_BASE, pool_seed
 from p3at_mj_train.config import TrainConfig
+from p3at_mj_train.map_memory import with_map_memory
 from p3at_mj_train.memory import with_history
 
 
@@ -80,6 +81,7 @@ def make_env(
     else:
         nav = NavEnv(world=world, model_cache=cache, **kwargs)
     env: gym.Env = TimeLimit(nav, max_episode_steps=cfg.max_episode_steps)
+    env = with_map_memory(env, cfg.map_rays)
     env = with_history(env, cfg.history, cfg.history_stride)
     if shaping:
         mode = cast(ApfMode, cfg.apf_mode)  # TrainConfig checks it is one of the three

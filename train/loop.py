@@ -204,7 +204,9 @@ class Trainer:
             EnvActor(cfg, first, self.idle_work) if self.use_actor else InProcessRunner(cfg)
         )
         self.nav = self.runner.nav  # spaces, robot frames and control period are read here
-        self.obs_dim = agent_obs_dim(int(np.prod(self.nav.observation_space.shape)), cfg.history)
+        self.obs_dim = agent_obs_dim(
+            int(np.prod(self.nav.observation_space.shape)), cfg.history, cfg.map_rays
+        )
         self.n_actions = int(self.nav.action_space.n)
         self.agent = DQN.from_config(cfg, self.obs_dim, self.n_actions)
         self.c = Counters(

@@ -73,9 +73,12 @@ def with_history(env: gym.Env, frames: int, stride: int = 1) -> gym.Env:
     return ObservationHistory(env, frames, stride) if frames > 1 else env
 
 
-def agent_obs_dim(env_obs_dim: int, frames: int) -> int:
-    """The size of what the agent sees: ``frames`` env observations of ``env_obs_dim``."""
-    return env_obs_dim * max(int(frames), 1)
+def agent_obs_dim(env_obs_dim: int, frames: int, map_rays: int = 0) -> int:
+    """The size of what the agent sees: ``frames`` env observations of ``env_obs_dim``.
+
+    Each carries ``map_rays`` virtual ranges of the map memory (:mod:`p3at_mj_train.map_memory`).
+    """
+    return (env_obs_dim + max(int(map_rays), 0)) * max(int(frames), 1)
 
 
 __all__ = ["ObservationHistory", "agent_obs_dim", "with_history"]

@@ -333,6 +333,11 @@ def test_an_interrupted_job_continues_from_its_checkpoint(mini_suite: Path, tmp_
     # another job in the same folder (a changed budget) is not resumed but started afresh
     other = dataclasses.replace(job, config={**job.config, "total_steps": 400})
     assert not resumable(other)
+    # a job written before a field joined TrainConfig (at its default) is the same job
+    older = {**job.to_dict(), "config": {k: v for k, v in job.config.items() if k != "map_rays"}}
+    (directory / "job.json").write_text(json.dumps(older))
+    assert resumable(job)
+    assert not resumable(dataclasses.replace(job, config={**job.config, "map_rays": 4}))
 
 
 def test_a_job_stopped_in_its_final_validation_is_not_done(

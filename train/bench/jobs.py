@@ -24,7 +24,6 @@ for the planner)::
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import json
 from collections.abc import Sequence
@@ -451,6 +450,21 @@ def job_done(job: Job) -> bool:
     return (Path(job.directory) / "done.json").is_file()
 
 
+def current_fields(config: Any) -> Any:
+    """A configuration read back from a job's files, completed with today's fields.
+
+    Fields added to ``TrainConfig`` since it was written take their defaults (which keep the old
+    behaviour), as JSON reads it back; a configuration that does not read as one is returned as
+    it was.
+    """
+    if not isinstance(config, dict):
+        return config
+    try:
+        return json.loads(json.dumps(TrainConfig.from_dict(config).to_dict()))  # JSON's lists
+    except P3atError:
+        return config
+
+
 def check_finished_match(job: Job) -> None:
     """Refuse to reuse a finished job that was run with another configuration or suites.
 
@@ -465,11 +479,8 @@ def check_finished_match(job: Job) -> None:
     except (OSError, ValueError):
         return
     new = job.to_dict()
-    if isinstance(old.get("config"), dict):
-        # Fields added to TrainConfig since (with defaults that keep the old behaviour) do not
-        # make a finished job different.
-        with contextlib.suppress(P3atError):
-            old["config"] = TrainConfig.from_dict(old["config"]).to_dict()
+    if "config" in old:
+        old["config"] = current_fields(old["config"])
     differ = sorted(
         k
         for k in ("config", "suites", "paper_world", "method", "perturb")

@@ -40,7 +40,14 @@ from p3at_mj.files import file_log, read_json_object, same_as_written, write_jso
 from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj_train.baselines import baseline_config, baseline_env, baseline_policy, is_baseline
-from p3at_mj_train.bench.jobs import LAST_EVAL_DIR, Job, JobResult, job_done, suite_key
+from p3at_mj_train.bench.jobs import (
+    LAST_EVAL_DIR,
+    Job,
+    JobResult,
+    current_fields,
+    job_done,
+    suite_key,
+)
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import make_env, nav_of
 from p3at_mj_train.methods import (
@@ -197,7 +204,11 @@ def resumable(job: Job) -> bool:
     if job.config is None or not (directory / "run" / checkpoint).is_file():
         return False
     earlier = read_json_object(directory / "job.json")
-    return earlier is not None and same_as_written(earlier, job.to_dict())
+    if earlier is None:
+        return False
+    if "config" in earlier:
+        earlier["config"] = current_fields(earlier["config"])
+    return same_as_written(earlier, job.to_dict())
 
 
 def _run_stages(job: Job, directory: Path, resume: bool = False) -> dict[str, Any]:
@@ -305,7 +316,7 @@ def _finished_training(run: Path, cfg: TrainConfig) -> dict[str, Any] | None:
     if summary is None:
         return None
     finished = not summary.get("interrupted") and summary.get("steps") == cfg.total_steps
-    same = same_as_written(summary.get("config"), cfg.to_dict())
+    same = same_as_written(current_fields(summary.get("config")), cfg.to_dict())
     return summary if finished and same and (run / "last.pt").is_file() else None
 
 

@@ -73,7 +73,7 @@ def table(rows: list[dict[str, str]], suite: str) -> list[str]:
         match = SEED_JOB.match(r["job"])
         if match is None or r["world_id"] not in kinds:
             continue
-        checkpoint = r["checkpoint"] or "model"
+        checkpoint = r.get("checkpoint") or "model"  # older benchmarks have no such column
         per_seed[(r["job"], checkpoint, kinds[r["world_id"]])].append(r["outcome"] == "success")
     for (job, checkpoint, k), outcomes in sorted(per_seed.items()):
         label = SEED_JOB.match(job).group("label")  # type: ignore[union-attr]
@@ -110,7 +110,9 @@ def main(argv: list[str] | None = None) -> int:
     """Print the tables; 2 with a one-line message on a missing file or planner."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("bench", type=Path, help="a benchmark directory (its results/)")
-    parser.add_argument("--suite", action="append", help="suites (default: every suite in it)")
+    parser.add_argument(
+        "--suite", action="append", help="suites (default: every bench-* suite in it)"
+    )
     args = parser.parse_args(argv)
     path = args.bench / "results" / "episodes.csv"
     if not path.is_file():

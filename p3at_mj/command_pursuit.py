@@ -8,8 +8,8 @@ the speed that gives that curvature where the top speed would turn too wide, and
 spot toward a lookahead point behind the robot. The lookahead search checks every sequence of
 :data:`COMMAND_SPEEDS` x :data:`COMMAND_RATES` commands (15, so 3375 sequences of three), rolled
 out as arcs at the twist the drive delivers for each (its wheel-speed limit slows fast sharp
-turns), against the same grids; pure pursuit's command is sent when a clear sequence starts with
-its nearest candidate, else the best clear sequence's first command.
+turns), against the same grids; pure pursuit's own command is sent when the search keeps its
+nearest candidate, else the first command of the sequence the search chose.
 """
 
 from __future__ import annotations
@@ -64,7 +64,6 @@ class CommandPursuitPlanner(PursuitPlanner):
         self.max_speed = float(max_speed)
         self.max_yaw_rate = float(max_yaw_rate)
         self._command: NDArray[np.float64] | None = None
-        self._nearest = -1
 
     @classmethod
     def for_env(cls, env: gym.Env, config: PursuitConfig | None = None) -> CommandPursuitPlanner:
@@ -103,8 +102,7 @@ class CommandPursuitPlanner(PursuitPlanner):
         """The candidate nearest pure pursuit's command (which :meth:`act` sends if kept)."""
         v, omega = self.ideal_command(plan, pose, s)
         self._command = np.array([2.0 * v / self.max_speed - 1.0, omega / self.max_yaw_rate])
-        self._nearest = int(np.argmin(((self.actions - self._command) ** 2).sum(axis=1)))
-        return self._nearest
+        return int(np.argmin(((self.actions - self._command) ** 2).sum(axis=1)))
 
     def act_command(self, env: gym.Env) -> NDArray[np.float32]:
         """The Box action for the env in its current state.
@@ -116,8 +114,7 @@ class CommandPursuitPlanner(PursuitPlanner):
             ``(speed, yaw rate)`` in [-1, 1].
         """
         index = self.act(env)
-        kept = self._command is not None and index == self._nearest
-        command = self._command if kept else self.actions[index]
+        command = self._command if self.kept else self.actions[index]
         assert command is not None
         return np.clip(command, -1.0, 1.0).astype(np.float32)
 

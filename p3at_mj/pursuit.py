@@ -259,6 +259,12 @@ def project(
     return s0[best] + t[rows, best] * length[best], gap[rows, best]
 
 
+def arc_lengths(path: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Distance along a path ``(N, 2)`` of each of its points ``(N,)`` (m), 0 at the first."""
+    steps = np.hypot(*np.diff(path, axis=0).T)
+    return np.concatenate(([0.0], np.cumsum(steps)))
+
+
 def point_at(plan: Plan, s: float) -> NDArray[np.float64]:
     """The path's point ``s`` metres along it (clipped to its ends)."""
     s = min(max(s, 0.0), float(plan.arc[-1]))
@@ -307,6 +313,8 @@ class PursuitPlanner:
         self._world: World | None = None
         self._plan: Plan | None = None
         self._progress = 0.0
+        self.kept = True
+        """Whether the last :meth:`choose` took pure pursuit's action (the search kept it)."""
 
     @staticmethod
     def rule_clearance(env: gym.Env) -> float:
@@ -342,8 +350,7 @@ class PursuitPlanner:
         shortest = paths[-1][1][1]
         radius, (points, _) = next(p for p in paths if p[1][1] <= c.detour * shortest)
         path = np.asarray(points, dtype=np.float64)
-        steps = np.hypot(*np.diff(path, axis=0).T)
-        arc = np.concatenate(([0.0], np.cumsum(steps)))
+        arc = arc_lengths(path)
         rule = occupancy(world, inflate=self.clearance, resolution=c.resolution)
         safe = occupancy(world, inflate=self.clearance + c.margin, resolution=c.resolution)
         return Plan(path=path, arc=arc, inflation=radius, rule=rule, safe=safe)
@@ -369,6 +376,7 @@ class PursuitPlanner:
         s, _ = project(plan, here, self._progress - 0.5, self._progress + window)
         self._progress = max(self._progress, float(s[0]))
         action = self.pursuit_action(plan, pose, self._progress)
+        self.kept = True
         if c.depth == 0:
             return action
         points = arc_rollouts(self.speeds, self.yaw_rates, self.sequences, pose, self.dt, c.samples)
@@ -383,10 +391,12 @@ class PursuitPlanner:
             if clear.any():
                 if clear[first == action].any():
                     return action
+                self.kept = False
                 return int(first[np.argmax(np.where(clear, score, -np.inf))])
         hit = blocked_at(plan.rule, points)
         lasting = np.argmax(hit, axis=1)  # index of the first blocked point
         longest = lasting == lasting.max()
+        self.kept = False
         return int(first[np.argmax(np.where(longest, score, -np.inf))])
 
     @property

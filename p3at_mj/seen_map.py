@@ -17,9 +17,14 @@ only once a ray falls on it, as for the learner.
 the world's A* resolution, and so is the stretch between the hits of two adjacent rays where
 they lie closer than twice the rule's clearance (no robot passes between them, so closing it loses
 no way); the Euclidean distance transform of each gives every cell's distance to
-the nearest hit, and a grid inflated by a radius is that distance below the radius. The arena's
-edges count as seen. The cells within the planning inflation of the robot are left free for its
-search (it stands where it stands), as is the goal's cell.
+the nearest hit's cell, and a grid inflated by a radius is that distance below the radius plus
+half a cell's diagonal (the most a hit's cell centre can lie off the hit). The arena's edges
+count as seen. Within the planning inflation of the robot, the cells at least as far from every
+hit as the robot's own are left free for its search (it stands where it stands, and may move
+away from what is near but not through it), as is the goal's cell; a path counts as blocked on
+that same grid. It reads the env's ray readings (``NavEnv.ranges``), not the observation, as the
+APF and DWA planners do: under the robustness sweep's range noise and dropout it sees the clean
+rays.
 
 **When no path exists** on the seen map at the smallest inflation (hits close every way), the
 straight line to the goal is the path, and the lookahead search keeps the robot off what it has
@@ -39,9 +44,9 @@ from scipy import ndimage
 
 from p3at_mj.dwa import lidar_hits
 from p3at_mj.errors import InputError
-from p3at_mj.pursuit import Plan, PursuitConfig, PursuitPlanner, point_at
+from p3at_mj.pursuit import Plan, PursuitConfig, PursuitPlanner, arc_lengths, point_at
 from p3at_mj.trajectory import path_length
-from p3at_mj.worlds.grid import Grid, astar, connected, shortcut
+from p3at_mj.worlds.grid import Grid, connected, route
 
 if TYPE_CHECKING:
     from p3at_mj.env import NavEnv
@@ -100,9 +105,38 @@ class SeenMap:
         return self._distance
 
     def grid(self, radius: float) -> Grid:
-        """The seen obstacles inflated by ``radius`` (m)."""
-        blocked = self.distance() < radius
+        """The seen obstacles inflated by ``radius`` (m).
+
+        A hit is kept as its cell, so a cell centre's distance to the hit itself may be up to
+        half a cell's diagonal shorter than :meth:`distance` says: that much is added.
+        """
+        blocked = self.distance() < radius + self.resolution / math.sqrt(2.0)
         return Grid(blocked=blocked, xmin=self.xmin, ymin=self.ymin, resolution=self.resolution)
+
+    def planning_grid(
+        self, radius: float, here: tuple[float, float], goal: tuple[float, float]
+    ) -> Grid:
+        """:meth:`grid` with a way out for the robot and the goal's cell free.
+
+        Within ``radius`` of the robot (which stands where it stands) the cells at least as far
+        from every hit as the robot's own are free, so a path may lead away from what is near
+        but never through it.
+        """
+        grid = self.grid(radius)
+        blocked = grid.blocked.copy()
+        distance = self.distance()
+        r0, c0 = grid.cell(*here)
+        ny, nx = blocked.shape
+        n = math.ceil(radius / self.resolution) + 1
+        rows = slice(max(0, r0 - n), min(ny, r0 + n + 1))
+        cols = slice(max(0, c0 - n), min(nx, c0 + n + 1))
+        ys = self.ymin + (np.arange(ny)[rows] + 0.5) * self.resolution
+        xs = self.xmin + (np.arange(nx)[cols] + 0.5) * self.resolution
+        near = (xs[None, :] - here[0]) ** 2 + (ys[:, None] - here[1]) ** 2 <= radius**2
+        away = distance[rows, cols] >= distance[r0, c0]
+        blocked[rows, cols] &= ~(near & away)
+        blocked[grid.cell(*goal)] = False
+        return Grid(blocked=blocked, xmin=grid.xmin, ymin=grid.ymin, resolution=grid.resolution)
 
 
 class SeenMapPlanner(PursuitPlanner):
@@ -207,47 +241,39 @@ class SeenMapPlanner(PursuitPlanner):
         """The path from ``pose`` to the goal on the seen map, with the map baseline's rule."""
         assert self._fine is not None and self._coarse is not None
         c = self.config
-        here = pose[:2]
+        here = (float(pose[0]), float(pose[1]))
         goal = (float(world.goal[0]), float(world.goal[1]))
         paths: list[tuple[float, list[tuple[float, float]], float]] = []
         for radius in sorted(c.inflations, reverse=True):
-            grid = self._coarse.grid(radius)
-            blocked = grid.blocked.copy()
-            start_cell, goal_cell = grid.cell(*here), grid.cell(*goal)
-            _free_disk(blocked, grid, here, radius)
-            blocked[goal_cell] = False
-            grid = Grid(blocked=blocked, xmin=grid.xmin, ymin=grid.ymin, resolution=grid.resolution)
-            if not connected(grid, start_cell, goal_cell):
+            grid = self._coarse.planning_grid(radius, here, goal)
+            if not connected(grid, grid.cell(*here), grid.cell(*goal)):
                 continue
-            cells = astar(grid, start_cell, goal_cell)
-            if cells is None:
-                continue
-            points = [grid.centre(r, col) for r, col in cells]
-            points[0] = (float(here[0]), float(here[1]))
-            points[-1] = (float(goal[0]), float(goal[1]))
-            route = shortcut(grid, shortcut(grid, points))
-            paths.append((radius, route, path_length(route)))
+            found = route(grid, here, goal)
+            if found is not None:
+                paths.append((radius, found, path_length(found)))
         if paths:
             shortest = paths[-1][2]
-            radius, route, _ = next(p for p in paths if p[2] <= c.detour * shortest)
+            radius, way, _ = next(p for p in paths if p[2] <= c.detour * shortest)
         else:
-            radius, route = min(c.inflations), [(float(here[0]), float(here[1])), goal]
-        path = np.asarray(route, dtype=np.float64)
-        steps = np.hypot(*np.diff(path, axis=0).T)
-        arc = np.concatenate(([0.0], np.cumsum(steps)))
+            radius, way = min(c.inflations), [here, goal]
+        path = np.asarray(way, dtype=np.float64)
         self.replans += 1
         return Plan(
             path=path,
-            arc=arc,
+            arc=arc_lengths(path),
             inflation=radius,
             rule=self._fine.grid(self.clearance),
             safe=self._fine.grid(self.clearance + c.margin),
         )
 
-    def _path_blocked(self, plan: Plan) -> bool:
-        """Whether the seen map now blocks the rest of ``plan``'s path (from the robot on)."""
+    def _path_blocked(self, plan: Plan, pose: tuple[float, float, float]) -> bool:
+        """Whether the seen map now blocks the rest of ``plan``'s path, from the robot on.
+
+        Checked on the grid :meth:`replan` would plan on from ``pose``.
+        """
         assert self._coarse is not None
-        grid = self._coarse.grid(plan.inflation)
+        goal = (float(plan.path[-1, 0]), float(plan.path[-1, 1]))
+        grid = self._coarse.planning_grid(plan.inflation, (pose[0], pose[1]), goal)
         ahead = plan.arc > self._progress
         points = plan.path[ahead]
         if len(points) == 0:
@@ -274,10 +300,10 @@ class SeenMapPlanner(PursuitPlanner):
         pose = nav.pose
         new = self.observe(pose, nav.ranges)
         plan = self._plan
-        if plan is None or (new and self._path_blocked(plan)):
+        if plan is None or (new and self._path_blocked(plan, pose)):
             plan = self._plan = self.replan(nav.world, pose)
             self._progress = 0.0
-        elif new:
+        elif new or not self.remember:  # the present scan alone: its grids always anew
             assert self._fine is not None
             plan = self._plan = Plan(
                 path=plan.path,
@@ -316,23 +342,6 @@ def scan_points(
             t = np.linspace(0.0, 1.0, max(2, math.ceil(gap / spacing) + 1))[1:-1, None]
             fill.append(a + t * (b - a))
     return np.concatenate([points, *fill]) if fill else points
-
-
-def _free_disk(
-    blocked: NDArray[np.bool_], grid: Grid, centre: tuple[float, float], radius: float
-) -> None:
-    """Unblock the cells whose centres lie within ``radius`` of ``centre``."""
-    ny, nx = blocked.shape
-    res = grid.resolution
-    n = math.ceil(radius / res) + 1
-    r0, c0 = grid.cell(*centre)
-    rows = np.arange(max(0, r0 - n), min(ny, r0 + n + 1))
-    cols = np.arange(max(0, c0 - n), min(nx, c0 + n + 1))
-    ys = grid.ymin + (rows + 0.5) * res
-    xs = grid.xmin + (cols + 0.5) * res
-    near = (xs[None, :] - centre[0]) ** 2 + (ys[:, None] - centre[1]) ** 2 <= radius**2
-    sub = blocked[rows[0] : rows[-1] + 1, cols[0] : cols[-1] + 1]
-    sub[near] = False
 
 
 __all__ = ["SeenMap", "SeenMapPlanner", "scan_points"]

@@ -1,5 +1,7 @@
+import dataclasses
 import json
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -67,7 +69,66 @@ def test_it_plans_straight_through_what_it_has_not_seen_and_replans_when_it_sees
     # the cylinder's near side is 3 m from the start: beyond a 2 m reach, unseen at the start
     info, first_path, p = drive(BLOCKED_LINE, range_scale=2.0)
     assert len(first_path) == 2  # the straight line to the goal
-    assert info["is_success"] and p.replans >= 2
+    assert info["is_success"] and 2 <= p.replans <= 20  # as the cylinder shows, not every step (55)
+
+
+def test_it_never_reads_the_worlds_obstacles() -> None:
+    world = held_out_suite("test-hard")[0]
+    bare = dataclasses.replace(world, obstacles=[])
+
+    def actions(planner_world) -> list[int]:
+        env = NavEnv(
+            world=world,
+            control_period=0.2,
+            range_scale=3.0,
+            prefetch_worlds=0,
+            model_cache="private",
+        )
+        p = SeenMapPlanner.for_env(env)
+        env.reset(seed=0)
+        nav = env.unwrapped
+        out = []
+        for _ in range(60):
+            view = SimpleNamespace(
+                world=planner_world, pose=nav.pose, ranges=nav.ranges, steps=nav.steps
+            )
+            view.unwrapped = view
+            out.append(p.act(view))
+            _, _, terminated, _, _ = env.step(out[-1])
+            if terminated:
+                break
+        env.close()
+        return out
+
+    assert actions(world) == actions(bare)
+
+
+def test_without_memory_an_empty_scan_clears_what_the_search_avoids() -> None:
+    env = NavEnv(
+        world=BLOCKED_LINE,
+        control_period=0.2,
+        range_scale=3.0,
+        prefetch_worlds=0,
+        model_cache="private",
+    )
+    env.reset(seed=0)
+    nav = env.unwrapped
+    scan = SeenMapPlanner.for_env(env, remember=False)
+    seen = SeenMapPlanner.for_env(env, remember=True)
+    hits = np.full(9, nav.max_range)
+    hits[4] = 1.0  # one hit 1 m ahead
+    empty = np.full(9, nav.max_range)
+    for p in (scan, seen):
+        for k, ranges in enumerate((hits, empty)):
+            view = SimpleNamespace(
+                world=BLOCKED_LINE, pose=(-4.0, 0.0, 0.0), ranges=ranges, steps=k
+            )
+            view.unwrapped = view
+            p.act(view)
+    assert scan._plan is not None and seen._plan is not None
+    assert not scan._plan.rule.is_blocked(-3.0, 0.0)  # forgotten with the empty scan
+    assert seen._plan.rule.is_blocked(-3.0, 0.0)  # remembered
+    env.close()
 
 
 @pytest.mark.parametrize("w", [BLOCKED_LINE, CORRIDOR], ids=lambda w: w.id)

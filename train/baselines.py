@@ -17,7 +17,8 @@ name          planner                                         control period
 
 ``map`` and ``map-pursuit`` (:mod:`p3at_mj.pursuit`) know the map and their pose: the A* path
 followed by pure pursuit with a lookahead search on the grid, and by pure pursuit alone, at the
-preset's control period. They are the benchmark's ceiling, not fair competitors
+preset's control period; ``map-continuous`` (:mod:`p3at_mj.command_pursuit`) is ``map`` on the
+continuous env's velocity commands. They are the benchmark's ceiling, not fair competitors
 (``docs/ceiling.md``). ``seen-map`` (:mod:`p3at_mj.seen_map`) knows its pose but not the map: it
 plans the same way on the map of what its own rays have hit so far, the reference for an agent
 with the learner's sensor and a perfect memory; ``scan-map`` is the same planner on the present
@@ -113,6 +114,7 @@ def baseline_env(name: str, cfg: TrainConfig, world: Any, models: Any = None) ->
         models: ``make_env``'s ``models``.
     """
     _check(name)
+    cfg = cfg.replace(map_rays=0, history=1)  # a planner reads the env, not an agent's memory
     return make_env(cfg, world, models=models, continuous=name in CONTINUOUS_BASELINES)
 
 

@@ -52,8 +52,9 @@ def make_env(
 ) -> gym.Env:
     """Build the env of a configuration: ``NavEnv`` in a ``TimeLimit``, optionally APF-shaped.
 
-    With ``cfg.history > 1`` the agent's memory (:class:`~p3at_mj_train.memory.ObservationHistory`)
-    sits between the time limit and the shaping.
+    With ``cfg.map_rays > 0`` the agent's map memory (:class:`~p3at_mj_train.map_memory.MapMemory`)
+    sits on the time limit, and with ``cfg.history > 1`` its history
+    (:class:`~p3at_mj_train.memory.ObservationHistory`) on that, under the shaping.
 
     The env checker and order-enforcing wrappers of ``gymnasium.make`` are left out (they cost time
     at every step, and the loop calls the env correctly).

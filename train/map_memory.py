@@ -16,7 +16,9 @@ its present 9 rays cannot: walls it passed, obstacles at its sides and behind it
 wall ends between two rays that an earlier scan caught.
 
 The pose drifts where the drive departs from its nominal twists (after an action changes, in a
-collision); the grid covers ``extent`` metres around the start, beyond which nothing is marked.
+collision); the grid covers :data:`EXTENT` metres around the start, beyond which nothing is
+marked. Under the robustness sweep's observation latency the delayed rays are marked at the
+present estimated pose.
 """
 
 from __future__ import annotations
@@ -39,7 +41,8 @@ EXTENT = 60.0
 """Side of the square the grid covers, centred on the episode's start (m)."""
 
 HORIZON = 25
-"""Decisions a marked cell is remembered for (5 s at the tuned env's 0.2 s): the dead-reckoned
+"""Decisions after the one it was marked at that a cell still reads as a hit (5 s at the tuned
+env's 0.2 s; a fresh mark at once, so 26 observations in all): the dead-reckoned
 pose drifts (0.2-0.4 rad of heading after 50 decisions of random actions under the nominal
 twists), so old hits would be drawn in the wrong place."""
 

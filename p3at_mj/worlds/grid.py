@@ -380,17 +380,29 @@ def reference_path(
         goal cannot be reached.
     """
     grid = occupancy(world) if grid is None else grid
-    sx, sy = world.start[0], world.start[1]
-    gx, gy = world.goal
-    cells = astar(grid, grid.cell(sx, sy), grid.cell(gx, gy))
+    path = route(grid, (world.start[0], world.start[1]), (world.goal[0], world.goal[1]))
+    return None if path is None else (path, path_length(path))
+
+
+def route(
+    grid: Grid, start: tuple[float, float], goal: tuple[float, float]
+) -> list[tuple[float, float]] | None:
+    """A* from the cell of ``start`` to the cell of ``goal``, then shortcut twice.
+
+    The cells' centres are rounded to 0.1 mm (as a world stores its reference path, so the
+    stored path is exactly the one checked for sight); the path starts at ``start`` and ends at
+    ``goal`` themselves.
+
+    Returns:
+        The path, or None when the goal's cell cannot be reached.
+    """
+    cells = astar(grid, grid.cell(*start), grid.cell(*goal))
     if cells is None:
         return None
-    # rounded as they are stored, so the stored path is exactly the one checked for sight
     points = [(round(x, 4), round(y, 4)) for x, y in (grid.centre(r, c) for r, c in cells)]
-    points[0] = (sx, sy)
-    points[-1] = (gx, gy)
-    path = shortcut(grid, shortcut(grid, points))
-    return path, path_length(path)
+    points[0] = start
+    points[-1] = goal
+    return shortcut(grid, shortcut(grid, points))
 
 
 def connected(grid: Grid, start: tuple[int, int], goal: tuple[int, int]) -> bool:

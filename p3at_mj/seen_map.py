@@ -5,7 +5,7 @@ map-aware ceiling (:mod:`p3at_mj.pursuit`, which knows every obstacle), this pla
 and the arena's bounds and remembers every hit its 9 rays have returned within ``reach`` (by
 default the env's ``range_scale``, the farthest the learner's observation tells apart), and takes
 every cell no ray has hit as free. It plans on that map with A* and the map baseline's inflation
-rule, replans whenever a new hit blocks the rest of its path, and follows the path with the map
+rule, replans whenever its rays mark a cell not marked before, and follows the path with the map
 baseline's pure pursuit and lookahead search, checked against the obstacles seen so far.
 
 Its success on a suite is a reference for an agent with the learner's sensor and a perfect memory
@@ -17,14 +17,14 @@ only once a ray falls on it, as for the learner.
 the world's A* resolution, and so is the stretch between the hits of two adjacent rays where
 they lie closer than twice the rule's clearance (no robot passes between them, so closing it loses
 no way); the Euclidean distance transform of each gives every cell's distance to
-the nearest hit's cell, and a grid inflated by a radius is that distance below the radius plus
-half a cell's diagonal (the most a hit's cell centre can lie off the hit). The arena's edges
+the nearest hit's cell, and a grid inflated by a radius is that distance below the radius (the
+search's grids, which keep the rule's clearance, add half a cell's diagonal: the most a hit's
+cell centre can lie off the hit; the A* grid plans as the map baseline's). The arena's edges
 count as seen. Within the planning inflation of the robot, the cells at least as far from every
 hit as the robot's own are left free for its search (it stands where it stands, and may move
-away from what is near but not through it), as is the goal's cell; a path counts as blocked on
-that same grid. It reads the env's ray readings (``NavEnv.ranges``), not the observation, as the
-APF and DWA planners do: under the robustness sweep's range noise and dropout it sees the clean
-rays.
+away from what is near but not through it), as is the goal's cell. It reads the env's ray
+readings (``NavEnv.ranges``), not the observation, as the APF and DWA planners do: under the
+robustness sweep's range noise and dropout it sees the clean rays.
 
 **When no path exists** on the seen map at the smallest inflation (hits close every way), the
 straight line to the goal is the path, and the lookahead search keeps the robot off what it has
@@ -33,7 +33,6 @@ seen until new hits open or close a way.
 
 from __future__ import annotations
 
-import itertools
 import math
 from typing import TYPE_CHECKING, cast
 
@@ -44,7 +43,7 @@ from scipy import ndimage
 
 from p3at_mj.dwa import lidar_hits
 from p3at_mj.errors import InputError
-from p3at_mj.pursuit import Plan, PursuitConfig, PursuitPlanner, arc_lengths, point_at
+from p3at_mj.pursuit import Plan, PursuitConfig, PursuitPlanner, arc_lengths
 from p3at_mj.trajectory import path_length
 from p3at_mj.worlds.grid import Grid, connected, route
 
@@ -59,9 +58,15 @@ class SeenMap:
     Args:
         arena: ``(xmin, ymin, xmax, ymax)`` of the arena (m).
         resolution: Cell size (m).
+        pad: Added to every inflation radius (m): half a cell's diagonal makes a grid safe (a
+            hit is kept as its cell, whose centre may lie that far off the hit), 0 keeps the
+            plain cell-centre distances.
     """
 
-    def __init__(self, arena: tuple[float, float, float, float], resolution: float) -> None:
+    def __init__(
+        self, arena: tuple[float, float, float, float], resolution: float, pad: float = 0.0
+    ) -> None:
+        self.pad = float(pad)
         xmin, ymin, xmax, ymax = (float(v) for v in arena)
         self.xmin, self.ymin, self.resolution = xmin, ymin, float(resolution)
         nx = max(1, math.ceil((xmax - xmin) / self.resolution - 1e-9))
@@ -105,12 +110,8 @@ class SeenMap:
         return self._distance
 
     def grid(self, radius: float) -> Grid:
-        """The seen obstacles inflated by ``radius`` (m).
-
-        A hit is kept as its cell, so a cell centre's distance to the hit itself may be up to
-        half a cell's diagonal shorter than :meth:`distance` says: that much is added.
-        """
-        blocked = self.distance() < radius + self.resolution / math.sqrt(2.0)
+        """The seen obstacles inflated by ``radius`` plus the map's ``pad`` (m)."""
+        blocked = self.distance() < radius + self.pad
         return Grid(blocked=blocked, xmin=self.xmin, ymin=self.ymin, resolution=self.resolution)
 
     def planning_grid(
@@ -204,7 +205,8 @@ class SeenMapPlanner(PursuitPlanner):
     def start(self, world: World) -> None:
         """Forget what was seen: a new episode in ``world``."""
         self._world = world
-        self._fine = SeenMap(world.arena, self.config.resolution)
+        fine = self.config.resolution
+        self._fine = SeenMap(world.arena, fine, pad=fine / math.sqrt(2.0))
         self._coarse = SeenMap(world.arena, world.config.grid_resolution)
         self._plan = None
         self._progress = 0.0
@@ -266,21 +268,6 @@ class SeenMapPlanner(PursuitPlanner):
             safe=self._fine.grid(self.clearance + c.margin),
         )
 
-    def _path_blocked(self, plan: Plan, pose: tuple[float, float, float]) -> bool:
-        """Whether the seen map now blocks the rest of ``plan``'s path, from the robot on.
-
-        Checked on the grid :meth:`replan` would plan on from ``pose``.
-        """
-        assert self._coarse is not None
-        goal = (float(plan.path[-1, 0]), float(plan.path[-1, 1]))
-        grid = self._coarse.planning_grid(plan.inflation, (pose[0], pose[1]), goal)
-        ahead = plan.arc > self._progress
-        points = plan.path[ahead]
-        if len(points) == 0:
-            return False
-        here = np.concatenate(([point_at(plan, self._progress)], points))
-        return any(not grid.line_of_sight(a, b) for a, b in itertools.pairwise(here))
-
     def act(self, env: gym.Env) -> int:
         """The action for a :class:`~p3at_mj.env.NavEnv` in its current state.
 
@@ -300,7 +287,7 @@ class SeenMapPlanner(PursuitPlanner):
         pose = nav.pose
         new = self.observe(pose, nav.ranges)
         plan = self._plan
-        if plan is None or (new and self._path_blocked(plan, pose)):
+        if plan is None or new:
             plan = self._plan = self.replan(nav.world, pose)
             self._progress = 0.0
         elif new or not self.remember:  # the present scan alone: its grids always anew

@@ -69,7 +69,14 @@ def test_it_plans_straight_through_what_it_has_not_seen_and_replans_when_it_sees
     # the cylinder's near side is 3 m from the start: beyond a 2 m reach, unseen at the start
     info, first_path, p = drive(BLOCKED_LINE, range_scale=2.0)
     assert len(first_path) == 2  # the straight line to the goal
-    assert info["is_success"] and 2 <= p.replans <= 20  # as the cylinder shows, not every step (55)
+    assert info["is_success"] and p.replans >= 2
+    # a scan that marks no new cell leaves the plan as it is
+    view = SimpleNamespace(world=BLOCKED_LINE, pose=(-4.0, 0.0, 0.0), ranges=np.full(9, 10.0))
+    view.unwrapped, view.steps = view, 0
+    p.act(view)
+    view.steps = 1
+    p.act(view)
+    assert p.replans == 1  # the new episode's first plan (counted from its start), then none
 
 
 def test_it_never_reads_the_worlds_obstacles() -> None:

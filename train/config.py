@@ -371,6 +371,14 @@ STRONG_ABLATIONS: dict[str, dict[str, Any]] = {
 """``strong`` with one ingredient removed in turn: no dueling head, the 64-wide network of
 ``improved``, training on medium worlds instead of hard ones, no APF shaping (eq. 5 alone)."""
 
+INGREDIENT_ABLATIONS: dict[str, dict[str, dict[str, Any]]] = {
+    "strong": STRONG_ABLATIONS,
+    "memory": MEMORY_ABLATIONS,
+}
+"""Preset -> its variants that each remove one ingredient: a benchmark report that holds the
+preset and some of them tests each against it on the suite of its training difficulty
+(``p3at_mj_train.bench.statistics.ablation``)."""
+
 PRESETS: dict[str, TrainConfig] = {
     "paper-classic": TrainConfig(**_PAPER_TABLE1, apf_rate_start=0.0),
     "paper-improved": TrainConfig(**_PAPER_TABLE1, apf_rate_start=0.3),

@@ -21,7 +21,9 @@ Each preset's scores over seeds (interquartile means with percentile-bootstrap i
 :mod:`~p3at_mj_train.bench.report.planners`'s, the markdown one function per section
 :mod:`~p3at_mj_train.bench.report.sections`'s, the figures :mod:`p3at_mj_train.bench.figures`'s.
 The paper's claims are judged against the *baseline*, the first preset without APF shaping (the
-first preset if all shape), in the statistics section.
+first preset if all shape), in the statistics section, for the presets that differ from it in
+shaping alone; the shaping and ingredient ablations
+(:mod:`p3at_mj_train.bench.statistics.ablation`) follow them.
 
 A benchmark that ran other methods besides the presets (``meta["methods"]``,
 :mod:`p3at_mj_train.methods`) has them scored, drawn in Figure 7 and the suites figure, listed in
@@ -68,8 +70,10 @@ from p3at_mj_train.bench.report.scores import (
     load_job,
     pick_ablation,
     pick_baseline,
+    pick_ingredients,
     preset_numbers,
     reference,
+    shaping_contrasts,
 )
 from p3at_mj_train.bench.report.sections import ReportInputs, markdown
 from p3at_mj_train.bench.statistics.curves import STABLE_BAND, STABLE_WINDOW
@@ -151,7 +155,8 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
         paper,
         BOOTSTRAP_SEED,
         ablation,
-        labels,
+        shaping_contrasts(configs, labels, baseline),
+        pick_ingredients(configs, labels),
     )
     data["statistics"] = statistics
     kinds = {lb: "preset" for lb in labels} | {lb: "method" for lb in methods}

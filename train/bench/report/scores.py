@@ -2,8 +2,9 @@
 
 :func:`load_job` reads what a finished job wrote; :func:`preset_numbers` scores a preset over its
 finished seeds (interquartile means with percentile-bootstrap intervals,
-:mod:`p3at_mj_train.stats`); :func:`pick_baseline` and :func:`pick_ablation` choose what the
-paper's claims and the shaping ablation compare.
+:mod:`p3at_mj_train.stats`); :func:`pick_baseline`, :func:`shaping_contrasts`,
+:func:`pick_ablation` and :func:`pick_ingredients` choose what the paper's claims and the
+ablations compare.
 """
 
 from __future__ import annotations
@@ -21,8 +22,9 @@ from numpy.typing import NDArray
 from p3at_mj import trajectory
 from p3at_mj.worlds.world import World
 from p3at_mj_train.bench.jobs import LAST_EVAL_DIR, preset_seeds
+from p3at_mj_train.bench.statistics.ablation import Ablation
 from p3at_mj_train.bench.statistics.curves import stable_episode
-from p3at_mj_train.config import SHAPING_FIELDS, TrainConfig, preset_diff
+from p3at_mj_train.config import INGREDIENT_ABLATIONS, SHAPING_FIELDS, TrainConfig, preset_diff
 from p3at_mj_train.stats import bootstrap_ci, iqm
 
 PAPER: dict[str, Any] = {
@@ -219,9 +221,17 @@ def changes(diff: dict[str, tuple[Any, Any]]) -> str:
     return ", ".join(f"{k} {a} -> {b}" for k, (a, b) in diff.items())
 
 
-def pick_ablation(
-    configs: dict[str, dict[str, Any]], labels: Sequence[str]
-) -> tuple[str, dict[str, str]] | None:
+IGNORED_FIELDS: tuple[str, ...] = ("seed", "total_steps", "schedule_steps")
+"""Fields a benchmark sets for every preset alike: never what tells two presets apart."""
+
+
+def _changed(a: dict[str, Any], b: dict[str, Any]) -> dict[str, tuple[Any, Any]]:
+    """The fields two presets' configurations differ in, :data:`IGNORED_FIELDS` left out."""
+    diff = preset_diff(TrainConfig.from_dict(a), TrainConfig.from_dict(b))
+    return {k: v for k, v in diff.items() if k not in IGNORED_FIELDS}
+
+
+def pick_ablation(configs: dict[str, dict[str, Any]], labels: Sequence[str]) -> Ablation | None:
     """The shaping ablation a benchmark holds, if any.
 
     The reference is the first preset with APF shaping; its variants are the later shaped
@@ -229,22 +239,66 @@ def pick_ablation(
     (:data:`p3at_mj_train.config.SHAPING_FIELDS`).
 
     Returns:
-        ``(reference, {variant: "field a -> b, ..."})``, or None when there is no variant.
+        The reference and ``{variant: "field a -> b, ..."}``, or None when there is no variant.
     """
     shaped = [
         lb for lb in labels if configs.get(lb) and float(configs[lb].get("apf_rate_start", 0.0))
     ]
     if len(shaped) < 2:
         return None
-    ref = TrainConfig.from_dict(configs[shaped[0]])
     variants = {}
     for label in shaped[1:]:
-        diff = preset_diff(ref, TrainConfig.from_dict(configs[label]))
-        ignored = ("seed", "total_steps", "schedule_steps")
-        changed = {k: v for k, v in diff.items() if k not in ignored}
+        changed = _changed(configs[shaped[0]], configs[label])
         if changed and set(changed) <= SHAPING_FIELDS:
             variants[label] = changes(changed)
-    return (shaped[0], variants) if variants else None
+    return Ablation(shaped[0], variants) if variants else None
+
+
+def pick_ingredients(
+    configs: dict[str, dict[str, Any]], labels: Sequence[str]
+) -> list[tuple[Ablation, str]]:
+    """The ingredient ablations a benchmark holds, each with its preset's training difficulty.
+
+    A preset of :data:`p3at_mj_train.config.INGREDIENT_ABLATIONS` with finished runs, and those
+    of its named variants that the benchmark ran and whose configurations are the preset's with
+    just the variant's declared changes (a preset file of the same name with other contents is
+    no such variant).
+    """
+    out = []
+    for reference, declared in INGREDIENT_ABLATIONS.items():
+        if reference not in labels or not configs.get(reference):
+            continue
+        ref = configs[reference]
+        variants = {}
+        for label, change in declared.items():
+            if label not in labels or not configs.get(label):
+                continue
+            expected = TrainConfig.from_dict(ref).replace(**change).to_dict()
+            if not _changed(expected, configs[label]):
+                variants[label] = changes(_changed(ref, configs[label]))
+        if variants:
+            out.append((Ablation(reference, variants), str(ref.get("difficulty", ""))))
+    return out
+
+
+def shaping_contrasts(
+    configs: dict[str, dict[str, Any]], labels: Sequence[str], baseline: str | None
+) -> list[str]:
+    """The presets judged on the paper's claims, in label order.
+
+    The baseline and the presets differing from it in shaping alone
+    (:data:`p3at_mj_train.config.SHAPING_FIELDS`). Another difference (a network, a
+    difficulty) would be confounded with the shaping the claims are about; such presets are
+    described in the report's tables and ablations, not judged.
+    """
+    if baseline is None or not configs.get(baseline):
+        return list(labels)
+    return [
+        lb
+        for lb in labels
+        if lb == baseline
+        or (configs.get(lb) and set(_changed(configs[baseline], configs[lb])) <= SHAPING_FIELDS)
+    ]
 
 
 def finished_jobs(
@@ -292,6 +346,8 @@ __all__ = [
     "load_job",
     "pick_ablation",
     "pick_baseline",
+    "pick_ingredients",
     "preset_numbers",
     "reference",
+    "shaping_contrasts",
 ]

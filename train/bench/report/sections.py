@@ -21,7 +21,7 @@ from p3at_mj_train.bench.report.checkpoints import (
     checkpoint_table,
 )
 from p3at_mj_train.bench.report.planners import PLANNER_TEXT, planner_table
-from p3at_mj_train.bench.report.scores import PAPER, changes
+from p3at_mj_train.bench.report.scores import PAPER, changes, shaping_contrasts
 from p3at_mj_train.bench.statistics.curves import STABLE_BAND, STABLE_WINDOW
 from p3at_mj_train.config import TrainConfig, preset_diff
 
@@ -155,6 +155,14 @@ def _intro(r: ReportInputs) -> list[str]:
                 diff = preset_diff(base_cfg, TrainConfig.from_dict(configs[label]))
                 shown = changes(diff) or "nothing"
                 md.append(f"{label} differs from {baseline} in: {shown}.")
+        judged = shaping_contrasts(configs, labels, baseline)
+        others = [lb for lb in labels if lb not in judged and configs.get(lb)]
+        if others:
+            md.append(
+                f"Not judged on the paper's claims, since they differ from {baseline} in more "
+                f"than shaping: {', '.join(others)} (described in the tables, and tested in an "
+                "ablation below where the benchmark holds one)."
+            )
         md.append("")
     if r.methods:
         md += [

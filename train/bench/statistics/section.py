@@ -22,6 +22,11 @@ from typing import Any
 import numpy as np
 
 from p3at_mj_train.bench.figures import COLOURS, figure, save_figure
+from p3at_mj_train.bench.statistics.ablation import (
+    Ablation,
+    ingredient_ablation,
+    shaping_ablation,
+)
 from p3at_mj_train.bench.statistics.comparable import runs_matrix
 from p3at_mj_train.bench.statistics.curves import curve_band
 from p3at_mj_train.bench.statistics.family import (
@@ -38,17 +43,11 @@ from p3at_mj_train.bench.statistics.family import (
 )
 from p3at_mj_train.bench.statistics.inference import (
     PRIMARY_METRIC,
-    holm,
     mean_ci,
-    p_shown,
-    p_text,
     performance_profile,
     probability_of_improvement,
-    verdict_of,
     verdict_table,
-    verdict_words,
 )
-from p3at_mj_train.bench.statistics.inference import shown as shown_diff
 from p3at_mj_train.bench.statistics.learning_speed import (
     EARLY_FILE,
     EARLY_UNTIL,
@@ -63,7 +62,6 @@ from p3at_mj_train.bench.statistics.permutation import (
     RANDOM_SPLITS,
     TwoSample,
     claim_rng,
-    two_sample,
 )
 
 SPEED_FIGURE = "learning_speed.png"
@@ -220,8 +218,9 @@ def statistics_section(
     suites: Sequence[str],
     paper: Mapping[str, float],
     seed: int,
-    ablation: tuple[str, dict[str, str]] | None = None,
+    ablation: Ablation | None = None,
     judged: Sequence[str] | None = None,
+    ingredients: Sequence[tuple[Ablation, str]] = (),
 ) -> tuple[dict[str, Any], dict[str, list[str]]]:
     """Verdicts, learning speed and profiles; writes the two figures beside the report.
 
@@ -235,10 +234,13 @@ def statistics_section(
         suites: Suite keys.
         paper: The paper's relative effects (:func:`family_claims`).
         seed: The report's seed: every claim, table and figure derives its own stream from it.
-        ablation: ``(reference, {variant: what it changes})``: shaping variants compared with
-            the shaped preset they vary (:func:`_ablation`), or None.
-        judged: The labels whose claims are judged against the baseline (the presets; other
-            methods are described in the tables alone); None: every label.
+        ablation: The shaping variants compared with the shaped preset they vary
+            (:func:`~p3at_mj_train.bench.statistics.ablation.shaping_ablation`), or None.
+        judged: The labels whose claims are judged against the baseline (the presets that
+            differ from it in shaping alone; other presets and methods are described in the
+            tables alone); None: every label.
+        ingredients: Each preset's ingredient ablation and the preset's training difficulty
+            (:func:`~p3at_mj_train.bench.statistics.ablation.ingredient_ablation`).
 
     Returns:
         The section's numbers (for ``report.json``) and its markdown in three parts the report
@@ -286,87 +288,15 @@ def statistics_section(
             "numbers": numbers[label],
         }
         for label in labels
-        if jobs[label] and (judged is None or label in judged)
+        if jobs[label]
     }
-    _judge(arms, baseline, suites, paper, seed, data, md["claims"])
-    if ablation is not None and jobs.get(ablation[0]):
-        _ablation(ablation, arms, suites, seed, data, md["claims"])
+    in_family = [lb for lb in arms if judged is None or lb in judged]
+    _judge({lb: arms[lb] for lb in in_family}, baseline, suites, paper, seed, data, md["claims"])
+    if ablation is not None and jobs.get(ablation.reference):
+        shaping_ablation(ablation, arms, suites, seed, data, md["claims"])
+    for variants, difficulty in ingredients:
+        ingredient_ablation(variants, difficulty, arms, suites, seed, data, md["claims"])
     return data, md
-
-
-def _ablation(
-    ablation: tuple[str, dict[str, str]],
-    arms: dict[str, dict[str, Any]],
-    suites: Sequence[str],
-    seed: int,
-    data: dict[str, Any],
-    md: list[str],
-) -> None:
-    """Each shaping variant against the preset it varies: what the changed field does.
-
-    One family of its own: the variants' primary-metric tests, Holm-corrected together; SPL on
-    each suite is described with its two-level interval, not judged.
-    """
-    reference, variants = ablation
-    ref = arms[reference]
-    claim = family_claims({"avg_loss": 0.0, "avg_reward": 0.0})[0]
-    tests: dict[str, TwoSample | None] = {}
-    spl: dict[str, dict[str, TwoSample]] = {}
-    for label in variants:
-        if label not in arms:
-            continue
-        own = arms[label]
-        xa = [v for v in own["early"] if math.isfinite(v)]
-        xb = [v for v in ref["early"] if math.isfinite(v)]
-        rng = claim_rng(seed, "ablation", label, reference, PRIMARY_METRIC)
-        tests[label] = (
-            two_sample(xa, xb, rng, margin=claim.margin) if min(len(xa), len(xb)) >= 2 else None
-        )
-        spl[label] = {
-            k.split(":")[0]: t
-            for k, t in descriptive(own, ref, suites, seed).items()
-            if k.endswith(":spl")
-        }
-    adjusted = holm({k: t.p_value for k, t in tests.items() if t is not None})
-    rows, table = {}, []
-    shown = [s for s in suites if any(s in cells for cells in spl.values())]
-    for label, test in tests.items():
-        v = verdict_of(claim, test, adjusted.get(label, math.nan), True, "ablation")
-        rows[label] = {
-            "changes": variants[label],
-            "test": v.to_dict(),
-            "spl": {k: t.to_dict() for k, t in spl[label].items()},
-        }
-        cells = [
-            f"{spl[label][s].point:+.3f} [{spl[label][s].low:+.3f}, {spl[label][s].high:+.3f}]"
-            if s in spl[label]
-            else "-"
-            for s in shown
-        ]
-        table.append(
-            f"| {label} | {variants[label]} | {shown_diff(v.test.point, False)} "
-            f"[{shown_diff(v.test.low, False)}, {shown_diff(v.test.high, False)}] "
-            f"| {p_shown(v.test.p_value, v.test.p_mc_se, v.test.exact)} | {p_text(v.p_adjusted)} "
-            f"| {verdict_words(v)} | " + " | ".join(cells) + " |"
-        )
-    data["ablation"] = {"reference": reference, "variants": rows}
-    md.extend(
-        [
-            "",
-            f"## Ablations: each shaping variant against {reference}",
-            "",
-            f"What one shaping field does: each variant minus {reference}, in the primary metric "
-            f"(`{PRIMARY_METRIC}`; permutation tests over seed labels, the variants' tests a Holm "
-            "family of their own, at 5%) and in SPL on each suite (two-level interval, paired by "
-            "world; described, not judged).",
-            "",
-            "| variant | changes | difference [95%] | p | p (Holm) | verdict | "
-            + " | ".join(f"SPL on {s} [95%]" for s in shown)
-            + " |",
-            "| --- | --- | --- | --- | --- | --- | " + " | ".join("---" for _ in shown) + " |",
-            *table,
-        ]
-    )
 
 
 def _claims_intro() -> list[str]:

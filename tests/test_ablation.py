@@ -1,0 +1,98 @@
+"""The report's ingredient ablation: which variants it compares, and what its tests conclude."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from p3at_mj_train.bench.report.scores import pick_ingredients, shaping_contrasts
+from p3at_mj_train.bench.statistics.ablation import (
+    Ablation,
+    ingredient_ablation,
+    judged_suite,
+)
+from p3at_mj_train.config import get_preset
+
+SUITES = ["bench-easy", "bench-medium", "bench-hard"]
+
+
+def configs_of(*names: str) -> dict[str, dict[str, Any]]:
+    return {name: get_preset(name).to_dict() for name in names}
+
+
+def test_the_ingredients_are_the_named_variants_with_their_declared_changes() -> None:
+    names = ["improved", "strong", "strong-narrow", "strong-medium", "memory-narrow"]
+    configs = configs_of(*names)
+    ((ablation, difficulty),) = pick_ingredients(configs, names)
+    assert ablation.reference == "strong" and difficulty == "hard"
+    # memory-narrow varies memory, which this benchmark did not run
+    assert list(ablation.variants) == ["strong-narrow", "strong-medium"]
+    assert ablation.variants["strong-medium"] == "difficulty hard -> medium"
+    # a preset file that takes a variant's name but changes more is not that variant
+    configs["strong-narrow"]["learning_rate"] = 1e-4
+    ((ablation, _),) = pick_ingredients(configs, names)
+    assert list(ablation.variants) == ["strong-medium"]
+    assert pick_ingredients(configs_of("improved", "strong"), ["improved", "strong"]) == []
+
+
+def test_the_paper_claims_judge_only_presets_that_differ_from_the_baseline_in_shaping() -> None:
+    names = ["strong", "strong-no-dueling", "strong-no-apf", "classic", "improved-literal"]
+    configs = configs_of(*names)
+    # strong-no-apf is the baseline (the first without shaping): strong differs from it in
+    # apf_rate_start alone, strong-no-dueling in its head too, classic in the network and worlds
+    assert shaping_contrasts(configs, names, "strong-no-apf") == ["strong", "strong-no-apf"]
+    assert shaping_contrasts(configs, names, "classic") == ["classic", "improved-literal"]
+    assert shaping_contrasts(configs, names, None) == names
+
+
+def test_the_judged_suite_is_the_training_difficulty() -> None:
+    assert judged_suite("hard", SUITES) == "bench-hard"
+    assert judged_suite("medium", ["test-medium", "bench-medium"]) == "test-medium"
+    assert judged_suite("hard", ["paper-set"]) == "paper-set"
+    assert judged_suite("hard", []) is None
+
+
+def arm(label: str, success: np.ndarray) -> dict[str, Any]:
+    """A preset's finished runs as the report loads them: one row of successes per seed."""
+    jobs = []
+    for row in success:
+        episodes = [
+            {
+                "world_id": f"w{i}",
+                "outcome": "success" if ok else "collision",
+                "spl": float(ok),
+                "barn_score": 0.5 * ok,
+            }
+            for i, ok in enumerate(row)
+        ]
+        jobs.append({"eval": {s: {"episode_results": episodes} for s in SUITES}})
+    return {"label": label, "jobs": jobs}
+
+
+def test_an_ingredient_that_helps_is_seen_and_one_that_does_nothing_is_not() -> None:
+    rng = np.random.default_rng(0)
+    worlds = 60
+    arms = {
+        "strong": arm("strong", rng.random((5, worlds)) < 0.8),
+        "strong-narrow": arm("strong-narrow", rng.random((5, worlds)) < 0.3),
+        "strong-medium": arm("strong-medium", rng.random((5, worlds)) < 0.8),
+        "strong-no-apf": arm("strong-no-apf", rng.random((1, worlds)) < 0.8),
+    }
+    variants = {"strong-narrow": "a", "strong-medium": "b", "strong-no-apf": "c", "absent": "d"}
+    data: dict[str, Any] = {}
+    md: list[str] = []
+    ingredient_ablation(Ablation("strong", variants), "hard", arms, SUITES, 0, data, md)
+    rows = data["ingredients"]["strong"]["variants"]
+    assert data["ingredients"]["strong"]["suite"] == "bench-hard"
+    assert set(rows) == {"strong-narrow", "strong-medium", "strong-no-apf"}
+    narrow = rows["strong-narrow"]["test"]
+    assert narrow["verdict"] == "worse"  # 5 seeds at 0.3 against 5 at 0.8, separated wholly
+    assert narrow["point"] < -0.4 and narrow["p_adjusted"] < 0.05
+    assert rows["strong-medium"]["test"]["verdict"] in ("inconclusive", "equivalent")
+    assert rows["strong-no-apf"]["test"]["verdict"] == "not tested"  # one run: no test
+    assert rows["strong-narrow"]["success"]["bench-easy"]["point"] < -0.4
+    text = "\n".join(md)
+    assert "## Ablation: each ingredient of strong removed in turn" in text
+    assert "| strong-narrow | a | " in text and "| worse |" in text
+    assert "the smallest p the exact test gives is 0.0040 (252 splits)" in text

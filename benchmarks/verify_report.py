@@ -5,19 +5,22 @@ Usage: ``python benchmarks/verify_report.py DIR`` (``DIR/results/`` and ``DIR/re
 Written from the protocol as ``docs/benchmark.md`` states it, without importing the project
 (numpy, json and csv only; scipy for Welch's t when it is installed), so that a mistake in the
 project's statistics code does not repeat here. From the raw files it recomputes, for every preset
-against the baseline and for every shaping variant of an ablation: each run's value (the mean
-validation success over the early window; the mean TD loss and episode reward of ``curves.csv``;
-each run's mean path length and turning points over the worlds every run of both presets
-solved), the difference, the permutation p-value over seed labels (Welch's t, ties counting half;
-every split when there are at most 200,000, else random splits drawn here), Holm's adjustment over
-each family, TOST against the stated margins from a bootstrap-t of its own, and the verdict. For
-the table of the presets against the planners (each a deterministic run, one row of episodes) it
-recomputes each seed's mean difference to the planner over a suite's worlds, the world term,
-Student's t with Welch-Satterthwaite degrees of freedom (its distribution integrated here
-numerically), Holm over the table's family, TOST within +-0.05 success and +-0.05 SPL, and the
-verdict. It prints one line per claim and exits 1 on any disagreement with ``report.json``: a
-verdict, a point estimate, an exact p-value, or a Monte Carlo p-value further than four standard
-errors.
+against the baseline (and that these are the presets differing from it in shaping alone) and for
+every shaping variant of an ablation: each run's value (the mean validation success over the
+early window; the mean TD loss and episode reward of ``curves.csv``; each run's mean path length
+and turning points over the worlds every run of both presets solved), the difference, the
+permutation p-value over seed labels (Welch's t, ties counting half; every split when there are
+at most 200,000, else random splits drawn here), Holm's adjustment over each family, TOST against
+the stated margins from a bootstrap-t of its own, and the verdict. For the table of the presets
+against the planners (each a deterministic run, one row of episodes) it recomputes each seed's
+mean difference to the planner over a suite's worlds, the world term, Student's t with
+Welch-Satterthwaite degrees of freedom (its distribution integrated here numerically), Holm over
+the table's family, TOST within +-0.05 success and +-0.05 SPL, and the verdict. For an
+ingredient ablation it recomputes each variant minus its preset in success on the judged suite
+(each run's mean over the worlds, the permutation p-value, Holm over the variants, TOST within
+the report's margin with the world term). It prints one line per claim and exits 1 on any
+disagreement with ``report.json``: a verdict, a point estimate, an exact p-value, or a Monte
+Carlo p-value further than four standard errors.
 """
 
 from __future__ import annotations
@@ -314,11 +317,66 @@ def check(args: argparse.Namespace) -> int:
             exact_family = all(t[3] for t in tests.values() if t is not None)
             p_adj = adj.get(label) if exact_family else None
             problems += compare(f"{label} vs {ref} (ablation)", ours, v, theirs, p_adj)
+    problems += check_family(stats, configs, baseline)
+    problems += check_ingredients(stats, runs, rng)
     problems += check_planners(report, runs, out / "results", suites)
     for line in problems:
         print(f"DISAGREES {line}")
     print(f"{'OK' if not problems else 'FAILED'}: {out} ({len(problems)} disagreement(s))")
     return 1 if problems else 0
+
+
+SHAPING = {"apf_rate_start", "apf_rate_end", "apf_decay_fraction", "apf_mode"}
+SET_BY_BENCH = {"seed", "total_steps", "schedule_steps"}
+
+
+def check_family(stats: dict, configs: dict[str, dict], baseline: str | None) -> list[str]:
+    """The presets judged on the paper's claims: those differing from the baseline in shaping."""
+    if baseline is None or not stats["verdicts"]:
+        return []
+    base = configs[baseline]
+    keys = set(base) | {k for c in configs.values() for k in c}
+    expected = {
+        label
+        for label, cfg in configs.items()
+        if label != baseline
+        and {k for k in keys - SET_BY_BENCH if cfg.get(k) != base.get(k)} <= SHAPING
+    }
+    if set(stats["verdicts"]) != expected:
+        return [f"judged presets {sorted(stats['verdicts'])}, expected {sorted(expected)}"]
+    return []
+
+
+def check_ingredients(stats: dict, runs: dict[str, list[Path]], rng) -> list[str]:
+    """Each ingredient variant minus its preset in success on the judged suite, worlds paired."""
+    problems = []
+    for ref, table in (stats.get("ingredients") or {}).items():
+        suite, margin, tests = table["suite"], table["margin"], {}
+        for label in table["variants"]:
+            cells = [episodes(j, suite) for j in runs[label] + runs[ref]]
+            if len(runs[label]) < 2 or len(runs[ref]) < 2 or any(c is None for c in cells):
+                tests[label] = None
+                continue
+            worlds = list(cells[0])
+            m = np.array([[float(c[w]["outcome"] == "success") for w in worlds] for c in cells])
+            ma, mb = m[: len(runs[label])], m[len(runs[label]) :]
+            xa, xb = list(ma.mean(1)), list(mb.mean(1))
+            p, se, exact = permutation(xa, xb, rng)
+            t = tost(xa, xb, False, margin, rng, world_term(ma, mb))
+            tests[label] = (float(np.mean(xa) - np.mean(xb)), p, se, exact, t, welch_p(xa, xb))
+        adj = holm({k: v[1] for k, v in tests.items() if v is not None})
+        exact_family = all(v[3] for v in tests.values() if v is not None)
+        for label, v in tests.items():
+            if v is None:
+                ours = "not tested"
+            elif adj[label] < ALPHA:
+                ours = "better" if v[0] > 0 else "worse"
+            else:
+                ours = "equivalent" if v[4] < ALPHA else "inconclusive"
+            theirs = table["variants"][label]["test"]
+            p_adj = adj.get(label) if exact_family else None
+            problems += compare(f"{label} vs {ref} on {suite} (ingredient)", ours, v, theirs, p_adj)
+    return problems
 
 
 def t_sf(x: float, df: float) -> float:

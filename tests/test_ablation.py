@@ -2,10 +2,17 @@
 
 from __future__ import annotations
 
+import json
+import subprocess
+import sys
+from pathlib import Path
 from typing import Any
 
 import numpy as np
+from test_bench import TINY
 
+from p3at_mj.cli import main
+from p3at_mj.worlds import generate, save_suite
 from p3at_mj_train.bench.report.scores import pick_ingredients, shaping_contrasts
 from p3at_mj_train.bench.statistics.ablation import (
     Ablation,
@@ -96,3 +103,34 @@ def test_an_ingredient_that_helps_is_seen_and_one_that_does_nothing_is_not() -> 
     assert "## Ablation: each ingredient of strong removed in turn" in text
     assert "| strong-narrow | a | " in text and "| worse |" in text
     assert "the smallest p the exact test gives is 0.0040 (252 splits)" in text
+
+
+def test_a_benchmark_of_strong_and_a_variant_reports_the_ablation_and_the_verifier_agrees(
+    tmp_path: Path,
+) -> None:
+    suite = save_suite(
+        "mini", [generate("easy", 1_000_900 + i) for i in range(3)], tmp_path / "mini", False
+    )
+    out = tmp_path / "bench"
+    argv = ["bench", "--presets", "strong,strong-no-dueling,strong-no-apf", "--seeds", "2"]
+    argv += ["--suite", str(suite), *TINY, "--no-apf", "--jobs", "2", "--out", str(out)]
+    assert main(argv) == 0
+    data = json.loads((out / "report.json").read_text())
+    stats = data["statistics"]
+    # strong-no-apf is the baseline; strong differs from it in shaping alone, the other in more
+    assert data["baseline"] == "strong-no-apf" and list(stats["verdicts"]) == ["strong"]
+    table = stats["ingredients"]["strong"]
+    assert table["suite"] == "mini"  # the difficulty the tiny runs train on names no suite here
+    assert set(table["variants"]) == {"strong-no-dueling", "strong-no-apf"}
+    text = (out / "report.md").read_text()
+    assert "Not judged on the paper's claims, since they differ from strong-no-apf" in text
+    assert "## Ablation: each ingredient of strong removed in turn" in text
+    script = Path(__file__).resolve().parents[1] / "benchmarks" / "verify_report.py"
+    run = subprocess.run([sys.executable, str(script), str(out)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "strong-no-dueling vs strong on mini (ingredient)" in run.stdout
+    # a verdict changed by hand fails the check
+    table["variants"]["strong-no-dueling"]["test"]["verdict"] = "worse"
+    (out / "report.json").write_text(json.dumps(data))
+    run = subprocess.run([sys.executable, str(script), str(out)], capture_output=True, text=True)
+    assert run.returncode == 1 and "DISAGREES strong-no-dueling vs strong" in run.stdout

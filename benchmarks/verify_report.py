@@ -353,13 +353,14 @@ def check_ingredients(stats: dict, runs: dict[str, list[Path]], rng) -> list[str
     for ref, table in (stats.get("ingredients") or {}).items():
         suite, margin, tests = table["suite"], table["margin"], {}
         for label in table["variants"]:
-            cells = [episodes(j, suite) for j in runs[label] + runs[ref]]
-            if len(runs[label]) < 2 or len(runs[ref]) < 2 or any(c is None for c in cells):
+            played = {lb: [episodes(j, suite) for j in runs[lb]] for lb in (label, ref)}
+            ca, cb = ([c for c in played[lb] if c] for lb in (label, ref))
+            if min(len(ca), len(cb)) < 2:  # the runs that played the suite
                 tests[label] = None
                 continue
-            worlds = list(cells[0])
-            m = np.array([[float(c[w]["outcome"] == "success") for w in worlds] for c in cells])
-            ma, mb = m[: len(runs[label])], m[len(runs[label]) :]
+            worlds = list(ca[0])
+            m = np.array([[float(c[w]["outcome"] == "success") for w in worlds] for c in ca + cb])
+            ma, mb = m[: len(ca)], m[len(ca) :]
             xa, xb = list(ma.mean(1)), list(mb.mean(1))
             p, se, exact = permutation(xa, xb, rng)
             t = tost(xa, xb, False, margin, rng, world_term(ma, mb))

@@ -102,7 +102,10 @@ def test_an_ingredient_that_helps_is_seen_and_one_that_does_nothing_is_not() -> 
     text = "\n".join(md)
     assert "## Ablation: each ingredient of strong removed in turn" in text
     assert "| strong-narrow | a | " in text and "| worse |" in text
-    assert "the smallest p the exact test gives is 0.0040 (252 splits)" in text
+    # two variants tested (strong-no-apf has one run): Holm over two
+    assert "the smallest p the test gives is 0.0040 (252 splits), 0.0079 after Holm over 2" in text
+    # the judged cell is one number in both tables
+    assert rows["strong-narrow"]["success"]["bench-hard"]["low"] == narrow["low"]
 
 
 def test_a_benchmark_of_strong_and_a_variant_reports_the_ablation_and_the_verifier_agrees(

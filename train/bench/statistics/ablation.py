@@ -1,6 +1,6 @@
 """The benchmark report's ablations: what each variant of a preset changes, tested.
 
-Two kinds, each a Holm family of its own at 5%, apart from the paper's claims:
+Two kinds, each ablation a Holm family of its own at 5%, apart from the paper's claims:
 
 * The **shaping ablation** (:func:`shaping_ablation`): the shaped presets that vary one shaping
   field of the first shaped preset (:func:`p3at_mj_train.bench.report.scores.pick_ablation`),
@@ -23,7 +23,7 @@ claim_rng`), so a variant added or missing changes no other variant's numbers.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple
 
 from p3at_mj_train.bench.statistics.comparable import runs_matrix
@@ -172,9 +172,11 @@ def ingredient_ablation(
     for label in variants:
         if label not in arms:
             continue
-        tests[label] = _suite_test(arms[label], ref, suite, seed)
+        test = tests[label] = _suite_test(arms[label], ref, suite, seed)
         pairs = descriptive(arms[label], ref, suites, seed)
         described[label] = {m: _by_suite(pairs, m) for m in ("success", "spl")}
+        if test is not None:  # one number for the judged cell in both tables
+            described[label]["success"][suite] = test
     adjusted = holm({k: t.p_value for k, t in tests.items() if t is not None})
     rows: dict[str, Any] = {}
     judged_rows, described_rows = [], []
@@ -188,32 +190,42 @@ def ingredient_ablation(
                 for m, cells in described[label].items()
             },
         }
-        judged_rows.append(f"| {label} | {variants[label]} | {_judged_cells(v)} |")
+        judged_rows.append(f"| {label} | {variants[label]} | {_judged_cells(v, _fixed)} |")
         for s in suites:
             cells = [described[label][m].get(s) for m in ("success", "spl")]
             if any(c is not None for c in cells):
                 described_rows.append(f"| {label} | {s} | {_cell(cells[0])} | {_cell(cells[1])} |")
-    seeds = [len(arms[lb]["jobs"]) for lb, t in tests.items() if t is not None]
+    tested = [t for t in tests.values() if t is not None]
     data.setdefault("ingredients", {})[reference] = {
         "suite": suite,
         "margin": INGREDIENT_MARGIN,
         "variants": rows,
     }
+    own = suite.endswith(f"-{difficulty}")
+    which = (
+        f"the suite of {reference}'s own training difficulty"
+        if own
+        else f"the benchmark's last suite (none is named for {reference}'s training difficulty, "
+        f"{difficulty})"
+    )
     md.extend(
         [
             "",
             f"## Ablation: each ingredient of {reference} removed in turn",
             "",
             f"What each ingredient buys: each variant minus {reference} in success on {suite}, "
-            f"the suite of {reference}'s own training difficulty (permutation tests over seed "
-            "labels with the worlds paired, and the two-level 95% interval; the variants' tests "
-            f"one Holm family of their own, at 5%; TOST within ±{INGREDIENT_MARGIN}). A variant "
-            "judged *worse* says that the ingredient it removes helps. "
-            + _smallest_p_text(len(ref["jobs"]), seeds, len(tests)),
+            f"{which}; the variants' tests one Holm family of their own, at 5%. p: the exact "
+            "mid-p permutation test over seed labels (about at its level) that the variant's "
+            f"runs and {reference}'s are alike on these worlds, each run's mean over them, the "
+            "worlds paired; Welch's p beside it as a check. The interval adds the variance "
+            "another draw of worlds brings, so it can hold 0 where p is small; TOST "
+            f"(*equivalent* within ±{INGREDIENT_MARGIN}) reads that interval. A variant judged "
+            "*worse* says that the ingredient it removes helps, *better* that it hurts. "
+            + _power_text(tested),
             "",
             f"| variant | changes | success on {suite}, variant - {reference} [95%] | p | "
-            "p (Holm) | verdict |",
-            "| --- | --- | --- | --- | --- | --- |",
+            "p (Holm) | verdict | Welch p |",
+            "| --- | --- | --- | --- | --- | --- | --- |",
             *judged_rows,
             "",
             f"Described, not judged (variant minus {reference}, two-level interval, paired by "
@@ -240,19 +252,23 @@ def _suite_test(a: dict[str, Any], b: dict[str, Any], suite: str, seed: int) -> 
     )
 
 
-def _smallest_p_text(reference_seeds: int, seeds: Sequence[int], family: int) -> str:
-    """What the family can detect at most: the smallest p an exact test of these seeds gives."""
-    if not seeds or family == 0:
+def _power_text(tested: Sequence[TwoSample]) -> str:
+    """What the family can see: the smallest p the exact test gives at these seeds, after Holm."""
+    if not tested:
         return ""
-    n = min(seeds)
-    splits = math.comb(n + reference_seeds, n)
+    n_a = min(t.n_a for t in tested)
+    n_b = min(t.n_b for t in tested)
+    splits = math.comb(n_a + n_b, n_a)
     # mid-p: the observed split counts half, and so does its mirror where the groups are equal
-    smallest = (1.0 if n == reference_seeds else 0.5) / splits
+    smallest = (1.0 if n_a == n_b else 0.5) / splits
+    family = len(tested)
     return (
-        f"With {n} seeds against {reference_seeds}, the smallest p the exact test gives is "
-        f"{smallest:.4f} ({splits} splits), {min(1.0, family * smallest):.4f} after Holm over "
-        f"{family} variants: a variant is judged only where its seeds and the preset's separate "
-        "almost wholly."
+        f"With {n_a} seeds against {n_b}, the smallest p the test gives is {smallest:.4f} "
+        f"({splits} splits), {min(1.0, family * smallest):.4f} after Holm over {family} "
+        "variant(s): a variant is judged only where its seeds and the preset's separate almost "
+        "wholly, and at 5 seeds a side a 10-point effect is seen about half the time where the "
+        "seeds spread by 0.05 and seldom where they spread by 0.10 (docs/benchmark.md); "
+        "*inconclusive* is the expected reading of a small effect."
     )
 
 
@@ -261,14 +277,24 @@ def _by_suite(described: dict[str, TwoSample], metric: str) -> dict[str, TwoSamp
     return {k.split(":")[0]: t for k, t in described.items() if k.endswith(f":{metric}")}
 
 
-def _judged_cells(v: Any) -> str:
-    """Difference [interval] | p | p (Holm) | verdict of a verdict, as the tables print them."""
+def _fixed(value: float) -> str:
+    return "n/a" if math.isnan(value) else f"{value:+.3f}"
+
+
+def _judged_cells(v: Any, number: Callable[[float], str] | None = None) -> str:
+    """Difference [interval] | p | p (Holm) | verdict (| Welch p, with ``number``) of a verdict.
+
+    ``number`` formats the difference (the shaping ablation's table, without it, prints three
+    significant digits and no Welch p, as its committed reports do).
+    """
     t = v.test
-    return (
-        f"{shown_diff(t.point, False)} [{shown_diff(t.low, False)}, {shown_diff(t.high, False)}] "
+    fmt = number or (lambda x: shown_diff(x, False))
+    cells = (
+        f"{fmt(t.point)} [{fmt(t.low)}, {fmt(t.high)}] "
         f"| {p_shown(t.p_value, t.p_mc_se, t.exact)} | {p_text(v.p_adjusted)} "
         f"| {verdict_words(v)}"
     )
+    return cells if number is None else f"{cells} | {p_text(t.welch_p)}"
 
 
 def _cell(t: TwoSample | None) -> str:

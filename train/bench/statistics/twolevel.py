@@ -17,10 +17,12 @@ of the per-world difference of the seed means, less what the episode noise puts 
 method's residual mean square of the two-way table over its seeds), floored at 0.
 :func:`crossed_difference` then compares the run means with
 :func:`p3at_mj_train.bench.statistics.permutation.two_sample`: the permutation test of seed labels
-(the worlds stay paired; it asks whether the methods differ on these worlds, exact for any seed
-spread), and the bootstrap-t interval with the world term added to its standard error (what the
-difference is over worlds drawn like these). Resampling the crossed table instead counts the
-episode noise once per level and leaves ten seeds under-dispersed
+(the worlds stay paired; it asks whether the methods' runs are alike on these worlds: exact
+under identical seed distributions, and as a test of equal means above its level when few seeds
+spread very differently, about 8% at 5% for 5 seeds a side whose spreads are 7 times apart, in a
+review's simulation), and the bootstrap-t interval with the world term added to its standard
+error (what the difference is over worlds drawn like these). Resampling the crossed table
+instead counts the episode noise once per level and leaves ten seeds under-dispersed
 (:mod:`p3at_mj_train.bench.statistics.calibration` measures both).
 
 A deterministic method (a planner) is one run: a ``(1, worlds)`` row with no seed level. Its

@@ -17,8 +17,9 @@ pose) and ``map`` (the world's own map). A world is
 
 and each learned method's success (``best.pt`` and ``last.pt``, the mean over its seeds) is
 printed per kind, with the worlds' count: where a learner falls short of the planners, and
-whether it solves worlds the reactive planner cannot. A planner missing from the benchmark is an
-error naming it.
+whether it solves worlds the reactive planner cannot. A benchmark without ``scan-map`` has the
+kinds *seen* (``seen-map`` solves it: a memory suffices, whether or not the present scan would),
+*map* and *none*; one without ``seen-map`` or ``map`` is an error naming it.
 """
 
 from __future__ import annotations
@@ -31,16 +32,18 @@ import sys
 from pathlib import Path
 
 PLANNERS = ("scan-map", "seen-map", "map")
+REQUIRED = ("seen-map", "map")
 KINDS = ("reactive", "memory", "map", "none")
+KINDS_WITHOUT_SCAN = ("seen", "map", "none")
 SEED_JOB = re.compile(r"^(?P<label>.+)-s(?P<seed>\d+)$")
 
 
 def kind(solved: dict[str, bool]) -> str:
-    """The kind of a world from which of :data:`PLANNERS` solve it."""
-    if solved["scan-map"]:
+    """The kind of a world from which of :data:`PLANNERS` solve it (``scan-map`` may be absent)."""
+    if solved.get("scan-map"):
         return "reactive"
     if solved["seen-map"]:
-        return "memory"
+        return "memory" if "scan-map" in solved else "seen"
     return "map" if solved["map"] else "none"
 
 
@@ -54,17 +57,19 @@ def table(rows: list[dict[str, str]], suite: str) -> list[str]:
     """The markdown lines of one suite's table.
 
     Raises:
-        ValueError: A planner of :data:`PLANNERS` has no episode on the suite.
+        ValueError: A planner of :data:`REQUIRED` has no episode on the suite.
     """
     on = [r for r in rows if r["suite"] == suite]
     planner = {
         p: {r["world_id"]: r["outcome"] == "success" for r in on if r["job"] == p} for p in PLANNERS
     }
-    missing = [p for p in PLANNERS if not planner[p]]
+    missing = [p for p in REQUIRED if not planner[p]]
     if missing:
         raise ValueError(f"{suite}: no episodes of {', '.join(missing)} in the benchmark")
+    present = [p for p in PLANNERS if planner[p]]
+    kind_names = KINDS if "scan-map" in present else KINDS_WITHOUT_SCAN
     worlds = sorted(planner["map"])
-    kinds = {w: kind({p: planner[p].get(w, False) for p in PLANNERS}) for w in worlds}
+    kinds = {w: kind({p: planner[p].get(w, False) for p in present}) for w in worlds}
     count = collections.Counter(kinds.values())
     # method -> checkpoint -> kind -> [successes per seed]
     learned: dict[str, dict[str, dict[str, list[float]]]] = {}
@@ -79,24 +84,25 @@ def table(rows: list[dict[str, str]], suite: str) -> list[str]:
         label = SEED_JOB.match(job).group("label")  # type: ignore[union-attr]
         rate = sum(outcomes) / len(outcomes)
         learned.setdefault(label, {}).setdefault(checkpoint, {}).setdefault(k, []).append(rate)
-    head = "| method | checkpoint | " + " | ".join(f"{k} ({count[k]})" for k in KINDS) + " | all |"
-    lines = [f"### {suite}", "", head, "| --- | --- |" + " ---: |" * (len(KINDS) + 1)]
-    for p in PLANNERS:
+    head = "| method | checkpoint | " + " | ".join(f"{k} ({count[k]})" for k in kind_names)
+    head += " | all |"
+    lines = [f"### {suite}", "", head, "| --- | --- |" + " ---: |" * (len(kind_names) + 1)]
+    for p in present:
         cells = [
             f"{100 * sum(planner[p][w] for w in worlds if kinds[w] == k) / max(count[k], 1):.1f}"
-            for k in KINDS
+            for k in kind_names
         ]
         total = 100 * sum(planner[p].values()) / len(worlds)
         lines.append(f"| `{p}` | planner | " + " | ".join(cells) + f" | {total:.1f} |")
     for label, checkpoints in learned.items():
         for checkpoint, by_kind in sorted(checkpoints.items()):
             cells = []
-            for k in KINDS:
+            for k in kind_names:
                 rates = by_kind.get(k)
                 cells.append(f"{100 * sum(rates) / len(rates):.1f}" if rates else "-")
             seeds = max(len(v) for v in by_kind.values())
             weighted = sum(
-                count[k] * sum(by_kind[k]) / len(by_kind[k]) for k in KINDS if k in by_kind
+                count[k] * sum(by_kind[k]) / len(by_kind[k]) for k in kind_names if k in by_kind
             )
             lines.append(
                 f"| `{label}` ({seeds} seeds) | {checkpoint} | "

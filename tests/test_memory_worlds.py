@@ -42,9 +42,18 @@ def test_worlds_are_sorted_by_the_planners_and_each_learner_scored_per_kind(tmp_
     assert "| `strong` (2 seeds) | best.pt | 100.0 | 50.0 | 0.0 | 0.0 | 37.5 |" in out
 
 
+def test_without_scan_map_the_worlds_a_memory_solves_are_one_kind(tmp_path, capsys):
+    solved = {"seen-map": {"w1", "w2"}, "map": {"w1", "w2", "w3"}, "strong-s0": {"w1", "w3"}}
+    bench = write(tmp_path, solved, {"strong-s0": "best.pt"})
+    assert memory_worlds.main([str(bench)]) == 0
+    out = capsys.readouterr().out
+    assert "| method | checkpoint | seen (2) | map (1) | none (1) | all |" in out
+    assert "| `strong` (1 seeds) | best.pt | 50.0 | 100.0 | 0.0 | 50.0 |" in out
+
+
 def test_a_missing_planner_or_file_is_one_line_and_exit_2(tmp_path, capsys):
-    bench = write(tmp_path, {"map": {"w1"}, "seen-map": {"w1"}}, {})
+    bench = write(tmp_path, {"map": {"w1"}, "scan-map": {"w1"}}, {})
     assert memory_worlds.main([str(bench)]) == 2
-    assert "no episodes of scan-map" in capsys.readouterr().err
+    assert "no episodes of seen-map" in capsys.readouterr().err
     assert memory_worlds.main([str(tmp_path / "nowhere")]) == 2
     assert "no such file" in capsys.readouterr().err

@@ -46,6 +46,7 @@ from p3at_mj_train.bench.jobs import (
 )
 from p3at_mj_train.bench.ray_tasks import RayOptions, check_options, command_args
 from p3at_mj_train.bench.report import write_report
+from p3at_mj_train.bench.reuse import reuse_finished
 from p3at_mj_train.bench.runners import import_ray, run_local, run_ray
 from p3at_mj_train.bench.verify import SUITE_HASHES, suite_hashes
 from p3at_mj_train.provenance import provenance
@@ -82,6 +83,8 @@ class BenchOptions:
         perturb: End every job with a robustness sweep of its policy.
         perturb_suite: The sweeps' suite.
         perturb_episodes: The sweeps' episodes per cell.
+        reuse: Benchmarks whose finished jobs this one takes instead of running them
+            (:mod:`p3at_mj_train.bench.reuse`).
     """
 
     presets: list[str] = field(default_factory=lambda: list(DEFAULT_PRESETS))
@@ -102,6 +105,7 @@ class BenchOptions:
     perturb: bool = False
     perturb_suite: str = DEFAULT_PERTURB_SUITE
     perturb_episodes: int = DEFAULT_PERTURB_EPISODES
+    reuse: list[str] = field(default_factory=list)
 
     def sweep(self) -> dict[str, Any] | None:
         """Each job's robustness sweep, ``{"suite", "episodes"}``, or None without ``perturb``."""
@@ -147,9 +151,11 @@ def _bench(opts: BenchOptions, runner: Runner | None) -> tuple[Path, list[JobRes
         opts.methods,
         opts.sweep(),
     )
+    for job in jobs:  # this benchmark's own finished jobs first: a --reuse fills the rest
+        if job_done(job):
+            check_finished_match(job)
+    reused = reuse_finished(jobs, opts.reuse, opts.suites)
     finished = [j for j in jobs if job_done(j)]
-    for job in finished:
-        check_finished_match(job)
     pending = [j for j in jobs if not job_done(j)]
     log.info(
         "bench %s: %d jobs, %d finished before, %d to run on %s (%d at once); "
@@ -192,6 +198,8 @@ def _bench(opts: BenchOptions, runner: Runner | None) -> tuple[Path, list[JobRes
     }
     if opts.perturb:  # a benchmark without sweeps keeps its meta.json as it was
         meta["perturb"] = opts.sweep()
+    if reused:  # likewise one that reused nothing
+        meta["reused"] = reused
     results_dir = export_results(out, meta)
     report = write_report(out, meta, runs=results_dir)
     if failures:
@@ -272,6 +280,7 @@ def _command_line(opts: BenchOptions) -> list[str]:
             f"--perturb --perturb-suite {opts.perturb_suite} "
             f"--perturb-episodes {opts.perturb_episodes}"
         )
+    args += [f"--reuse {source}" for source in opts.reuse]
     args.append(f"--out {opts.out}")
     return args
 

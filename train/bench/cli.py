@@ -175,6 +175,15 @@ def _register_bench(subparsers: Subparsers, name: str, help_text: str) -> None:
         help=f"episodes per cell of the sweeps: the suite's first N worlds (default "
         f"{DEFAULTS.perturb_episodes})",
     )
+    p.add_argument(
+        "--reuse",
+        action="append",
+        default=[],
+        metavar="DIR",
+        help="take the finished jobs of another benchmark (its folder, or its committed copy "
+        "such as docs/bench-strong) instead of running them again: each must match the job "
+        "planned here (configuration, suites and their contents, paper world); repeatable",
+    )
     add_ray_flags(p)
     p.add_argument("--no-apf", action="store_true", help="leave out the planners")
     p.add_argument(
@@ -252,6 +261,7 @@ def _handler(args: argparse.Namespace) -> int:
         perturb=args.perturb,
         perturb_suite=args.perturb_suite,
         perturb_episodes=args.perturb_episodes,
+        reuse=list(args.reuse),
     )
     _, results = bench(opts)
     return 1 if any(not r.ok for r in results) else 0

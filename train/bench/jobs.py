@@ -465,13 +465,18 @@ def current_fields(config: Any) -> Any:
         return config
 
 
-def check_finished_match(job: Job) -> None:
+def check_finished_match(job: Job, spec_file: Path | None = None) -> None:
     """Refuse to reuse a finished job that was run with another configuration or suites.
+
+    Args:
+        job: The job this benchmark plans.
+        spec_file: The finished job's ``job.json`` (default: the one in ``job.directory``; a
+            ``--reuse`` source's, :mod:`p3at_mj_train.bench.reuse`).
 
     Raises:
         InputError: When ``job.json`` of a finished job differs from ``job``.
     """
-    spec_file = Path(job.directory) / "job.json"
+    spec_file = spec_file or Path(job.directory) / "job.json"
     if not spec_file.is_file():
         return
     try:
@@ -490,11 +495,17 @@ def check_finished_match(job: Job) -> None:
         return
     fields: list[str] = []
     if "config" in differ and old.get("config") and new["config"]:
-        fields = sorted(k for k in new["config"] if old["config"].get(k) != new["config"][k])
+        fields = sorted(
+            k
+            for k in new["config"]
+            if json.dumps(old["config"].get(k)) != json.dumps(new["config"][k])  # tuple = list
+        )
     what = ", ".join(differ) + (f" ({', '.join(fields)})" if fields else "")
-    raise InputError(
-        f"{job.directory} finished with another {what}; use another --out or delete that folder"
-    )
+    if spec_file.parent == Path(job.directory):
+        where, advice = job.directory, "use another --out or delete that folder"
+    else:
+        where, advice = str(spec_file.parent), "drop that --reuse"
+    raise InputError(f"{where} finished with another {what}; {advice}")
 
 
 __all__ = [

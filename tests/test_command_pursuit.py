@@ -3,12 +3,12 @@ import math
 
 import numpy as np
 import pytest
+from test_pursuit import BLOCKED_LINE, U_TURN
 
 from p3at_mj.cli import main
 from p3at_mj.command_pursuit import CommandPursuitPlanner
 from p3at_mj.continuous import ContinuousNavEnv
 from p3at_mj.pursuit import Plan
-from tests.test_pursuit import BLOCKED_LINE, U_TURN
 
 
 def continuous_env(world) -> ContinuousNavEnv:

@@ -3,6 +3,7 @@ import math
 import gymnasium as gym
 import numpy as np
 import pytest
+from test_pursuit import CORRIDOR
 
 from p3at_mj.continuous import ContinuousNavEnv
 from p3at_mj.env import NavEnv
@@ -11,7 +12,6 @@ from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import make_env
 from p3at_mj_train.map_memory import HORIZON, MapMemory, with_map_memory
 from p3at_mj_train.memory import agent_obs_dim
-from tests.test_pursuit import CORRIDOR
 
 RAYS = 8  # from straight behind, every 45 degrees: index 4 ahead, 2 right, 6 left, 1 back-right
 

@@ -5,13 +5,13 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from test_pursuit import BLOCKED_LINE, CORRIDOR, U_TURN
 
 from p3at_mj.cli import main
 from p3at_mj.env import NavEnv
 from p3at_mj.errors import InputError
 from p3at_mj.seen_map import SeenMap, SeenMapPlanner
 from p3at_mj.worlds.suites import held_out_suite
-from tests.test_pursuit import BLOCKED_LINE, CORRIDOR, U_TURN
 
 
 def test_a_hit_blocks_the_cells_within_the_radius_and_the_arena_edges_count() -> None:

@@ -472,7 +472,9 @@ def test_the_paper_world_is_labelled_out_of_distribution(local_run: Path) -> Non
     assert "paper-classic (at most 9 m)" in text
 
 
-@pytest.mark.parametrize("name", ["bench", "bench-ours", "bench-ablation", "bench-methods"])
+@pytest.mark.parametrize(
+    "name", ["bench", "bench-ours", "bench-ablation", "bench-methods", "bench-strong"]
+)
 def test_committed_reports_rebuild_from_their_committed_results(name: str, tmp_path: Path) -> None:
     """The reports in docs/ are what ``p3at bench report`` makes of the results beside them."""
     committed = Path(__file__).resolve().parents[1] / "docs" / name
@@ -486,6 +488,9 @@ def test_committed_reports_rebuild_from_their_committed_results(name: str, tmp_p
         assert "| not evaluated |" not in section
         assert "## Robustness" in text and "## Methods ranked" in text
         assert (committed / "robustness.png").read_bytes()[:4] == b"\x89PNG"
+    elif name == "bench-strong":  # the current protocol, one preset and the two ceilings
+        assert "| not evaluated |" not in section
+        assert "map-continuous" in text.split("## The DQN presets against the planners", 1)[1]
     else:  # made before the benchmark evaluated last.pt: the table says so rather than a gap
         assert "| not evaluated |" in section
 

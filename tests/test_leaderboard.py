@@ -62,9 +62,11 @@ def test_the_committed_page_and_readme_rebuild_byte_for_byte(
     labels = {r.label for r in rows}
     assert {"paper-classic", "classic", "improved-literal", "apf-best", "dwa"} <= labels
     assert {"sb3-ppo", "sb3-dqn", "sb3-qrdqn", "sb3-sac", "sb3-td3", "map"} <= labels
-    assert len(rows) == 6 + 6 + 12 + 10 and rows[0].rank == 1
-    newest = [r for r in rows if r.dynamics == "v1"]  # docs/bench-methods: ranked first, alone
-    assert rows[: len(newest)] == newest and {r.folder for r in newest} == {"docs/bench-methods"}
+    assert {"strong", "map-continuous"} <= labels
+    assert len(rows) == 6 + 6 + 12 + 10 + 3 and rows[0].rank == 1
+    newest = [r for r in rows if r.dynamics == "v1"]  # ranked first, apart from the v0 rows
+    assert rows[: len(newest)] == newest
+    assert {r.folder for r in newest} == {"docs/bench-methods", "docs/bench-strong"}
     for group in (newest, rows[len(newest) :]):
         first = [r.primary.point for r in group]
         assert first == sorted(first, reverse=True) and group[0].rank == 1

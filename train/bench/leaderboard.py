@@ -55,6 +55,7 @@ DEFAULT_FOLDERS: tuple[str, ...] = (
     "docs/bench-ours",
     "docs/bench-ablation",
     "docs/bench-methods",
+    "docs/bench-strong",
 )
 """The committed results folders the leaderboard is built from by default."""
 

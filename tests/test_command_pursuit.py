@@ -3,7 +3,7 @@ import math
 
 import numpy as np
 import pytest
-from test_pursuit import BLOCKED_LINE, U_TURN
+from test_pursuit import BLOCKED_LINE, U_TURN, tuned_env
 
 from p3at_mj.cli import main
 from p3at_mj.command_pursuit import CommandPursuitPlanner
@@ -12,9 +12,7 @@ from p3at_mj.pursuit import Plan
 
 
 def continuous_env(world) -> ContinuousNavEnv:
-    return ContinuousNavEnv(
-        world=world, control_period=0.2, range_scale=3.0, prefetch_worlds=0, model_cache="private"
-    )
+    return tuned_env(world, env_class=ContinuousNavEnv)
 
 
 def line_plan(x1: float, y1: float) -> Plan:

@@ -3,10 +3,9 @@ import math
 import gymnasium as gym
 import numpy as np
 import pytest
-from test_pursuit import CORRIDOR
+from test_pursuit import CORRIDOR, tuned_env
 
 from p3at_mj.continuous import ContinuousNavEnv
-from p3at_mj.env import NavEnv
 from p3at_mj.errors import InputError
 from p3at_mj_train.config import TrainConfig
 from p3at_mj_train.envs import make_env
@@ -17,13 +16,7 @@ RAYS = 8  # from straight behind, every 45 degrees: index 4 ahead, 2 right, 6 le
 
 
 def corridor_env(rays: int = RAYS) -> MapMemory:
-    nav = NavEnv(
-        world=CORRIDOR,
-        control_period=0.2,
-        range_scale=3.0,
-        prefetch_worlds=0,
-        model_cache="private",
-    )
+    nav = tuned_env(CORRIDOR)
     return MapMemory(gym.wrappers.TimeLimit(nav, 100), rays)
 
 

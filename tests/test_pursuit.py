@@ -18,6 +18,17 @@ from p3at_mj.worlds.io import save_suite
 from p3at_mj.worlds.world import Obstacle
 
 
+def tuned_env(world: World, range_scale: float = 3.0, env_class: type = NavEnv) -> NavEnv:
+    """The tuned env's control period and range scale on one world, no helper, a private model."""
+    return env_class(
+        world=world,
+        control_period=0.2,
+        range_scale=range_scale,
+        prefetch_worlds=0,
+        model_cache="private",
+    )
+
+
 def wall(x0: float, y0: float, x1: float, y1: float) -> Obstacle:
     """An axis-aligned box covering ``[x0, x1] x [y0, y1]``."""
     return Obstacle(

@@ -5,10 +5,9 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
-from test_pursuit import BLOCKED_LINE, CORRIDOR, U_TURN
+from test_pursuit import BLOCKED_LINE, CORRIDOR, U_TURN, tuned_env
 
 from p3at_mj.cli import main
-from p3at_mj.env import NavEnv
 from p3at_mj.errors import InputError
 from p3at_mj.seen_map import SeenMap, SeenMapPlanner
 from p3at_mj.worlds.suites import held_out_suite
@@ -42,13 +41,7 @@ def test_hits_are_placed_in_the_world_frame_and_the_reach_is_kept() -> None:
 
 
 def drive(world, remember: bool = True, range_scale: float = 3.0, steps: int = 400):
-    env = NavEnv(
-        world=world,
-        control_period=0.2,
-        range_scale=range_scale,
-        prefetch_worlds=0,
-        model_cache="private",
-    )
+    env = tuned_env(world, range_scale)
     p = SeenMapPlanner.for_env(env, remember=remember)
     env.reset(seed=0)
     info: dict = {}
@@ -84,13 +77,7 @@ def test_it_never_reads_the_worlds_obstacles() -> None:
     bare = dataclasses.replace(world, obstacles=[])
 
     def actions(planner_world) -> list[int]:
-        env = NavEnv(
-            world=world,
-            control_period=0.2,
-            range_scale=3.0,
-            prefetch_worlds=0,
-            model_cache="private",
-        )
+        env = tuned_env(world)
         p = SeenMapPlanner.for_env(env)
         env.reset(seed=0)
         nav = env.unwrapped
@@ -111,13 +98,7 @@ def test_it_never_reads_the_worlds_obstacles() -> None:
 
 
 def test_without_memory_an_empty_scan_clears_what_the_search_avoids() -> None:
-    env = NavEnv(
-        world=BLOCKED_LINE,
-        control_period=0.2,
-        range_scale=3.0,
-        prefetch_worlds=0,
-        model_cache="private",
-    )
+    env = tuned_env(BLOCKED_LINE)
     env.reset(seed=0)
     nav = env.unwrapped
     scan = SeenMapPlanner.for_env(env, remember=False)

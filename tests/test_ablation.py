@@ -126,6 +126,7 @@ def test_a_benchmark_of_strong_and_a_variant_reports_the_ablation_and_the_verifi
     assert table["suite"] == "mini"  # the difficulty the tiny runs train on names no suite here
     assert set(table["variants"]) == {"strong-no-dueling", "strong-no-apf"}
     text = (out / "report.md").read_text()
+    assert text.startswith("# Benchmark report: strong, strong-no-dueling, strong-no-apf\n")
     assert "Not judged on the paper's claims, since they differ from strong-no-apf" in text
     assert "## Ablation: each ingredient of strong removed in turn" in text
     script = Path(__file__).resolve().parents[1] / "benchmarks" / "verify_report.py"

@@ -491,6 +491,10 @@ def test_committed_reports_rebuild_from_their_committed_results(name: str, tmp_p
     elif name == "bench-strong":  # the current protocol, one preset and the two ceilings
         assert "| not evaluated |" not in section
         assert "map-continuous" in text.split("## The DQN presets against the planners", 1)[1]
+        # one preset: named in the title, and no empty family of verdicts
+        assert text.startswith("# Benchmark report: strong\n")
+        assert "No comparison: strong is this benchmark's only preset" in text
+        assert "Family:" not in text
     else:  # made before the benchmark evaluated last.pt: the table says so rather than a gap
         assert "| not evaluated |" in section
 

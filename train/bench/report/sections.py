@@ -129,13 +129,21 @@ def markdown(r: ReportInputs) -> list[str]:
     return [line for section in sections for line in section(r)]
 
 
+def _title(labels: Sequence[str], methods: Sequence[str]) -> str:
+    """The paper's comparison where both its presets ran, else the presets' and methods' names."""
+    names = {label.removeprefix("paper-") for label in labels}
+    if {"classic", "improved"} <= names:
+        return "classic vs improved DQN"
+    return ", ".join([*labels, *methods]) or "no preset"
+
+
 def _intro(r: ReportInputs) -> list[str]:
     """The title, what ran, and how the presets differ."""
     meta, labels, suites, numbers = r.meta, r.labels, r.suites, r.numbers
     baseline, configs = r.baseline, r.configs
     n_done = {lb: len(numbers[lb]["seeds"]) for lb in labels + r.methods}
     md = [
-        "# Benchmark report: classic vs improved DQN",
+        f"# Benchmark report: {_title(labels, r.methods)}",
         "",
         f"Command: `{meta['command']}`",
         "",

@@ -291,12 +291,29 @@ def statistics_section(
         if jobs[label]
     }
     in_family = [lb for lb in arms if judged is None or lb in judged]
-    _judge({lb: arms[lb] for lb in in_family}, baseline, suites, paper, seed, data, md["claims"])
+    if any(lb != baseline for lb in in_family):
+        family = {lb: arms[lb] for lb in in_family}
+        _judge(family, baseline, suites, paper, seed, data, md["claims"])
+    else:
+        md["claims"] = [md["claims"][0], "", _nothing_judged(baseline, labels)]
     if ablation is not None and jobs.get(ablation.reference):
         shaping_ablation(ablation, arms, suites, seed, data, md["claims"])
     for variants, difficulty in ingredients:
         ingredient_ablation(variants, difficulty, arms, suites, seed, data, md["claims"])
     return data, md
+
+
+def _nothing_judged(baseline: str, labels: Sequence[str]) -> str:
+    """The claims section's one line where no preset is compared with the baseline."""
+    if len(labels) == 1:
+        return (
+            f"No comparison: {baseline} is this benchmark's only preset, so the paper's claims "
+            "have nothing to be judged against; its numbers are described below."
+        )
+    return (
+        f"No comparison: no preset differs from {baseline} in its reward shaping alone, so none "
+        "is judged on the paper's claims; every preset is described below."
+    )
 
 
 def _claims_intro() -> list[str]:

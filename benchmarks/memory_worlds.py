@@ -2,7 +2,10 @@
 
 Usage::
 
-    python benchmarks/memory_worlds.py docs/bench-strong [--suite bench-hard ...]
+    python benchmarks/memory_worlds.py BENCH_FOLDER [--suite bench-hard ...]
+
+BENCH_FOLDER is a benchmark that ran ``seen-map`` and ``scan-map`` as baselines (as the strong
+agent's ablation does, ``benchmarks/reruns.md`` section 5).
 
 Reads a benchmark's ``results/episodes.csv`` (one row per evaluated episode) and sorts every world
 of a suite by the three planners that share one path-following rule

@@ -2,7 +2,7 @@
 
 ::
 
-    p3at leaderboard       # docs/bench, docs/bench-ours, docs/bench-ablation, docs/bench-methods
+    p3at leaderboard       # the committed folders, DEFAULT_FOLDERS
     p3at leaderboard docs/bench-ours my-bench --out docs/leaderboard.md --readme README.md
 
 Each folder is checked first (:func:`p3at_mj_train.bench.verify.verify_results`: suite hashes,

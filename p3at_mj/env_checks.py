@@ -19,6 +19,9 @@ from p3at_mj.perturb import Perturbation
 from p3at_mj.scene import CHASE_CAMERA, TOPDOWN_CAMERA
 from p3at_mj.worlds import World
 
+MAX_CONTROL_PERIOD = 5.0
+"""The longest control period an env takes, in seconds (the paper's 0.1 s, the presets' 0.2 s)."""
+
 RENDER_MODES: tuple[str, ...] = ("rgb_array",)
 """The render modes of :class:`~p3at_mj.env.NavEnv` (its ``metadata["render_modes"]``)."""
 
@@ -35,8 +38,13 @@ def check_arguments(args: Mapping[str, Any]) -> None:
     if args["suite_order"] not in ("cycle", "sample"):
         raise InputError(f"suite_order must be 'cycle' or 'sample', got {args['suite_order']!r}")
     for name in ("control_period", "speed", "range_scale"):
-        if args[name] <= 0:
-            raise InputError(f"{name} must be positive, got {args[name]}")
+        if not math.isfinite(args[name]) or args[name] <= 0:
+            raise InputError(f"{name} must be a positive number, got {args[name]}")
+    if args["control_period"] > MAX_CONTROL_PERIOD:
+        raise InputError(
+            f"control_period must be at most {MAX_CONTROL_PERIOD} s (a decision every few "
+            f"seconds is metres of blind driving), got {args['control_period']}"
+        )
     noise, dropout, latency = args["range_noise"], args["range_dropout"], args["latency_steps"]
     if not 0.0 <= dropout < 1.0 or noise < 0 or latency < 0:
         raise InputError(

@@ -63,6 +63,42 @@ def test_a_checkpoint_with_a_former_field_name_is_refused_naming_file_and_field(
     config = {**CFG.to_dict(), "goal_distance_obs": True}
     del config["observe_distance"]
     old = tmp_path / "best.pt"
-    torch.save({"version": 2, "config": config, "obs_dim": 11, "n_actions": 5}, old)
+    torch.save({"version": 1, "config": config, "obs_dim": 11, "n_actions": 5}, old)
     with pytest.raises(FileFormatError, match=r"best\.pt: field 'config'.*goal_distance_obs"):
         load_checkpoint(old)
+
+
+def _best(tmp_path: Path, **changes: object) -> Path:
+    """A best.pt of ``CFG`` on 11 inputs, with ``changes`` to the saved dictionary."""
+    agent = DQN.from_config(CFG, 11, 5)
+    path = tmp_path / "best.pt"
+    Checkpoint(CFG, 11, 5, q=agent.q.state_dict(), step=1, validation={}).save(path)
+    data = torch.load(path, weights_only=True)
+    data.update(changes)
+    torch.save(data, path)
+    return path
+
+
+def test_a_checkpoint_of_another_version_is_refused_naming_it(tmp_path: Path) -> None:
+    with pytest.raises(FileFormatError, match=r"field 'version' = 99: this p3at reads checkpoint"):
+        load_checkpoint(_best(tmp_path, version=99))
+
+
+def test_a_checkpoint_with_non_finite_weights_is_refused(tmp_path: Path) -> None:
+    path = _best(tmp_path)
+    data = torch.load(path, weights_only=True)
+    data["q"]["head.bias"][2] = float("nan")
+    torch.save(data, path)
+    with pytest.raises(FileFormatError, match="non-finite weights"):
+        load_checkpoint(path)
+
+
+@pytest.mark.parametrize("cut", [0, 100, 1000])
+def test_a_truncated_or_foreign_file_says_so_without_torchs_advice(
+    tmp_path: Path, cut: int
+) -> None:
+    path = _best(tmp_path)
+    path.write_bytes(path.read_bytes()[:cut] if cut else b"\x80\x02random bytes")
+    with pytest.raises(FileFormatError, match="cannot be read") as caught:
+        load_checkpoint(path)
+    assert "weights_only" not in str(caught.value)  # torch's advice to load it unsafely

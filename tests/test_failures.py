@@ -203,3 +203,70 @@ def test_bad_input_is_one_line_and_a_nonzero_exit(tmp_path: Path, capsys) -> Non
     code = main(["failures", str(tmp_path / "missing.mcap"), "--out", str(tmp_path / "o")])
     err = capsys.readouterr().err
     assert code == 2 and len(err.strip().splitlines()) == 1 and "missing.mcap" in err
+
+
+def _one_error_line(capsys) -> str:
+    captured = capsys.readouterr()
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in captured.err, captured.err
+    return lines[0]
+
+
+def test_a_log_given_twice_is_refused(log: Path, tmp_path: Path, capsys) -> None:
+    out = tmp_path / "twice"
+    with pytest.raises(InputError, match="the same file is given twice"):
+        run([str(log), str(log)], str(out))
+    link = tmp_path / "link.mcap"
+    link.symlink_to(log)
+    assert main(["failures", "--out", str(out), str(log), str(link)]) == 2
+    line = _one_error_line(capsys)
+    assert f"{link}: the same file is given twice (as {log} and {link})" in line
+    assert not out.exists()  # no report counting every episode twice
+
+
+def test_logs_without_an_evaluation_episode_are_refused(
+    log: Path, tmp_path: Path, capsys, caplog
+) -> None:
+    from test_log_cli import damage_first_chunk, first_chunk
+
+    out = tmp_path / "none"
+    flipped = damage_first_chunk(log, tmp_path / "flipped.mcap")  # closed, damaged: corrupt
+    assert main(["failures", "--out", str(out), str(flipped)]) == 2
+    line = _one_error_line(capsys)
+    assert str(flipped) in line and "corrupt" in line and "no episode could be read" in line
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(log.read_bytes()[: first_chunk(log)[1] - 1])  # killed before any episode
+    empty = tmp_path / "empty.mcap"
+    with Recorder(empty, dt=0.2):
+        pass  # an evaluation of no episode
+    for logs in ([cut], [empty], [cut, empty]):
+        assert main(["failures", "--out", str(out), *map(str, logs)]) == 2
+        line = _one_error_line(capsys)
+        assert line.endswith(
+            f"{', '.join(map(str, logs))}: no evaluation episode (none ended in "
+            f"{'it' if len(logs) == 1 else 'them'}); p3at failures reads evaluation logs "
+            "(the MCAP files p3at eval --mcap writes)"
+        )
+    assert not out.exists()  # no failures.md of "all | 0"
+
+
+def test_a_training_log_is_not_an_evaluation_log(tmp_path: Path, capsys) -> None:
+    from test_train_loop import tiny
+
+    from p3at_mj_train.loop import train
+
+    train(tiny(total_steps=300, record_every=2), tmp_path / "run", progress=False, actor=False)
+    log = tmp_path / "run" / "train.mcap"
+    with pytest.raises(FileFormatError, match="a training log"):
+        read_log(log)  # its recorded training and validation episodes are not an evaluation's
+    assert main(["failures", "--out", str(tmp_path / "o"), str(log)]) == 2
+    assert _one_error_line(capsys).endswith(
+        f"{log}: field 'metadata' = 'config': a training log (p3at train), not one of the "
+        "evaluation logs (the MCAP files p3at eval --mcap writes)"
+    )
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_folder_is_not_a_log(tmp_path: Path, capsys) -> None:
+    assert main(["failures", "--out", str(tmp_path / "o"), str(tmp_path)]) == 2
+    assert _one_error_line(capsys).endswith(f"{tmp_path}: is a folder, not an MCAP file")

@@ -186,3 +186,76 @@ def test_help_is_plain_text(argv: list[str], capsys):
     assert out.startswith("usage: p3at log")
     for markup in ("``", ":class:", ":func:", ":mod:", ":meth:"):
         assert markup not in out, (markup, out)
+
+
+def first_chunk(path: Path) -> tuple[int, int]:
+    """Where the chunk that holds a log's first message begins and ends (bytes)."""
+    from mcap.records import Message
+
+    from p3at_mj.recording.reader import walk_records
+
+    marks: list[tuple[bool, int]] = []
+    with path.open("rb") as f:
+        walk_records(
+            path, f, lambda record, read: marks.append((isinstance(record, Message), read))
+        )
+    end = next(read for message, read in marks if message)
+    return max(read for _, read in marks if read < end), end  # its records all end at its end
+
+
+def damage_first_chunk(path: Path, out: Path) -> Path:
+    """A copy of a closed log with the length of its first message's chunk overwritten."""
+    data = bytearray(path.read_bytes())
+    start, _ = first_chunk(path)
+    assert data[start] == 0x06  # the opcode of an MCAP chunk
+    data[start + 1 : start + 9] = b"\xff" * 8
+    out.write_bytes(bytes(data))
+    return out
+
+
+def test_a_cut_before_the_first_message_prints_no_time_range(log_file: Path, tmp_path, capsys):
+    start, end = first_chunk(log_file)
+    cut = tmp_path / "head.mcap"
+    cut.write_bytes(log_file.read_bytes()[: end - 1])  # the writer killed inside its first chunk
+    assert read_summary(cut).message_count == 0
+    assert main(["log", "info", str(cut)]) == 0
+    out = capsys.readouterr().out
+    assert "TRUNCATED" in out.splitlines()[0]
+    assert "no message could be read" in out and " s .. " not in out and "-17" not in out
+    assert next(line for line in out.splitlines() if line.startswith("time:")).startswith(
+        "time:        - (no message"
+    )
+    assert main(["log", "episodes", str(cut)]) == 0
+    assert len(capsys.readouterr().out.splitlines()) == 2  # the header: no episode
+
+
+@pytest.mark.parametrize("action", ["info", "episodes"])
+def test_a_file_damaged_before_its_first_message_is_refused(
+    log_file: Path, tmp_path: Path, action: str, capsys
+):
+    bad = damage_first_chunk(log_file, tmp_path / "flipped.mcap")
+    assert read_summary(bad).corrupt and read_summary(bad).message_count == 0
+    assert main(["log", action, str(bad)]) == 2
+    line = _one_error_line(capsys, "no message could be read")
+    assert str(bad) in line and "corrupt" in line
+
+
+@pytest.mark.parametrize("action", ["info", "episodes"])
+def test_a_file_given_twice_is_refused(log_file: Path, tmp_path: Path, action: str, capsys):
+    assert main(["log", action, str(log_file), str(log_file)]) == 2
+    assert str(log_file) in _one_error_line(capsys, "the same file is given twice")
+    link = tmp_path / "link.mcap"
+    link.symlink_to(log_file)
+    other = tmp_path / "sub" / ".." / "eval.mcap"
+    for second in (link, other):
+        assert main(["log", action, str(log_file), str(second)]) == 2
+        line = _one_error_line(capsys, "the same file is given twice")
+        assert f"(as {log_file} and {second})" in line
+
+
+@pytest.mark.parametrize("action", ["info", "episodes"])
+def test_a_folder_is_not_an_mcap_file(tmp_path: Path, action: str, capsys):
+    assert main(["log", action, str(tmp_path)]) == 2
+    assert _one_error_line(capsys, "is a folder, not an MCAP file").endswith(
+        f"{tmp_path}: is a folder, not an MCAP file"
+    )

@@ -77,3 +77,8 @@ def test_incomplete_episode_recomputed_from_tf(tmp_path: Path):
     assert 0 < ep.steps <= 40
     xy = np.array([world.start[:2]] + [pose_at(i)[:2] for i in range(n - 1)])
     assert ep.path_length == pytest.approx(path_length(xy))
+
+
+def test_a_folder_is_not_an_mcap_file(tmp_path: Path):
+    with pytest.raises(InputError, match=r"is a folder, not an MCAP file"):
+        read_summary(tmp_path)

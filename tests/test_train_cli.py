@@ -28,6 +28,12 @@ from p3at_mj_train.stats import bootstrap_ci
         ["eval", "apf", "--suite", "test-easy", "--episodes", "0"],
         ["eval", "apf", "--suite", "test-easy", "--speed", "3"],
         ["train", "--difficulty", "extreme"],
+        ["train", "--total-steps", "0"],
+        ["train", "--val-worlds", "0", "--val-every", "50"],
+        ["train", "--resume", "--preset", "strong"],
+        ["eval", "apf", "--suite", "test-easy", "--seed", "-1"],
+        ["eval", "apf", "--suite", "test-easy", "--control-period", "1e6"],
+        ["eval", "apf", "--suite", "test-easy", "--speed", "inf"],
     ],
 )
 def test_bad_input_exits_2_with_one_line(
@@ -148,3 +154,45 @@ def test_one_config_flag_syntax_for_train_eval_and_bench(tmp_path: Path) -> None
         build_parser(["bench"]).parse_args(["bench", "--set", "gamma=0.9"])
     # a checkpoint is evaluated in its own env: configuration flags are refused, in one line
     assert main(["eval", str(tmp_path), "--suite", "test-easy", "--speed", "0.5"]) == 2
+
+
+def test_a_checkpoint_whose_config_gives_another_observation_is_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from p3at_mj_train.checkpoint import Checkpoint
+    from p3at_mj_train.config import TrainConfig
+    from p3at_mj_train.dqn import DQN
+
+    cfg = TrainConfig(hidden=(8, 8), buffer_size=10)
+    agent = DQN.from_config(cfg, 16, 5)  # the tuned env's 16 numbers, one observation
+    path = tmp_path / "best.pt"
+    Checkpoint(cfg.replace(history=3), 16, 5, q=agent.q.state_dict(), step=1).save(path)
+    assert main(["eval", str(path), "--suite", "test-easy", "--episodes", "1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "best.pt: field 'obs_dim' = 16" in err[0] and "48" in err[0], err
+
+
+def test_eval_refuses_a_world_without_a_reference_length(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import dataclasses
+
+    from p3at_mj.worlds import generate
+    from p3at_mj.worlds.io import save_suite
+
+    world = dataclasses.replace(generate("easy", 1_000_123), reference_length=0.0)
+    suite = save_suite("flat", [world], tmp_path / "flat", False)
+    assert main(["eval", "apf", "--suite", str(suite), "--out", str(tmp_path / "m")]) == 2
+    err = capsys.readouterr().err
+    assert f"world {world.id} has no reference_length" in err and not (tmp_path / "m").exists()
+
+
+def test_a_resumed_run_cannot_go_back(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from test_train_loop import tiny
+
+    from p3at_mj_train.loop import train
+
+    train(tiny(total_steps=300), tmp_path / "run", progress=False)
+    argv = ["train", "--resume", "--out", str(tmp_path / "run"), "--total-steps", "100"]
+    assert main(argv) == 2
+    assert "--total-steps 100 is below the 300 steps the run" in capsys.readouterr().err

@@ -123,3 +123,41 @@ def test_a_missing_suite_is_one_line_naming_it_and_the_shipped_ones(command, cap
     assert main(["worlds", command, "no-such-suite"]) == 2
     (line,) = capsys.readouterr().err.strip().splitlines()
     assert "'no-such-suite'" in line and "test-easy" in line and "paper" in line
+
+
+def _edit_index(suite, tmp_path, edit) -> object:
+    """A copy of ``suite`` whose suite.json ``edit`` has changed."""
+    import shutil
+
+    broken = tmp_path / "b"
+    shutil.copytree(suite, broken)
+    index = json.loads((broken / "suite.json").read_text())
+    edit(index)
+    (broken / "suite.json").write_text(json.dumps(index, indent=2))
+    return broken
+
+
+@pytest.mark.parametrize(
+    ("edit", "named"),
+    [
+        (lambda i: i["worlds"].clear(), "field 'worlds' = []: a suite holds at least one world"),
+        (lambda i: i["worlds"][0].update(seed=7), "field 'worlds[0].seed' = 7: disagrees"),
+        (lambda i: i["worlds"].append(dict(i["worlds"][0])), "'worlds[2].id' = 'medium-0000040'"),
+        (lambda i: i["worlds"][0].update(id="../s/medium-0000040"), "must name a folder"),
+        (lambda i: i["worlds"][0].update(difficulty="hard"), "'worlds[0].difficulty' = 'hard'"),
+        (
+            lambda i: i["worlds"][1]["metrics"].update(tortuosity=9),
+            "'worlds[1].metrics.tortuosity' = 9: disagrees with medium-0000041/world.json",
+        ),
+    ],
+)
+def test_check_and_every_reader_refuse_an_index_that_disagrees_with_its_worlds(
+    suite, tmp_path, capsys, edit, named
+) -> None:
+    from p3at_mj.errors import FileFormatError
+
+    broken = _edit_index(suite, tmp_path, edit)
+    assert main(["worlds", "check", str(broken)]) == 1
+    assert named in capsys.readouterr().err
+    with pytest.raises(FileFormatError, match=named.replace("[", r"\[").replace("]", r"\]")):
+        load_suite(broken)  # what eval, train and the env read a suite with

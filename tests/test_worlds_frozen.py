@@ -12,6 +12,7 @@ from p3at_mj.cli import main
 from p3at_mj.worlds import load_suite, read_suite_index, world_json
 from p3at_mj.worlds.frozen import MANIFEST_FILE, build_frozen, sha256_file, verify_manifest
 from p3at_mj.worlds.generator import generate
+from p3at_mj.worlds.io import SUITE_FILE, suite_index
 from p3at_mj.worlds.seeds import (
     BENCH_SEED_BASE,
     BENCH_SUITE_SIZE,
@@ -107,11 +108,14 @@ def test_check_regenerate_catches_a_world_its_seed_no_longer_makes(frozen, capsy
     capsys.readouterr()
     target = frozen / "easy-3000001" / "world.json"
     # a hash-consistent world that its seed does not generate (as after a generator change)
-    target.write_text(
-        world_json(generate("easy", 3_000_001, world_id="easy-3000001", obstacle_count=(2, 2)))
-    )
+    other = generate("easy", 3_000_001, world_id="easy-3000001", obstacle_count=(2, 2))
+    target.write_text(world_json(other))
+    index = json.loads((frozen / SUITE_FILE).read_text())  # its index entry agrees with it too
+    index["worlds"][1] = suite_index(index["name"], [other])["worlds"][0]
+    (frozen / SUITE_FILE).write_text(json.dumps(index))
     manifest = json.loads((frozen / MANIFEST_FILE).read_text())
     manifest["worlds"][1]["sha256"] = sha256_file(target)
+    manifest["suite_sha256"] = sha256_file(frozen / SUITE_FILE)
     (frozen / MANIFEST_FILE).write_text(json.dumps(manifest))
     assert main(["worlds", "check", str(frozen)]) == 0  # hashes agree, the world is valid
     capsys.readouterr()

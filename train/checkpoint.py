@@ -12,6 +12,7 @@ reads the file (safely: no code runs). The file format is a plain dictionary, ve
 
 from __future__ import annotations
 
+import pickle
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -196,16 +197,34 @@ def load_checkpoint(path: Path) -> dict[str, Any]:
         with torch.serialization.safe_globals(numpy_types):
             ckpt = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # a truncated or foreign file: report it, never a traceback
-        reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        raise FileFormatError(path, "checkpoint", path.name, f"cannot be read ({reason})") from None
+        raise FileFormatError(path, "checkpoint", path.name, _unreadable(exc)) from None
     if not isinstance(ckpt, dict) or "config" not in ckpt or "obs_dim" not in ckpt:
         raise FileFormatError(path, "checkpoint", path.name, "not a p3at training checkpoint")
+    if ckpt.get("version") != CHECKPOINT_VERSION:
+        version = ckpt.get("version")
+        raise FileFormatError(
+            path, "version", version, f"this p3at reads checkpoint version {CHECKPOINT_VERSION}"
+        )
     try:
         config = TrainConfig.from_dict(ckpt["config"])
     except InputError as exc:  # a field of another version, or a bad value
         raise FileFormatError(path, "config", path.name, str(exc)) from None
     _check_weights(path, ckpt, config)
     return ckpt
+
+
+def _unreadable(exc: Exception) -> str:
+    """Why torch could not read a file, in the checkpoint's terms rather than torch's advice."""
+    text = str(exc).strip()
+    if isinstance(exc, pickle.UnpicklingError):  # torch suggests weights_only=False: never here
+        return (
+            "cannot be read: not a checkpoint of p3at's training (the safe loader refused what "
+            "it holds; it is never loaded otherwise, as that could run code)"
+        )
+    if isinstance(exc, (OSError, RuntimeError, EOFError)) or not text:
+        detail = text.splitlines()[0].split(". ")[0] if text else type(exc).__name__
+        return f"cannot be read: truncated, or not a torch file ({detail})"
+    return f"cannot be read ({text.splitlines()[0]})"
 
 
 def _check_weights(path: Path, ckpt: dict[str, Any], config: TrainConfig) -> None:
@@ -227,3 +246,7 @@ def _check_weights(path: Path, ckpt: dict[str, Any], config: TrainConfig) -> Non
         reason = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
         problem = f"the Q network's weights do not match its configuration ({shape}): {reason}"
         raise FileFormatError(path, "q", path.name, problem) from None
+    if not all(torch.isfinite(t).all() for t in net.state_dict().values()):
+        raise FileFormatError(
+            path, "q", path.name, "the Q network holds non-finite weights (NaN or infinity)"
+        )

@@ -69,7 +69,7 @@ def _register_train(subparsers: Subparsers, name: str, help_text: str) -> None:
         ),
     )
     p.add_argument(
-        "--preset", default=DEFAULT_PRESET, help=f"configuration preset (default {DEFAULT_PRESET})"
+        "--preset", default=None, help=f"configuration preset (default {DEFAULT_PRESET})"
     )
     p.add_argument("--out", default=None, help="run directory (default logs/<preset>-s<seed>)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
@@ -151,7 +151,7 @@ def config_from_args(args: argparse.Namespace) -> tuple[TrainConfig, dict[str, A
         InputError: Unknown preset or a bad value.
     """
     overrides = config_overrides(args)
-    return get_preset(args.preset).replace(**overrides), overrides
+    return get_preset(args.preset or DEFAULT_PRESET).replace(**overrides), overrides
 
 
 def _train_handler(args: argparse.Namespace) -> int:
@@ -160,12 +160,14 @@ def _train_handler(args: argparse.Namespace) -> int:
         if args.out is None:
             raise InputError("--resume needs --out RUN")
         changed = sorted(set(overrides) - {"total_steps"})
+        if args.preset is not None:
+            changed.insert(0, "preset")
         if changed:
             raise InputError(
                 "--resume uses the run's saved configuration; only --total-steps may change "
                 f"(got {', '.join('--' + c.replace('_', '-') for c in changed)})"
             )
-    out = args.out or f"logs/{args.preset}-s{cfg.seed}"
+    out = args.out or f"logs/{args.preset or DEFAULT_PRESET}-s{cfg.seed}"
     from p3at_mj_train.loop import resume_config, train
 
     if args.resume and not Path(out).is_dir():
@@ -262,6 +264,8 @@ def _eval_handler(args: argparse.Namespace) -> int:
     from p3at_mj_train.policy import is_policy_target, policy_loader, policy_output
 
     cfg, overrides = config_from_args(args)
+    if args.seed < 0:
+        raise InputError(f"--seed must be at least 0, got {args.seed}")
     planner = is_baseline(args.target)
     user = is_policy_target(args.target)
     if overrides and not planner:

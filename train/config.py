@@ -35,11 +35,13 @@ import functools
 import inspect
 import itertools
 import json
+import math
 import types
 import typing
 from dataclasses import dataclass
 from typing import Any
 
+from p3at_mj.env_checks import MAX_CONTROL_PERIOD
 from p3at_mj.errors import InputError
 from p3at_mj.worlds.seeds import (
     EARLY_VALIDATION_SEED_BASE,
@@ -174,12 +176,16 @@ class TrainConfig:
 
     def __post_init__(self) -> None:
         checks: list[tuple[bool, str, str]] = [
-            (self.total_steps >= 0, "total_steps", "must be >= 0"),
+            (self.total_steps >= 1, "total_steps", "must be >= 1"),
             (self.schedule_steps >= 0, "schedule_steps", "must be >= 0"),
             (self.seed >= 0, "seed", "must be >= 0"),
             (self.torch_threads >= 1, "torch_threads", "must be >= 1"),
-            (self.control_period > 0, "control_period", "must be > 0"),
-            (self.speed > 0, "speed", "must be > 0"),
+            (
+                0 < self.control_period <= MAX_CONTROL_PERIOD,
+                "control_period",
+                f"must be in (0, {MAX_CONTROL_PERIOD}]",
+            ),
+            (0 < self.speed < math.inf, "speed", "must be > 0 and finite"),
             (self.max_episode_steps >= 1, "max_episode_steps", "must be >= 1"),
             (self.reward_scale > 0, "reward_scale", "must be > 0"),
             (self.range_scale > 0, "range_scale", "must be > 0"),
@@ -227,9 +233,14 @@ class TrainConfig:
         for ok, name, rule in checks:
             if not ok:
                 value = getattr(self, name)
-                raise InputError(f"bad training configuration: {name} {rule}, got {value!r}")
+                raise InputError(f"bad configuration: {name} {rule}, got {value!r}")
+        if self.val_every and not self.val_worlds:
+            raise InputError(
+                f"bad configuration: val_every {self.val_every} validates on val_worlds "
+                "worlds, got 0 (give at least 1, or val_every 0 for no validation)"
+            )
         if self.val_worlds and not is_validation_seed(self.val_seed + self.val_worlds - 1):
-            raise InputError(f"bad training configuration: validation seeds reach {TEST_SEED_BASE}")
+            raise InputError(f"bad configuration: validation seeds reach {TEST_SEED_BASE}")
         self._check_early_seeds()
 
     def _check_early_seeds(self) -> None:
@@ -243,12 +254,12 @@ class TrainConfig:
         first, end = EARLY_VALIDATION_SEED_BASE, EARLY_VALIDATION_SEED_BASE + self.val_early_worlds
         if end > TEST_SEED_BASE:
             raise InputError(
-                f"bad training configuration: val_early_worlds {self.val_early_worlds} reach the "
+                f"bad configuration: val_early_worlds {self.val_early_worlds} reach the "
                 f"test seeds (early validation seeds run from {first} up to {TEST_SEED_BASE})"
             )
         if self.val_worlds and self.val_seed < end and first < self.val_seed + self.val_worlds:
             raise InputError(
-                f"bad training configuration: val_seed {self.val_seed} with val_worlds "
+                f"bad configuration: val_seed {self.val_seed} with val_worlds "
                 f"{self.val_worlds} shares seeds with the early validation worlds ({first} on)"
             )
 
@@ -524,7 +535,7 @@ def checked_value(name: str, value: Any) -> Any:
         if isinstance(value, kind):
             return value
         expected = _TYPE_NAMES.get(kind, kind.__name__)
-    raise InputError(f"bad training configuration: {name} must be {expected}, got {value!r}")
+    raise InputError(f"bad configuration: {name} must be {expected}, got {value!r}")
 
 
 def _is_int(value: Any) -> bool:

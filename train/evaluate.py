@@ -26,7 +26,7 @@ from numpy.typing import NDArray
 
 from p3at_mj import trajectory
 from p3at_mj.env import NavEnv
-from p3at_mj.errors import InputError
+from p3at_mj.errors import FileFormatError, InputError
 from p3at_mj.files import write_error, write_json
 from p3at_mj.recording import LiveServer, Recorder
 from p3at_mj.recording.checked import WRITE_FAILURES, CheckedRecorder
@@ -474,8 +474,20 @@ def load_target(
         env = baseline_env(target, cfg, list(worlds), models)
         return Target(env, baseline_policy(target, env), target, cfg.to_dict())
     ckpt_path = resolve_checkpoint(target)
-    cfg, policy = q_policy(load_checkpoint(ckpt_path))
-    return Target(make_env(cfg, list(worlds), models=models), policy, str(ckpt_path), cfg.to_dict())
+    checkpoint = load_checkpoint(ckpt_path)
+    cfg, policy = q_policy(checkpoint)
+    env = make_env(cfg, list(worlds), models=models)
+    seen = int(np.prod(env.observation_space.shape or ()))
+    if seen != int(checkpoint["obs_dim"]):
+        env.close()
+        raise FileFormatError(
+            ckpt_path,
+            "obs_dim",
+            checkpoint["obs_dim"],
+            f"its configuration's env gives the agent {seen} numbers per observation "
+            f"(history {cfg.history}, map_rays {cfg.map_rays}): the network was trained on others",
+        )
+    return Target(env, policy, str(ckpt_path), cfg.to_dict())
 
 
 def suite_worlds(suite: str, episodes: int | None) -> tuple[list[World], int]:
@@ -487,6 +499,12 @@ def suite_worlds(suite: str, episodes: int | None) -> tuple[list[World], int]:
     if episodes is not None and episodes < 1:
         raise InputError(f"--episodes must be at least 1, got {episodes}")
     worlds = load_worlds(suite)
+    unmeasured = [w.id for w in worlds if w.reference_length <= 0]
+    if unmeasured:
+        raise InputError(
+            f"suite {suite}: world {unmeasured[0]} has no reference_length (the A* path's length "
+            "that SPL and the BARN score divide by); `p3at worlds check` names what else is wrong"
+        )
     if episodes is not None and episodes > len(worlds):
         raise InputError(
             f"--episodes {episodes} exceeds the {len(worlds)} worlds of {suite}: the env is "

@@ -18,9 +18,11 @@ from pathlib import Path
 import numpy as np
 
 from p3at_mj.errors import InputError
+from p3at_mj.recording.reader import refuse_repeated_files
 from p3at_mj.worlds.world import World
 from p3at_mj_train.failures import (
     COLLISION_TARGETS,
+    EVALUATION_LOGS,
     TIMEOUT_KINDS,
     Analysis,
     Trace,
@@ -222,14 +224,22 @@ def run(logs: Sequence[str], out: str, gallery: int = 0) -> list[Analysis]:
         Every episode's row.
 
     Raises:
-        InputError: No log given, a file is missing, or a bad count.
+        InputError: No log given, a file is missing, a folder or given twice, no log holds an
+            ended episode, or a bad count.
+        FileFormatError: A file is not an evaluation log (:func:`~p3at_mj_train.failures.read_log`).
     """
     if not logs:
         raise InputError("p3at failures needs at least one MCAP log")
     if gallery < 0:
         raise InputError(f"--gallery must be >= 0, got {gallery}")
+    refuse_repeated_files(logs)
     episodes = [item for log_path in logs for item in analyse_log(log_path)]
     rows = [row for row, _, _ in episodes]
+    if not rows:
+        raise InputError(
+            f"{', '.join(map(str, logs))}: no evaluation episode (none ended in "
+            f"{'it' if len(logs) == 1 else 'them'}); p3at failures reads {EVALUATION_LOGS}"
+        )
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "failures.json").write_text(json.dumps([r.to_dict() for r in rows], indent=1) + "\n")

@@ -34,12 +34,18 @@ from typing import Any
 import numpy as np
 import shapely
 from foxglove_schemas_protobuf.Log_pb2 import Log
-from mcap.records import Attachment, Channel, Message
+from mcap.records import Attachment, Channel, Message, Metadata
 from numpy.typing import NDArray
 
 from p3at_mj.errors import FileFormatError, InputError
-from p3at_mj.recording.reader import walk_records
-from p3at_mj.recording.schemas import TOPIC_EPISODE, TOPIC_STEP, parse_tokens
+from p3at_mj.recording.reader import ends_with_magic, walk_records
+from p3at_mj.recording.schemas import (
+    TOPIC_EPISODE,
+    TOPIC_STEP,
+    TOPIC_TRAIN,
+    TOPIC_VALIDATION,
+    parse_tokens,
+)
 from p3at_mj.trajectory import wrap_angle
 from p3at_mj.worlds.geometry import is_convex, shapely_footprint, world_outline
 from p3at_mj.worlds.grid import Grid, occupancy
@@ -72,6 +78,18 @@ COLLISION_TARGETS: tuple[str, ...] = (
     "concave polygon",
 )
 """What a collision can be put on, in table order."""
+
+EVALUATION_LOGS = "evaluation logs (the MCAP files p3at eval --mcap writes)"
+"""What ``p3at failures`` reads, for its messages."""
+
+TRAINING_MARKS: tuple[tuple[str, str], ...] = (
+    ("metadata", "config"),
+    ("topic", TOPIC_TRAIN),
+    ("topic", TOPIC_VALIDATION),
+)
+"""What only a training log (``p3at train``'s ``train.mcap``) holds: its run's ``config``
+metadata record and the ``/train`` and ``/validation`` channels. Its recorded training and
+validation episodes are not an evaluation's."""
 
 TIMEOUT_KINDS: tuple[str, ...] = ("pocket", "open", "elsewhere")
 """How a timeout can have spent its time: circling in a pocket, circling in the open, or not
@@ -157,7 +175,9 @@ def read_log(path: str | Path) -> tuple[list[Trace], dict[str, World]]:
 
     A log cut short (its writer killed) or damaged is read up to its last readable record, as
     ``p3at log`` reads it: the episodes that ended before the cut are returned, with a warning
-    that names the file and what stopped the reading.
+    that names the file and what stopped the reading. A damaged log (closed by its writer) in
+    which no episode ended before the damage is refused, as is a training log (see
+    :data:`TRAINING_MARKS`): its episodes are not an evaluation's.
 
     Args:
         path: The file ``p3at eval --mcap`` wrote.
@@ -166,10 +186,13 @@ def read_log(path: str | Path) -> tuple[list[Trace], dict[str, World]]:
         The ended episodes in order, and world id -> world (from the file's attachments).
 
     Raises:
-        InputError: No such file.
-        FileFormatError: Not an MCAP file, not a p3at log, or an episode's world is not attached.
+        InputError: No such file, or a folder.
+        FileFormatError: Not an MCAP file, not a p3at log, a training log, damaged before any
+            episode ended, or an episode's world is not attached.
     """
     file = Path(path)
+    if file.is_dir():
+        raise InputError(f"{file}: is a folder, not an MCAP file")
     if not file.is_file():
         raise InputError(f"no MCAP log at {file}")
     worlds: dict[str, World] = {}
@@ -178,6 +201,16 @@ def read_log(path: str | Path) -> tuple[list[Trace], dict[str, World]]:
     topics: dict[int, str] = {}
 
     def handle(record: object, _read: int) -> None:
+        if isinstance(record, (Channel, Metadata)):
+            field = "topic" if isinstance(record, Channel) else "metadata"
+            value = record.topic if isinstance(record, Channel) else record.name
+            if (field, value) in TRAINING_MARKS:
+                raise FileFormatError(
+                    file,
+                    field,
+                    value,
+                    f"a training log (p3at train), not one of the {EVALUATION_LOGS}",
+                )
         if isinstance(record, Channel):
             topics[record.id] = record.topic
         elif isinstance(record, Attachment) and record.name.endswith("/world.json"):
@@ -196,12 +229,20 @@ def read_log(path: str | Path) -> tuple[list[Trace], dict[str, World]]:
     try:
         with file.open("rb") as f:
             problem = walk_records(file, f, handle)
+            closed = problem is not None and ends_with_magic(f)
     except FileFormatError:
         raise
     except (ValueError, KeyError) as exc:
         raise FileFormatError(
             file, "records", type(exc).__name__, f"not a p3at log: {exc}"
         ) from None
+    if closed and not ends:
+        raise FileFormatError(
+            file,
+            "record before the first episode's end",
+            problem,
+            "corrupt MCAP file (closed, but damaged): no episode could be read",
+        )
     if problem is not None:
         log.warning(
             "%s: read up to a record it could not read (%s: cut short or damaged); %d ended "

@@ -568,14 +568,18 @@ class Trainer:
             "last_validation": last_row(out / "validation.csv"),
         }
         write_json(out / "summary.json", summary, "the run's summary")
+        best = (
+            f"best validation success {100 * c.best_score[0]:.0f}% at step {c.best_step}"
+            if found
+            else "no validation"
+        )
         log.info(
-            "%s: %d steps in %.0f s (%.0f steps/s), best validation success %.0f%% at step %d",
+            "%s: %d steps in %.0f s (%.0f steps/s), %s",
             out,
             c.step,
             wall,
             summary["steps_per_s"],
-            100 * max(c.best_score[0], 0.0),
-            c.best_step,
+            best,
         )
         return summary
 

@@ -138,7 +138,14 @@ def resume_config(out: str | Path, total_steps: int | None = None) -> TrainConfi
             (:func:`resume_checkpoint`).
         FileFormatError: When the checkpoint cannot be read.
     """
-    cfg = resume_checkpoint(out).config
+    ckpt = resume_checkpoint(out)
+    cfg = ckpt.config
+    made = ckpt.counters.step if ckpt.counters is not None else 0
+    if total_steps is not None and total_steps < made:
+        raise InputError(
+            f"--total-steps {total_steps} is below the {made} steps the run in {out} has made; "
+            "a resumed run can only go on"
+        )
     if total_steps is None or total_steps == cfg.total_steps:
         return cfg
     # The schedules keep the horizon the run started with, so the curve goes on unchanged.

@@ -26,8 +26,8 @@ from pathlib import Path
 from typing import Any
 
 from p3at_mj.cli import Subparsers
-from p3at_mj.errors import InputError
-from p3at_mj.recording.reader import LogSummary, read_summary
+from p3at_mj.errors import FileFormatError, InputError
+from p3at_mj.recording.reader import LogSummary, read_summary, refuse_repeated_files
 from p3at_mj.recording.schemas import EpisodeSummary
 from p3at_mj.recording.sinks import DEFAULT_PORT, DEFAULT_RATE_HZ, LiveServer
 
@@ -104,7 +104,24 @@ def _outcomes(episodes: Sequence[EpisodeSummary]) -> str:
 
 
 def _read_all(args: argparse.Namespace) -> list[LogSummary]:
+    """Read every file given; refuse one given twice and a damaged one with nothing readable.
+
+    Raises:
+        InputError: A file is missing, a folder, or given twice.
+        FileFormatError: A file is not MCAP, or is corrupt (closed, then damaged) before its
+            first message.
+    """
+    refuse_repeated_files(args.files)
     summaries = [read_summary(f) for f in args.files]
+    for s in summaries:
+        if s.corrupt and s.message_count == 0:
+            raise FileFormatError(
+                s.path,
+                "record after message 0",
+                s.error,
+                "corrupt MCAP file (closed, but damaged before its first message): "
+                "no message could be read",
+            )
     for s in summaries:
         if not s.complete:
             log.warning("%s", truncation_note(s))
@@ -129,6 +146,11 @@ def truncation_note(summary: LogSummary) -> str:
         if s.corrupt
         else "truncated (the writer did not close it)"
     )
+    if s.message_count == 0:
+        return (
+            f"{s.path}: {what}: no message could be read (the first {s.read_bytes} of"
+            f" {s.size_bytes} bytes hold none; the rest: {s.error})"
+        )
     end = (s.end_ns - s.time_origin_ns) * 1e-9
     return (
         f"{s.path}: {what}: recovered {s.message_count} messages and {done} complete episodes"
@@ -154,13 +176,18 @@ def info_lines(summary: LogSummary) -> list[str]:
     if s.time_origin_ns:
         when = datetime.fromtimestamp(s.time_origin_ns * 1e-9, tz=UTC)
         origin = f", log time from {when.isoformat(timespec='seconds')}"
+    span = (
+        f"{start:.3f} s .. {end:.3f} s ({end - start:.3f} s of sim time"
+        + origin
+        + ("" if s.time_ordered else ", log time DECREASES somewhere")
+        + ")"
+        if s.message_count
+        else f"- (no message{origin})"
+    )
     lines = [
         f"file:        {s.path} ({_size(s.size_bytes)}, {state})",
         *([f"recovered:   {truncation_note(s)}"] if not s.complete else []),
-        f"time:        {start:.3f} s .. {end:.3f} s ({end - start:.3f} s of sim time"
-        + origin
-        + ("" if s.time_ordered else ", log time DECREASES somewhere")
-        + ")",
+        f"time:        {span}",
         f"messages:    {s.message_count}",
         "",
     ]

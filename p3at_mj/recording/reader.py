@@ -17,7 +17,7 @@ are simulated time.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO
@@ -315,17 +315,19 @@ def read_summary(path: str | Path, *, allow_truncated: bool = True) -> LogSummar
         The summary.
 
     Raises:
-        InputError: The file does not exist.
+        InputError: The file does not exist, or is a folder.
         FileFormatError: The file is not MCAP, its header is unreadable, or (with
             ``allow_truncated=False``) it cannot be read to its footer.
     """
     p = Path(path)
+    if p.is_dir():
+        raise InputError(f"{p}: is a folder, not an MCAP file")
     if not p.is_file():
         raise InputError(f"{p}: no such file")
     scan = _Scan()
     with p.open("rb") as stream:
         problem = scan.walk(p, stream)
-        closed = _ends_with_magic(stream)
+        closed = ends_with_magic(stream)
     if problem is not None and not allow_truncated:
         what = "corrupt MCAP file (closed, but damaged)" if closed else "truncated MCAP file"
         raise FileFormatError(p, f"record after message {scan.count}", problem, what)
@@ -347,6 +349,25 @@ def read_summary(path: str | Path, *, allow_truncated: bool = True) -> LogSummar
         closed=closed,
         time_origin_ns=scan.episodes.origin_ns,
     )
+
+
+def refuse_repeated_files(paths: Sequence[str | Path]) -> None:
+    """Refuse a file given twice (by the same path or two paths to it), which would count twice.
+
+    Args:
+        paths: The files, as given.
+
+    Raises:
+        InputError: Two of them are the same file (the message names both as given).
+    """
+    seen: dict[Path, str | Path] = {}
+    for path in paths:
+        key = Path(path).resolve()
+        if key in seen:
+            first = seen[key]
+            also = "" if str(first) == str(path) else f" (as {first} and {path})"
+            raise InputError(f"{path}: the same file is given twice{also}; give each log once")
+        seen[key] = path
 
 
 def read_time_origin(path: str | Path) -> int | None:
@@ -371,8 +392,11 @@ def read_time_origin(path: str | Path) -> int | None:
     return None
 
 
-def _ends_with_magic(stream: IO[bytes]) -> bool:
-    """Whether the file ends with the MCAP magic (its writer wrote the footer and closed it)."""
+def ends_with_magic(stream: IO[bytes]) -> bool:
+    """Whether the file ends with the MCAP magic (its writer wrote the footer and closed it).
+
+    A file that does and still holds an unreadable record was damaged; one that does not was cut.
+    """
     stream.seek(0, 2)
     size = stream.tell()
     if size < 2 * len(MCAP_MAGIC):

@@ -29,6 +29,7 @@ from p3at_mj.worlds.io import (
     SUITE_FILE,
     WORLD_FILE,
     XML_FILE,
+    load_suite,
     load_world,
     read_suite_index,
     resolve_suite,
@@ -307,10 +308,8 @@ def cmd_check(args: argparse.Namespace) -> int:
     for folder in folders:
         if _collect(problems, folder, partial(check_world, folder, xml_required=not frozen)):
             log.debug("ok %s", folder)
-    if is_suite:
-        ids = [entry["id"] for entry in read_suite_index(path)["worlds"]]
-        if len(set(ids)) != len(ids):
-            problems.append(f"{path / SUITE_FILE}: duplicate world ids")
+    if is_suite and not problems:  # the index against the worlds it names (ids, seeds, metrics)
+        _collect(problems, path, partial(load_suite, path))
     if problems:
         raise CheckFailedError(_summary(problems, path))
     what = " (manifest verified)" if frozen else ""

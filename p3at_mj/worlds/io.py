@@ -167,9 +167,18 @@ def read_suite_index(directory: str | Path) -> dict[str, Any]:
     entries = data.get("worlds")
     if not isinstance(entries, list):
         raise FileFormatError(path, "worlds", entries, "expected a list")
+    if not entries:
+        raise FileFormatError(path, "worlds", entries, "a suite holds at least one world")
+    seen: set[str] = set()
     for i, entry in enumerate(entries):
         if not isinstance(entry, dict) or not isinstance(entry.get("id"), str):
             raise FileFormatError(path, f"worlds[{i}].id", entry, "expected an object with an id")
+        wid = entry["id"]
+        if wid in ("", ".", "..") or Path(wid).name != wid or "\\" in wid:
+            raise FileFormatError(path, f"worlds[{i}].id", wid, "must name a folder of the suite")
+        if wid in seen:
+            raise FileFormatError(path, f"worlds[{i}].id", wid, "names a world given before")
+        seen.add(wid)
         seed = entry.get("seed")
         if isinstance(seed, bool) or not isinstance(seed, int):
             raise FileFormatError(path, f"worlds[{i}].seed", seed, "expected an integer")
@@ -251,13 +260,20 @@ def load_suite(name_or_path: str | Path) -> list[World]:
     worlds = []
     for i, entry in enumerate(index["worlds"]):
         world = load_world(folder / entry["id"])
-        for key in ("id", "seed"):
-            if getattr(world, key) != entry[key]:
+        expected = suite_index(index["name"], [world])["worlds"][0]
+        for key, value in expected.items():
+            if key in entry and entry[key] != value:
+                field, given = f"worlds[{i}].{key}", entry[key]
+                if isinstance(given, dict) and isinstance(value, dict):  # name the metric
+                    name = min(
+                        k for k in given.keys() | value.keys() if given.get(k) != value.get(k)
+                    )
+                    field, given, value = f"{field}.{name}", given.get(name), value.get(name)
                 raise FileFormatError(
                     folder / SUITE_FILE,
-                    f"worlds[{i}].{key}",
-                    entry[key],
-                    f"disagrees with {entry['id']}/{WORLD_FILE} ({getattr(world, key)!r})",
+                    field,
+                    given,
+                    f"disagrees with {entry['id']}/{WORLD_FILE} ({value!r})",
                 )
         worlds.append(world)
     return worlds

@@ -305,6 +305,8 @@ def _parse_world(data: Any, source: object) -> World:
         raise _fail(source, "reference_path", raw_path, "expected a list of [x, y]")
     path = [_point(source, f"reference_path[{j}]", p) for j, p in enumerate(raw_path)]
     length = _number(source, "reference_length", data.get("reference_length", 0.0))
+    if length < 0:
+        raise _fail(source, "reference_length", length, "expected a length >= 0")
     raw_metrics = data.get("metrics", {})
     if not isinstance(raw_metrics, dict):
         raise _fail(source, "metrics", raw_metrics, "expected an object")

@@ -138,6 +138,29 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+OS_ERROR_TEXT: dict[type[OSError], str] = {
+    FileExistsError: "a file is in the way where a folder is to be made (give another path)",
+    NotADirectoryError: "a file stands where a folder is expected on this path",
+    IsADirectoryError: "is a folder, where a file is expected",
+    PermissionError: "permission denied",
+}
+"""What the OS errors a user's paths cause mean, in the terms of the command line."""
+
+
+def os_error_text(exc: OSError) -> str:
+    """One line for an OS error on a path: the path first, then what went wrong in plain words.
+
+    Args:
+        exc: The error, ``filename`` set where the OS names the path.
+
+    Returns:
+        The message, without the command's prefix.
+    """
+    what = next((t for k, t in OS_ERROR_TEXT.items() if isinstance(exc, k)), None)
+    text = what or exc.strerror or str(exc)
+    return f"{exc.filename}: {text}" if exc.filename else text
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``p3at`` command.
 
@@ -165,8 +188,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"p3at {args.command}: error: {exc}", file=sys.stderr)
         return exc.exit_code
     except OSError as exc:  # an unwritable --out, a folder where a file was expected, a full disk
-        where = f" {exc.filename!r}" if exc.filename else ""
-        print(f"p3at {args.command}: error:{where} {exc.strerror or exc}", file=sys.stderr)
+        print(f"p3at {args.command}: error: {os_error_text(exc)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"p3at {args.command}: interrupted", file=sys.stderr)

@@ -196,3 +196,33 @@ def test_a_resumed_run_cannot_go_back(tmp_path: Path, capsys: pytest.CaptureFixt
     argv = ["train", "--resume", "--out", str(tmp_path / "run"), "--total-steps", "100"]
     assert main(argv) == 2
     assert "--total-steps 100 is below the 300 steps the run" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("more", "said"),
+    [
+        (["--live-port", "-5"], "--live-port applies only with --live"),
+        (["--live-every", "3", "--live-rate", "0"], "--live-every, --live-rate apply only with"),
+        (["--live", "--live-rate", "0"], "--live-rate must be positive, got 0.0"),
+        (["--out", "{tmp}"], "is a folder; --out names the metrics file"),
+        (["--mcap", "{tmp}"], "is a folder; --mcap names the log file"),
+    ],
+)
+def test_eval_refuses_options_that_would_be_ignored_or_fail_late(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], more: list[str], said: str
+) -> None:
+    more = [m.replace("{tmp}", str(tmp_path)) for m in more]
+    out = [] if "--out" in more else ["--out", str(tmp_path / "m.json")]
+    assert main(["eval", "apf", "--suite", "test-easy", "--episodes", "1", *out, *more]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and said in err[0], err
+
+
+def test_a_file_in_the_way_of_a_folder_is_said_in_plain_words(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (tmp_path / "afile").write_text("")
+    assert main(["train", "--total-steps", "10", "--out", str(tmp_path / "afile")]) == 2
+    err = capsys.readouterr().err.strip()
+    said = "a file is in the way where a folder is to be made (give another path)"
+    assert err == f"p3at train: error: {tmp_path / 'afile'}: {said}"

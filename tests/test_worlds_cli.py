@@ -161,3 +161,18 @@ def test_check_and_every_reader_refuse_an_index_that_disagrees_with_its_worlds(
     assert named in capsys.readouterr().err
     with pytest.raises(FileFormatError, match=named.replace("[", r"\[").replace("]", r"\]")):
         load_suite(broken)  # what eval, train and the env read a suite with
+
+
+def test_check_names_the_field_a_hand_edit_changed(suite, tmp_path, capsys) -> None:
+    import shutil
+
+    broken = tmp_path / "b"
+    shutil.copytree(suite, broken)
+    world_json = broken / "medium-0000040" / "world.json"
+    data = json.loads(world_json.read_text())
+    data["bogus"] = 1
+    world_json.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    assert main(["worlds", "check", str(broken / "medium-0000040")]) == 1
+    assert "not in canonical form (rewritten by hand?): field 'bogus' is not a world's" in (
+        capsys.readouterr().err
+    )

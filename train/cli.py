@@ -295,6 +295,8 @@ def _eval_handler(args: argparse.Namespace) -> int:
         sweep = sweep_output(out, args.out, args.force)
         run_sweep(args.target, args.suite, sweep, args.episodes, args.seed, apf_config, args.env)
         return 0
+    if args.mcap is not None and Path(args.mcap).is_dir():
+        raise InputError(f"--mcap {args.mcap} is a folder; --mcap names the log file (a .mcap)")
     if args.mcap is not None and Path(args.mcap).exists() and not args.force:
         raise InputError(
             f"--mcap {args.mcap} holds an earlier recording; pass --force to replace it"

@@ -407,6 +407,8 @@ def eval_output(
         named = Path(target).is_file() and ckpt.name != "best.pt"
         folder = f"eval-{ckpt.stem}-{suite_name}" if named else f"eval-{suite_name}"
         path = ckpt.parent / folder / "metrics.json"
+    if path.is_dir():
+        raise InputError(f"--out {path} is a folder; --out names the metrics file (a .json)")
     if path.exists() and not force:
         raise InputError(
             f"{path} holds an earlier evaluation; pass --force to replace it, or --out FILE"

@@ -312,6 +312,8 @@ def add_live_arguments(parser: Any, what: str, speed: float | None = None) -> No
         action="store_true",
         help="with --live, keep the server up at the end until the viewer disconnects",
     )
+    names = ("live_port", "live_every", "live_rate", "live_speed", "live_wait", "live_hold")
+    parser.set_defaults(live_defaults={n: parser.get_default(n) for n in names})
 
 
 def live_from_args(args: Any) -> LiveServer | None:
@@ -320,13 +322,27 @@ def live_from_args(args: Any) -> LiveServer | None:
     With ``--live-wait`` it returns once a viewer has subscribed.
 
     Raises:
-        InputError: A port outside 0..65535, or a negative ``--live-speed``.
+        InputError: A ``--live-*`` option without ``--live``, a port outside 0..65535, an
+            ``--live-every`` below 1, a ``--live-rate`` that is not positive, or a negative
+            ``--live-speed``.
     """
     if not getattr(args, "live", False):
+        given = [
+            "--" + name.replace("_", "-")
+            for name, default in getattr(args, "live_defaults", {}).items()
+            if getattr(args, name, default) != default
+        ]
+        if given:
+            verb = "applies" if len(given) == 1 else "apply"
+            raise InputError(f"{', '.join(given)} {verb} only with --live")
         return None
     if not 0 <= args.live_port <= 65535:
         raise InputError(f"--live-port must be 0..65535, got {args.live_port}")
+    if args.live_every < 1:
+        raise InputError(f"--live-every must be 1 or more, got {args.live_every}")
     rate = getattr(args, "live_rate", DEFAULT_RATE_HZ)
+    if not rate > 0:
+        raise InputError(f"--live-rate must be positive, got {rate}")
     speed = getattr(args, "live_speed", None)
     if speed is not None and speed < 0:
         raise InputError(f"--live-speed must be 0 or more, got {speed}")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import itertools
+import json
 import logging
 import math
 import shutil
@@ -11,6 +12,7 @@ import sys
 from collections.abc import Callable
 from functools import partial
 from pathlib import Path
+from typing import Any
 
 import mujoco
 import shapely
@@ -231,8 +233,14 @@ def check_world(folder: Path, xml_required: bool = True) -> World:
     """
     world = load_world(folder)
     jpath = folder / WORLD_FILE
-    if jpath.read_text(encoding="utf-8") != world_json(world):
-        raise CheckFailedError(f"{jpath}: not in canonical form (rewritten by hand?)")
+    text = jpath.read_text(encoding="utf-8")
+    if text != world_json(world):
+        where = _first_difference(json.loads(text), json.loads(world_json(world)))
+        where = where or ": in its layout or the spelling of a number"
+        raise CheckFailedError(
+            f"{jpath}: not in canonical form (rewritten by hand?){where}; `p3at worlds show` "
+            "reads it as it loads"
+        )
     cfg = world.config
     arena = shapely.box(*world.arena).buffer(1e-6)
     for i, obstacle in enumerate(world.obstacles):
@@ -284,6 +292,33 @@ def check_world(folder: Path, xml_required: bool = True) -> World:
             f"{xml}: obstacle geoms {sorted(seen)} do not match {len(world.obstacles)} obstacles"
         )
     return world
+
+
+def _first_difference(given: Any, canonical: Any, where: str = "") -> str:
+    """Where a world file departs from its canonical form, as ``": field F = V, canonical W"``.
+
+    Empty where only the layout (indentation, key order, number spelling) differs.
+    """
+    if isinstance(given, dict) and isinstance(canonical, dict):
+        for key in sorted(given.keys() | canonical.keys()):
+            name = f"{where}.{key}" if where else key
+            if key not in canonical:
+                return f": field {name!r} is not a world's"
+            if key not in given:
+                return f": field {name!r} is missing"
+            found = _first_difference(given[key], canonical[key], name)
+            if found:
+                return found
+        return ""
+    if isinstance(given, list) and isinstance(canonical, list) and len(given) == len(canonical):
+        for i, (a, b) in enumerate(zip(given, canonical, strict=True)):
+            found = _first_difference(a, b, f"{where}[{i}]")
+            if found:
+                return found
+        return ""
+    if given != canonical:
+        return f": field {where!r} = {given!r}, which loads as {canonical!r}"
+    return ""
 
 
 def cmd_check(args: argparse.Namespace) -> int:

@@ -66,6 +66,7 @@ def test_targets_are_told_apart():
         ("pol_returns", "pol_returns:make", "returned 3, not a callable policy"),
         ("pol_shape", "pol_shape:make", r"returned \[0, 1, 2\] for the action space Discrete"),
         ("pol_float", "pol_float:make", "expected an integer in 0..4"),
+        ("pol_raises", "pol_raises:make", "its factory raised KeyError: 'weights'"),
     ],
 )
 def test_a_bad_policy_is_one_line_and_exit_2(
@@ -78,6 +79,7 @@ def test_a_bad_policy_is_one_line_and_exit_2(
         "pol_returns": "def make(env):\n    return 3\n",
         "pol_shape": "def make():\n    return lambda obs: [0, 1, 2]\n",
         "pol_float": "def make():\n    return lambda obs: 1.5\n",
+        "pol_raises": "def make(env):\n    return {}['weights']\n",
     }
     if module is not None:
         write_module(tmp_path, module, bodies[module])

@@ -13,6 +13,7 @@ from __future__ import annotations
 import importlib
 import inspect
 import json
+import logging
 import os
 import re
 import sys
@@ -32,7 +33,7 @@ from p3at_mj import (
     NAV_ENV_ID,
     TUNED_ENV_ID,
 )
-from p3at_mj.errors import InputError
+from p3at_mj.errors import InputError, P3atError
 from p3at_mj.scene import ModelCache
 from p3at_mj.worlds.world import World
 from p3at_mj_train.envs import nav_of
@@ -48,6 +49,8 @@ from p3at_mj_train.evaluate import (
 
 ENV_IDS: tuple[str, ...] = (TUNED_ENV_ID, NAV_ENV_ID, CONTINUOUS_TUNED_ENV_ID, CONTINUOUS_ENV_ID)
 """The envs a user's policy may drive (``--env``); the first, the presets' env, by default."""
+
+log = logging.getLogger(__name__)
 
 DEFAULT_BATCH = 16
 """Episodes a batched policy drives together unless it sets ``batch_size``."""
@@ -339,7 +342,16 @@ def callable_loader(
         chosen = env_id or ENV_IDS[0]
         env = _make_env(chosen, worlds, models)
         try:
-            policy = factory(env) if _takes_argument(factory) else factory()
+            try:
+                policy = factory(env) if _takes_argument(factory) else factory()
+            except P3atError:
+                raise
+            except Exception as exc:  # the user's code: one line here, its traceback with -v
+                log.debug("policy %s: its factory raised", target, exc_info=True)
+                raise InputError(
+                    f"policy {target}: its factory raised {type(exc).__name__}: {exc} "
+                    "(p3at -v eval ... shows the traceback)"
+                ) from None
             if not callable(policy):
                 raise InputError(
                     f"policy {target} returned {policy!r}, not a callable policy: the target names "

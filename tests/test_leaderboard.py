@@ -242,6 +242,27 @@ def test_bad_folders_give_one_line_and_exit_2(
     assert not (tmp_path / "a.md").exists()
 
 
+def test_a_folder_given_twice_is_refused_by_any_path(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    entry = _copy(tmp_path)
+    (tmp_path / "link").symlink_to(entry)
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / "a.md"
+    (tmp_path / "other").mkdir()
+    twice = "the same folder is given twice"
+    for again, named in [
+        ("entry", f"entry: {twice};"),  # the same path
+        ("./entry/", f"entry: {twice};"),  # the same path written otherwise
+        (str(entry), f"{entry}: {twice} (as entry and {entry});"),
+        ("link", f"link: {twice} (as entry and link);"),
+        ("other/../entry", f"other/../entry: {twice} (as entry and other/../entry);"),
+    ]:
+        assert main(["leaderboard", "entry", again, "--out", str(out)]) == 2
+        assert named in _error_line(capsys)
+    assert not out.exists()
+
+
 def test_an_entry_is_written_with_its_readme_rows_and_robustness(tmp_path: Path) -> None:
     entry = _copy(tmp_path)
     sweep = {

@@ -22,8 +22,8 @@ from tqdm import tqdm
 from tqdm.contrib.logging import logging_redirect_tqdm
 
 from p3at_mj.errors import InputError
-from p3at_mj.files import folder_lock
-from p3at_mj_train.bench.data import export_results
+from p3at_mj.files import LOCK_FILE, folder_lock
+from p3at_mj_train.bench.data import RESULTS_DIR, check_folder, export_results
 from p3at_mj_train.bench.estimate import estimate_seconds, job_wall_s
 from p3at_mj_train.bench.jobs import (
     DEFAULT_BASELINES,
@@ -46,7 +46,7 @@ from p3at_mj_train.bench.jobs import (
 )
 from p3at_mj_train.bench.ray_tasks import RayOptions, check_options, command_args
 from p3at_mj_train.bench.report import write_report
-from p3at_mj_train.bench.reuse import reuse_finished
+from p3at_mj_train.bench.reuse import RUNS_DIR, reuse_finished
 from p3at_mj_train.bench.runners import import_ray, run_local, run_ray
 from p3at_mj_train.bench.verify import SUITE_HASHES, suite_hashes
 from p3at_mj_train.provenance import provenance
@@ -212,7 +212,9 @@ def _check_options(opts: BenchOptions) -> None:
     """Refuse bad options before any job starts.
 
     Raises:
-        InputError: An unknown backend, no jobs at once, an address without Ray, Ray missing.
+        InputError: An unknown backend, no jobs at once, an address or Ray flags without Ray,
+            planners asked for and left out, sweep options without ``--perturb``, an ``--out``
+            that is no benchmark folder, Ray missing.
     """
     if opts.backend not in BACKENDS:
         raise InputError(f"--backend must be one of {', '.join(BACKENDS)}, got {opts.backend!r}")
@@ -220,9 +222,51 @@ def _check_options(opts: BenchOptions) -> None:
         raise InputError(f"--jobs must be at least 1, got {opts.jobs}")
     if opts.address and opts.backend != "ray":
         raise InputError("--address needs --backend ray")
+    ray_flags = command_args(opts.ray)
+    if ray_flags and opts.backend != "ray":
+        raise InputError(f"{' '.join(ray_flags)} needs --backend ray")
+    if not opts.apf and list(opts.baselines) != list(DEFAULT_BASELINES):
+        raise InputError(
+            f"--no-apf leaves out the planners, but --baselines {','.join(opts.baselines)} asks "
+            "for them: give one of the two"
+        )
+    sweep = {
+        "--perturb-suite": (opts.perturb_suite, DEFAULT_PERTURB_SUITE),
+        "--perturb-episodes": (opts.perturb_episodes, DEFAULT_PERTURB_EPISODES),
+    }
+    given = [f"{flag} {value}" for flag, (value, default) in sweep.items() if value != default]
+    if given and not opts.perturb:
+        raise InputError(f"{' '.join(given)} needs --perturb (the robustness sweeps)")
+    _check_out(Path(opts.out))
     if opts.backend == "ray":
         check_options(opts.ray)
         import_ray()
+
+
+BENCH_FOLDERS = (RUNS_DIR, RESULTS_DIR)
+"""What a benchmark folder holds once its first job has started: its jobs, or their results."""
+
+
+def _check_out(out: Path) -> None:
+    """Refuse an ``--out`` that is a file, or a folder with other things than a benchmark.
+
+    A new or empty folder starts a benchmark; one with ``runs/`` or ``results/`` (an earlier
+    run of it, or its committed copy) continues it; one holding only the lock file of a bench
+    stopped before its first job starts it too.
+
+    Raises:
+        InputError: Naming the path and what it holds.
+    """
+    check_folder(out, "--out")
+    if not out.is_dir() or any((out / name).is_dir() for name in BENCH_FOLDERS):
+        return
+    held = sorted(p.name for p in out.iterdir() if p.name != LOCK_FILE)
+    if held:
+        shown = ", ".join(held[:3]) + (", ..." if len(held) > 3 else "")
+        raise InputError(
+            f"--out {out}: not a benchmark folder (it holds {shown} but no "
+            f"{RUNS_DIR}/ or {RESULTS_DIR}/); give a new or empty folder, or a benchmark's"
+        )
 
 
 def _backend(opts: BenchOptions) -> Runner:

@@ -29,7 +29,7 @@ import numpy as np
 
 from p3at_mj.errors import InputError
 from p3at_mj.files import write_json
-from p3at_mj_train.bench.data import RESULTS_DIR
+from p3at_mj_train.bench.data import RESULTS_DIR, check_folder
 from p3at_mj_train.bench.statistics.comparable import episode_value
 from p3at_mj_train.bench.statistics.family import suite_runs
 from p3at_mj_train.bench.verify import PRIMARY_SUITE, Method, VerifiedResults, verify_results
@@ -123,10 +123,11 @@ def export_checkpoints(directory: Path, to: Path, suite: str = PRIMARY_SUITE) ->
         What was published, in the order of ``meta.json``'s methods.
 
     Raises:
-        InputError: ``suite`` was not evaluated, a job's checkpoint is missing, or ``to`` lies
-            inside the benchmark's ``results/``.
+        InputError: ``suite`` was not evaluated, a job's checkpoint is missing, or ``to`` is a
+            file or lies inside the benchmark's ``results/``.
         FileFormatError: The directory fails :func:`verify_results`.
     """
+    check_folder(to, "--to")
     results = verify_results(directory)
     if suite not in results.suites:
         raise InputError(

@@ -187,7 +187,10 @@ def _register_bench(subparsers: Subparsers, name: str, help_text: str) -> None:
     add_ray_flags(p)
     p.add_argument("--no-apf", action="store_true", help="leave out the planners")
     p.add_argument(
-        "--out", default=DEFAULTS.out, help=f"benchmark directory (default {DEFAULTS.out})"
+        "--out",
+        default=DEFAULTS.out,
+        help="benchmark directory: a new or empty folder, or an earlier benchmark's (holding "
+        f"runs/ or results/) to continue (default {DEFAULTS.out})",
     )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     add_config_flags(p, "configuration of every preset", skip=frozenset({"seed", "total_steps"}))

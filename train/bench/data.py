@@ -83,8 +83,12 @@ def _job_results(value: Any) -> bool:
 
 META_FIELDS: tuple[tuple[str, Callable[[Any], bool], str], ...] = (
     ("presets", _strings, "a list of preset names"),
-    ("seeds", lambda v: isinstance(v, int) and not isinstance(v, bool) and v >= 0, "a count"),
-    ("suites", _strings, "a list of suite names"),
+    (
+        "seeds",
+        lambda v: isinstance(v, int) and not isinstance(v, bool) and v >= 1,
+        "a count of at least 1 (p3at bench --seeds)",
+    ),
+    ("suites", lambda v: _strings(v) and bool(v), "a list of suite names, at least one"),
     ("paper_world", lambda v: isinstance(v, str), "a suite or world"),
     ("jobs", _job_results, "a list of job results, each with a name and ok"),
 )
@@ -185,6 +189,20 @@ def read_meta(directory: Path) -> dict[str, Any]:
     return meta
 
 
+def check_folder(path: Path, flag: str) -> None:
+    """Refuse an output folder that is an existing file, naming the option that gave it.
+
+    Args:
+        path: The folder (made later if missing).
+        flag: The option, as the message names it (``--to``, ``--out``).
+
+    Raises:
+        InputError: ``path`` exists and is not a folder.
+    """
+    if path.exists() and not path.is_dir():
+        raise InputError(f"{flag} {path}: is a file, not a folder")
+
+
 def rebuild(directory: Path, out: Path | None = None) -> Path:
     """Write a benchmark's report again from its committed results, without training.
 
@@ -194,7 +212,13 @@ def rebuild(directory: Path, out: Path | None = None) -> Path:
 
     Returns:
         The report file.
+
+    Raises:
+        InputError: No results in ``directory``, or ``out`` is a file.
+        FileFormatError: ``meta.json`` or a finished job's file is broken (the message names it).
     """
+    if out is not None:
+        check_folder(out, "--to")
     meta = read_meta(directory)
     target = out or directory
     return write_report(target, meta, runs=directory / RESULTS_DIR)

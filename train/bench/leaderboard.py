@@ -189,6 +189,20 @@ def dynamics_groups(rows: Sequence[Row]) -> list[tuple[str, list[Row]]]:
     return sorted(groups.items(), key=lambda g: _dynamics_order(g[0]))
 
 
+def _refuse_repeated(folders: Sequence[Path]) -> None:
+    """Refuse a folder given twice (by one path or two paths to it): its rows would count twice.
+
+    Raises:
+        InputError: Naming the folder as given (both ways when they differ).
+    """
+    seen: dict[Path, Path] = {}
+    for folder in folders:
+        first = seen.setdefault(folder.resolve(), folder)
+        if first is not folder:
+            also = "" if str(first) == str(folder) else f" (as {first} and {folder})"
+            raise InputError(f"{folder}: the same folder is given twice{also}; give each once")
+
+
 def leaderboard_rows(folders: Sequence[Path]) -> tuple[list[Row], list[VerifiedResults]]:
     """Verify every folder, then rank every method of every folder among its dynamics' rows.
 
@@ -200,8 +214,7 @@ def leaderboard_rows(folders: Sequence[Path]) -> tuple[list[Row], list[VerifiedR
         InputError: A folder is missing or has no results; or the same folder is given twice.
         FileFormatError: A folder failed a check (:func:`verify_results`).
     """
-    if len(set(folders)) != len(folders):
-        raise InputError(f"a folder is given twice: {', '.join(map(str, folders))}")
+    _refuse_repeated(folders)
     verified = [verify_results(f) for f in folders]
     rows = [method_row(v, m) for v in verified for m in v.methods.values()]
     return [r for _, group in dynamics_groups(rows) for r in rank_rows(group)], verified

@@ -11,7 +11,8 @@ paper world, method and sweep (:func:`p3at_mj_train.bench.jobs.check_finished_ma
 is refused with the job, the source and what differs, before any job runs. The copy lands whole
 (built beside the job's folder, then renamed), with its ``job.json`` pointing at its new folder;
 ``meta.json`` records where each reused job came from (``reused``), and its own ``done.json``
-keeps the wall time it took where it ran.
+keeps the wall time it took where it ran. A source none of whose finished jobs is planned here
+gives nothing, with a warning naming it and some of its jobs.
 """
 
 from __future__ import annotations
@@ -92,6 +93,7 @@ def reuse_finished(
     for source in sources:
         root = job_folder(Path(source))
         theirs = _digests(root)
+        _warn_unplanned(source, root, jobs)
         for job in jobs:
             src = root / job.name
             if job.name in reused or job_done(job) or not (src / "done.json").is_file():
@@ -117,6 +119,25 @@ def reuse_finished(
     if reused:
         log.info("reused %d finished jobs: %s", len(reused), ", ".join(reused))
     return reused
+
+
+SHOWN_JOBS = 5
+"""The finished jobs of a source a warning lists at most."""
+
+
+def _warn_unplanned(source: str, root: Path, jobs: Sequence[Job]) -> None:
+    """Warn of a source none of whose finished jobs this benchmark plans: it gives nothing."""
+    finished = sorted(d.name for d in root.iterdir() if (d / "done.json").is_file())
+    if {j.name for j in jobs} & set(finished):
+        return
+    shown = ", ".join(finished[:SHOWN_JOBS]) + (", ..." if len(finished) > SHOWN_JOBS else "")
+    log.warning(
+        "--reuse %s: reused 0 jobs; none of its %d finished jobs (%s) is planned here "
+        "(check --presets, --methods, --seeds and --baselines)",
+        source,
+        len(finished),
+        shown,
+    )
 
 
 def _copy(src: Path, dest: Path, job: Job) -> None:

@@ -110,14 +110,18 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
     Returns:
         The path of ``report.md``.
     """
-    out.mkdir(parents=True, exist_ok=True)
     runs = runs or out / "runs"
     labels: list[str] = list(meta["presets"])
     methods: list[str] = list(meta.get("methods", []))
     everyone = labels + methods
     suites: list[str] = list(meta["suites"])
     failed = [r for r in meta["jobs"] if not r["ok"]]
+    # every file read before anything is written: a damaged one stops the report whole
     jobs, configs, apf_job = finished_jobs(runs, meta, everyone)
+    planners = {
+        name: load_job(runs / name) for name in BASELINES if (runs / name / "done.json").is_file()
+    }
+    sweeps = load_sweeps(runs, jobs, planners)
     presets = {label: jobs[label] for label in labels}
 
     rng = np.random.default_rng(BOOTSTRAP_SEED)
@@ -125,6 +129,7 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
     apf = apf_numbers(apf_job, suites)
     baseline = pick_baseline(configs, labels)
 
+    out.mkdir(parents=True, exist_ok=True)
     world = _draw_figures(out, meta, labels, methods, jobs, numbers, apf, apf_job)
     data = {
         "meta": meta,
@@ -137,9 +142,6 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
         "figures": list(FIGURES),
         "stability_rule": {"window": STABLE_WINDOW, "band": STABLE_BAND},
         "checkpoints": checkpoint_numbers(presets, suites),
-    }
-    planners = {
-        name: load_job(runs / name) for name in BASELINES if (runs / name / "done.json").is_file()
     }
     data["planners"] = planner_comparisons(presets, planners, suites)
     paper = {"avg_loss": PAPER["avg_loss"]["change"], "avg_reward": PAPER["avg_reward_change"]}
@@ -166,7 +168,6 @@ def write_report(out: Path, meta: dict[str, Any], runs: Path | None = None) -> P
         about = {lb: _about(lb, jobs[lb]) for lb in methods}
         data["ranking"], data["methods"] = ranked, about
         statistics_md["ranking"] = ranking_lines(ranked, list(about.values()))
-    sweeps = load_sweeps(runs, jobs, planners)
     if sweeps:  # a benchmark without sweeps has neither the section nor its figure
         robust = robustness_numbers(sweeps, kinds, BOOTSTRAP_SEED)
         data["robustness"], data["figures"] = robust, [*FIGURES, ROBUSTNESS_FIGURE]

@@ -17,13 +17,13 @@ markdown. A benchmark without sweeps has no section, no figure and no ``robustne
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from p3at_mj.worlds.io import read_json
 from p3at_mj_train.bench.figures import COLOURS, figure, save_figure
 from p3at_mj_train.bench.statistics.inference import Interval, mean_ci
 from p3at_mj_train.bench.statistics.permutation import claim_rng
@@ -56,7 +56,7 @@ def load_sweeps(
     found: dict[str, list[dict[str, Any]]] = {}
     for label, names in named.items():
         sweeps = [
-            json.loads((runs / n / ROBUSTNESS_FILE).read_text(encoding="utf-8"))
+            read_json(runs / n / ROBUSTNESS_FILE)  # one line naming a damaged file
             for n in names
             if (runs / n / ROBUSTNESS_FILE).is_file()
         ]

@@ -10,7 +10,7 @@ ablations compare.
 from __future__ import annotations
 
 import csv
-import json
+import io
 import math
 from collections.abc import Sequence
 from pathlib import Path
@@ -20,6 +20,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from p3at_mj import trajectory
+from p3at_mj.errors import FileFormatError
+from p3at_mj.worlds.io import read_json
 from p3at_mj.worlds.world import World
 from p3at_mj_train.bench.jobs import LAST_EVAL_DIR, preset_seeds
 from p3at_mj_train.bench.statistics.ablation import Ablation
@@ -51,34 +53,73 @@ SUITE_METRICS: tuple[tuple[str, str, str], ...] = (
 # --- reading the jobs -----------------------------------------------------------------------------
 
 
-def _read_json(path: Path) -> Any:
-    try:
-        return json.loads(path.read_text())
-    except (OSError, ValueError):
+def _read_json(path: Path, required: bool = False) -> dict[str, Any] | None:
+    """The JSON object of a job's file; None when the file is missing (and not ``required``).
+
+    Raises:
+        FileFormatError: The file is there but cannot be read, is not JSON (truncated) or not an
+            object; or it is ``required`` and missing.
+    """
+    if not required and not path.exists():
         return None
+    data = read_json(path)
+    if not isinstance(data, dict):
+        raise FileFormatError(path, "<json>", type(data).__name__, "expected a JSON object")
+    return data
+
+
+CURVE_COLUMNS: tuple[str, ...] = ("episode", "step", "reward", "loss")
+"""The columns of ``run/curves.csv`` the report reads (an empty value is no number: NaN)."""
 
 
 def _read_curves(path: Path) -> dict[str, NDArray[np.float64]]:
+    """The report's columns of a run's ``curves.csv`` (empty without the file).
+
+    Raises:
+        FileFormatError: The file cannot be read, lacks a column, has a row cut short (a
+            truncated file) or too long, or a value that is not a number.
+    """
     if not path.is_file():
         return {}
-    with path.open(newline="") as f:
-        rows = list(csv.DictReader(f))
-    out: dict[str, NDArray[np.float64]] = {}
-    for key in ("episode", "step", "reward", "loss"):
-        out[key] = np.array(
-            [float(r[key]) if r.get(key) not in (None, "") else np.nan for r in rows]
-        )
-    return out
+    try:
+        text = path.read_text(encoding="utf-8")
+        reader = csv.DictReader(io.StringIO(text))
+        rows = list(reader)
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
+        raise FileFormatError(path, "<file>", None, f"cannot read: {exc}") from None
+    header = list(reader.fieldnames or [])
+    for key in CURVE_COLUMNS:
+        if key not in header:
+            raise FileFormatError(path, key, None, f"missing column (the header is {header})")
+    out: dict[str, list[float]] = {key: [] for key in CURVE_COLUMNS}
+    for i, row in enumerate(rows):
+        # a short row has None for its missing cells, a long one a list of the extra ones
+        cells = sum(len(v) if isinstance(v, list) else v is not None for v in row.values())
+        if cells != len(header):
+            problem = "the file looks truncated" if cells < len(header) else "too many"
+            raise FileFormatError(
+                path, f"row {i + 1}", f"{cells} cells", f"expected {len(header)}: {problem}"
+            )
+        for key in CURVE_COLUMNS:
+            try:
+                out[key].append(float(row[key]) if row[key] != "" else np.nan)
+            except ValueError:
+                raise FileFormatError(
+                    path, f"row {i + 1}.{key}", row[key], "expected a number"
+                ) from None
+    if not text.endswith("\n"):  # every row is written whole, with its line end
+        last = text.splitlines()[-1] if text else ""
+        raise FileFormatError(path, f"row {len(rows)}", last, "cut short: the file looks truncated")
+    return {key: np.array(values, dtype=np.float64) for key, values in out.items()}
 
 
 def _read_evals(folder: Path) -> dict[str, Any]:
-    """Suite -> the metrics of each readable ``<suite>.json`` in a folder (empty without one)."""
-    evals = {}
-    for f in sorted(folder.glob("*.json")) if folder.is_dir() else []:
-        data = _read_json(f)
-        if data is not None:
-            evals[f.stem] = data
-    return evals
+    """Suite -> the metrics of each ``<suite>.json`` in a folder (empty without one).
+
+    Raises:
+        FileFormatError: One of them cannot be read (a truncated file).
+    """
+    return {f.stem: _read_json(f) for f in sorted(folder.glob("*.json")) if folder.is_dir()}
 
 
 def load_job(directory: Path) -> dict[str, Any]:
@@ -86,10 +127,14 @@ def load_job(directory: Path) -> dict[str, Any]:
 
     Returns:
         ``{"job", "done", "summary", "curves", "eval": {suite: metrics}, "eval_last": {suite:
-        metrics of last.pt}, "paper"}`` (missing parts empty or None).
+        metrics of last.pt}, "paper"}`` (missing parts empty or None; ``job.json`` is required).
+
+    Raises:
+        FileFormatError: ``job.json`` is missing, or a file of the job is there but cannot be
+            read (the message names it): a finished job's numbers are never dropped in silence.
     """
     return {
-        "job": _read_json(directory / "job.json"),
+        "job": _read_json(directory / "job.json", required=True),
         "done": _read_json(directory / "done.json"),
         "summary": _read_json(directory / "run" / "summary.json"),
         "curves": _read_curves(directory / "run" / "curves.csv"),
@@ -304,7 +349,14 @@ def shaping_contrasts(
 def finished_jobs(
     runs: Path, meta: dict[str, Any], labels: list[str]
 ) -> tuple[dict[str, list[dict[str, Any]]], dict[str, dict[str, Any]], dict[str, Any] | None]:
-    """The finished jobs per preset, each preset's configuration, and the APF job (or None)."""
+    """The finished jobs per preset, each preset's configuration, and the APF job (or None).
+
+    A job counts as finished when ``meta.json`` says it ended well and its ``done.json`` is
+    there (the report tells how many of each preset's seeds did).
+
+    Raises:
+        FileFormatError: A finished job's file is damaged (:func:`_finished_job`).
+    """
     results = {r["name"]: r for r in meta["jobs"]}
     jobs: dict[str, list[dict[str, Any]]] = {label: [] for label in labels}
     configs: dict[str, dict[str, Any]] = {}
@@ -313,13 +365,34 @@ def finished_jobs(
             name = f"{label}-s{seed}"
             d = runs / name
             if name in results and results[name]["ok"] and (d / "done.json").is_file():
-                job = load_job(d)
+                job = _finished_job(d, meta, seed)
                 jobs[label].append(job)
                 configs.setdefault(label, job["job"]["config"])
     apf_job = None
     if "apf" in results and results["apf"]["ok"] and (runs / "apf" / "done.json").is_file():
-        apf_job = load_job(runs / "apf")
+        apf_job = _finished_job(runs / "apf", meta, None)
     return jobs, configs, apf_job
+
+
+def _finished_job(directory: Path, meta: dict[str, Any], seed: int | None) -> dict[str, Any]:
+    """:func:`load_job` of a finished job, with its seed, configuration and every evaluation.
+
+    Raises:
+        FileFormatError: A file of the job is missing or cannot be read, its ``job.json`` has
+            another seed or no configuration, or it has no evaluation on one of the suites.
+    """
+    job = load_job(directory)
+    spec, path = job["job"], directory / "job.json"
+    if spec.get("seed") != seed:
+        raise FileFormatError(path, "seed", spec.get("seed"), f"expected {seed}")
+    if not isinstance(spec.get("config"), dict):
+        raise FileFormatError(path, "config", spec.get("config"), "expected a JSON object")
+    for suite in meta["suites"]:
+        if suite not in job["eval"]:
+            raise FileFormatError(
+                directory / "eval" / f"{suite}.json", "<file>", None, "missing: the job finished"
+            )
+    return job
 
 
 def reference(world: World | None) -> dict[str, Any]:

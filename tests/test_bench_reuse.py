@@ -100,3 +100,61 @@ def test_other_suite_contents_and_bad_folders_are_refused(
     assert run(suite, tmp_path / "d", "--reuse", str(done), presets="classic") == 2
     assert "holds an unfinished classic-s0" in capsys.readouterr().err
     assert (unfinished / "job.json").read_text() == "{}"
+
+
+def test_carried_jobs_of_an_unfinished_benchmark_are_reused(
+    first: tuple[Path, Path], tmp_path: Path
+) -> None:
+    suite, done = first
+    running = tmp_path / "running"  # a benchmark stopped with classic-s1 unfinished
+    shutil.copytree(done / "runs", running / "runs")
+    (running / "runs" / "classic-s1" / "done.json").unlink()
+    carried = tmp_path / "carried"
+    assert main(["bench", "carry", str(running), "--to", str(carried)]) == 0
+    meta = json.loads((carried / "meta.json").read_text())
+    assert meta["jobs"] == ["classic-s0"] and meta["unfinished"] == ["classic-s1"]
+    assert meta["carried_from"] == [str(running)]
+    assert set(meta["suite_hashes"]) == {"mini"}
+    assert (carried / "classic-s0" / "eval" / "mini.json").read_bytes() == (
+        done / "runs" / "classic-s0" / "eval" / "mini.json"
+    ).read_bytes()
+    assert not list(carried.rglob("*.pt"))  # what a report reads, no checkpoints
+    out = tmp_path / "resumed"
+    assert run(suite, out, "--reuse", str(carried), presets="classic") == 0
+    taken = json.loads((out / "results" / "meta.json").read_text())["reused"]
+    assert taken == {"classic-s0": str(carried / "classic-s0")}
+    assert (out / "runs" / "classic-s1" / "run" / "best.pt").is_file()  # run here
+    # carrying again adds what finished since and keeps what the source no longer holds
+    shutil.rmtree(out / "runs" / "classic-s0")
+    assert main(["bench", "carry", str(out), "--to", str(carried)]) == 0
+    meta = json.loads((carried / "meta.json").read_text())
+    assert meta["jobs"] == ["classic-s0", "classic-s1"] and meta["unfinished"] == []
+    assert meta["carried_from"] == [str(running), str(out)]
+
+
+def test_carry_refuses_what_it_cannot_carry(
+    first: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    suite, done = first
+    assert main(["bench", "carry", str(suite), "--to", str(tmp_path / "a")]) == 2
+    assert "no runs/ folder" in capsys.readouterr().err
+    empty = tmp_path / "empty"
+    (empty / "runs" / "classic-s0").mkdir(parents=True)
+    assert main(["bench", "carry", str(empty), "--to", str(tmp_path / "b")]) == 2
+    assert "no finished job in" in capsys.readouterr().err
+    foreign = tmp_path / "foreign"
+    foreign.mkdir()
+    (foreign / "notes.txt").write_text("mine")
+    assert main(["bench", "carry", str(done), "--to", str(foreign)]) == 2
+    assert "that p3at bench carry did not write" in capsys.readouterr().err
+    assert (foreign / "notes.txt").read_text() == "mine"
+    carried = tmp_path / "carried"
+    assert main(["bench", "carry", str(done), "--to", str(carried)]) == 0
+    meta = json.loads((carried / "meta.json").read_text())
+    meta["suite_hashes"] = {"mini": "0" * 64}
+    (carried / "meta.json").write_text(json.dumps(meta))
+    assert main(["bench", "carry", str(done), "--to", str(carried)]) == 2
+    err = capsys.readouterr().err
+    assert "evaluated on other contents of mini" in err and "Traceback" not in err
+    assert run(suite, tmp_path / "c", "--reuse", str(carried), presets="classic") == 2
+    assert "was evaluated on other contents of mini" in capsys.readouterr().err

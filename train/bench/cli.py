@@ -21,12 +21,13 @@ import argparse
 import logging
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from p3at_mj.cli import Subparsers
 from p3at_mj_train.baselines import BASELINES
 from p3at_mj_train.bench.benchmark import BenchOptions, bench
+from p3at_mj_train.bench.carry import carry_finished
 from p3at_mj_train.bench.checkpoints import export_checkpoints
 from p3at_mj_train.bench.data import rebuild
 from p3at_mj_train.bench.leaderboard import DEFAULT_FOLDERS, DEFAULT_OUT, write_leaderboard
@@ -195,30 +196,61 @@ def _register_bench(subparsers: Subparsers, name: str, help_text: str) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     add_config_flags(p, "configuration of every preset", skip=frozenset({"seed", "total_steps"}))
     p.set_defaults(func=_handler)
-    actions = p.add_subparsers(dest="bench_action", metavar="[report|checkpoints]")
-    report = actions.add_parser(
+    actions = p.add_subparsers(dest="bench_action", metavar="[report|checkpoints|carry]")
+    _dir_action(
+        actions,
         "report",
-        help="rebuild the report of a benchmark from its committed results, without training",
-        description="Write DIR/report.md, report.json and the figures again from DIR/results/ "
+        "rebuild the report of a benchmark from its committed results, without training",
+        "Write DIR/report.md, report.json and the figures again from DIR/results/ "
         "(the per-episode results, curves and meta.json that p3at bench wrote).",
+        ("the benchmark directory (holds results/)", "write the report here instead"),
+        _report_handler,
     )
-    report.add_argument("dir", type=Path, help="the benchmark directory (holds results/)")
-    report.add_argument("--to", type=Path, default=None, help="write the report here instead")
-    report.set_defaults(func=_report_handler)
-    ckpts = actions.add_parser(
+    ckpts = _dir_action(
+        actions,
         "checkpoints",
-        help="copy each trained method's best seed's checkpoint out of a benchmark directory",
-        description="Verify a benchmark directory, then copy, for every trained method, the "
+        "copy each trained method's best seed's checkpoint out of a benchmark directory",
+        "Verify a benchmark directory, then copy, for every trained method, the "
         "evaluated checkpoint (a preset's best.pt, an SB3 method's model.zip) of the seed with "
         "the highest mean success on --suite to TO/<method>.pt or .zip, with TO/checkpoints.json "
         "naming each one's job, seed, success per suite and the command that evaluates it.",
+        ("the benchmark directory (holds results/, runs/)", "the output folder"),
+        _checkpoints_handler,
     )
-    ckpts.add_argument("dir", type=Path, help="the benchmark directory (holds results/, runs/)")
-    ckpts.add_argument("--to", type=Path, required=True, help="the output folder")
     ckpts.add_argument(
         "--suite", default=PRIMARY_SUITE, help=f"the suite that picks the seed ({PRIMARY_SUITE})"
     )
-    ckpts.set_defaults(func=_checkpoints_handler)
+    _dir_action(
+        actions,
+        "carry",
+        "copy the finished jobs of a running or stopped benchmark out, for a later --reuse",
+        "Copy each finished job of DIR/runs/ into TO, the files a report reads and "
+        "no checkpoints, with TO/meta.json naming the source, the unfinished jobs and the suites' "
+        "digests; carrying again into TO adds the jobs finished since. A later p3at bench ... "
+        "--reuse TO takes them in and runs the rest.",
+        ("the benchmark directory (holds runs/)", "the carried folder"),
+        _carry_handler,
+    )
+
+
+def _dir_action(
+    actions: Subparsers,
+    name: str,
+    help_text: str,
+    description: str,
+    helps: tuple[str, str],
+    handler: Callable[[argparse.Namespace], int],
+) -> argparse.ArgumentParser:
+    """A ``p3at bench`` action on a benchmark directory ``DIR`` with a ``--to`` folder.
+
+    ``--to`` is optional for ``report`` (default: ``DIR``) and required for the others.
+    """
+    action = actions.add_parser(name, help=help_text, description=description)
+    action.add_argument("dir", type=Path, help=helps[0])
+    required = name != "report"
+    action.add_argument("--to", type=Path, required=required, default=None, help=helps[1])
+    action.set_defaults(func=handler)
+    return action
 
 
 def _report_handler(args: argparse.Namespace) -> int:
@@ -237,6 +269,11 @@ def _checkpoints_handler(args: argparse.Namespace) -> int:
             args.suite,
             100 * entry.success[args.suite],
         )
+    return 0
+
+
+def _carry_handler(args: argparse.Namespace) -> int:
+    carry_finished(args.dir, args.to)
     return 0
 
 

@@ -133,21 +133,35 @@ def export_results(out: Path, meta: dict[str, Any]) -> Path:
     return dest
 
 
+def copy_job_results(job: Path, dest: Path) -> None:
+    """Copy the files of the job folder ``job`` that a report reads into ``dest``.
+
+    Those are :data:`JOB_FILES` and the evaluations, ``eval/*.json`` and ``eval-last/*.json``,
+    in the same layout; checkpoints, replay buffers and logs stay behind.
+
+    Raises:
+        OSError: A file could not be read or written.
+    """
+    for name in JOB_FILES:
+        if (job / name).is_file():
+            (dest / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(job / name, dest / name)
+    for folder in ("eval", LAST_EVAL_DIR):
+        for f in sorted((job / folder).glob("*.json")):
+            (dest / folder).mkdir(parents=True, exist_ok=True)
+            shutil.copy2(f, dest / folder / f.name)
+
+
 def _export(runs: Path, dest: Path, meta: dict[str, Any]) -> None:
     """Write the results of the jobs in ``runs`` into the new folder ``dest``."""
     dest.mkdir(parents=True)
     rows: list[dict[str, Any]] = []
     for job in sorted(p for p in runs.iterdir() if p.is_dir()) if runs.is_dir() else []:
-        for name in JOB_FILES:
-            if (job / name).is_file():
-                (dest / job.name / name).parent.mkdir(parents=True, exist_ok=True)
-                shutil.copy2(job / name, dest / job.name / name)
+        copy_job_results(job, dest / job.name)
         trained = (job / "run").is_dir()
         folders = (("eval", "best.pt" if trained else ""), (LAST_EVAL_DIR, "last.pt"))
         for folder, checkpoint in folders:
             for f in sorted((job / folder).glob("*.json")):
-                (dest / job.name / folder).mkdir(parents=True, exist_ok=True)
-                shutil.copy2(f, dest / job.name / folder / f.name)
                 episodes = json.loads(f.read_text(encoding="utf-8")).get("episode_results", [])
                 rows += [
                     {"job": job.name, "suite": f.stem}

@@ -196,3 +196,30 @@ def test_a_reuse_source_with_no_planned_job_is_named_in_a_warning(
     assert f"--reuse {strong}: reused 0 jobs" in warnings[0]
     assert "none of its 7 finished jobs (map, map-continuous, strong-s0" in warnings[0]
     assert not runs.exists()
+
+
+def test_a_preset_without_validation_is_refused_before_it_trains(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "b"
+    argv = ["bench", "--presets", "classic", "--seeds", "1", "--val-every", "0", "--no-apf"]
+    assert main([*argv, "--total-steps", "10", "--no-progress", "--out", str(out)]) == 2
+    line = _error_line(capsys)
+    assert "--val-every 0: a benchmark validates every run" in line
+    assert "classic-s0's best.pt" in line
+    assert not (out / "runs" / "classic-s0").exists()
+
+
+def test_a_broken_suite_or_paper_world_is_refused_before_any_job(
+    tmp_path: Path, no_bench: list[str], capsys: pytest.CaptureFixture[str]
+) -> None:
+    suite = tmp_path / "suite"
+    shutil.copytree(ROOT / "assets" / "worlds" / "test-easy", suite)
+    world = sorted(suite.glob("*/world.json"))[0]
+    world.write_text(world.read_text(encoding="utf-8")[:100], encoding="utf-8")
+    out = str(tmp_path / "b")
+    assert main(["bench", "--suite", str(suite), "--out", out]) == 2
+    assert f"{world}: field '<json>'" in _error_line(capsys)
+    assert main(["bench", "--paper-world", str(tmp_path / "nowhere"), "--out", out]) == 2
+    assert "no suite at" in _error_line(capsys)
+    assert not no_bench

@@ -23,6 +23,7 @@ from tqdm.contrib.logging import logging_redirect_tqdm
 
 from p3at_mj.errors import InputError
 from p3at_mj.files import LOCK_FILE, folder_lock
+from p3at_mj.worlds import load_worlds
 from p3at_mj_train.bench.data import RESULTS_DIR, check_folder, export_results
 from p3at_mj_train.bench.estimate import estimate_seconds, job_wall_s
 from p3at_mj_train.bench.jobs import (
@@ -49,6 +50,7 @@ from p3at_mj_train.bench.report import write_report
 from p3at_mj_train.bench.reuse import RUNS_DIR, reuse_finished
 from p3at_mj_train.bench.runners import import_ray, run_local, run_ray
 from p3at_mj_train.bench.verify import SUITE_HASHES, suite_hashes
+from p3at_mj_train.evaluate import suite_worlds
 from p3at_mj_train.provenance import provenance
 
 log = logging.getLogger(__name__)
@@ -151,6 +153,7 @@ def _bench(opts: BenchOptions, runner: Runner | None) -> tuple[Path, list[JobRes
         opts.methods,
         opts.sweep(),
     )
+    _check_validation(jobs)
     for job in jobs:  # this benchmark's own finished jobs first: a --reuse fills the rest
         if job_done(job):
             check_finished_match(job)
@@ -208,13 +211,33 @@ def _bench(opts: BenchOptions, runner: Runner | None) -> tuple[Path, list[JobRes
     return report, ordered
 
 
+def _check_validation(jobs: Sequence[Job]) -> None:
+    """Refuse a trained preset's job without validation, before any job runs.
+
+    A benchmark evaluates each run's ``best.pt``, the checkpoint of its best validation, and its
+    report reads ``validation.csv``; a run with ``val_every`` 0 has neither.
+
+    Raises:
+        InputError: A preset's configuration has ``val_every`` below 1.
+    """
+    for job in jobs:
+        every = (job.config or {}).get("val_every", 1) if job.method is None else 1
+        if every < 1:
+            raise InputError(
+                f"--val-every {every}: a benchmark validates every run ({job.name}'s best.pt is "
+                "the checkpoint of its best validation, and the report reads its validation.csv); "
+                "give at least 1"
+            )
+
+
 def _check_options(opts: BenchOptions) -> None:
     """Refuse bad options before any job starts.
 
     Raises:
         InputError: An unknown backend, no jobs at once, an address or Ray flags without Ray,
             planners asked for and left out, sweep options without ``--perturb``, an ``--out``
-            that is no benchmark folder, Ray missing.
+            that is no benchmark folder, Ray missing, a suite or the paper world that cannot be
+            evaluated (a world missing or broken, one without a reference length).
     """
     if opts.backend not in BACKENDS:
         raise InputError(f"--backend must be one of {', '.join(BACKENDS)}, got {opts.backend!r}")
@@ -238,6 +261,9 @@ def _check_options(opts: BenchOptions) -> None:
     if given and not opts.perturb:
         raise InputError(f"{' '.join(given)} needs --perturb (the robustness sweeps)")
     _check_out(Path(opts.out))
+    for suite in opts.suites:  # a broken world stops the bench now, not after training
+        suite_worlds(suite, None)
+    load_worlds(opts.paper_world)
     if opts.backend == "ray":
         check_options(opts.ray)
         import_ray()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -18,6 +19,7 @@ from p3at_mj_train.failure_report import markdown_tables, run, typical
 from p3at_mj_train.failures import (
     analyse_log,
     enclosure,
+    log_labels,
     nearest_hit,
     read_log,
     revisits,
@@ -210,6 +212,18 @@ def _one_error_line(capsys) -> str:
     lines = captured.err.strip().splitlines()
     assert len(lines) == 1 and "Traceback" not in captured.err, captured.err
     return lines[0]
+
+
+def test_logs_of_one_name_in_two_folders_keep_their_own_rows(log: Path, tmp_path: Path) -> None:
+    other = tmp_path / "seed1" / log.name
+    other.parent.mkdir()
+    shutil.copy(log, other)
+    assert log_labels([log, other]) == [f"{tmp_path.name}/improved-s0", "seed1/improved-s0"]
+    assert log_labels([log, tmp_path / "b.mcap"]) == ["improved-s0", "b"]
+    text = markdown_tables(run([str(log), str(other)], str(tmp_path / "report")))
+    assert f"| {tmp_path.name}/improved-s0 | 6 | 16.7% |" in text
+    assert "| seed1/improved-s0 | 6 | 16.7% |" in text
+    assert "| all | 12 | 16.7% |" in text
 
 
 def test_a_log_given_twice_is_refused(log: Path, tmp_path: Path, capsys) -> None:

@@ -27,6 +27,7 @@ from p3at_mj_train.failures import (
     Analysis,
     Trace,
     analyse_log,
+    log_labels,
 )
 
 BEARING_BINS: tuple[tuple[str, float], ...] = (
@@ -233,7 +234,10 @@ def run(logs: Sequence[str], out: str, gallery: int = 0) -> list[Analysis]:
     if gallery < 0:
         raise InputError(f"--gallery must be >= 0, got {gallery}")
     refuse_repeated_files(logs)
-    episodes = [item for log_path in logs for item in analyse_log(log_path)]
+    labels = log_labels(logs)
+    episodes = [
+        item for path, label in zip(logs, labels, strict=True) for item in analyse_log(path, label)
+    ]
     rows = [row for row, _, _ in episodes]
     if not rows:
         raise InputError(

@@ -127,7 +127,7 @@ class Analysis:
     """An episode measured against its world (one row of ``failures.json``).
 
     Attributes:
-        source: The log it came from (the file's stem).
+        source: The log it came from (its stem, or its last folders where stems repeat).
         episode: Its number in that log.
         world_id: Its world.
         outcome: How it ended.
@@ -431,15 +431,35 @@ def failure_class(row: Analysis) -> str:
     return row.outcome
 
 
-def analyse_log(path: str | Path) -> list[tuple[Analysis, Trace, World]]:
-    """:func:`analyse` every episode of one log (its stem is the rows' ``source``).
+def log_labels(paths: Sequence[str | Path]) -> list[str]:
+    """A short name for each log that tells it from the others given with it.
+
+    The file's stem where that is unique, else as many of its last folders as tell the logs
+    apart (``a/eval`` and ``b/eval`` for two ``eval.mcap``).
+    """
+    parts = [Path(p).with_suffix("").parts for p in paths]
+    depth = 1
+    while depth < max(map(len, parts), default=1):
+        labels = ["/".join(q[-depth:]) for q in parts]
+        if len(set(labels)) == len(labels):
+            break
+        depth += 1
+    return ["/".join(q[-depth:]) for q in parts]
+
+
+def analyse_log(path: str | Path, source: str | None = None) -> list[tuple[Analysis, Trace, World]]:
+    """:func:`analyse` every episode of one log.
+
+    Args:
+        path: The evaluation log.
+        source: The rows' ``source`` (default: the file's stem; :func:`log_labels`).
 
     Returns:
         One ``(row, episode, world)`` per episode, in order.
     """
     traces, worlds = read_log(path)
     grids = {wid: occupancy(world, inflate=0.0) for wid, world in worlds.items()}
-    source = Path(path).stem
+    source = Path(path).stem if source is None else source
     return [
         (analyse(t, worlds[t.world_id], source, grids[t.world_id]), t, worlds[t.world_id])
         for t in traces
@@ -453,6 +473,7 @@ __all__ = [
     "analyse_log",
     "enclosure",
     "failure_class",
+    "log_labels",
     "nearest_hit",
     "read_log",
     "revisits",

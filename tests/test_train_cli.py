@@ -187,6 +187,40 @@ def test_eval_refuses_a_world_without_a_reference_length(
     assert f"world {world.id} has no reference_length" in err and not (tmp_path / "m").exists()
 
 
+@pytest.mark.parametrize(
+    ("where", "said"),
+    [
+        ("start-on-obstacle", "the robot starts overlapping obstacles[0]"),
+        ("goal-in-obstacle", "the goal lies inside obstacles[0]"),
+        ("start-on-edge", "the robot starts on the arena's edge"),
+    ],
+)
+def test_eval_refuses_a_world_whose_start_or_goal_is_blocked(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], where: str, said: str
+) -> None:
+    import dataclasses
+
+    from p3at_mj.worlds import generate
+    from p3at_mj.worlds.io import save_suite
+
+    world = generate("easy", 1_000_123)
+    first = world.obstacles[0]
+    x0 = world.arena[0]
+    start, goal = world.start, world.goal
+    if where == "start-on-obstacle":
+        start = (first.x, first.y, start[2])
+    elif where == "goal-in-obstacle":
+        goal = (first.x, first.y)
+    else:
+        start = (x0 + 0.05, start[1], start[2])
+    world = dataclasses.replace(world, start=start, goal=goal)
+    suite = save_suite("blocked", [world], tmp_path / "blocked", False)
+    assert main(["eval", "apf", "--suite", str(suite), "--out", str(tmp_path / "m")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and f"world {world.id}: {said}" in err[0], err
+    assert not (tmp_path / "m").exists()
+
+
 def test_a_resumed_run_cannot_go_back(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     from test_train_loop import tiny
 

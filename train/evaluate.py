@@ -30,7 +30,9 @@ from p3at_mj.errors import FileFormatError, InputError
 from p3at_mj.files import write_error, write_json
 from p3at_mj.recording import LiveServer, Recorder
 from p3at_mj.recording.checked import WRITE_FAILURES, CheckedRecorder
+from p3at_mj.robot import RobotParams, load_robot_model
 from p3at_mj.scene import ModelCache
+from p3at_mj.worlds.geometry import blocked_endpoint
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj.worlds.world import World
 from p3at_mj_train.barn import barn_score
@@ -496,7 +498,9 @@ def suite_worlds(suite: str, episodes: int | None) -> tuple[list[World], int]:
     """The worlds of ``suite`` and the number of episodes to drive on them (one per world).
 
     Raises:
-        InputError: ``episodes`` is below 1 or above the number of worlds.
+        InputError: ``episodes`` is below 1 or above the number of worlds; a world has no
+            reference length, a start where the robot overlaps an obstacle or the arena's edge,
+            or a goal inside an obstacle.
     """
     if episodes is not None and episodes < 1:
         raise InputError(f"--episodes must be at least 1, got {episodes}")
@@ -507,6 +511,13 @@ def suite_worlds(suite: str, episodes: int | None) -> tuple[list[World], int]:
             f"suite {suite}: world {unmeasured[0]} has no reference_length (the A* path's length "
             "that SPL and the BARN score divide by); `p3at worlds check` names what else is wrong"
         )
+    half_width = RobotParams.from_model(load_robot_model()).half_width
+    for world in worlds:
+        if (problem := blocked_endpoint(world, half_width)) is not None:
+            raise InputError(
+                f"suite {suite}: world {world.id}: {problem}, so its episode would say nothing "
+                "of the policy; `p3at worlds check` names what else is wrong"
+            )
     if episodes is not None and episodes > len(worlds):
         raise InputError(
             f"--episodes {episodes} exceeds the {len(worlds)} worlds of {suite}: the env is "

@@ -17,7 +17,7 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from p3at_mj.worlds.world import Obstacle
+from p3at_mj.worlds.world import Obstacle, World
 
 CYLINDER_SEGMENTS = 48
 """Vertices used to approximate a cylinder's outline in planar geometry (not in MuJoCo)."""
@@ -188,3 +188,33 @@ def prism_lists(poly: Sequence[Sequence[float]], height: float) -> tuple[list[fl
         faces += (i, j, n + j)
         faces += (i, n + j, n + i)
     return verts, faces
+
+
+def blocked_endpoint(world: World, half_width: float) -> str | None:
+    """Why a robot of half-width ``half_width`` cannot start or finish in ``world``, or None.
+
+    The robot's body holds the disc of its half-width around its centre whatever its heading,
+    so a start closer than that to an obstacle or to the arena's edge collides before the first
+    step; a goal inside an obstacle cannot be reached. (A start or goal outside the arena is
+    refused when the world is read.)
+
+    Args:
+        world: The world.
+        half_width: The robot's half-width (m; :class:`p3at_mj.robot.RobotParams`).
+
+    Returns:
+        One phrase naming the obstacle (``obstacles[i]``) or the arena; None when both are clear.
+    """
+    start, goal = shapely.Point(*world.start[:2]), shapely.Point(*world.goal)
+    if not shapely.box(*world.arena).buffer(-half_width).covers(start):
+        return f"the robot starts on the arena's edge (under its half-width {half_width} m)"
+    for i, obstacle in enumerate(world.obstacles):
+        shape = shapely_footprint(obstacle)
+        if (d := shape.distance(start)) < half_width:
+            return (
+                f"the robot starts overlapping obstacles[{i}] (its centre {d:.3f} m from it, "
+                f"under its half-width {half_width} m)"
+            )
+        if shape.contains(goal):
+            return f"the goal lies inside obstacles[{i}]"
+    return None

@@ -131,6 +131,10 @@ def no_bench(monkeypatch: pytest.MonkeyPatch) -> list[str]:
     ("extra", "message"),
     [
         (["--no-apf", "--baselines", "apf"], "--no-apf leaves out the planners, but --baselines"),
+        (
+            ["--no-apf", "--baselines", "apf,apf-best,dwa,dwa-best"],
+            "--no-apf leaves out the planners, but --baselines apf,apf-best,dwa,dwa-best",
+        ),
         (["--ray-checkpoints"], "--ray-checkpoints needs --backend ray"),
         (["--ray-timeout", "5"], "--ray-timeout 5 needs --backend ray"),
         (["--perturb-episodes", "-3"], "--perturb-episodes -3 needs --perturb"),

@@ -23,7 +23,6 @@ from tqdm.contrib.logging import logging_redirect_tqdm
 
 from p3at_mj.errors import InputError
 from p3at_mj.files import LOCK_FILE, folder_lock
-from p3at_mj.worlds import load_worlds
 from p3at_mj_train.bench.data import RESULTS_DIR, check_folder, export_results
 from p3at_mj_train.bench.estimate import estimate_seconds, job_wall_s
 from p3at_mj_train.bench.jobs import (
@@ -38,6 +37,8 @@ from p3at_mj_train.bench.jobs import (
     Job,
     JobResult,
     check_finished_match,
+    check_paper_world,
+    check_suite,
     describe_protocol,
     job_done,
     method_labels,
@@ -50,7 +51,6 @@ from p3at_mj_train.bench.report import write_report
 from p3at_mj_train.bench.reuse import RUNS_DIR, reuse_finished
 from p3at_mj_train.bench.runners import import_ray, run_local, run_ray
 from p3at_mj_train.bench.verify import SUITE_HASHES, suite_hashes
-from p3at_mj_train.evaluate import suite_worlds
 from p3at_mj_train.provenance import provenance
 
 log = logging.getLogger(__name__)
@@ -230,6 +230,14 @@ def _check_validation(jobs: Sequence[Job]) -> None:
             )
 
 
+def planners_conflict(baselines: Sequence[str]) -> InputError:
+    """The error of ``--no-apf`` given with ``--baselines`` (which asks for planners)."""
+    return InputError(
+        f"--no-apf leaves out the planners, but --baselines {','.join(baselines)} asks for "
+        "them: give one of the two"
+    )
+
+
 def _check_options(opts: BenchOptions) -> None:
     """Refuse bad options before any job starts.
 
@@ -249,10 +257,7 @@ def _check_options(opts: BenchOptions) -> None:
     if ray_flags and opts.backend != "ray":
         raise InputError(f"{' '.join(ray_flags)} needs --backend ray")
     if not opts.apf and list(opts.baselines) != list(DEFAULT_BASELINES):
-        raise InputError(
-            f"--no-apf leaves out the planners, but --baselines {','.join(opts.baselines)} asks "
-            "for them: give one of the two"
-        )
+        raise planners_conflict(opts.baselines)
     sweep = {
         "--perturb-suite": (opts.perturb_suite, DEFAULT_PERTURB_SUITE),
         "--perturb-episodes": (opts.perturb_episodes, DEFAULT_PERTURB_EPISODES),
@@ -262,8 +267,8 @@ def _check_options(opts: BenchOptions) -> None:
         raise InputError(f"{' '.join(given)} needs --perturb (the robustness sweeps)")
     _check_out(Path(opts.out))
     for suite in opts.suites:  # a broken world stops the bench now, not after training
-        suite_worlds(suite, None)
-    load_worlds(opts.paper_world)
+        check_suite(suite)
+    check_paper_world(opts.paper_world)
     if opts.backend == "ray":
         check_options(opts.ray)
         import_ray()

@@ -26,7 +26,7 @@ from pathlib import Path
 
 from p3at_mj.cli import Subparsers
 from p3at_mj_train.baselines import BASELINES
-from p3at_mj_train.bench.benchmark import BenchOptions, bench
+from p3at_mj_train.bench.benchmark import BenchOptions, bench, planners_conflict
 from p3at_mj_train.bench.carry import carry_finished
 from p3at_mj_train.bench.checkpoints import export_checkpoints
 from p3at_mj_train.bench.data import rebuild
@@ -154,7 +154,7 @@ def _register_bench(subparsers: Subparsers, name: str, help_text: str) -> None:
     )
     p.add_argument(
         "--baselines",
-        default=",".join(DEFAULTS.baselines),
+        default=None,
         help=f"planner jobs, comma-separated, from {', '.join(BASELINES)} "
         f"(default {','.join(DEFAULTS.baselines)})",
     )
@@ -282,6 +282,9 @@ def _split(values: Sequence[str]) -> list[str]:
 
 
 def _handler(args: argparse.Namespace) -> int:
+    if args.no_apf and args.baselines is not None:  # given, even as the default list
+        raise planners_conflict(_split([args.baselines]))
+    baselines = DEFAULTS.baselines if args.baselines is None else _split([args.baselines])
     opts = BenchOptions(
         presets=_split([args.presets]),
         methods=_split([args.methods]),
@@ -295,7 +298,7 @@ def _handler(args: argparse.Namespace) -> int:
         overrides=[f"{k}={v}" for k, v in config_texts(args).items()],
         paper_world=args.paper_world,
         apf=not args.no_apf,
-        baselines=_split([args.baselines]),
+        baselines=list(baselines),
         progress=not args.no_progress and sys.stderr.isatty(),
         ray=ray_options(args),
         perturb=args.perturb,

@@ -41,6 +41,7 @@ from p3at_mj_train.config import (
     get_preset,
     parse_value,
 )
+from p3at_mj_train.evaluate import suite_worlds
 from p3at_mj_train.methods import resolve_method
 
 DEFAULT_PRESETS = ("paper-classic", "paper-improved")
@@ -256,10 +257,12 @@ def parse_overrides(items: Sequence[str]) -> dict[str, Any]:
 
 
 def check_suite(suite: str) -> None:
-    """Fail early with one line when a suite does not exist.
+    """Fail early with one line when a suite does not exist or cannot be evaluated.
 
     Raises:
-        InputError: When ``suite`` is neither a suite folder nor a shipped suite.
+        InputError: When ``suite`` is neither a suite folder nor a shipped suite, or a world of
+            it cannot be evaluated (:func:`p3at_mj_train.evaluate.suite_worlds`).
+        FileFormatError: A world file of it is damaged (naming the file).
     """
     try:
         path = resolve_suite(suite)
@@ -267,18 +270,21 @@ def check_suite(suite: str) -> None:
         raise InputError(f"--suite: {exc}") from None
     if not (path / SUITE_FILE).is_file():
         raise InputError(f"--suite: {suite!r} is not a suite (no {SUITE_FILE} in it)")
+    suite_worlds(suite, None)
 
 
 def check_paper_world(source: str) -> None:
-    """Fail early with one line when the world of Figure 7 does not exist.
+    """Fail early with one line when the world of Figure 7 does not exist or cannot be read.
 
     Raises:
         InputError: When ``source`` is neither a world or suite path nor a shipped suite.
+        FileFormatError: Its world file is damaged (naming the file).
     """
     try:
         resolve_suite(source)
     except InputError as exc:
         raise InputError(f"--paper-world: {exc}") from None
+    load_worlds(source)
 
 
 METHOD_BASE = TrainConfig().replace(**BENCH_VALIDATION, apf_rate_start=0.0)

@@ -1,3 +1,4 @@
+import dataclasses
 import math
 
 import numpy as np
@@ -143,13 +144,23 @@ def test_a_world_without_a_path_is_a_clear_error():
     assert bottleneck(BOXED_IN) == 0.0
 
 
-def test_eval_map_on_a_world_without_a_path_prints_one_line(tmp_path, capsys):
-    save_suite("boxed", [BOXED_IN], tmp_path / "boxed", xml=False, preview=False)
+@pytest.mark.parametrize(
+    ("reference_length", "said"),
+    [
+        (0.0, "world boxed-in has no reference_length"),  # as the generator leaves it
+        (8.0, "world 'boxed-in': no path"),  # a hand edit claiming a path: the planner says
+    ],
+)
+def test_eval_map_on_a_world_without_a_path_prints_one_line(
+    tmp_path, capsys, reference_length, said
+):
+    boxed = dataclasses.replace(BOXED_IN, reference_length=reference_length)
+    save_suite("boxed", [boxed], tmp_path / "boxed", xml=False, preview=False)
     out = tmp_path / "metrics.json"
     status = main(["eval", "map", "--suite", str(tmp_path / "boxed"), "--out", str(out)])
     err = capsys.readouterr().err.strip().splitlines()
     assert status == 2 and not out.exists()
-    assert len(err) == 1 and "world 'boxed-in': no path" in err[0]
+    assert len(err) == 1 and said in err[0], err
 
 
 def test_bottleneck_is_the_narrowest_pass():

@@ -17,7 +17,7 @@ import pytest
 import p3at_mj_train.bench.benchmark as benchmark
 from p3at_mj.cli import main
 from p3at_mj.files import LOCK_FILE
-from p3at_mj_train.bench.jobs import Job
+from p3at_mj_train.bench.jobs import DEFAULT_PERTURB_SUITE, Job
 from p3at_mj_train.bench.reuse import reuse_finished
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -139,6 +139,10 @@ def no_bench(monkeypatch: pytest.MonkeyPatch) -> list[str]:
         (["--ray-timeout", "5"], "--ray-timeout 5 needs --backend ray"),
         (["--perturb-episodes", "-3"], "--perturb-episodes -3 needs --perturb"),
         (["--perturb-suite", "bench-easy"], "--perturb-suite bench-easy needs --perturb"),
+        (  # the defaults given are refused too: they ask for what --perturb would do
+            ["--perturb-suite", DEFAULT_PERTURB_SUITE, "--perturb-episodes", "20"],
+            f"--perturb-suite {DEFAULT_PERTURB_SUITE} --perturb-episodes 20 needs --perturb",
+        ),
     ],
 )
 def test_options_that_would_be_ignored_are_refused(

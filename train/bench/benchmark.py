@@ -79,12 +79,15 @@ class BenchOptions:
         overrides: ``FIELD=VALUE`` configuration overrides for every preset.
         paper_world: The world of Figure 7.
         apf: Include the planners.
-        baselines: The planners, one job each.
+        baselines: The planners, one job each; None (not asked for) runs
+            :data:`~p3at_mj_train.bench.jobs.DEFAULT_BASELINES` (:meth:`planners`).
         progress: Show the progress bar.
         ray: How the Ray backend uses its cluster (runtime environment, checkpoints, timeout).
         perturb: End every job with a robustness sweep of its policy.
-        perturb_suite: The sweeps' suite.
-        perturb_episodes: The sweeps' episodes per cell.
+        perturb_suite: The sweeps' suite; None (not asked for) is
+            :data:`~p3at_mj_train.bench.jobs.DEFAULT_PERTURB_SUITE`.
+        perturb_episodes: The sweeps' episodes per cell; None (not asked for) is
+            :data:`~p3at_mj_train.bench.jobs.DEFAULT_PERTURB_EPISODES`.
         reuse: Benchmarks whose finished jobs this one takes instead of running them
             (:mod:`p3at_mj_train.bench.reuse`).
     """
@@ -101,19 +104,28 @@ class BenchOptions:
     overrides: list[str] = field(default_factory=list)
     paper_world: str = DEFAULT_PAPER_WORLD
     apf: bool = True
-    baselines: list[str] = field(default_factory=lambda: list(DEFAULT_BASELINES))
+    baselines: list[str] | None = None
     progress: bool = True
     ray: RayOptions = field(default_factory=RayOptions)
     perturb: bool = False
-    perturb_suite: str = DEFAULT_PERTURB_SUITE
-    perturb_episodes: int = DEFAULT_PERTURB_EPISODES
+    perturb_suite: str | None = None
+    perturb_episodes: int | None = None
     reuse: list[str] = field(default_factory=list)
+
+    def planners(self) -> list[str]:
+        """The planner jobs asked for, or the default ones (whether ``apf`` leaves them out)."""
+        return list(DEFAULT_BASELINES if self.baselines is None else self.baselines)
 
     def sweep(self) -> dict[str, Any] | None:
         """Each job's robustness sweep, ``{"suite", "episodes"}``, or None without ``perturb``."""
         if not self.perturb:
             return None
-        return {"suite": self.perturb_suite, "episodes": self.perturb_episodes}
+        suite = DEFAULT_PERTURB_SUITE if self.perturb_suite is None else self.perturb_suite
+        episodes = self.perturb_episodes
+        return {
+            "suite": suite,
+            "episodes": DEFAULT_PERTURB_EPISODES if episodes is None else episodes,
+        }
 
 
 def bench(
@@ -149,7 +161,7 @@ def _bench(opts: BenchOptions, runner: Runner | None) -> tuple[Path, list[JobRes
         parse_overrides(opts.overrides),
         opts.paper_world,
         opts.apf,
-        opts.baselines,
+        opts.planners(),
         opts.methods,
         opts.sweep(),
     )
@@ -230,14 +242,6 @@ def _check_validation(jobs: Sequence[Job]) -> None:
             )
 
 
-def planners_conflict(baselines: Sequence[str]) -> InputError:
-    """The error of ``--no-apf`` given with ``--baselines`` (which asks for planners)."""
-    return InputError(
-        f"--no-apf leaves out the planners, but --baselines {','.join(baselines)} asks for "
-        "them: give one of the two"
-    )
-
-
 def _check_options(opts: BenchOptions) -> None:
     """Refuse bad options before any job starts.
 
@@ -256,13 +260,13 @@ def _check_options(opts: BenchOptions) -> None:
     ray_flags = command_args(opts.ray)
     if ray_flags and opts.backend != "ray":
         raise InputError(f"{' '.join(ray_flags)} needs --backend ray")
-    if not opts.apf and list(opts.baselines) != list(DEFAULT_BASELINES):
-        raise planners_conflict(opts.baselines)
-    sweep = {
-        "--perturb-suite": (opts.perturb_suite, DEFAULT_PERTURB_SUITE),
-        "--perturb-episodes": (opts.perturb_episodes, DEFAULT_PERTURB_EPISODES),
-    }
-    given = [f"{flag} {value}" for flag, (value, default) in sweep.items() if value != default]
+    if not opts.apf and opts.baselines is not None:  # asked for, even as the default list
+        raise InputError(
+            f"--no-apf leaves out the planners, but --baselines {','.join(opts.baselines)} asks "
+            "for them: give one of the two"
+        )
+    sweep = {"--perturb-suite": opts.perturb_suite, "--perturb-episodes": opts.perturb_episodes}
+    given = [f"{flag} {value}" for flag, value in sweep.items() if value is not None]
     if given and not opts.perturb:
         raise InputError(f"{' '.join(given)} needs --perturb (the robustness sweeps)")
     _check_out(Path(opts.out))
@@ -348,12 +352,11 @@ def _command_line(opts: BenchOptions) -> list[str]:
         args.append(f"--paper-world {opts.paper_world}")
     if not opts.apf:
         args.append("--no-apf")
-    elif list(opts.baselines) != list(DEFAULT_BASELINES):
-        args.append(f"--baselines {','.join(opts.baselines)}")
-    if opts.perturb:
+    elif opts.planners() != list(DEFAULT_BASELINES):
+        args.append(f"--baselines {','.join(opts.planners())}")
+    if (sweep := opts.sweep()) is not None:
         args.append(
-            f"--perturb --perturb-suite {opts.perturb_suite} "
-            f"--perturb-episodes {opts.perturb_episodes}"
+            f"--perturb --perturb-suite {sweep['suite']} --perturb-episodes {sweep['episodes']}"
         )
     args += [f"--reuse {source}" for source in opts.reuse]
     args.append(f"--out {opts.out}")

@@ -26,10 +26,11 @@ from pathlib import Path
 
 from p3at_mj.cli import Subparsers
 from p3at_mj_train.baselines import BASELINES
-from p3at_mj_train.bench.benchmark import BenchOptions, bench, planners_conflict
+from p3at_mj_train.bench.benchmark import BenchOptions, bench
 from p3at_mj_train.bench.carry import carry_finished
 from p3at_mj_train.bench.checkpoints import export_checkpoints
 from p3at_mj_train.bench.data import rebuild
+from p3at_mj_train.bench.jobs import DEFAULT_PERTURB_EPISODES, DEFAULT_PERTURB_SUITE
 from p3at_mj_train.bench.leaderboard import DEFAULT_FOLDERS, DEFAULT_OUT, write_leaderboard
 from p3at_mj_train.bench.ray_tasks import add_ray_flags, ray_options
 from p3at_mj_train.bench.verify import PRIMARY_SUITE
@@ -156,7 +157,7 @@ def _register_bench(subparsers: Subparsers, name: str, help_text: str) -> None:
         "--baselines",
         default=None,
         help=f"planner jobs, comma-separated, from {', '.join(BASELINES)} "
-        f"(default {','.join(DEFAULTS.baselines)})",
+        f"(default {','.join(DEFAULTS.planners())})",
     )
     p.add_argument(
         "--perturb",
@@ -166,15 +167,15 @@ def _register_bench(subparsers: Subparsers, name: str, help_text: str) -> None:
     )
     p.add_argument(
         "--perturb-suite",
-        default=DEFAULTS.perturb_suite,
-        help=f"suite of the sweeps (default {DEFAULTS.perturb_suite})",
+        default=None,
+        help=f"suite of the sweeps (default {DEFAULT_PERTURB_SUITE})",
     )
     p.add_argument(
         "--perturb-episodes",
         type=int,
-        default=DEFAULTS.perturb_episodes,
+        default=None,
         help=f"episodes per cell of the sweeps: the suite's first N worlds (default "
-        f"{DEFAULTS.perturb_episodes})",
+        f"{DEFAULT_PERTURB_EPISODES})",
     )
     p.add_argument(
         "--reuse",
@@ -282,9 +283,6 @@ def _split(values: Sequence[str]) -> list[str]:
 
 
 def _handler(args: argparse.Namespace) -> int:
-    if args.no_apf and args.baselines is not None:  # given, even as the default list
-        raise planners_conflict(_split([args.baselines]))
-    baselines = DEFAULTS.baselines if args.baselines is None else _split([args.baselines])
     opts = BenchOptions(
         presets=_split([args.presets]),
         methods=_split([args.methods]),
@@ -298,7 +296,7 @@ def _handler(args: argparse.Namespace) -> int:
         overrides=[f"{k}={v}" for k, v in config_texts(args).items()],
         paper_world=args.paper_world,
         apf=not args.no_apf,
-        baselines=list(baselines),
+        baselines=None if args.baselines is None else _split([args.baselines]),
         progress=not args.no_progress and sys.stderr.isatty(),
         ray=ray_options(args),
         perturb=args.perturb,

@@ -50,10 +50,26 @@ def kind(solved: dict[str, bool]) -> str:
     return "map" if solved["map"] else "none"
 
 
+COLUMNS = ("job", "suite", "world_id", "outcome")
+"""The columns of ``episodes.csv`` the tables read (``checkpoint`` too where it has one)."""
+
+
 def read(path: Path) -> list[dict[str, str]]:
-    """The rows of an ``episodes.csv``."""
+    """The rows of an ``episodes.csv``.
+
+    Raises:
+        ValueError: A column of :data:`COLUMNS` is missing, or a row is shorter than the header.
+    """
     with path.open(newline="") as f:
-        return list(csv.DictReader(f))
+        reader = csv.DictReader(f)
+        missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            raise ValueError(f"no column {', '.join(missing)} (header {reader.fieldnames})")
+        rows = list(reader)
+    for line, row in enumerate(rows, start=2):
+        if None in row.values():
+            raise ValueError(f"line {line} has fewer fields than the header")
+    return rows
 
 
 def table(rows: list[dict[str, str]], suite: str) -> list[str]:
@@ -130,9 +146,9 @@ def main(argv: list[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 2
-    rows = read(path)
-    suites = args.suite or sorted({r["suite"] for r in rows if r["suite"].startswith("bench-")})
     try:
+        rows = read(path)
+        suites = args.suite or sorted({r["suite"] for r in rows if r["suite"].startswith("bench-")})
         for suite in suites:
             print("\n".join(table(rows, suite)), end="\n\n")
     except ValueError as error:

@@ -130,6 +130,11 @@ def test_carried_jobs_of_an_unfinished_benchmark_are_reused(
     meta = json.loads((carried / "meta.json").read_text())
     assert meta["jobs"] == ["classic-s0", "classic-s1"] and meta["unfinished"] == []
     assert meta["carried_from"] == [str(running), str(out)]
+    assert main(["bench", "carry", str(out), "--to", str(carried)]) == 0  # again: one source once
+    assert json.loads((carried / "meta.json").read_text())["carried_from"] == [
+        str(running),
+        str(out),
+    ]
 
 
 def test_carry_refuses_what_it_cannot_carry(

@@ -121,7 +121,9 @@ def carry_finished(directory: Path, dest: Path) -> list[str]:
             if d.is_dir() and not d.name.startswith(".") and d not in jobs
         )
         meta = {
-            CARRIED_KEY: [*(earlier or {}).get(CARRIED_KEY, []), str(directory)],
+            CARRIED_KEY: list(  # each source once, in the order first carried
+                dict.fromkeys([*(earlier or {}).get(CARRIED_KEY, []), str(directory)])
+            ),
             "jobs": names,
             "unfinished": unfinished,
             SUITE_HASHES: (earlier or {}).get(SUITE_HASHES, {}) | hashes,

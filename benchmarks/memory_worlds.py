@@ -65,10 +65,11 @@ def read(path: Path) -> list[dict[str, str]]:
         missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
         if missing:
             raise ValueError(f"no column {', '.join(missing)} (header {reader.fieldnames})")
-        rows = list(reader)
-    for line, row in enumerate(rows, start=2):
-        if None in row.values():
-            raise ValueError(f"line {line} has fewer fields than the header")
+        rows = []
+        for row in reader:
+            if None in row.values():
+                raise ValueError(f"line {reader.line_num} has fewer fields than the header")
+            rows.append(row)
     return rows
 
 

@@ -17,7 +17,12 @@ import pytest
 import p3at_mj_train.bench.benchmark as benchmark
 from p3at_mj.cli import main
 from p3at_mj.files import LOCK_FILE
-from p3at_mj_train.bench.jobs import DEFAULT_PERTURB_SUITE, Job
+from p3at_mj_train.bench.jobs import (
+    DEFAULT_BASELINES,
+    DEFAULT_PERTURB_SUITE,
+    Job,
+)
+from p3at_mj_train.bench.jobs import DEFAULT_PERTURB_EPISODES as EPISODES
 from p3at_mj_train.bench.reuse import reuse_finished
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -132,16 +137,16 @@ def no_bench(monkeypatch: pytest.MonkeyPatch) -> list[str]:
     [
         (["--no-apf", "--baselines", "apf"], "--no-apf leaves out the planners, but --baselines"),
         (
-            ["--no-apf", "--baselines", "apf,apf-best,dwa,dwa-best"],
-            "--no-apf leaves out the planners, but --baselines apf,apf-best,dwa,dwa-best",
+            ["--no-apf", "--baselines", ",".join(DEFAULT_BASELINES)],
+            f"--no-apf leaves out the planners, but --baselines {','.join(DEFAULT_BASELINES)}",
         ),
         (["--ray-checkpoints"], "--ray-checkpoints needs --backend ray"),
         (["--ray-timeout", "5"], "--ray-timeout 5 needs --backend ray"),
         (["--perturb-episodes", "-3"], "--perturb-episodes -3 needs --perturb"),
         (["--perturb-suite", "bench-easy"], "--perturb-suite bench-easy needs --perturb"),
         (  # the defaults given are refused too: they ask for what --perturb would do
-            ["--perturb-suite", DEFAULT_PERTURB_SUITE, "--perturb-episodes", "20"],
-            f"--perturb-suite {DEFAULT_PERTURB_SUITE} --perturb-episodes 20 needs --perturb",
+            ["--perturb-suite", DEFAULT_PERTURB_SUITE, "--perturb-episodes", f"{EPISODES}"],
+            f"--perturb-suite {DEFAULT_PERTURB_SUITE} --perturb-episodes {EPISODES} needs",
         ),
     ],
 )
@@ -231,3 +236,24 @@ def test_a_broken_suite_or_paper_world_is_refused_before_any_job(
     assert main(["bench", "--paper-world", str(tmp_path / "nowhere"), "--out", out]) == 2
     assert "no suite at" in _error_line(capsys)
     assert not no_bench
+
+
+def test_a_suite_that_starts_the_robot_in_a_collision_is_refused_under_its_flag(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import dataclasses
+
+    from p3at_mj.worlds import generate, save_suite
+
+    world = generate("easy", 1_000_123)
+    inside = (world.obstacles[0].x, world.obstacles[0].y, world.start[2])
+    suite = save_suite("blocked", [dataclasses.replace(world, start=inside)], tmp_path / "s")
+    out = tmp_path / "b"
+    base = ["bench", "--presets", "classic", "--seeds", "1", "--no-apf", "--total-steps", "10"]
+    assert main([*base, "--no-progress", "--suite", str(suite), "--out", str(out)]) == 2
+    said = f"suite {suite}: world {world.id}: the robot starts inside obstacles[0]"
+    assert f"--suite: {said}" in _error_line(capsys)
+    sweep = ["--perturb", "--perturb-suite", str(suite), "--perturb-episodes", "1"]
+    assert main([*base, "--no-progress", *sweep, "--out", str(out)]) == 2
+    assert f"--perturb-suite: {said}" in _error_line(capsys)
+    assert not (out / "runs").exists()

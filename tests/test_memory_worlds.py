@@ -63,10 +63,10 @@ def test_a_damaged_episodes_csv_is_one_line_and_exit_2(tmp_path, capsys):
     bench = write(tmp_path, {"map": {"w1"}, "seen-map": {"w1"}}, {})
     path = bench / "results" / "episodes.csv"
     lines = path.read_text().splitlines()
-    path.write_text("\n".join([lines[0], lines[1], "map,bench-hard"]) + "\n")  # cut short
+    path.write_text("\n".join([lines[0], lines[1], "", "map,bench-hard"]) + "\n")  # cut short
     assert memory_worlds.main([str(bench)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert err == [f"memory_worlds: {path}: line 3 has fewer fields than the header"]
+    assert err == [f"memory_worlds: {path}: line 4 has fewer fields than the header"]
     path.write_text("job,suite,world,outcome\n")  # a column renamed
     assert memory_worlds.main([str(bench)]) == 2
     assert "no column world_id" in capsys.readouterr().err

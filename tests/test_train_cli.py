@@ -190,30 +190,31 @@ def test_eval_refuses_a_world_without_a_reference_length(
 @pytest.mark.parametrize(
     ("where", "said"),
     [
-        ("start-on-obstacle", "the robot starts overlapping obstacles[0]"),
-        ("goal-in-obstacle", "the goal lies inside obstacles[0]"),
-        ("start-on-edge", "the robot starts on the arena's edge"),
+        ("inside", "the robot starts inside obstacles[0]"),
+        ("near", "the robot starts 0.100 m from obstacles[0], under its half-width 0.2485 m"),
+        ("edge", "the robot starts 0.050 m from the arena's edge, under its half-width"),
     ],
 )
-def test_eval_refuses_a_world_whose_start_or_goal_is_blocked(
+def test_eval_refuses_a_world_that_starts_the_robot_in_a_collision(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], where: str, said: str
 ) -> None:
     import dataclasses
 
     from p3at_mj.worlds import generate
+    from p3at_mj.worlds.geometry import shapely_footprint
     from p3at_mj.worlds.io import save_suite
 
     world = generate("easy", 1_000_123)
     first = world.obstacles[0]
-    x0 = world.arena[0]
-    start, goal = world.start, world.goal
-    if where == "start-on-obstacle":
-        start = (first.x, first.y, start[2])
-    elif where == "goal-in-obstacle":
-        goal = (first.x, first.y)
+    yaw = world.start[2]
+    if where == "inside":
+        start = (first.x, first.y, yaw)
+    elif where == "near":  # 0.1 m to the right of the obstacle's rightmost vertex
+        x, y = max(shapely_footprint(first).exterior.coords)
+        start = (x + 0.1, y, yaw)
     else:
-        start = (x0 + 0.05, start[1], start[2])
-    world = dataclasses.replace(world, start=start, goal=goal)
+        start = (world.arena[0] + 0.05, world.start[1], yaw)
+    world = dataclasses.replace(world, start=start)
     suite = save_suite("blocked", [world], tmp_path / "blocked", False)
     assert main(["eval", "apf", "--suite", str(suite), "--out", str(tmp_path / "m")]) == 2
     err = capsys.readouterr().err.strip().splitlines()

@@ -32,7 +32,7 @@ from p3at_mj.recording import LiveServer, Recorder
 from p3at_mj.recording.checked import WRITE_FAILURES, CheckedRecorder
 from p3at_mj.robot import RobotParams, load_robot_model
 from p3at_mj.scene import ModelCache
-from p3at_mj.worlds.geometry import blocked_endpoint
+from p3at_mj.worlds.geometry import blocked_start
 from p3at_mj.worlds.io import load_worlds
 from p3at_mj.worlds.world import World
 from p3at_mj_train.barn import barn_score
@@ -499,8 +499,8 @@ def suite_worlds(suite: str, episodes: int | None) -> tuple[list[World], int]:
 
     Raises:
         InputError: ``episodes`` is below 1 or above the number of worlds; a world has no
-            reference length, a start where the robot overlaps an obstacle or the arena's edge,
-            or a goal inside an obstacle.
+            reference length, or a start where the robot overlaps an obstacle or the arena's
+            edge.
     """
     if episodes is not None and episodes < 1:
         raise InputError(f"--episodes must be at least 1, got {episodes}")
@@ -513,7 +513,7 @@ def suite_worlds(suite: str, episodes: int | None) -> tuple[list[World], int]:
         )
     half_width = RobotParams.from_model(load_robot_model()).half_width
     for world in worlds:
-        if (problem := blocked_endpoint(world, half_width)) is not None:
+        if (problem := blocked_start(world, half_width)) is not None:
             raise InputError(
                 f"suite {suite}: world {world.id}: {problem}, so its episode would say nothing "
                 "of the policy; `p3at worlds check` names what else is wrong"

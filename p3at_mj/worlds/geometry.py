@@ -190,31 +190,37 @@ def prism_lists(poly: Sequence[Sequence[float]], height: float) -> tuple[list[fl
     return verts, faces
 
 
-def blocked_endpoint(world: World, half_width: float) -> str | None:
-    """Why a robot of half-width ``half_width`` cannot start or finish in ``world``, or None.
+def blocked_start(world: World, half_width: float) -> str | None:
+    """Why a robot of half-width ``half_width`` collides where ``world`` starts it, or None.
 
-    The robot's body holds the disc of its half-width around its centre whatever its heading,
-    so a start closer than that to an obstacle or to the arena's edge collides before the first
-    step; a goal inside an obstacle cannot be reached. (A start or goal outside the arena is
-    refused when the world is read.)
+    The robot's chassis, centred on its body origin, holds the disc of its half-width around that
+    origin whatever its heading, so a start closer than that to an obstacle or to the arena's
+    edge collides before the first step. The test is conservative: a start that passes may still
+    touch an obstacle with a corner of the chassis. (A start outside the arena is refused when
+    the world is read; ``p3at worlds check`` holds starts and goals to the generator's clearance.)
 
     Args:
         world: The world.
         half_width: The robot's half-width (m; :class:`p3at_mj.robot.RobotParams`).
 
     Returns:
-        One phrase naming the obstacle (``obstacles[i]``) or the arena; None when both are clear.
+        One phrase naming the obstacle (``obstacles[i]``) or the arena's edge; None when clear.
     """
-    start, goal = shapely.Point(*world.start[:2]), shapely.Point(*world.goal)
-    if not shapely.box(*world.arena).buffer(-half_width).covers(start):
-        return f"the robot starts on the arena's edge (under its half-width {half_width} m)"
+    start = shapely.Point(*world.start[:2])
+    x0, y0, x1, y1 = world.arena
+    edge = min(start.x - x0, x1 - start.x, start.y - y0, y1 - start.y)
+    if edge < half_width:
+        return (
+            f"the robot starts {edge:.3f} m from the arena's edge, under its half-width "
+            f"{half_width} m"
+        )
     for i, obstacle in enumerate(world.obstacles):
         shape = shapely_footprint(obstacle)
+        if shape.contains(start):
+            return f"the robot starts inside obstacles[{i}]"
         if (d := shape.distance(start)) < half_width:
             return (
-                f"the robot starts overlapping obstacles[{i}] (its centre {d:.3f} m from it, "
-                f"under its half-width {half_width} m)"
+                f"the robot starts {d:.3f} m from obstacles[{i}], under its half-width "
+                f"{half_width} m"
             )
-        if shape.contains(goal):
-            return f"the goal lies inside obstacles[{i}]"
     return None

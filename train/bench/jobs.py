@@ -270,7 +270,19 @@ def check_suite(suite: str) -> None:
         raise InputError(f"--suite: {exc}") from None
     if not (path / SUITE_FILE).is_file():
         raise InputError(f"--suite: {suite!r} is not a suite (no {SUITE_FILE} in it)")
-    suite_worlds(suite, None)
+    _evaluable(suite, "--suite")
+
+
+def _evaluable(suite: str, flag: str) -> None:
+    """Refuse, under ``flag``'s name, a suite whose worlds an evaluation would refuse.
+
+    Raises:
+        InputError: From :func:`p3at_mj_train.evaluate.suite_worlds`, prefixed with ``flag``.
+    """
+    try:
+        suite_worlds(suite, None)
+    except InputError as exc:
+        raise InputError(f"{flag}: {exc}") from None
 
 
 def check_paper_world(source: str) -> None:
@@ -414,7 +426,8 @@ def check_perturb(perturb: dict[str, Any]) -> None:
     """Fail early with one line when a robustness sweep's suite or episode count is wrong.
 
     Raises:
-        InputError: An unknown suite, or episodes below 1 or above the suite's worlds.
+        InputError: An unknown suite, one whose worlds an evaluation would refuse, or episodes
+            below 1 or above the suite's worlds.
     """
     try:
         worlds = len(load_worlds(perturb["suite"]))
@@ -426,6 +439,7 @@ def check_perturb(perturb: dict[str, Any]) -> None:
             f"--perturb-episodes must be between 1 and the {worlds} worlds of "
             f"{perturb['suite']}, got {episodes}"
         )
+    _evaluable(perturb["suite"], "--perturb-suite")
 
 
 def method_labels(jobs: Sequence[Job]) -> list[str]:

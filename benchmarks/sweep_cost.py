@@ -24,9 +24,10 @@ from p3at_mj_train.bench.jobs import (
     DEFAULT_PERTURB_SUITE,
 )
 from p3at_mj_train.config import get_preset
-from p3at_mj_train.evaluate import evaluate, load_target, suite_worlds
+from p3at_mj_train.evaluate import evaluate, load_target
 from p3at_mj_train.loop import train
 from p3at_mj_train.robustness import cells, robustness_score, run_sweep
+from p3at_mj_train.suites import suite_worlds
 
 
 def main() -> None:

@@ -19,12 +19,8 @@ Presets:
 * ``memory``: ``improved`` with the agent's memory, a dueling head and a wider network, trained
   on hard worlds; ``memory-*`` remove one of those in turn (:data:`MEMORY_ABLATIONS`).
 
-Table 1 readings (see ``docs/training.md``): "reward decline" 0.8 is the discount gamma;
-"network update frequency" 400 is the target-network copy period in environment steps;
-"number of samples in each layer" 15 is the hidden width (one hidden layer of 15 units would be
-too small to tell; we use two, matching the paper's "each layer"); beta = 0.3 is the initial APF
-weight ``r_ate`` of eq. 6 (the only weight the method needs that the table would otherwise leave
-out); epsilon goes from 0.1 to 0.0001.
+How the paper presets read Table 1 (gamma, the target copy period, the hidden width, beta,
+epsilon) is said, with the reasons, in ``docs/training.md``.
 """
 
 from __future__ import annotations
@@ -51,6 +47,9 @@ from p3at_mj.worlds.seeds import (
 )
 
 _VAL_RANGE = f"{VALIDATION_SEED_BASE}, {TEST_SEED_BASE}"
+
+
+_UP_TO_MAX_PERIOD = f"must be in (0, {MAX_CONTROL_PERIOD}]"
 
 
 @dataclass(frozen=True)
@@ -180,11 +179,7 @@ class TrainConfig:
             (self.schedule_steps >= 0, "schedule_steps", "must be >= 0"),
             (self.seed >= 0, "seed", "must be >= 0"),
             (self.torch_threads >= 1, "torch_threads", "must be >= 1"),
-            (
-                0 < self.control_period <= MAX_CONTROL_PERIOD,
-                "control_period",
-                f"must be in (0, {MAX_CONTROL_PERIOD}]",
-            ),
+            (0 < self.control_period <= MAX_CONTROL_PERIOD, "control_period", _UP_TO_MAX_PERIOD),
             (0 < self.speed < math.inf, "speed", "must be > 0 and finite"),
             (self.max_episode_steps >= 1, "max_episode_steps", "must be >= 1"),
             (self.reward_scale > 0, "reward_scale", "must be > 0"),

@@ -30,10 +30,7 @@ from p3at_mj.errors import FileFormatError, InputError
 from p3at_mj.files import write_error, write_json
 from p3at_mj.recording import LiveServer, Recorder
 from p3at_mj.recording.checked import WRITE_FAILURES, CheckedRecorder
-from p3at_mj.robot import RobotParams, load_robot_model
 from p3at_mj.scene import ModelCache
-from p3at_mj.worlds.geometry import blocked_start
-from p3at_mj.worlds.io import load_worlds
 from p3at_mj.worlds.world import World
 from p3at_mj_train.barn import barn_score
 from p3at_mj_train.baselines import baseline_config, baseline_env, baseline_policy, is_baseline
@@ -43,6 +40,7 @@ from p3at_mj_train.envs import make_env, nav_of
 from p3at_mj_train.network import NumpyPolicy, QNetwork
 from p3at_mj_train.provenance import provenance
 from p3at_mj_train.stats import bootstrap_ci
+from p3at_mj_train.suites import suite_worlds
 
 log = logging.getLogger(__name__)
 
@@ -492,39 +490,6 @@ def load_target(
             f"(history {cfg.history}, map_rays {cfg.map_rays}): the network was trained on others",
         )
     return Target(env, policy, str(ckpt_path), cfg.to_dict())
-
-
-def suite_worlds(suite: str, episodes: int | None) -> tuple[list[World], int]:
-    """The worlds of ``suite`` and the number of episodes to drive on them (one per world).
-
-    Raises:
-        InputError: ``episodes`` is below 1 or above the number of worlds; a world has no
-            reference length, or a start where the robot overlaps an obstacle or the arena's
-            edge.
-    """
-    if episodes is not None and episodes < 1:
-        raise InputError(f"--episodes must be at least 1, got {episodes}")
-    worlds = load_worlds(suite)
-    unmeasured = [w.id for w in worlds if w.reference_length <= 0]
-    if unmeasured:
-        raise InputError(
-            f"suite {suite}: world {unmeasured[0]} has no reference_length (the A* path's length "
-            "that SPL and the BARN score divide by); `p3at worlds check` names what else is wrong"
-        )
-    half_width = RobotParams.from_model(load_robot_model()).half_width
-    for world in worlds:
-        if (problem := blocked_start(world, half_width)) is not None:
-            raise InputError(
-                f"suite {suite}: world {world.id}: {problem}, so its episode would say nothing "
-                "of the policy; `p3at worlds check` names what else is wrong"
-            )
-    if episodes is not None and episodes > len(worlds):
-        raise InputError(
-            f"--episodes {episodes} exceeds the {len(worlds)} worlds of {suite}: the env is "
-            "deterministic, so a second episode on a world repeats the first and would only "
-            "narrow the confidence intervals falsely"
-        )
-    return worlds, episodes or len(worlds)
 
 
 def run_eval(

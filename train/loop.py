@@ -568,18 +568,14 @@ class Trainer:
             "last_validation": last_row(out / "validation.csv"),
         }
         write_json(out / "summary.json", summary, "the run's summary")
-        best = (
-            f"best validation success {100 * c.best_score[0]:.0f}% at step {c.best_step}"
-            if found
-            else "no validation"
-        )
+        best = f"best validation success {100 * c.best_score[0]:.0f}% at step {c.best_step}"
         log.info(
             "%s: %d steps in %.0f s (%.0f steps/s), %s",
             out,
             c.step,
             wall,
             summary["steps_per_s"],
-            best,
+            best if found else "no validation",
         )
         return summary
 

@@ -40,11 +40,11 @@ from p3at_mj_train.evaluate import (
     Target,
     evaluate,
     load_target,
-    suite_worlds,
     summarize,
 )
 from p3at_mj_train.policy import is_policy_target, policy_loader
 from p3at_mj_train.provenance import provenance
+from p3at_mj_train.suites import suite_worlds
 
 log = logging.getLogger(__name__)
 

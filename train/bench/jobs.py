@@ -41,8 +41,8 @@ from p3at_mj_train.config import (
     get_preset,
     parse_value,
 )
-from p3at_mj_train.evaluate import suite_worlds
 from p3at_mj_train.methods import resolve_method
+from p3at_mj_train.suites import suite_worlds
 
 DEFAULT_PRESETS = ("paper-classic", "paper-improved")
 """The presets compared by default: Table 1 without and with APF shaping."""
@@ -261,7 +261,7 @@ def check_suite(suite: str) -> None:
 
     Raises:
         InputError: When ``suite`` is neither a suite folder nor a shipped suite, or a world of
-            it cannot be evaluated (:func:`p3at_mj_train.evaluate.suite_worlds`).
+            it cannot be evaluated (:func:`p3at_mj_train.suites.suite_worlds`).
         FileFormatError: A world file of it is damaged (naming the file).
     """
     try:
@@ -277,7 +277,7 @@ def _evaluable(suite: str, flag: str) -> None:
     """Refuse, under ``flag``'s name, a suite whose worlds an evaluation would refuse.
 
     Raises:
-        InputError: From :func:`p3at_mj_train.evaluate.suite_worlds`, prefixed with ``flag``.
+        InputError: From :func:`p3at_mj_train.suites.suite_worlds`, prefixed with ``flag``.
     """
     try:
         suite_worlds(suite, None)

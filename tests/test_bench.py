@@ -473,7 +473,15 @@ def test_the_paper_world_is_labelled_out_of_distribution(local_run: Path) -> Non
 
 
 @pytest.mark.parametrize(
-    "name", ["bench", "bench-ours", "bench-ablation", "bench-methods", "bench-strong"]
+    "name",
+    [
+        "bench",
+        "bench-ours",
+        "bench-ablation",
+        "bench-methods",
+        "bench-strong",
+        "bench-strong-ablation",
+    ],
 )
 def test_committed_reports_rebuild_from_their_committed_results(name: str, tmp_path: Path) -> None:
     """The reports in docs/ are what ``p3at bench report`` makes of the results beside them."""
@@ -495,6 +503,16 @@ def test_committed_reports_rebuild_from_their_committed_results(name: str, tmp_p
         assert text.startswith("# Benchmark report: strong\n")
         assert "No comparison: strong is this benchmark's only preset" in text
         assert "Family:" not in text
+    elif name == "bench-strong-ablation":  # strong, each ingredient removed, four planners
+        assert "| not evaluated |" not in section
+        ablation = text.split("## Ablation: each ingredient of strong removed in turn", 1)[1]
+        judged = ablation.split("Described, not judged", 1)[0].splitlines()
+        rows = [r for r in judged if r.startswith("| strong-")]
+        variants = ["strong-no-dueling", "strong-narrow", "strong-medium", "strong-no-apf"]
+        assert [r.split(" | ")[0][2:] for r in rows] == variants
+        assert "| strong-medium | difficulty hard -> medium |" in ablation
+        planners = text.split("## The DQN presets against the planners", 1)[1]
+        assert all(p in planners for p in ("map-continuous", "seen-map", "scan-map"))
     else:  # made before the benchmark evaluated last.pt: the table says so rather than a gap
         assert "| not evaluated |" in section
 

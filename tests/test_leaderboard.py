@@ -62,11 +62,17 @@ def test_the_committed_page_and_readme_rebuild_byte_for_byte(
     labels = {r.label for r in rows}
     assert {"paper-classic", "classic", "improved-literal", "apf-best", "dwa"} <= labels
     assert {"sb3-ppo", "sb3-dqn", "sb3-qrdqn", "sb3-sac", "sb3-td3", "map"} <= labels
-    assert {"strong", "map-continuous"} <= labels
-    assert len(rows) == 6 + 6 + 12 + 10 + 3 and rows[0].rank == 1
+    assert {"strong", "map-continuous", "strong-no-apf", "seen-map", "scan-map"} <= labels
+    # bench-ablation reused bench-ours' six methods, bench-strong-ablation bench-strong's three
+    assert len(rows) == 6 + 6 + 12 + 10 + 3 + 9 - 6 - 3 and rows[0].rank == 1
+    merged = {(r.label, r.folder): r.also for r in rows if r.also}
+    assert merged[("strong", "docs/bench-strong")] == ("docs/bench-strong-ablation",)
+    assert merged[("classic", "docs/bench-ours")] == ("docs/bench-ablation",)
+    assert len(merged) == 9
     newest = [r for r in rows if r.dynamics == "v1"]  # ranked first, apart from the v0 rows
     assert rows[: len(newest)] == newest
-    assert {r.folder for r in newest} == {"docs/bench-methods", "docs/bench-strong"}
+    folders = {"docs/bench-methods", "docs/bench-strong", "docs/bench-strong-ablation"}
+    assert {r.folder for r in newest} == folders
     for group in (newest, rows[len(newest) :]):
         first = [r.primary.point for r in group]
         assert first == sorted(first, reverse=True) and group[0].rank == 1
@@ -109,6 +115,28 @@ def test_every_row_has_the_two_level_interval_its_report_gives() -> None:
 def _row(label: str, point: float, low: float | None = None, high: float | None = None) -> Row:
     cell = Interval(point, point if low is None else low, point if high is None else high)
     return Row(label, "f", 3, low is not None, {(PRIMARY_SUITE, "success"): cell}, 0, 0, None)
+
+
+def test_the_same_runs_in_two_folders_are_one_row_and_other_runs_are_not(tmp_path: Path) -> None:
+    first, copy, rerun = _copy(tmp_path, "first"), _copy(tmp_path, "copy"), _copy(tmp_path, "rerun")
+    done = rerun / "results" / "classic-s0" / "done.json"
+    record = json.loads(done.read_text())
+    record["wall_s"] += 1.0  # the same episodes from another run of classic seed 0
+    done.write_text(json.dumps(record))
+    rows, _ = leaderboard_rows([first, copy, rerun])
+    by_label: dict[str, list[Row]] = {}
+    for row in rows:
+        by_label.setdefault(row.label, []).append(row)
+    assert [(r.folder, r.also) for r in by_label["improved"]] == [
+        (str(first), (str(copy), str(rerun)))
+    ]
+    assert sorted((r.folder, r.also) for r in by_label["classic"]) == [
+        (str(first), (str(copy),)),
+        (str(rerun), ()),
+    ]
+    lines = table(rows, tmp_path / "page.md")
+    assert sum("`improved`" in line for line in lines) == 1
+    assert any("(also [" in line and "copy/report.md" in line for line in lines)
 
 
 def test_a_rank_counts_the_intervals_wholly_above() -> None:

@@ -56,6 +56,7 @@ DEFAULT_FOLDERS: tuple[str, ...] = (
     "docs/bench-ablation",
     "docs/bench-methods",
     "docs/bench-strong",
+    "docs/bench-strong-ablation",
 )
 """The committed results folders the leaderboard is built from by default."""
 
@@ -102,6 +103,9 @@ class Row:
             many runs have one (None: not run).
         dynamics: The env dynamics' version its runs drove (``v1``, :data:`p3at_mj.DYNAMICS`).
         rank: Its place (tied rows share one; 0 before :func:`rank_rows`).
+        also: The later folders that hold the same runs (a benchmark that reused this
+            folder's jobs, ``p3at bench --reuse``): one row, not one per copy
+            (:func:`merge_reused`).
     """
 
     label: str
@@ -114,6 +118,7 @@ class Row:
     robustness: tuple[float, int] | None
     dynamics: str = DYNAMICS
     rank: int = 0
+    also: tuple[str, ...] = ()
 
     @property
     def primary(self) -> Interval:
@@ -161,6 +166,27 @@ def method_row(results: VerifiedResults, method: Method) -> Row:
         wall_s=_mean([d.get("wall_s") for d in done]),
         robustness=_robustness([results.directory / RESULTS_DIR / n for n in names]),
     )
+
+
+def merge_reused(rows: Sequence[Row]) -> list[Row]:
+    """One row for the same runs in several folders, the first folder's, naming the others.
+
+    A benchmark that reuses another's finished jobs (``p3at bench --reuse``) holds copies of
+    their results, so both folders give the method the same row; ranked twice, the one set of
+    runs would crowd the table and share ties with itself. Rows are the same runs when
+    everything but the folder is equal (label, dynamics, runs, every cell's mean and interval,
+    steps, wall time, robustness): a retrained method differs at least in its wall time.
+    """
+    kept: list[Row] = []
+    for row in rows:
+        same = replace(row, folder="", also=())
+        for i, first in enumerate(kept):
+            if replace(first, folder="", also=()) == same:
+                kept[i] = replace(first, also=(*first.also, row.folder))
+                break
+        else:
+            kept.append(row)
+    return kept
 
 
 def rank_rows(rows: Sequence[Row]) -> list[Row]:
@@ -216,7 +242,7 @@ def leaderboard_rows(folders: Sequence[Path]) -> tuple[list[Row], list[VerifiedR
     """
     _refuse_repeated(folders)
     verified = [verify_results(f) for f in folders]
-    rows = [method_row(v, m) for v in verified for m in v.methods.values()]
+    rows = merge_reused([method_row(v, m) for v in verified for m in v.methods.values()])
     return [r for _, group in dynamics_groups(rows) for r in rank_rows(group)], verified
 
 
@@ -254,6 +280,12 @@ def _link(folder: str, page: Path) -> str:
     return f"[{Path(folder).as_posix()}]({target})"
 
 
+def _folders(row: Row, page: Path) -> str:
+    """The row's folder, then those that hold the same runs, each linked to its report."""
+    also = ", ".join(_link(f, page) for f in row.also)
+    return _link(row.folder, page) + (f" (also {also})" if also else "")
+
+
 def table(rows: Sequence[Row], page: Path) -> list[str]:
     """The full table: every metric on every suite, steps, wall time, robustness."""
     head = ["rank", "method", "folder", "runs"]
@@ -261,7 +293,7 @@ def table(rows: Sequence[Row], page: Path) -> list[str]:
     head += ["steps per run", "wall time per run", "robustness (success %)"]
     lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
     for row in rows:
-        cells = [_rank(rows, row), f"`{row.label}`", _link(row.folder, page), _runs(row)]
+        cells = [_rank(rows, row), f"`{row.label}`", _folders(row, page), _runs(row)]
         cells += [_cell(row, s, m) for s in SUITES for m, _ in METRICS]
         cells += [f"{row.steps:,.0f}" if row.steps is not None else "none (planner)"]
         cells += [f"{row.wall_s / 60:.1f} min" if row.wall_s is not None else "not recorded"]
@@ -275,7 +307,7 @@ def top_rows(rows: Sequence[Row], page: Path, count: int = README_ROWS) -> list[
     head = ["rank", "method", "folder", "runs", *(f"{s} success %" for s in SUITES)]
     lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
     for row in rows[:count]:
-        cells = [_rank(rows, row), f"`{row.label}`", _link(row.folder, page), _runs(row)]
+        cells = [_rank(rows, row), f"`{row.label}`", _folders(row, page), _runs(row)]
         lines.append("| " + " | ".join(cells + [_cell(row, s, "success") for s in SUITES]) + " |")
     return lines
 
@@ -336,7 +368,9 @@ def page_text(rows: Sequence[Row], verified: Sequence[VerifiedResults], page: Pa
         "`=N`. A tie says the runs cannot order the two rows, not that they are equal; the "
         "reports' Planners and statistics sections test pairs of methods.",
         "",
-        "A method that appears in several folders has a row for each (the folder column). Steps "
+        "A method that appears in several folders has a row for each set of runs: where a "
+        "folder reused another's finished jobs (`p3at bench --reuse`), the one set of runs is "
+        "one row, the first folder's, the others named after it (the folder column). Steps "
         "and wall time are per run, on the folder's machine (below): a trained run's wall time "
         "is its training and evaluation, a planner's its evaluation. The robustness score is the "
         "mean success over the perturbed cells of a run's robustness sweep "

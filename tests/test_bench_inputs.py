@@ -6,6 +6,7 @@ reach a job (the bench itself is replaced by one that fails the test if it is re
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import logging
 import shutil
@@ -17,11 +18,8 @@ import pytest
 import p3at_mj_train.bench.benchmark as benchmark
 from p3at_mj.cli import main
 from p3at_mj.files import LOCK_FILE
-from p3at_mj_train.bench.jobs import (
-    DEFAULT_BASELINES,
-    DEFAULT_PERTURB_SUITE,
-    Job,
-)
+from p3at_mj.worlds import generate, save_suite
+from p3at_mj_train.bench.jobs import DEFAULT_BASELINES, DEFAULT_PERTURB_SUITE, Job
 from p3at_mj_train.bench.jobs import DEFAULT_PERTURB_EPISODES as EPISODES
 from p3at_mj_train.bench.reuse import reuse_finished
 
@@ -241,10 +239,6 @@ def test_a_broken_suite_or_paper_world_is_refused_before_any_job(
 def test_a_suite_that_starts_the_robot_in_a_collision_is_refused_under_its_flag(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    import dataclasses
-
-    from p3at_mj.worlds import generate, save_suite
-
     world = generate("easy", 1_000_123)
     inside = (world.obstacles[0].x, world.obstacles[0].y, world.start[2])
     suite = save_suite("blocked", [dataclasses.replace(world, start=inside)], tmp_path / "s")
